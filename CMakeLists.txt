@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(omnicaster VERSION 0.1.0 LANGUAGES CXX)
+
+# omnicaster: kinematics and dynamics of omnidirectional bases with powered offset casters.
+# Data flow, one library per folder: core (math) → app (files, CLI); later sim/ and ui/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OMNICASTER_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(OMNICASTER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(OMNICASTER_BENCHMARKS "Build the Google Benchmark target omnicaster_bench" ON)
+
+if(OMNICASTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# our warnings, as errors, on our targets only
+add_library(omnicaster_warnings INTERFACE)
+target_compile_options(omnicaster_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # g++ 12 reports std::string concatenation falsely at -O2 (GCC bug 105651)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

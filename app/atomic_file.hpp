@@ -1,0 +1,13 @@
+// Output files appear whole or not at all: write a temporary file beside the target, flush it,
+// then rename it into place (DESIGN §10).
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+namespace omnicaster {
+
+// @throws std::runtime_error naming the path and the system's reason (exit code 1 at the edge).
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+}  // namespace omnicaster

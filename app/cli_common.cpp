@@ -1,0 +1,119 @@
+#include "app/cli_common.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "app/atomic_file.hpp"
+#include "app/input_error.hpp"
+#include "app/robot_file.hpp"
+
+namespace omnicaster {
+
+void RobotOptions::add_to(CLI::App& command) {
+  command.add_option("--robot", robot, "robot file, or a name in assets/robots/")
+      ->capture_default_str();
+  command.add_option("--set", overrides, "override a robot-file key: section.key=value")
+      ->take_all();
+}
+
+RobotParams RobotOptions::load() const {
+  return load_robot_file(resolve_robot_path(robot), overrides);
+}
+
+namespace {
+
+double parse_number(std::string_view text, const std::string& option, const std::string& whole) {
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    throw InputError(option, 0,
+                     "'" + std::string(text) + "' is not a finite number (in '" + whole + "')");
+  }
+  return value;
+}
+
+std::vector<std::string_view> split(std::string_view text, char separator) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == separator) {
+      parts.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  return parts;
+}
+
+}  // namespace
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  std::vector<double> values;
+  for (const std::string_view part : split(text, ','))
+    values.push_back(parse_number(part, option, text));
+  return values;
+}
+
+Range parse_range(const std::string& text, const std::string& option) {
+  const auto parts = split(text, ':');
+  if (parts.size() != 3) throw InputError(option, 0, "expected lo:hi:n, got '" + text + "'");
+  const double lo = parse_number(parts[0], option, text), hi = parse_number(parts[1], option, text);
+  const double n = parse_number(parts[2], option, text);
+  if (!(lo > 0 && hi >= lo)) throw InputError(option, 0, "needs 0 < lo <= hi, got '" + text + "'");
+  if (!(n >= 1 && n <= 10000 && n == std::floor(n))) {
+    throw InputError(option, 0, "n must be a whole number from 1 to 10000, got '" + text + "'");
+  }
+  return {lo, hi, static_cast<int>(n)};
+}
+
+Interval parse_interval(const std::string& text, const std::string& option) {
+  const auto parts = split(text, ':');
+  if (parts.size() != 2) throw InputError(option, 0, "expected lo:hi, got '" + text + "'");
+  const double lo = parse_number(parts[0], option, text), hi = parse_number(parts[1], option, text);
+  if (!(lo > 0 && hi >= lo)) throw InputError(option, 0, "needs 0 < lo <= hi, got '" + text + "'");
+  return {lo, hi};
+}
+
+double to_radians(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
+double to_degrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
+
+nlohmann::json json_number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::string Table::csv() const {
+  std::ostringstream os;
+  os.precision(17);
+  for (std::size_t j = 0; j < columns.size(); ++j) os << (j ? "," : "") << columns[j];
+  os << '\n';
+  for (const auto& row : rows) {
+    for (std::size_t j = 0; j < row.size(); ++j) os << (j ? "," : "") << row[j];
+    os << '\n';
+  }
+  return os.str();
+}
+
+nlohmann::json Table::json_columns() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t j = 0; j < columns.size(); ++j) {
+    nlohmann::json column = nlohmann::json::array();
+    for (const auto& row : rows) column.push_back(json_number(row[j]));
+    out[columns[j]] = column;
+  }
+  return out;
+}
+
+void write_output(const std::string& path, const std::string& content, std::ostream& out) {
+  if (path == "-") {
+    out << content;
+  } else {
+    write_file_atomically(path, content);
+  }
+}
+
+}  // namespace omnicaster

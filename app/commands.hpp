@@ -1,0 +1,18 @@
+// The subcommands of the omnicaster command line. Each adds itself to the CLI11 app; its callback
+// writes to `out` and throws InputError (exit 2) or std::runtime_error (exit 1).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <ostream>
+
+namespace omnicaster {
+
+void add_analyze_command(CLI::App& app, std::ostream& out);
+void add_sweep_command(CLI::App& app, std::ostream& out);
+void add_design_command(CLI::App& app, std::ostream& out);
+
+// The main job for `omnicaster` with no arguments: a readable analysis of the default robot.
+void run_default_analysis(std::ostream& out);
+
+}  // namespace omnicaster

@@ -1,0 +1,45 @@
+// omnicaster: the command line. Errors are one line on stderr, "omnicaster: <where>: <what>",
+// exit 2 for bad input and 1 for a runtime failure (DESIGN §10).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "app/input_error.hpp"
+
+#ifndef OMNICASTER_VERSION
+#define OMNICASTER_VERSION "dev"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace omnicaster;
+  CLI::App app{
+      "omnicaster: kinematics, dynamics and design of omnidirectional bases with powered "
+      "offset casters",
+      "omnicaster"};
+  app.set_version_flag("--version", "omnicaster " OMNICASTER_VERSION);
+  add_analyze_command(app, std::cout);
+  add_sweep_command(app, std::cout);
+  add_design_command(app, std::cout);
+
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) run_default_analysis(std::cout);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "omnicaster: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "omnicaster: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "omnicaster: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,20 @@
+# core: the paper's mathematics. Eigen and the standard library only (DESIGN §9).
+set(OMNICASTER_CORE_SOURCES
+  robot_params.cpp
+  module_kinematics.cpp
+  platform_kinematics.cpp
+  se2.cpp
+  module_dynamics.cpp
+  platform_dynamics.cpp
+  ellipses.cpp
+  sweeps.cpp
+  design_search.cpp
+  command_limits.cpp
+  controllers.cpp
+)
+list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)
+
+add_library(omnicaster_core STATIC ${OMNICASTER_CORE_SOURCES})
+target_include_directories(omnicaster_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(omnicaster_core PUBLIC Eigen3::Eigen PRIVATE omnicaster_warnings)

@@ -1,0 +1,60 @@
+#include "core/module_kinematics.hpp"
+
+#include <cmath>
+
+#include "core/check.hpp"
+
+namespace omnicaster {
+
+ModuleGeometry module_geometry(const RobotParams& params, int module) {
+  expect(module >= 0 && module < params.geometry.count, "module index out of range");
+  const Geometry& g = params.geometry;
+  return {g.beta[static_cast<std::size_t>(module)], g.radius, g.wheel_radius, g.caster_offset};
+}
+
+Eigen::Vector2d steer_axis(const ModuleGeometry& g) {
+  return g.base_radius * Eigen::Vector2d(std::cos(g.beta), std::sin(g.beta));
+}
+
+Eigen::Vector2d contact_point(const ModuleGeometry& g, double steer) {
+  const double psi = heading(g, steer);
+  return steer_axis(g) - g.caster_offset * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+}
+
+Eigen::Matrix3d module_jacobian(const ModuleGeometry& g, double steer) {
+  const double h = g.base_radius, r = g.wheel_radius, b = g.caster_offset;
+  const double sb = std::sin(g.beta), cb = std::cos(g.beta);
+  const double psi = heading(g, steer);
+  const double sp = std::sin(psi), cp = std::cos(psi);
+  // columns (σ̇, ρ̇, φ̇): w = σ̇ − φ̇,  v = r ρ̇ u + b σ̇ u⊥ − w J2 S
+  Eigen::Matrix3d J;
+  J << h * sb - b * sp, r * cp, -h * sb,  //
+      -h * cb + b * cp, r * sp, h * cb,   //
+      1.0, 0.0, -1.0;
+  return J;
+}
+
+Eigen::Matrix3d module_inverse_jacobian(const ModuleGeometry& g, double steer) {
+  expect(g.wheel_radius > 0.0 && g.caster_offset > 0.0, "needs r > 0 and b > 0");
+  const double h = g.base_radius, r = g.wheel_radius, b = g.caster_offset;
+  const double psi = heading(g, steer);
+  const double sp = std::sin(psi), cp = std::cos(psi);
+  const double sf = std::sin(steer), cf = std::cos(steer);
+  // project the no-slip constraint on u⊥ (σ̇) and on u (ρ̇); φ̇ = σ̇ − w
+  Eigen::Matrix3d Jinv;
+  Jinv << -sp / b, cp / b, h * cf / b,  //
+      cp / r, sp / r, h * sf / r,       //
+      -sp / b, cp / b, h * cf / b - 1.0;
+  return Jinv;
+}
+
+Eigen::Matrix<double, 2, 3> reduced_inverse_jacobian(const ModuleGeometry& g, double steer) {
+  return module_inverse_jacobian(g, steer).bottomRows<2>();
+}
+
+ModuleRates module_rates(const ModuleGeometry& g, double steer, const Twist& twist) {
+  const Eigen::Vector3d q = module_inverse_jacobian(g, steer) * twist;
+  return {.drive_rate = q[1], .steer_rate = q[2], .twist_rate = q[0]};
+}
+
+}  // namespace omnicaster

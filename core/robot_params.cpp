@@ -1,0 +1,121 @@
+#include "core/robot_params.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace omnicaster {
+
+ModuleInertia resolve_module_inertia(const RobotParams& params) {
+  const MassModel& m = params.mass;
+  const double r = params.geometry.wheel_radius;
+  // defaults of DESIGN §4: a disc wheel, chassis share at the steer axis, 0.1 m gyration radius
+  return ModuleInertia{
+      .wheel_mass = m.wheel,
+      .module_mass = m.module,
+      .wheel_spin_inertia = m.wheel_spin_inertia.value_or(m.wheel * r * r / 2.0),
+      .wheel_yaw_inertia = m.wheel_yaw_inertia.value_or(m.wheel * r * r / 4.0),
+      .module_radius = m.module_radius.value_or(params.geometry.radius),
+      .module_yaw_inertia = m.module_yaw_inertia.value_or(m.module * 0.1 * 0.1),
+  };
+}
+
+std::array<double, kMaxModules> polar_symmetric_angles(int count, double beta0) {
+  std::array<double, kMaxModules> beta{};
+  for (int i = 0; i < count && i < kMaxModules; ++i) {
+    beta[static_cast<std::size_t>(i)] = beta0 + 2.0 * std::numbers::pi * i / count;
+  }
+  return beta;
+}
+
+RobotParams with_module_count(const RobotParams& params, int count) {
+  RobotParams out = params;
+  out.geometry.count = count;
+  out.geometry.beta = polar_symmetric_angles(count, params.geometry.beta[0]);
+  return out;
+}
+
+namespace {
+
+std::string str(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+std::vector<ParamProblem> validate(const RobotParams& params) {
+  std::vector<ParamProblem> problems;
+  auto need = [&](bool ok, const char* key, const std::string& message) {
+    if (!ok) problems.push_back({key, message});
+  };
+  auto positive = [&](double v, const char* key) {
+    need(std::isfinite(v) && v > 0.0, key, "must be a finite number > 0, got " + str(v));
+  };
+  auto non_negative = [&](double v, const char* key) {
+    need(std::isfinite(v) && v >= 0.0, key, "must be a finite number >= 0, got " + str(v));
+  };
+
+  const Geometry& g = params.geometry;
+  need(g.count >= kMinModules && g.count <= kMaxModules, "geometry.count",
+       "must be between 2 and 8 modules, got " + std::to_string(g.count));
+  positive(g.radius, "geometry.radius");
+  positive(g.wheel_radius, "geometry.wheel_radius");
+  positive(g.caster_offset, "geometry.caster_offset");
+  for (int i = 0; i < g.count && i < kMaxModules; ++i) {
+    need(std::isfinite(g.beta[static_cast<std::size_t>(i)]), "geometry.angles_deg",
+         "angle " + std::to_string(i) + " is not a finite number");
+  }
+
+  const MassModel& m = params.mass;
+  non_negative(m.wheel, "mass.wheel");
+  non_negative(m.module, "mass.module");
+  if (m.wheel_spin_inertia) non_negative(*m.wheel_spin_inertia, "mass.wheel_spin_inertia");
+  if (m.wheel_yaw_inertia) non_negative(*m.wheel_yaw_inertia, "mass.wheel_yaw_inertia");
+  if (m.module_radius) non_negative(*m.module_radius, "mass.module_radius");
+  if (m.module_yaw_inertia) non_negative(*m.module_yaw_inertia, "mass.module_yaw_inertia");
+  non_negative(m.chassis, "mass.chassis");
+  non_negative(m.chassis_yaw_inertia, "mass.chassis_yaw_inertia");
+  need(!(m.wheel == 0.0 && m.module == 0.0), "mass.module",
+       "wheel and module masses are both zero: the base would have no inertia");
+
+  const Limits& l = params.limits;
+  positive(l.steer_rate, "limits.steer_rate");
+  positive(l.drive_rate, "limits.drive_rate");
+  positive(l.steer_torque, "limits.steer_torque");
+  positive(l.drive_torque, "limits.drive_torque");
+  positive(l.linear_speed, "limits.linear_speed");
+  positive(l.angular_speed, "limits.angular_speed");
+  positive(l.linear_acceleration, "limits.linear_acceleration");
+  positive(l.angular_acceleration, "limits.angular_acceleration");
+  positive(l.command_timeout, "limits.command_timeout");
+
+  const ControllerGains& c = params.controller;
+  non_negative(c.kp, "controller.kp");
+  non_negative(c.kv, "controller.kv");
+  non_negative(c.pose_gain, "controller.pose_gain");
+
+  // overlapping wheels: each wheel sweeps a disc of radius b + r about its steer axis
+  if (problems.empty()) {
+    const double reach = g.caster_offset + g.wheel_radius;
+    for (int i = 0; i < g.count; ++i) {
+      for (int j = i + 1; j < g.count; ++j) {
+        const double bi = g.beta[static_cast<std::size_t>(i)];
+        const double bj = g.beta[static_cast<std::size_t>(j)];
+        const double dist = g.radius * std::hypot(std::cos(bi) - std::cos(bj),
+                                                  std::sin(bi) - std::sin(bj));
+        if (dist < 2.0 * reach) {
+          problems.push_back(
+              {"geometry.angles_deg",
+               "modules " + std::to_string(i) + " and " + std::to_string(j) +
+                   " overlap: steer axes " + str(dist) + " m apart, but each wheel sweeps " +
+                   str(reach) + " m (caster_offset + wheel_radius) around its axis"});
+        }
+      }
+    }
+  }
+  return problems;
+}
+
+}  // namespace omnicaster

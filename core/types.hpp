@@ -1,0 +1,29 @@
+// Fixed-capacity Eigen types for up to kMaxModules modules: no heap allocation in hot paths.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/robot_params.hpp"
+
+namespace omnicaster {
+
+inline constexpr int kMaxJoints = 2 * kMaxModules;
+
+// Twist (vx, vy, w): velocity of the {B} origin and yaw rate, both in {B} (DESIGN §2).
+using Twist = Eigen::Vector3d;
+// Planar pose (x, y, θ) of {B} in the world frame.
+using Pose2 = Eigen::Vector3d;
+
+// One entry per module (steer angles φ_i, drive rates, ...).
+using ModuleVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxModules, 1>;
+// Stacked joint quantities ordered (drive_1, steer_1, drive_2, steer_2, ...).
+using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
+// J_aug⁻¹, 2N×3, rows (ρ̇_1, φ̇_1, ρ̇_2, φ̇_2, ...) (Eq 11, corrected row order).
+using InverseJacobian = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxJoints, 3>;
+// J_LPI, 3×2N (Eq 13).
+using ForwardJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
+
+inline int drive_index(int module) { return 2 * module; }
+inline int steer_index(int module) { return 2 * module + 1; }
+
+}  // namespace omnicaster

@@ -1,0 +1,42 @@
+# Tests: GoogleTest through ctest; each formula against an independent check.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# core again, with assertions on and Eigen's heap check compiled in, for the no-malloc test
+add_library(omnicaster_core_checked STATIC ${OMNICASTER_CORE_SOURCES})
+target_include_directories(omnicaster_core_checked PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(omnicaster_core_checked PUBLIC -UNDEBUG)
+target_compile_definitions(omnicaster_core_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+target_link_libraries(omnicaster_core_checked PUBLIC Eigen3::Eigen PRIVATE omnicaster_warnings)
+
+function(omnicaster_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main omnicaster_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+omnicaster_test(test_core
+  SOURCES test_kinematics.cpp test_dynamics.cpp test_analyses.cpp test_errata.cpp
+          test_command_limits.cpp test_controllers.cpp
+  LIBS omnicaster_core)
+omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
+omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_app_io)
+target_compile_definitions(test_robot_file PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+omnicaster_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli PRIVATE
+  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(test_cli omnicaster)
+
+if(OMNICASTER_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(omnicaster_bench benchmarks.cpp)
+  target_link_libraries(omnicaster_bench PRIVATE omnicaster_core benchmark::benchmark omnicaster_warnings)
+endif()
+
+if(OMNICASTER_FUZZ)
+  add_executable(fuzz_robot_file fuzz_robot_file.cpp)
+  target_compile_options(fuzz_robot_file PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_robot_file PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_robot_file PRIVATE omnicaster_app_io)
+endif()

@@ -1,0 +1,66 @@
+// Robots and random configurations shared by the core tests (built in code, not from files, so the
+// math is tested independently of the parser).
+#pragma once
+
+#include <numbers>
+#include <random>
+
+#include "core/robot_params.hpp"
+#include "core/types.hpp"
+
+namespace omnicaster::testing {
+
+inline constexpr double kPi = std::numbers::pi;
+inline double deg(double d) { return d * kPi / 180.0; }
+
+// The paper's Fig 5/6 base: N = 4, h = 0.325 m, r = 0.05 m, b = 0.02 m, m1 = 1 kg, m2 = 50 kg.
+inline RobotParams paper_robot(int count = 4) {
+  RobotParams p;
+  p.name = "paper";
+  p.geometry.count = count;
+  p.geometry.radius = 0.325;
+  p.geometry.wheel_radius = 0.05;
+  p.geometry.caster_offset = 0.02;
+  p.geometry.beta = polar_symmetric_angles(count, 0.0);
+  p.mass.wheel = 1.0;
+  p.mass.module = 50.0;
+  return p;
+}
+
+// Random but valid-looking robots and states, reproducible by seed.
+class RandomRobots {
+ public:
+  explicit RandomRobots(unsigned seed) : rng_(seed) {}
+
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<>(lo, hi)(rng_); }
+
+  RobotParams robot() {
+    RobotParams p = paper_robot(std::uniform_int_distribution<>(2, 8)(rng_));
+    p.geometry.radius = uniform(0.2, 0.6);
+    p.geometry.wheel_radius = uniform(0.02, 0.1);
+    p.geometry.caster_offset = uniform(0.005, 0.08);
+    for (int i = 0; i < p.geometry.count; ++i) {
+      p.geometry.beta[static_cast<std::size_t>(i)] = 2 * kPi * i / p.geometry.count + uniform(-0.2, 0.2);
+    }
+    p.mass.wheel = uniform(0.5, 3.0);
+    p.mass.module = uniform(5.0, 60.0);
+    p.mass.module_radius = p.geometry.radius * uniform(0.5, 1.2);
+    p.mass.module_yaw_inertia = uniform(0.0, 1.0);
+    p.mass.chassis = uniform(0.0, 40.0);
+    p.mass.chassis_yaw_inertia = uniform(0.0, 3.0);
+    return p;
+  }
+
+  ModuleVector steer(int count) {
+    ModuleVector s(count);
+    for (int i = 0; i < count; ++i) s[i] = uniform(-kPi, kPi);
+    return s;
+  }
+
+  Twist twist() { return {uniform(-1, 1), uniform(-1, 1), uniform(-2, 2)}; }
+
+ private:
+  std::mt19937 rng_;
+};
+
+}  // namespace omnicaster::testing

@@ -1,0 +1,3 @@
+// The omnicaster binary end to end: outputs, exit codes and one-line errors.
+#include <gtest/gtest.h>
+int main_placeholder();

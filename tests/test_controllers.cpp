@@ -1,0 +1,73 @@
+// Controllers as pure functions: power balance of the torque mapping, and closed-loop
+// convergence of the pose feedback on the exact SE(2) kinematics (DESIGN §6).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/controllers.hpp"
+#include "core/platform_dynamics.hpp"
+#include "core/platform_kinematics.hpp"
+#include "core/se2.hpp"
+#include "robots_for_tests.hpp"
+
+namespace omnicaster {
+namespace {
+
+using testing::RandomRobots;
+
+TEST(OperationalSpace, TorquesReproduceTheForceByPowerBalance) {
+  RandomRobots random(41);
+  for (int trial = 0; trial < 100; ++trial) {
+    const RobotParams p = random.robot();
+    const ModuleVector steer = random.steer(p.geometry.count);
+    const InverseJacobian Jinv = augmented_inverse_jacobian(p, steer);
+    const ForwardJacobian lpi = *left_pseudo_inverse(Jinv);
+    const Eigen::Vector3d force(random.uniform(-50, 50), random.uniform(-50, 50),
+                                random.uniform(-10, 10));
+    const JointVector tau = joint_torques(lpi, force);
+    // generalized force on the twist: (J_aug⁻¹)ᵀ τ = F
+    EXPECT_TRUE((Jinv.transpose() * tau).isApprox(force, 1e-9));
+    // power: τᵀ q̇ = Fᵀ ẋ for every rigid-body motion
+    const Twist twist = random.twist();
+    EXPECT_NEAR(tau.dot(Jinv * twist), force.dot(twist), 1e-9 * (1 + std::abs(force.dot(twist))));
+    // minimum norm: adding internal torques (null space of (J_aug⁻¹)ᵀ) only makes τ larger
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(tau.size());
+    const Eigen::MatrixXd projector = Jinv * lpi;  // onto the range of J_aug⁻¹
+    const Eigen::VectorXd internal = ones - projector * ones;
+    EXPECT_LT((Jinv.transpose() * internal).norm(), 1e-9);
+    EXPECT_LT(tau.norm(), (tau + 0.1 * internal).norm());
+  }
+}
+
+TEST(OperationalSpace, ForceIsInertiaTimesCommandedAcceleration) {
+  const RobotParams p = testing::paper_robot();
+  const Eigen::Matrix3d lambda = task_space_inertia(p, parallel_steer(p, 0.2));
+  const Twist accel(0.5, -0.2, 1.0), twist_d(0.3, 0, 0), twist_hat(0.25, 0.01, 0.02);
+  const Eigen::Vector3d error(0.01, -0.02, 0.03);
+  const Eigen::Vector3d f =
+      operational_space_force(lambda, accel, twist_d, twist_hat, error, 16, 8);
+  EXPECT_TRUE(f.isApprox(lambda * (accel + 8 * (twist_d - twist_hat) + 16 * error)));
+  EXPECT_TRUE(
+      operational_space_force(lambda, accel, twist_d, twist_d, Eigen::Vector3d::Zero(), 16, 8)
+          .isApprox(lambda * accel));
+}
+
+TEST(KinematicController, PoseFeedbackConvergesOnExactKinematics) {
+  const RobotParams p = testing::paper_robot();
+  const Pose2 target(1.0, 0.5, testing::deg(90));
+  Pose2 pose = Pose2::Zero();
+  ModuleVector steer = parallel_steer(p, 0);
+  const double dt = 0.001;
+  for (int k = 0; k < 10000; ++k) {
+    const Twist cmd = pose_feedback_twist(pose, target, Twist::Zero(), p.controller.pose_gain);
+    const JointVector q = kinematic_joint_rates(p, steer, cmd);
+    // the joints move as commanded; the base moves as their forward kinematics says
+    for (int i = 0; i < p.geometry.count; ++i) steer[i] += q[steer_index(i)] * dt;
+    pose = integrate_twist(pose, forward_kinematics(augmented_inverse_jacobian(p, steer), q)->twist,
+                           dt);
+  }
+  EXPECT_LT((pose - target).norm(), 1e-6);
+}
+
+}  // namespace
+}  // namespace omnicaster
