@@ -12,6 +12,7 @@
 #include "core/module_kinematics.hpp"
 #include "core/platform_dynamics.hpp"
 #include "core/platform_kinematics.hpp"
+#include "core/se2.hpp"
 
 namespace omnicaster {
 
@@ -107,7 +108,7 @@ nlohmann::json to_json(const Analysis& a) {
     const ModuleRates q = module_rates(g, a.steer[i], a.twist);
     modules.push_back({{"beta", g.beta},
                        {"steer", a.steer[i]},
-                       {"heading", heading(g, a.steer[i])},
+                       {"heading", wrap_angle(heading(g, a.steer[i]))},
                        {"contact_point", json_vector(contact_point(g, a.steer[i]))},
                        {"drive_rate", q.drive_rate},
                        {"steer_rate", q.steer_rate},
@@ -158,7 +159,7 @@ void print_table(std::ostream& out, const Analysis& a) {
     const Eigen::Vector2d c = contact_point(mg, a.steer[i]);
     out << std::setw(6) << i << std::setw(11) << fixed(to_degrees(mg.beta)) << std::setw(11)
         << fixed(to_degrees(a.steer[i])) << std::setw(13)
-        << fixed(to_degrees(heading(mg, a.steer[i]))) << std::setw(12) << fixed(c[0])
+        << fixed(to_degrees(wrap_angle(heading(mg, a.steer[i])))) << std::setw(12) << fixed(c[0])
         << std::setw(12) << fixed(c[1]) << std::setw(12) << fixed(q.drive_rate) << std::setw(12)
         << fixed(q.steer_rate) << std::setw(12) << fixed(q.twist_rate) << '\n';
   }

@@ -1,3 +1,214 @@
-// The omnicaster binary end to end: outputs, exit codes and one-line errors.
+// The omnicaster binary end to end: JSON keys, CSV columns, atomic outputs, exit codes and
+// one-line errors (DESIGN §10). Runs the built binary as a user would.
 #include <gtest/gtest.h>
-int main_placeholder();
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A fresh directory per test, removed afterwards.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("omnicaster_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = std::string(OMNICASTER_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+
+  std::set<std::string> files() const {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+// An input error: exit 2, exactly one line on stderr starting "omnicaster: " and containing `what`.
+void expect_input_error(const CliRun& r, const std::string& what) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("omnicaster: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(Cli, Version) {
+  const CliRun r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out.rfind("omnicaster ", 0), 0u);
+}
+
+TEST_F(Cli, AnalyzeJsonHasExactlyTheDocumentedKeys) {
+  const CliRun r = run("analyze --robot paper-4 --heading-deg 30 --twist 0.1,-0.05,0.1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.insert(k);
+  EXPECT_EQ(keys, (std::set<std::string>{"modules", "inverse_jacobian", "forward_jacobian", "forward_twist",
+                                         "task_space_inertia", "kinetic_energy", "translational_inertia",
+                                         "rotational_inertia", "condition_number", "maneuverability_axes",
+                                         "warnings"}));
+  ASSERT_EQ(j["modules"].size(), 4u);
+  for (const auto& m : j["modules"]) {
+    for (const char* k : {"beta", "steer", "heading", "contact_point", "drive_rate", "steer_rate", "twist_rate"}) {
+      EXPECT_TRUE(m.contains(k)) << k;
+    }
+    EXPECT_NEAR(m["heading"].get<double>(), M_PI / 6, 1e-12);  // all wheels along ψ = 30°
+    EXPECT_NEAR(m["twist_rate"].get<double>(), 0.1 + m["steer_rate"].get<double>(), 1e-12);
+  }
+  EXPECT_EQ(j["inverse_jacobian"].size(), 8u);
+  EXPECT_EQ(j["inverse_jacobian"][0].size(), 3u);
+  EXPECT_EQ(j["forward_jacobian"].size(), 3u);
+  EXPECT_EQ(j["forward_jacobian"][0].size(), 8u);
+  // forward kinematics of the computed rates returns the requested twist
+  EXPECT_NEAR(j["forward_twist"][0].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(j["forward_twist"][1].get<double>(), -0.05, 1e-12);
+  EXPECT_NEAR(j["forward_twist"][2].get<double>(), 0.1, 1e-12);
+  // kinetic energy is ½ ẋᵀ Λ ẋ of the printed Λ
+  const std::array<double, 3> x{0.1, -0.05, 0.1};
+  double energy = 0;
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) energy += 0.5 * x[a] * j["task_space_inertia"][a][b].get<double>() * x[b];
+  }
+  EXPECT_NEAR(j["kinetic_energy"].get<double>(), energy, 1e-9);
+  for (const char* k : {"paper", "locked", "free"}) EXPECT_EQ(j["translational_inertia"][k].size(), 2u);
+  EXPECT_GE(j["condition_number"]["inertia_paper"].get<double>(), 1.0);
+  EXPECT_GE(j["maneuverability_axes"][0].get<double>(), j["maneuverability_axes"][1].get<double>());
+  EXPECT_TRUE(j["warnings"].empty());
+}
+
+TEST_F(Cli, AnalyzeWarnsWhenTheTwistIsBeyondTheLimits) {
+  const CliRun r = run("analyze --robot paper-4 --steer-deg 0,0,0,0 --twist 0,2,0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_FALSE(j["warnings"].empty());
+  EXPECT_NE(j["warnings"].back().get<std::string>().find("scale it by"), std::string::npos);
+}
+
+TEST_F(Cli, ReadableTableByDefault) {
+  const CliRun r = run("analyze --robot xr4000");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("condition numbers"), std::string::npos);
+  const CliRun main_job = run("");
+  ASSERT_EQ(main_job.exit_code, 0) << main_job.err;
+  EXPECT_NE(main_job.out.find("paper-4"), std::string::npos);
+}
+
+TEST_F(Cli, PolarSweepCsvAndJson) {
+  const CliRun r = run("sweep polar --robot paper-4 --counts 3,4,5 --step-deg 1 --csv " + (dir_ / "polar.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(slurp(dir_ / "polar.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "count,heading_deg,cond_paper,cond_locked,cond_free,cond_maneuverability");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 3 * 360);
+
+  const CliRun j = run("sweep polar --robot paper-4 --counts 4 --step-deg 5 --json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const json table = json::parse(j.out);
+  EXPECT_EQ(table["heading_deg"].size(), 72u);
+  // N = 4 on the axes: the paper metric is lowest at the diagonals
+  const auto& cond = table["cond_paper"];
+  EXPECT_LT(cond[9].get<double>(), cond[0].get<double>());  // 45° < 0°
+}
+
+TEST_F(Cli, DesignSweepCsv) {
+  const CliRun r = run("sweep design --robot paper-4 --radius-range 0.03:0.1:4 --offset-range 0.005:0.05:5 --csv " +
+                    (dir_ / "design.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(slurp(dir_ / "design.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "wheel_radius,caster_offset,cond_paper,cond_locked,cond_free,cond_maneuverability");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 20);
+}
+
+TEST_F(Cli, DesignSearchJson) {
+  const CliRun r = run("design --robot paper-4 --offset-range 0.002:0.1 --metric locked --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* k : {"caster_offset", "wheel_radius", "worst_condition", "metric", "table"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_NEAR(j["caster_offset"].get<double>(), 0.05 / std::sqrt(6.0), 1e-4);
+  EXPECT_EQ(j["metric"], "locked");
+}
+
+TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
+  const fs::path robot = write("bad.toml", slurp(fs::path(OMNICASTER_ASSETS_DIR) / "robots/paper-4.toml") +
+                                               "\n[extra]\nfoo = 1\n");
+  expect_input_error(run("analyze --robot " + robot.string()), robot.string() + ":");
+  expect_input_error(run("analyze --robot paper-4 --set geometry.caster_ofset=0.1"), "caster_offset");
+  expect_input_error(run("analyze --robot paper-4 --set geometry.count=9"), "geometry.count");
+  expect_input_error(run("analyze --robot paper-4 --steer-deg 1,2,3"), "--steer-deg");
+  expect_input_error(run("analyze --robot paper-4 --twist 1,x,0"), "--twist");
+  expect_input_error(run("analyze --robot no-such-robot"), "no-such-robot");
+  expect_input_error(run("sweep design --robot paper-4 --radius-range 0.1:0.05:3 --offset-range 0.01:0.02:3"),
+                     "--radius-range");
+  expect_input_error(run("design --robot paper-4 --offset-range 0.01:0.1 --metric best"), "--metric");
+  expect_input_error(run("sweep polar --robot paper-4 --counts 3,1"), "--counts");
+  expect_input_error(run("analyze --no-such-flag"), "no-such-flag");
+}
+
+TEST_F(Cli, FailedWriteLeavesNothingBehind) {
+  const fs::path target = dir_ / "missing_dir" / "polar.csv";
+  const CliRun r = run("sweep polar --robot paper-4 --csv " + target.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(target));
+
+  // a successful write leaves only the target, no temporary file
+  const CliRun ok = run("sweep polar --robot paper-4 --counts 4 --csv " + (dir_ / "polar.csv").string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(files(), (std::set<std::string>{"polar.csv"}));
+}
+
+}  // namespace

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# omnicaster's entry script: installs what is missing (Debian 12, apt), builds, and runs.
+#   ./run.sh [ARGS...]       build (Release) and run the main job: omnicaster ARGS
+#   ./run.sh test            build and run the whole test suite with ctest
+#   ./run.sh sanitize        build with AddressSanitizer + UBSan (build-asan/) and run the tests
+#   ./run.sh fuzz [SECONDS]  build the libFuzzer targets with clang and run each (default 60 s)
+#   ./run.sh bench           build and run the benchmarks (median of 5, JSON in out/bench.json)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(
+  cmake g++ make pkg-config clang   # toolchain (clang for libFuzzer)
+  libeigen3-dev                     # core math
+  libtomlplusplus-dev               # robot files
+  libcli11-dev nlohmann-json3-dev   # command line, JSON output
+  libgtest-dev libbenchmark-dev     # tests, benchmarks
+)
+jobs=$(nproc)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  ((${#missing[@]} == 0)) && return
+  echo "run.sh: installing ${missing[*]}" >&2
+  local sudo=()
+  ((EUID == 0)) || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# build DIR [cmake options...]: configure once, then build everything in DIR
+build() {
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs" -- --no-print-directory | grep -vE '^\[ *[0-9]+%\]' || true
+  test "${PIPESTATUS[0]}" -eq 0
+}
+
+install_missing
+case "${1:-}" in
+  test)
+    build build -DCMAKE_BUILD_TYPE=Release
+    ctest --test-dir build -j "$jobs" --output-on-failure
+    ;;
+  sanitize)
+    build build-asan -DCMAKE_BUILD_TYPE=Debug -DOMNICASTER_SANITIZE=ON -DOMNICASTER_BENCHMARKS=OFF
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir build-asan -j "$jobs" --output-on-failure
+    ;;
+  fuzz)
+    seconds=${2:-60}
+    cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DOMNICASTER_SANITIZE=ON -DOMNICASTER_FUZZ=ON -DOMNICASTER_BENCHMARKS=OFF >/dev/null
+    cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file
+    # new inputs go to a scratch corpus (the first directory); the shipped files only seed it
+    corpus=$(mktemp -d)
+    trap 'rm -rf "$corpus"' EXIT
+    build-fuzz/tests/fuzz_robot_file -max_total_time="$seconds" -print_final_stats=1 \
+      "$corpus" assets/robots 2>&1 | tail -n 12
+    test "${PIPESTATUS[0]}" -eq 0
+    echo "fuzz_robot_file: ${seconds} s, no crash"
+    ;;
+  bench)
+    build build -DCMAKE_BUILD_TYPE=Release
+    mkdir -p out
+    build/tests/omnicaster_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+      --benchmark_out=out/bench.json --benchmark_out_format=json
+    ;;
+  *)
+    build build -DCMAKE_BUILD_TYPE=Release
+    build/app/omnicaster "$@"
+    ;;
+esac
