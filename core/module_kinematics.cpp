@@ -9,6 +9,7 @@ namespace omnicaster {
 ModuleGeometry module_geometry(const RobotParams& params, int module) {
   expect(module >= 0 && module < params.geometry.count, "module index out of range");
   const Geometry& g = params.geometry;
+  expect(g.wheel_radius > 0.0 && g.caster_offset > 0.0, "needs r > 0 and b > 0 (validate the robot)");
   return {g.beta[static_cast<std::size_t>(module)], g.radius, g.wheel_radius, g.caster_offset};
 }
 
@@ -35,7 +36,6 @@ Eigen::Matrix3d module_jacobian(const ModuleGeometry& g, double steer) {
 }
 
 Eigen::Matrix3d module_inverse_jacobian(const ModuleGeometry& g, double steer) {
-  expect(g.wheel_radius > 0.0 && g.caster_offset > 0.0, "needs r > 0 and b > 0");
   const double h = g.base_radius, r = g.wheel_radius, b = g.caster_offset;
   const double psi = heading(g, steer);
   const double sp = std::sin(psi), cp = std::cos(psi);
@@ -53,8 +53,17 @@ Eigen::Matrix<double, 2, 3> reduced_inverse_jacobian(const ModuleGeometry& g, do
 }
 
 ModuleRates module_rates(const ModuleGeometry& g, double steer, const Twist& twist) {
-  const Eigen::Vector3d q = module_inverse_jacobian(g, steer) * twist;
-  return {.drive_rate = q[1], .steer_rate = q[2], .twist_rate = q[0]};
+  // the rows of J_i⁻¹ applied directly: steer-axis velocity along u and u⊥
+  const double psi = heading(g, steer);
+  const double sp = std::sin(psi), cp = std::cos(psi);
+  const double sf = std::sin(steer), cf = std::cos(steer);
+  const double h = g.base_radius, w = twist[2];
+  const double along = cp * twist[0] + sp * twist[1] + h * sf * w;
+  const double across = -sp * twist[0] + cp * twist[1] + h * cf * w;
+  const double twist_rate = across / g.caster_offset;
+  return {.drive_rate = along / g.wheel_radius,
+          .steer_rate = twist_rate - w,
+          .twist_rate = twist_rate};
 }
 
 }  // namespace omnicaster

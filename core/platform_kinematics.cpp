@@ -1,7 +1,6 @@
 #include "core/platform_kinematics.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 
 #include "core/check.hpp"
 #include "core/module_kinematics.hpp"
@@ -21,27 +20,47 @@ InverseJacobian augmented_inverse_jacobian(const RobotParams& params, const Modu
 
 JointVector inverse_kinematics(const RobotParams& params, const ModuleVector& steer,
                                const Twist& twist) {
-  return augmented_inverse_jacobian(params, steer) * twist;
+  const int n = params.geometry.count;
+  expect(steer.size() == n, "one steer angle per module");
+  JointVector rates(2 * n);
+  for (int i = 0; i < n; ++i) {
+    const ModuleRates q = module_rates(module_geometry(params, i), steer[i], twist);
+    rates[drive_index(i)] = q.drive_rate;
+    rates[steer_index(i)] = q.steer_rate;
+  }
+  return rates;
 }
 
+namespace {
+
+// Cholesky factor of the Gram matrix J_aug⁻ᵀ J_aug⁻¹ (3×3), empty when J_aug⁻¹ is rank deficient:
+// a pivot below 1e-12 of the largest diagonal entry (squared singular values, so ~1e-6 in σ).
+std::optional<Eigen::LLT<Eigen::Matrix3d>> gram_factor(const InverseJacobian& inverse_jacobian) {
+  const Eigen::Matrix3d gram = inverse_jacobian.transpose().lazyProduct(inverse_jacobian);
+  Eigen::LLT<Eigen::Matrix3d> llt(gram);
+  const Eigen::Vector3d pivots = llt.matrixLLT().diagonal().cwiseAbs2();
+  if (llt.info() != Eigen::Success || !(pivots.minCoeff() > 1e-12 * gram.diagonal().maxCoeff())) {
+    return std::nullopt;
+  }
+  return llt;
+}
+
+}  // namespace
+
 std::optional<ForwardJacobian> left_pseudo_inverse(const InverseJacobian& inverse_jacobian) {
-  const Eigen::Matrix3d gram = inverse_jacobian.transpose() * inverse_jacobian;
-  // rank test on the Gram matrix: its eigenvalues are the squared singular values of J_aug⁻¹
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(gram, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
-  if (!(lambda[0] > 1e-12 * lambda[2])) return std::nullopt;
-  const Eigen::LLT<Eigen::Matrix3d> llt(gram);
-  return ForwardJacobian(llt.solve(inverse_jacobian.transpose()));
+  const auto llt = gram_factor(inverse_jacobian);
+  if (!llt) return std::nullopt;
+  return ForwardJacobian(llt->solve(inverse_jacobian.transpose()));
 }
 
 std::optional<ForwardKinematics> forward_kinematics(const InverseJacobian& inverse_jacobian,
                                                     const JointVector& joint_rates) {
   expect(joint_rates.size() == inverse_jacobian.rows(), "one rate per joint");
-  const std::optional<ForwardJacobian> lpi = left_pseudo_inverse(inverse_jacobian);
-  if (!lpi) return std::nullopt;
+  const auto llt = gram_factor(inverse_jacobian);
+  if (!llt) return std::nullopt;
   ForwardKinematics fk;
-  fk.twist = *lpi * joint_rates;
+  // normal equations: (J_aug⁻ᵀ J_aug⁻¹) ẋ̂ = J_aug⁻ᵀ q̇, i.e. ẋ̂ = J_LPI q̇ without forming J_LPI
+  fk.twist = llt->solve(inverse_jacobian.transpose().lazyProduct(joint_rates));
   fk.residual = joint_rates - inverse_jacobian * fk.twist;
   const int n = static_cast<int>(joint_rates.size()) / 2;
   fk.module_residual.resize(n);
