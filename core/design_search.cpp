@@ -87,7 +87,8 @@ DesignSearchResult design_search(const RobotParams& params, Interval caster_offs
   }
   out.best = evaluate(r, b);
   // never report worse than the best grid point
-  const DesignCandidate& grid_best = out.table[static_cast<std::size_t>(best_i * b_range.n + best_j)];
+  const DesignCandidate& grid_best =
+      out.table[static_cast<std::size_t>(best_i * b_range.n + best_j)];
   if (grid_best.worst_condition < out.best.worst_condition) out.best = grid_best;
   return out;
 }

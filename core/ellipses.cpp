@@ -60,18 +60,24 @@ Ellipse maneuverability_ellipse(const InverseJacobian& inverse_jacobian) {
 
 const char* to_string(InertiaMetric metric) {
   switch (metric) {
-    case InertiaMetric::paper: return "paper";
-    case InertiaMetric::locked: return "locked";
-    case InertiaMetric::free: return "free";
+    case InertiaMetric::paper:
+      return "paper";
+    case InertiaMetric::locked:
+      return "locked";
+    case InertiaMetric::free:
+      return "free";
   }
   return "?";
 }
 
 const Ellipse& TaskSpaceAnalysis::inertia(InertiaMetric metric) const {
   switch (metric) {
-    case InertiaMetric::locked: return inertia_locked;
-    case InertiaMetric::free: return inertia_free;
-    case InertiaMetric::paper: break;
+    case InertiaMetric::locked:
+      return inertia_locked;
+    case InertiaMetric::free:
+      return inertia_free;
+    case InertiaMetric::paper:
+      break;
   }
   return inertia_paper;
 }

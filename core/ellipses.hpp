@@ -12,7 +12,7 @@ namespace omnicaster {
 struct Ellipse {
   Eigen::Vector2d semi_axes;   // largest first
   Eigen::Matrix2d directions;  // column k: unit direction of semi_axes[k]
-  double condition;            // semi_axes[0] / semi_axes[1] ≥ 1 (1 = isotropic; inf if degenerate)
+  double condition;  // semi_axes[0] / semi_axes[1] ≥ 1 (1 = isotropic; inf if degenerate)
 };
 
 // Inertia ellipse of a translational inertia Λ_v (kg): semi-axes are the singular values of Λ_v⁻¹

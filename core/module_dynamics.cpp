@@ -19,9 +19,9 @@ Eigen::Matrix3d joint_space_inertia(const ModuleGeometry& g, const ModuleInertia
   Eigen::Matrix<double, 2, 3> Jv_module;
   Jv_module << ju, r, -ju,  //
       b + jp, 0.0, -jp;
-  const Eigen::RowVector3d wheel_yaw(1.0, 0.0, 0.0);  // σ̇
+  const Eigen::RowVector3d wheel_yaw(1.0, 0.0, 0.0);   // σ̇
   const Eigen::RowVector3d wheel_spin(0.0, 1.0, 0.0);  // ρ̇
-  const Eigen::RowVector3d base_yaw(1.0, 0.0, -1.0);  // w = σ̇ − φ̇
+  const Eigen::RowVector3d base_yaw(1.0, 0.0, -1.0);   // w = σ̇ − φ̇
 
   // A = Σ m Jvᵀ Jv + Jωᵀ I Jω
   return m.wheel_mass * Jv_wheel.transpose() * Jv_wheel +

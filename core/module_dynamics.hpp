@@ -20,7 +20,8 @@ Eigen::Matrix3d module_task_space_inertia(const ModuleGeometry& g, const ModuleI
 // Schur complements of a 3×3 task-space inertia Λ, for singular Λ blocks too:
 // the translational inertia with yaw free, ((Λ⁻¹)[0:2,0:2])⁻¹ = Λ_vv − Λ_vω Λ_ωω⁻¹ Λ_ωv (Eq 19, v);
 Eigen::Matrix2d translational_inertia_yaw_free(const Eigen::Matrix3d& lambda);
-// the rotational inertia with translation free, ((Λ⁻¹)[2,2])⁻¹ = Λ_ωω − Λ_ωv Λ_vv⁻¹ Λ_vω (Eq 19, ω).
+// the rotational inertia with translation free, ((Λ⁻¹)[2,2])⁻¹ = Λ_ωω − Λ_ωv Λ_vv⁻¹ Λ_vω (Eq 19,
+// ω).
 double rotational_inertia_translation_free(const Eigen::Matrix3d& lambda);
 
 }  // namespace omnicaster

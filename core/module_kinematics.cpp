@@ -9,7 +9,8 @@ namespace omnicaster {
 ModuleGeometry module_geometry(const RobotParams& params, int module) {
   expect(module >= 0 && module < params.geometry.count, "module index out of range");
   const Geometry& g = params.geometry;
-  expect(g.wheel_radius > 0.0 && g.caster_offset > 0.0, "needs r > 0 and b > 0 (validate the robot)");
+  expect(g.wheel_radius > 0.0 && g.caster_offset > 0.0,
+         "needs r > 0 and b > 0 (validate the robot)");
   return {g.beta[static_cast<std::size_t>(module)], g.radius, g.wheel_radius, g.caster_offset};
 }
 
@@ -61,9 +62,8 @@ ModuleRates module_rates(const ModuleGeometry& g, double steer, const Twist& twi
   const double along = cp * twist[0] + sp * twist[1] + h * sf * w;
   const double across = -sp * twist[0] + cp * twist[1] + h * cf * w;
   const double twist_rate = across / g.caster_offset;
-  return {.drive_rate = along / g.wheel_radius,
-          .steer_rate = twist_rate - w,
-          .twist_rate = twist_rate};
+  return {
+      .drive_rate = along / g.wheel_radius, .steer_rate = twist_rate - w, .twist_rate = twist_rate};
 }
 
 }  // namespace omnicaster

@@ -20,7 +20,9 @@ struct ModuleGeometry {
 ModuleGeometry module_geometry(const RobotParams& params, int module);
 
 // ψ_i = β_i + φ_i, the rolling direction in {B}.
-inline double heading(const ModuleGeometry& g, double steer) { return g.beta + steer; }
+inline double heading(const ModuleGeometry& g, double steer) {
+  return g.beta + steer;
+}
 
 // p_BS: steer axis S_i = h (cos β, sin β).
 Eigen::Vector2d steer_axis(const ModuleGeometry& g);

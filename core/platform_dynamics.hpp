@@ -16,12 +16,12 @@ double kinetic_energy(const Eigen::Matrix3d& task_space_inertia, const Twist& tw
 
 // The three translational inertias (2×2, kg) and two rotational ones (kg m²) of DESIGN §4.
 struct PlatformInertias {
-  Eigen::Matrix3d task_space;   // Λ_aug
+  Eigen::Matrix3d task_space;  // Λ_aug
   Eigen::Matrix2d trans_paper;  // Σ_i (J_v,i A_i⁻¹ J_v,iᵀ)⁻¹: Eq 19 summed, each module yaw-free
-  Eigen::Matrix2d trans_locked; // Λ_aug[0:2, 0:2]: the rigid platform translating, yaw held
-  Eigen::Matrix2d trans_free;   // ((Λ_aug⁻¹)[0:2, 0:2])⁻¹: the rigid platform, yaw free
-  double rot_paper;             // Σ_i (J_ω,i A_i⁻¹ J_ω,iᵀ)⁻¹
-  double rot_locked;            // Λ_aug[2, 2]
+  Eigen::Matrix2d trans_locked;  // Λ_aug[0:2, 0:2]: the rigid platform translating, yaw held
+  Eigen::Matrix2d trans_free;    // ((Λ_aug⁻¹)[0:2, 0:2])⁻¹: the rigid platform, yaw free
+  double rot_paper;              // Σ_i (J_ω,i A_i⁻¹ J_ω,iᵀ)⁻¹
+  double rot_locked;             // Λ_aug[2, 2]
 };
 PlatformInertias platform_inertias(const RobotParams& params, const ModuleVector& steer);
 

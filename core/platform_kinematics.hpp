@@ -21,10 +21,10 @@ std::optional<ForwardJacobian> left_pseudo_inverse(const InverseJacobian& invers
 
 // Forward kinematics (Eq 14) with the least-squares residual r = q̇ − J_aug⁻¹ ẋ̂.
 struct ForwardKinematics {
-  Twist twist;                  // ẋ̂ = J_LPI q̇
-  JointVector residual;         // per joint, same order as q̇
-  ModuleVector module_residual; // ‖(r_drive_i, r_steer_i)‖ per module [rad/s]
-  double residual_norm;         // ‖r‖₂ [rad/s]; 0 for rates consistent with a rigid twist
+  Twist twist;                   // ẋ̂ = J_LPI q̇
+  JointVector residual;          // per joint, same order as q̇
+  ModuleVector module_residual;  // ‖(r_drive_i, r_steer_i)‖ per module [rad/s]
+  double residual_norm;          // ‖r‖₂ [rad/s]; 0 for rates consistent with a rigid twist
 };
 // Empty when forward kinematics is undefined (see left_pseudo_inverse).
 std::optional<ForwardKinematics> forward_kinematics(const InverseJacobian& inverse_jacobian,

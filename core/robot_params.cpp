@@ -103,14 +103,14 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
       for (int j = i + 1; j < g.count; ++j) {
         const double bi = g.beta[static_cast<std::size_t>(i)];
         const double bj = g.beta[static_cast<std::size_t>(j)];
-        const double dist = g.radius * std::hypot(std::cos(bi) - std::cos(bj),
-                                                  std::sin(bi) - std::sin(bj));
+        const double dist =
+            g.radius * std::hypot(std::cos(bi) - std::cos(bj), std::sin(bi) - std::sin(bj));
         if (dist < 2.0 * reach) {
           problems.push_back(
-              {"geometry.angles_deg",
-               "modules " + std::to_string(i) + " and " + std::to_string(j) +
-                   " overlap: steer axes " + str(dist) + " m apart, but each wheel sweeps " +
-                   str(reach) + " m (caster_offset + wheel_radius) around its axis"});
+              {"geometry.angles_deg", "modules " + std::to_string(i) + " and " + std::to_string(j) +
+                                          " overlap: steer axes " + str(dist) +
+                                          " m apart, but each wheel sweeps " + str(reach) +
+                                          " m (caster_offset + wheel_radius) around its axis"});
         }
       }
     }

@@ -1,5 +1,5 @@
-// Constant robot parameters: geometry, mass model, limits and controller gains (DESIGN §2, §4, §10).
-// Everything is SI inside (m, kg, rad, s). Parsing lives in app/robot_file; this header only
+// Constant robot parameters: geometry, mass model, limits and controller gains (DESIGN §2, §4,
+// §10). Everything is SI inside (m, kg, rad, s). Parsing lives in app/robot_file; this header only
 // describes the robot and validates it.
 #pragma once
 
@@ -15,46 +15,46 @@ inline constexpr int kMaxModules = 8;
 
 // Where the modules sit and what they are made of.
 struct Geometry {
-  int count = 4;                         // N, number of caster modules
-  double radius = 0.325;                 // h [m], base centre to each steer axis
+  int count = 4;                           // N, number of caster modules
+  double radius = 0.325;                   // h [m], base centre to each steer axis
   std::array<double, kMaxModules> beta{};  // β_i [rad], angle of steer axis i; first `count` used
-  double wheel_radius = 0.05;            // r [m]
-  double caster_offset = 0.02;           // b [m], steer axis to contact point (trailing)
+  double wheel_radius = 0.05;              // r [m]
+  double caster_offset = 0.02;             // b [m], steer axis to contact point (trailing)
 };
 
 // The mass model of DESIGN §4. Optional entries fall back to the documented defaults, which are
 // resolved by resolve_module_inertia() so that they follow r when a sweep changes it.
 struct MassModel {
-  double wheel = 1.0;                              // m1 [kg], at the wheel centre
-  double module = 50.0;                            // m2 [kg], module share of the chassis
-  std::optional<double> wheel_spin_inertia;        // I_spin [kg m²], default m1 r²/2
-  std::optional<double> wheel_yaw_inertia;         // I_yaw [kg m²], default m1 r²/4
-  std::optional<double> module_radius;             // d2 [m], default h
-  std::optional<double> module_yaw_inertia;        // I2 [kg m²], default m2 (0.1 m)²
-  double chassis = 0.0;                            // extra rigid mass at the base centre [kg]
-  double chassis_yaw_inertia = 0.0;                // its yaw inertia [kg m²]
+  double wheel = 1.0;                        // m1 [kg], at the wheel centre
+  double module = 50.0;                      // m2 [kg], module share of the chassis
+  std::optional<double> wheel_spin_inertia;  // I_spin [kg m²], default m1 r²/2
+  std::optional<double> wheel_yaw_inertia;   // I_yaw [kg m²], default m1 r²/4
+  std::optional<double> module_radius;       // d2 [m], default h
+  std::optional<double> module_yaw_inertia;  // I2 [kg m²], default m2 (0.1 m)²
+  double chassis = 0.0;                      // extra rigid mass at the base centre [kg]
+  double chassis_yaw_inertia = 0.0;          // its yaw inertia [kg m²]
 };
 
 // Actuator and command limits. Every limit is a magnitude (> 0).
 struct Limits {
-  double steer_rate = 12.0;            // max |φ̇| [rad/s]
-  double drive_rate = 40.0;            // max |ρ̇| [rad/s]
-  double steer_torque = 30.0;          // max |τ_φ| [N m]
-  double drive_torque = 30.0;          // max |τ_ρ| [N m]
-  double linear_speed = 1.0;           // max |(vx, vy)| [m/s]
-  double angular_speed = 2.0;          // max |w| [rad/s]
-  double linear_acceleration = 1.5;    // max |d(vx, vy)/dt| [m/s²]
-  double angular_acceleration = 4.0;   // max |dw/dt| [rad/s²]
-  double command_timeout = 0.5;        // no command for this long ramps to zero [s]
+  double steer_rate = 12.0;           // max |φ̇| [rad/s]
+  double drive_rate = 40.0;           // max |ρ̇| [rad/s]
+  double steer_torque = 30.0;         // max |τ_φ| [N m]
+  double drive_torque = 30.0;         // max |τ_ρ| [N m]
+  double linear_speed = 1.0;          // max |(vx, vy)| [m/s]
+  double angular_speed = 2.0;         // max |w| [rad/s]
+  double linear_acceleration = 1.5;   // max |d(vx, vy)/dt| [m/s²]
+  double angular_acceleration = 4.0;  // max |dw/dt| [rad/s²]
+  double command_timeout = 0.5;       // no command for this long ramps to zero [s]
 };
 
 enum class ControllerMode { kinematic, operational_space };
 
 struct ControllerGains {
   ControllerMode mode = ControllerMode::kinematic;
-  double kp = 16.0;         // operational-space position gain [1/s²]
-  double kv = 8.0;          // operational-space velocity gain [1/s]
-  double pose_gain = 2.0;   // kinematic controller's pose feedback on waypoints [1/s]
+  double kp = 16.0;        // operational-space position gain [1/s²]
+  double kv = 8.0;         // operational-space velocity gain [1/s]
+  double pose_gain = 2.0;  // kinematic controller's pose feedback on waypoints [1/s]
 };
 
 struct RobotParams {

@@ -10,9 +10,12 @@ namespace omnicaster {
 
 double ConditionNumbers::inertia(InertiaMetric metric) const {
   switch (metric) {
-    case InertiaMetric::locked: return inertia_locked;
-    case InertiaMetric::free: return inertia_free;
-    case InertiaMetric::paper: break;
+    case InertiaMetric::locked:
+      return inertia_locked;
+    case InertiaMetric::free:
+      return inertia_free;
+    case InertiaMetric::paper:
+      break;
   }
   return inertia_paper;
 }

@@ -23,8 +23,8 @@ ConditionNumbers condition_numbers(const TaskSpaceAnalysis& analysis);
 ConditionNumbers parallel_condition_numbers(const RobotParams& params, double common_heading);
 
 struct PolarSample {
-  int count;             // N
-  double heading;        // ψ [rad]
+  int count;       // N
+  double heading;  // ψ [rad]
   ConditionNumbers cond;
 };
 // For each N in `counts`, modules in polar symmetry (β_0 and everything else from `params`),

@@ -23,7 +23,11 @@ using InverseJacobian = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxJoints, 
 // J_LPI, 3×2N (Eq 13).
 using ForwardJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
 
-inline int drive_index(int module) { return 2 * module; }
-inline int steer_index(int module) { return 2 * module + 1; }
+inline int drive_index(int module) {
+  return 2 * module;
+}
+inline int steer_index(int module) {
+  return 2 * module + 1;
+}
 
 }  // namespace omnicaster

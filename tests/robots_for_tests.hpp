@@ -11,7 +11,9 @@
 namespace omnicaster::testing {
 
 inline constexpr double kPi = std::numbers::pi;
-inline double deg(double d) { return d * kPi / 180.0; }
+inline double deg(double d) {
+  return d * kPi / 180.0;
+}
 
 // The paper's Fig 5/6 base: N = 4, h = 0.325 m, r = 0.05 m, b = 0.02 m, m1 = 1 kg, m2 = 50 kg.
 inline RobotParams paper_robot(int count = 4) {
@@ -40,7 +42,8 @@ class RandomRobots {
     p.geometry.wheel_radius = uniform(0.02, 0.1);
     p.geometry.caster_offset = uniform(0.005, 0.08);
     for (int i = 0; i < p.geometry.count; ++i) {
-      p.geometry.beta[static_cast<std::size_t>(i)] = 2 * kPi * i / p.geometry.count + uniform(-0.2, 0.2);
+      p.geometry.beta[static_cast<std::size_t>(i)] =
+          2 * kPi * i / p.geometry.count + uniform(-0.2, 0.2);
     }
     p.mass.wheel = uniform(0.5, 3.0);
     p.mass.module = uniform(5.0, 60.0);

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -37,7 +37,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("omnicaster_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("omnicaster_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -45,7 +46,8 @@ class Cli : public ::testing::Test {
 
   CliRun run(const std::string& args) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string(OMNICASTER_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const std::string cmd =
+        std::string(OMNICASTER_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
     fs::remove(out);
@@ -88,13 +90,14 @@ TEST_F(Cli, AnalyzeJsonHasExactlyTheDocumentedKeys) {
   const json j = json::parse(r.out);
   std::set<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.insert(k);
-  EXPECT_EQ(keys, (std::set<std::string>{"modules", "inverse_jacobian", "forward_jacobian", "forward_twist",
-                                         "task_space_inertia", "kinetic_energy", "translational_inertia",
-                                         "rotational_inertia", "condition_number", "maneuverability_axes",
-                                         "warnings"}));
+  EXPECT_EQ(keys, (std::set<std::string>{"modules", "inverse_jacobian", "forward_jacobian",
+                                         "forward_twist", "task_space_inertia", "kinetic_energy",
+                                         "translational_inertia", "rotational_inertia",
+                                         "condition_number", "maneuverability_axes", "warnings"}));
   ASSERT_EQ(j["modules"].size(), 4u);
   for (const auto& m : j["modules"]) {
-    for (const char* k : {"beta", "steer", "heading", "contact_point", "drive_rate", "steer_rate", "twist_rate"}) {
+    for (const char* k :
+         {"beta", "steer", "heading", "contact_point", "drive_rate", "steer_rate", "twist_rate"}) {
       EXPECT_TRUE(m.contains(k)) << k;
     }
     EXPECT_NEAR(m["heading"].get<double>(), M_PI / 6, 1e-12);  // all wheels along ψ = 30°
@@ -112,10 +115,12 @@ TEST_F(Cli, AnalyzeJsonHasExactlyTheDocumentedKeys) {
   const std::array<double, 3> x{0.1, -0.05, 0.1};
   double energy = 0;
   for (int a = 0; a < 3; ++a) {
-    for (int b = 0; b < 3; ++b) energy += 0.5 * x[a] * j["task_space_inertia"][a][b].get<double>() * x[b];
+    for (int b = 0; b < 3; ++b)
+      energy += 0.5 * x[a] * j["task_space_inertia"][a][b].get<double>() * x[b];
   }
   EXPECT_NEAR(j["kinetic_energy"].get<double>(), energy, 1e-9);
-  for (const char* k : {"paper", "locked", "free"}) EXPECT_EQ(j["translational_inertia"][k].size(), 2u);
+  for (const char* k : {"paper", "locked", "free"})
+    EXPECT_EQ(j["translational_inertia"][k].size(), 2u);
   EXPECT_GE(j["condition_number"]["inertia_paper"].get<double>(), 1.0);
   EXPECT_GE(j["maneuverability_axes"][0].get<double>(), j["maneuverability_axes"][1].get<double>());
   EXPECT_TRUE(j["warnings"].empty());
@@ -139,7 +144,8 @@ TEST_F(Cli, ReadableTableByDefault) {
 }
 
 TEST_F(Cli, PolarSweepCsvAndJson) {
-  const CliRun r = run("sweep polar --robot paper-4 --counts 3,4,5 --step-deg 1 --csv " + (dir_ / "polar.csv").string());
+  const CliRun r = run("sweep polar --robot paper-4 --counts 3,4,5 --step-deg 1 --csv " +
+                       (dir_ / "polar.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream csv(slurp(dir_ / "polar.csv"));
   std::string header;
@@ -159,13 +165,15 @@ TEST_F(Cli, PolarSweepCsvAndJson) {
 }
 
 TEST_F(Cli, DesignSweepCsv) {
-  const CliRun r = run("sweep design --robot paper-4 --radius-range 0.03:0.1:4 --offset-range 0.005:0.05:5 --csv " +
-                    (dir_ / "design.csv").string());
+  const CliRun r = run(
+      "sweep design --robot paper-4 --radius-range 0.03:0.1:4 --offset-range 0.005:0.05:5 --csv " +
+      (dir_ / "design.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream csv(slurp(dir_ / "design.csv"));
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header, "wheel_radius,caster_offset,cond_paper,cond_locked,cond_free,cond_maneuverability");
+  EXPECT_EQ(header,
+            "wheel_radius,caster_offset,cond_paper,cond_locked,cond_free,cond_maneuverability");
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, 20);
@@ -183,17 +191,21 @@ TEST_F(Cli, DesignSearchJson) {
 }
 
 TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
-  const fs::path robot = write("bad.toml", slurp(fs::path(OMNICASTER_ASSETS_DIR) / "robots/paper-4.toml") +
-                                               "\n[extra]\nfoo = 1\n");
+  const fs::path robot =
+      write("bad.toml", slurp(fs::path(OMNICASTER_ASSETS_DIR) / "robots/paper-4.toml") +
+                            "\n[extra]\nfoo = 1\n");
   expect_input_error(run("analyze --robot " + robot.string()), robot.string() + ":");
-  expect_input_error(run("analyze --robot paper-4 --set geometry.caster_ofset=0.1"), "caster_offset");
+  expect_input_error(run("analyze --robot paper-4 --set geometry.caster_ofset=0.1"),
+                     "caster_offset");
   expect_input_error(run("analyze --robot paper-4 --set geometry.count=9"), "geometry.count");
   expect_input_error(run("analyze --robot paper-4 --steer-deg 1,2,3"), "--steer-deg");
   expect_input_error(run("analyze --robot paper-4 --twist 1,x,0"), "--twist");
   expect_input_error(run("analyze --robot no-such-robot"), "no-such-robot");
-  expect_input_error(run("sweep design --robot paper-4 --radius-range 0.1:0.05:3 --offset-range 0.01:0.02:3"),
-                     "--radius-range");
-  expect_input_error(run("design --robot paper-4 --offset-range 0.01:0.1 --metric best"), "--metric");
+  expect_input_error(
+      run("sweep design --robot paper-4 --radius-range 0.1:0.05:3 --offset-range 0.01:0.02:3"),
+      "--radius-range");
+  expect_input_error(run("design --robot paper-4 --offset-range 0.01:0.1 --metric best"),
+                     "--metric");
   expect_input_error(run("sweep polar --robot paper-4 --counts 3,1"), "--counts");
   expect_input_error(run("analyze --no-such-flag"), "no-such-flag");
 }
@@ -206,7 +218,8 @@ TEST_F(Cli, FailedWriteLeavesNothingBehind) {
   EXPECT_FALSE(fs::exists(target));
 
   // a successful write leaves only the target, no temporary file
-  const CliRun ok = run("sweep polar --robot paper-4 --counts 4 --csv " + (dir_ / "polar.csv").string());
+  const CliRun ok =
+      run("sweep polar --robot paper-4 --counts 4 --csv " + (dir_ / "polar.csv").string());
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(files(), (std::set<std::string>{"polar.csv"}));
 }

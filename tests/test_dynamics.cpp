@@ -179,7 +179,8 @@ TEST(Dynamics, PaperRotationalInertiaIsTheChassisShareYawInertia) {
     RobotParams p = random.robot();
     p.mass.module_radius.reset();  // d2 = h
     const PlatformInertias in = platform_inertias(p, random.steer(p.geometry.count));
-    const double expected = p.geometry.count * *p.mass.module_yaw_inertia + p.mass.chassis_yaw_inertia;
+    const double expected =
+        p.geometry.count * *p.mass.module_yaw_inertia + p.mass.chassis_yaw_inertia;
     EXPECT_NEAR(in.rot_paper, expected, 1e-9 * (1 + expected));
   }
 }

@@ -1,0 +1,86 @@
+// The physics of the base: a Bullet btMultiBody built from a RobotParams (DESIGN §7), stepped at a
+// fixed dt, with the sensors and actuators of a real base. Bullet stays behind this header.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/types.hpp"
+#include "sim/vehicle_masses.hpp"
+
+namespace omnicaster {
+
+namespace sim_detail {
+struct BulletWorld;
+}
+
+// Velocity mode: one joint motor per joint tracks a rate, within its torque limit.
+// Torque mode: motors off, the commanded torques are applied before every step.
+enum class ActuationMode { velocity, torque };
+
+// What the sensors read after a step. Per-module entries are indexed by module i = 0…N−1.
+struct VehicleState {
+  double time = 0.0;           // [s]
+  Pose2 pose = Pose2::Zero();  // ground truth (x, y, θ) of {B} in the world frame
+  Twist twist = Twist::Zero(); // ground truth (vx, vy, w) of {B}, in {B}
+  ModuleVector steer;          // φ_i [rad] from the outward radial, wrapped to (−π, π]
+  ModuleVector steer_rate;     // φ̇_i [rad/s]
+  ModuleVector drive;          // ρ_i [rad], not wrapped
+  ModuleVector drive_rate;     // ρ̇_i [rad/s]
+  ModuleVector steer_torque;   // τ_φ,i applied by the actuator [N m]
+  ModuleVector drive_torque;   // τ_ρ,i applied by the actuator [N m]
+  ModuleVector normal_force;   // ground contact normal force [N]
+  ModuleVector friction_force; // magnitude of the contact's two lateral friction forces [N]
+  ModuleVector slip_speed;     // horizontal speed of the wheel's lowest material point [m/s]
+  std::array<bool, kMaxModules> in_contact{};  // the wheel bears load on the ground
+};
+
+// Stacked (ρ̇_1, φ̇_1, ρ̇_2, φ̇_2, ...) as core's J_aug⁻¹ rows; torques in the same order.
+JointVector measured_joint_rates(const VehicleState& state);
+JointVector applied_joint_torques(const VehicleState& state);
+
+class Vehicle {
+ public:
+  // The base at rest at `start` (x, y, θ of {B}), all steer angles φ_i = 0, wheels on the ground.
+  // @throws std::invalid_argument for parameters that validate() refuses or dt ≤ 0.
+  explicit Vehicle(const RobotParams& params, const Pose2& start = Pose2::Zero(), double dt = 1e-3);
+  ~Vehicle();
+  Vehicle(Vehicle&&) noexcept;
+  Vehicle& operator=(Vehicle&&) noexcept;
+
+  // Velocity mode: joint rate targets (ρ̇_1, φ̇_1, ...), held until the next command.
+  void command_joint_rates(const JointVector& rates);
+  // Torque mode: joint torques (τ_ρ1, τ_φ1, ...), each clamped to its limit, held and re-applied
+  // every step until the next command.
+  void command_joint_torques(const JointVector& torques);
+  // One fixed step of dt.
+  void step();
+
+  VehicleState state() const;
+  // Σ over chassis, forks and wheels of ½ m v² + ½ ωᵀ I ω, from the Bullet state [J].
+  double kinetic_energy() const;
+  // Every state double: base position (3), orientation quaternion (4), base linear and angular
+  // velocity (3 + 3, world frame), joint positions (2N) and joint velocities (2N), Bullet order.
+  std::vector<double> state_vector() const;
+
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  const RobotParams& params() const { return params_; }
+  const VehicleMasses& masses() const { return masses_; }
+  ActuationMode mode() const { return mode_; }
+  // The last command: joint rates in velocity mode, torques (before clamping) in torque mode.
+  const JointVector& joint_command() const { return command_; }
+
+ private:
+  RobotParams params_;
+  VehicleMasses masses_;
+  double dt_;
+  double time_ = 0.0;
+  ActuationMode mode_ = ActuationMode::velocity;
+  JointVector command_;
+  JointVector applied_torque_;  // torque mode: the clamped torques applied every step
+  std::unique_ptr<sim_detail::BulletWorld> world_;
+};
+
+}  // namespace omnicaster
