@@ -11,6 +11,8 @@ set(OMNICASTER_CORE_SOURCES
   design_search.cpp
   command_limits.cpp
   controllers.cpp
+  odometry.cpp
+  reference.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)

@@ -18,7 +18,7 @@ endfunction()
 
 omnicaster_test(test_core
   SOURCES test_kinematics.cpp test_dynamics.cpp test_analyses.cpp test_errata.cpp
-          test_command_limits.cpp test_controllers.cpp
+          test_command_limits.cpp test_controllers.cpp test_reference.cpp
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
 omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_app_io)

@@ -1,0 +1,85 @@
+// The reference generator and odometry (DESIGN §6): limits respected, world-frame requests,
+// waypoints reached, and odometry exact for consistent rates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/odometry.hpp"
+#include "core/platform_kinematics.hpp"
+#include "core/reference.hpp"
+#include "core/se2.hpp"
+#include "robots_for_tests.hpp"
+
+namespace omnicaster {
+namespace {
+
+TEST(Reference, TwistRequestRampsWithinLimitsAndIntegratesOnSe2) {
+  const RobotParams p = testing::paper_robot();
+  const ModuleVector steer = parallel_steer(p, 0);
+  MotionRequest request;
+  request.twist = Twist(0.3, 0.0, 0.2);
+  Reference ref;
+  const double dt = 0.001;
+  Pose2 integral = Pose2::Zero();
+  for (int k = 0; k < 3000; ++k) {
+    const Reference next = advance_reference(p, steer, ref, request, dt);
+    EXPECT_LE((next.twist - ref.twist).head<2>().norm(),
+              p.limits.linear_acceleration * dt * (1 + 1e-9));
+    integral = integrate_twist(integral, next.twist, dt);
+    ref = next;
+  }
+  EXPECT_TRUE(ref.twist.isApprox(request.twist, 1e-12));  // reached after the ramp
+  EXPECT_TRUE(ref.pose.isApprox(integral, 1e-12));
+}
+
+TEST(Reference, WorldFrameRequestKeepsWorldDirectionWhileTurning) {
+  RobotParams p = testing::paper_robot();
+  p.limits.steer_rate = 100.0;  // the steer angles stay fixed here: keep the joint limits out of it
+  MotionRequest request;
+  request.twist = Twist(0.2, 0.0, 0.5);  // world +x while spinning
+  request.world_frame = true;
+  Reference ref;
+  for (int k = 0; k < 4000; ++k)
+    ref = advance_reference(p, parallel_steer(p, 0), ref, request, 0.001);
+  const Twist world = base_to_world(ref.twist, ref.pose[2]);
+  EXPECT_NEAR(world[0], 0.2, 1e-3);
+  EXPECT_NEAR(world[1], 0.0, 1e-3);
+  EXPECT_GT(ref.pose[0], 0.6);
+}
+
+TEST(Reference, WaypointIsReachedAndHeld) {
+  const RobotParams p = testing::paper_robot();
+  MotionRequest request;
+  request.kind = MotionRequest::Kind::waypoint;
+  request.waypoint = Pose2(1.0, -0.5, testing::deg(90));
+  Reference ref;
+  for (int k = 0; k < 10000; ++k)
+    ref = advance_reference(p, parallel_steer(p, 0), ref, request, 0.001);
+  EXPECT_LT((ref.pose - request.waypoint).norm(), 1e-4);
+  EXPECT_LT(ref.twist.norm(), 1e-3);
+}
+
+TEST(Odometry, ConsistentRatesIntegrateToTheTruePose) {
+  const RobotParams p = testing::paper_robot();
+  const Twist twist(0.3, -0.1, 0.4);
+  ModuleVector steer = parallel_steer(p, 0.2);
+  OdometryEstimate odom;
+  Pose2 truth = Pose2::Zero();
+  const double dt = 0.002;
+  for (int k = 0; k < 1000; ++k) {
+    const JointVector q = inverse_kinematics(p, steer, twist);
+    odom = update_odometry(p, odom, steer, q, dt);
+    truth = integrate_twist(truth, twist, dt);
+    for (int i = 0; i < 4; ++i) steer[i] += q[steer_index(i)] * dt;
+  }
+  EXPECT_LT((odom.pose - truth).norm(), 1e-9);
+  EXPECT_LT(odom.residual_norm, 1e-9);
+}
+
+TEST(Odometry, CommandTimeoutStops) {
+  EXPECT_TRUE(command_or_stop(Twist(1, 0, 0), 0.6, 0.5).isZero());
+  EXPECT_TRUE(command_or_stop(Twist(1, 0, 0), 0.4, 0.5).isApprox(Twist(1, 0, 0)));
+}
+
+}  // namespace
+}  // namespace omnicaster
