@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(omnicaster VERSION 0.1.0 LANGUAGES CXX)
 
 # omnicaster: kinematics and dynamics of omnidirectional bases with powered offset casters.
-# Data flow, one library per folder: core (math) → app (files, CLI); later sim/ and ui/.
+# Data flow, one library per folder: core (math) → sim (Bullet vehicle) → app (files, CLI, runs).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +32,7 @@ target_compile_options(omnicaster_warnings INTERFACE -Wall -Wextra -Wpedantic -W
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_subdirectory(core)
+add_subdirectory(sim)
 add_subdirectory(app)
 
 enable_testing()

@@ -11,6 +11,7 @@ cd "$(dirname "$0")"
 packages=(
   cmake g++ make pkg-config clang   # toolchain (clang for libFuzzer)
   libeigen3-dev                     # core math
+  libbullet-dev                     # the vehicle's physics (double precision: bullet-float64)
   libtomlplusplus-dev               # robot files
   libcli11-dev nlohmann-json3-dev   # command line, JSON output
   libgtest-dev libbenchmark-dev     # tests, benchmarks
@@ -54,14 +55,18 @@ case "${1:-}" in
     seconds=${2:-60}
     cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DOMNICASTER_SANITIZE=ON -DOMNICASTER_FUZZ=ON -DOMNICASTER_BENCHMARKS=OFF >/dev/null
-    cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file
+    cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file fuzz_demo_script
     # new inputs go to a scratch corpus (the first directory); the shipped files only seed it
     corpus=$(mktemp -d)
     trap 'rm -rf "$corpus"' EXIT
-    build-fuzz/tests/fuzz_robot_file -max_total_time="$seconds" -print_final_stats=1 \
-      "$corpus" assets/robots 2>&1 | tail -n 12
-    test "${PIPESTATUS[0]}" -eq 0
-    echo "fuzz_robot_file: ${seconds} s, no crash"
+    for target in robot_file:robots demo_script:demos; do
+      name=${target%%:*} seeds=assets/${target##*:}
+      mkdir -p "$corpus/$name"
+      build-fuzz/tests/fuzz_$name -max_total_time="$seconds" -print_final_stats=1 \
+        "$corpus/$name" "$seeds" 2>&1 | tail -n 6
+      test "${PIPESTATUS[0]}" -eq 0
+      echo "fuzz_$name: ${seconds} s, no crash"
+    done
     ;;
   bench)
     build build -DCMAKE_BUILD_TYPE=Release

@@ -1,14 +1,19 @@
 # app: files, command line and (later) the platform. Links core and the input/output libraries.
 
 # parsing and writing: robot files, atomic outputs
-add_library(omnicaster_app_io STATIC robot_file.cpp atomic_file.cpp)
+add_library(omnicaster_app_io STATIC robot_file.cpp demo_script.cpp atomic_file.cpp)
 target_include_directories(omnicaster_app_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(omnicaster_app_io PUBLIC omnicaster_core tomlplusplus::tomlplusplus
                       PRIVATE omnicaster_warnings)
 target_compile_definitions(omnicaster_app_io PRIVATE
   OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
-add_executable(omnicaster main.cpp cli_common.cpp cli_analyze.cpp cli_sweep.cpp cli_design.cpp)
-target_link_libraries(omnicaster PRIVATE omnicaster_app_io CLI11::CLI11 nlohmann_json::nlohmann_json
+# scripted runs: demo script → controllers → Bullet vehicle → odometry and telemetry
+add_library(omnicaster_app_sim STATIC simulation.cpp run_statistics.cpp)
+target_link_libraries(omnicaster_app_sim PUBLIC omnicaster_app_io omnicaster_sim PRIVATE omnicaster_warnings)
+
+add_executable(omnicaster main.cpp cli_common.cpp cli_analyze.cpp cli_sweep.cpp cli_design.cpp
+               cli_simulate.cpp)
+target_link_libraries(omnicaster PRIVATE omnicaster_app_sim CLI11::CLI11 nlohmann_json::nlohmann_json
                       omnicaster_warnings)
 target_compile_definitions(omnicaster PRIVATE OMNICASTER_VERSION="${PROJECT_VERSION}")

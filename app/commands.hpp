@@ -11,6 +11,7 @@ namespace omnicaster {
 void add_analyze_command(CLI::App& app, std::ostream& out);
 void add_sweep_command(CLI::App& app, std::ostream& out);
 void add_design_command(CLI::App& app, std::ostream& out);
+void add_simulate_command(CLI::App& app, std::ostream& out);
 
 // The main job for `omnicaster` with no arguments: a readable analysis of the default robot.
 void run_default_analysis(std::ostream& out);

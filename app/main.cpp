@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add_analyze_command(app, std::cout);
   add_sweep_command(app, std::cout);
   add_design_command(app, std::cout);
+  add_simulate_command(app, std::cout);
 
   try {
     app.parse(argc, argv);

@@ -2,20 +2,18 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <span>
-#include <sstream>
-#include <system_error>
 #include <utility>
 
 #include <toml++/toml.h>
+
+#include "app/toml_helpers.hpp"
 
 #ifndef OMNICASTER_ASSET_DIR
 #error "OMNICASTER_ASSET_DIR must be defined as a string literal: the source tree's assets/ folder"
@@ -23,6 +21,16 @@
 
 namespace omnicaster {
 namespace {
+
+using toml_helpers::in_quotes;
+using toml_helpers::join;
+using toml_helpers::Locator;
+using toml_helpers::nearest;
+using toml_helpers::parse_document;
+using toml_helpers::printable;
+using toml_helpers::read_text_file;
+using toml_helpers::to_number;
+using toml_helpers::type_name;
 
 // ---- the schema: every table and key a robot file may contain (documented in assets/robots/)
 
@@ -65,44 +73,7 @@ bool contains(std::span<const std::string_view> words, std::string_view word) {
   return std::ranges::find(words, word) != words.end();
 }
 
-// ---- text helpers for messages (which must stay on one line)
-
-// `text` with control characters escaped as \xNN.
-std::string printable(std::string_view text) {
-  constexpr std::string_view kHex = "0123456789abcdef";
-  std::string out;
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
-      out += c;
-    } else {
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 0xf];
-    }
-  }
-  return out;
-}
-
-std::string in_quotes(std::string_view text) {
-  // built by appending: g++ 12 warns falsely (-Wrestrict) on "'" + std::string&& at -O2
-  std::string out = "'";
-  out += printable(text);
-  out += '\'';
-  return out;
-}
-
-std::string join(std::span<const std::string_view> words) {
-  std::string out;
-  for (const std::string_view w : words) out += (out.empty() ? "" : ", ") + std::string(w);
-  return out;
-}
-
-std::string number_text(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+// ---- text helpers (the rest are in toml_helpers.hpp)
 
 std::string trim(std::string_view text) {
   const auto first = text.find_first_not_of(" \t");
@@ -112,45 +83,6 @@ std::string trim(std::string_view text) {
 }
 
 // ---- suggestions for misspelt names
-
-// Optimal string alignment distance: insertions, deletions, substitutions, adjacent swaps.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  const std::size_t w = b.size() + 1;
-  std::vector<std::size_t> d((a.size() + 1) * w);
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i * w] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      std::size_t best =
-          std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1, d[(i - 1) * w + j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        best = std::min(best, d[(i - 2) * w + j - 2] + 1);
-      }
-      d[i * w + j] = best;
-    }
-  }
-  return d.back();
-}
-
-// The known word closest to `word`, when it is close enough to be a typo of it.
-std::optional<std::string_view> nearest(std::string_view word,
-                                        std::span<const std::string_view> known) {
-  const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
-  std::optional<std::string_view> best;
-  std::size_t best_distance = allowed + 1;
-  for (const std::string_view candidate : known) {
-    const std::size_t length_gap =
-        std::max(word.size(), candidate.size()) - std::min(word.size(), candidate.size());
-    if (length_gap > allowed) continue;  // the distance is at least the length gap
-    const std::size_t distance = edit_distance(word, candidate);
-    if (distance < best_distance && distance < word.size()) {
-      best = candidate;
-      best_distance = distance;
-    }
-  }
-  return best;
-}
 
 // The table whose keys include `key`, for a key written in the wrong place.
 std::optional<std::string_view> table_owning(std::string_view key) {
@@ -181,68 +113,6 @@ std::string unknown_key_message(const TableSchema* schema, std::string_view key)
     return message + " (it belongs in [" + std::string(*owner) + "])";
   }
   return message + " (known keys: " + join(known) + ")";
-}
-
-// ---- where an error points
-
-// Turns the node an error is about into the error's file and line. Nodes parsed from an override
-// carry the override's label as their source path; all other nodes belong to the file.
-class Locator {
- public:
-  explicit Locator(std::string_view file) : file_(file) {}
-
-  // The node's line, or for a null node (or one the parser did not place) line 1 of the file.
-  [[noreturn]] void fail(const toml::node* node, const std::string& message) const {
-    if (node != nullptr) {
-      const toml::source_region& source = node->source();
-      if (source.path && *source.path != file_) throw InputError(*source.path, 0, message);
-      if (source.begin.line > 0) {
-        throw InputError(std::string(file_), static_cast<int>(source.begin.line), message);
-      }
-    }
-    throw InputError(std::string(file_), 1, message);
-  }
-
- private:
-  std::string_view file_;
-};
-
-std::string type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::date:
-      return "a date";
-    case toml::node_type::time:
-      return "a time";
-    case toml::node_type::date_time:
-      return "a date-time";
-    case toml::node_type::none:
-      break;
-  }
-  return "nothing";
-}
-
-// A finite number (integer or float) from `node`, which is the value of the dotted `key`.
-double to_number(const toml::node& node, const std::string& key, const Locator& at) {
-  std::optional<double> value;
-  if (const auto* i = node.as_integer()) value = static_cast<double>(i->get());
-  if (const auto* f = node.as_floating_point()) value = f->get();
-  if (!value) at.fail(&node, key + ": expected a number, got " + type_name(node));
-  if (!std::isfinite(*value)) {
-    at.fail(&node, key + ": must be a finite number, got " + number_text(*value));
-  }
-  return *value;
 }
 
 // ---- reading the document, table by table
@@ -450,16 +320,6 @@ void check_params(const RobotParams& params, const toml::table& root, const Loca
   at.fail(node_for_key(root, first.key), first.key + ": " + first.message);
 }
 
-toml::table parse_document(std::string_view text, const std::string& source_name) {
-  try {
-    return toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    const int line = static_cast<int>(e.source().begin.line);
-    throw InputError(source_name, std::max(line, 1),
-                     "TOML syntax error: " + printable(e.description()));
-  }
-}
-
 // ---- --set overrides
 
 struct OverrideTarget {
@@ -532,22 +392,6 @@ void apply_override(toml::table& root, const std::string& text, const Locator& a
   table.insert_or_assign(target.key, std::move(*parsed.get(target.key)));
 }
 
-std::string read_text_file(const std::filesystem::path& path, const std::string& name) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(name, 0, "cannot read the robot file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(name, 0,
-                     "cannot read the robot file: " + std::generic_category().message(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(name, 0, "cannot read the robot file: read error");
-  return text.str();
-}
-
 }  // namespace
 
 RobotParams parse_robot_toml(std::string_view text, const std::string& source_name,
@@ -564,7 +408,7 @@ RobotParams parse_robot_toml(std::string_view text, const std::string& source_na
 RobotParams load_robot_file(const std::filesystem::path& path,
                             const std::vector<std::string>& overrides) {
   const std::string name = path.string();
-  return parse_robot_toml(read_text_file(path, name), name, overrides);
+  return parse_robot_toml(read_text_file(path, name, "robot file"), name, overrides);
 }
 
 std::filesystem::path asset_dir() {

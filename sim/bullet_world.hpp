@@ -6,12 +6,12 @@
 #include <memory>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
 
 #include "core/types.hpp"
 #include "sim/vehicle_masses.hpp"
@@ -19,10 +19,16 @@
 namespace omnicaster::sim_detail {
 
 // Bullet link index of module i's fork ("steer i") and wheel ("wheel i").
-inline int steer_link(int module) { return 2 * module; }
-inline int wheel_link(int module) { return 2 * module + 1; }
+inline int steer_link(int module) {
+  return 2 * module;
+}
+inline int wheel_link(int module) {
+  return 2 * module + 1;
+}
 // Bullet link driven by core joint j (order drive_1, steer_1, drive_2, ...).
-inline int joint_link(int joint) { return joint % 2 == 0 ? wheel_link(joint / 2) : steer_link(joint / 2); }
+inline int joint_link(int joint) {
+  return joint % 2 == 0 ? wheel_link(joint / 2) : steer_link(joint / 2);
+}
 
 struct BulletWorld {
   // declaration order = reverse destruction order: the world goes before what it refers to
@@ -33,7 +39,9 @@ struct BulletWorld {
   std::unique_ptr<btStaticPlaneShape> ground_shape;
   std::unique_ptr<btCollisionObject> ground;
   std::unique_ptr<btSphereShape> wheel_shape;
+  std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btMultiBody> body;
+  std::unique_ptr<btMultiBodyLinkCollider> chassis_collider;              // touches nothing
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> wheel_colliders;  // per module
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;             // per core joint
   std::unique_ptr<btMultiBodyDynamicsWorld> world;

@@ -16,15 +16,18 @@ using sim_detail::wheel_link;
 
 namespace {
 
-Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eig(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 double torque_limit(const Limits& limits, int joint) {
   return joint % 2 == 0 ? limits.drive_torque : limits.steer_torque;
 }
 
-// world-frame velocity and angular velocity of every link; index 0 is the base, link k is k + 1
+// velocity of every body's centre of mass and its angular velocity, each in the body's own frame;
+// index 0 is the chassis, Bullet link k is k + 1
 struct LinkVelocities {
-  btAlignedObjectArray<btVector3> omega, vel;  // in each link's own frame
+  btAlignedObjectArray<btVector3> omega, vel;
 };
 
 LinkVelocities link_velocities(const btMultiBody& body) {
@@ -60,7 +63,8 @@ JointVector applied_joint_torques(const VehicleState& state) {
 Vehicle::Vehicle(const RobotParams& params, const Pose2& start, double dt)
     : params_(params), dt_(dt) {
   if (const auto problems = validate(params); !problems.empty()) {
-    throw std::invalid_argument("Vehicle: " + problems.front().key + " " + problems.front().message);
+    throw std::invalid_argument("Vehicle: " + problems.front().key + " " +
+                                problems.front().message);
   }
   if (!(std::isfinite(dt) && dt > 0.0)) throw std::invalid_argument("Vehicle: dt must be > 0");
   if (!start.allFinite()) throw std::invalid_argument("Vehicle: start pose is not finite");
@@ -88,7 +92,8 @@ void Vehicle::command_joint_rates(const JointVector& rates) {
 
 void Vehicle::command_joint_torques(const JointVector& torques) {
   const int joints = 2 * params_.geometry.count;
-  if (torques.size() != joints) throw std::invalid_argument("command_joint_torques: need 2N torques");
+  if (torques.size() != joints)
+    throw std::invalid_argument("command_joint_torques: need 2N torques");
   mode_ = ActuationMode::torque;
   command_ = torques;
   applied_torque_.resize(joints);
@@ -108,14 +113,14 @@ void Vehicle::step() {
     }
   }
   world_->world->stepSimulation(dt_, 0);  // exactly one fixed step of dt
-  time_ += dt_;
+  ++steps_;
 }
 
 VehicleState Vehicle::state() const {
   const btMultiBody& body = *world_->body;
   const int n = params_.geometry.count;
   VehicleState s;
-  s.time = time_;
+  s.time = time();
 
   // base: {B} origin and planar twist from the chassis centre of mass
   const btTransform base = body.getBaseWorldTransform();
@@ -142,8 +147,10 @@ VehicleState Vehicle::state() const {
     s.drive_rate[i] = body.getJointVel(wheel_link(i));
     if (mode_ == ActuationMode::velocity) {
       // what the motor applied during the last step
-      s.drive_torque[i] = world_->motors[static_cast<std::size_t>(drive_index(i))]->getAppliedImpulse(0) / dt_;
-      s.steer_torque[i] = world_->motors[static_cast<std::size_t>(steer_index(i))]->getAppliedImpulse(0) / dt_;
+      s.drive_torque[i] =
+          world_->motors[static_cast<std::size_t>(drive_index(i))]->getAppliedImpulse(0) / dt_;
+      s.steer_torque[i] =
+          world_->motors[static_cast<std::size_t>(steer_index(i))]->getAppliedImpulse(0) / dt_;
     } else {
       s.drive_torque[i] = applied_torque_[drive_index(i)];
       s.steer_torque[i] = applied_torque_[steer_index(i)];
@@ -157,7 +164,8 @@ VehicleState Vehicle::state() const {
     const int k = wheel_link(i);
     const btVector3 w_wheel = body.localDirToWorld(k, v.omega[k + 1]);
     const btVector3 v_wheel = body.localDirToWorld(k, v.vel[k + 1]);
-    const btVector3 v_bottom = v_wheel + w_wheel.cross(btVector3(0, 0, -params_.geometry.wheel_radius));
+    const btVector3 v_bottom =
+        v_wheel + w_wheel.cross(btVector3(0, 0, -params_.geometry.wheel_radius));
     s.slip_speed[i] = std::hypot(v_bottom.x(), v_bottom.y());
   }
 
@@ -200,7 +208,8 @@ double Vehicle::kinetic_energy() const {
   };
   double energy = body_energy(body.getBaseMass(), body.getBaseInertia(), v.vel[0], v.omega[0]);
   for (int k = 0; k < body.getNumLinks(); ++k) {
-    energy += body_energy(body.getLinkMass(k), body.getLinkInertia(k), v.vel[k + 1], v.omega[k + 1]);
+    energy +=
+        body_energy(body.getLinkMass(k), body.getLinkInertia(k), v.vel[k + 1], v.omega[k + 1]);
   }
   return energy;
 }

@@ -21,18 +21,18 @@ enum class ActuationMode { velocity, torque };
 
 // What the sensors read after a step. Per-module entries are indexed by module i = 0…N−1.
 struct VehicleState {
-  double time = 0.0;           // [s]
-  Pose2 pose = Pose2::Zero();  // ground truth (x, y, θ) of {B} in the world frame
-  Twist twist = Twist::Zero(); // ground truth (vx, vy, w) of {B}, in {B}
-  ModuleVector steer;          // φ_i [rad] from the outward radial, wrapped to (−π, π]
-  ModuleVector steer_rate;     // φ̇_i [rad/s]
-  ModuleVector drive;          // ρ_i [rad], not wrapped
-  ModuleVector drive_rate;     // ρ̇_i [rad/s]
-  ModuleVector steer_torque;   // τ_φ,i applied by the actuator [N m]
-  ModuleVector drive_torque;   // τ_ρ,i applied by the actuator [N m]
-  ModuleVector normal_force;   // ground contact normal force [N]
-  ModuleVector friction_force; // magnitude of the contact's two lateral friction forces [N]
-  ModuleVector slip_speed;     // horizontal speed of the wheel's lowest material point [m/s]
+  double time = 0.0;            // [s]
+  Pose2 pose = Pose2::Zero();   // ground truth (x, y, θ) of {B} in the world frame
+  Twist twist = Twist::Zero();  // ground truth (vx, vy, w) of {B}, in {B}
+  ModuleVector steer;           // φ_i [rad] from the outward radial, wrapped to (−π, π]
+  ModuleVector steer_rate;      // φ̇_i [rad/s]
+  ModuleVector drive;           // ρ_i [rad], not wrapped
+  ModuleVector drive_rate;      // ρ̇_i [rad/s]
+  ModuleVector steer_torque;    // τ_φ,i applied by the actuator [N m]
+  ModuleVector drive_torque;    // τ_ρ,i applied by the actuator [N m]
+  ModuleVector normal_force;    // ground contact normal force [N]
+  ModuleVector friction_force;  // magnitude of the contact's two lateral friction forces [N]
+  ModuleVector slip_speed;      // horizontal speed of the wheel's lowest material point [m/s]
   std::array<bool, kMaxModules> in_contact{};  // the wheel bears load on the ground
 };
 
@@ -64,7 +64,8 @@ class Vehicle {
   // velocity (3 + 3, world frame), joint positions (2N) and joint velocities (2N), Bullet order.
   std::vector<double> state_vector() const;
 
-  double time() const { return time_; }
+  double time() const { return static_cast<double>(steps_) * dt_; }  // steps × dt, no drift
+  long long steps() const { return steps_; }
   double dt() const { return dt_; }
   const RobotParams& params() const { return params_; }
   const VehicleMasses& masses() const { return masses_; }
@@ -76,7 +77,7 @@ class Vehicle {
   RobotParams params_;
   VehicleMasses masses_;
   double dt_;
-  double time_ = 0.0;
+  long long steps_ = 0;
   ActuationMode mode_ = ActuationMode::velocity;
   JointVector command_;
   JointVector applied_torque_;  // torque mode: the clamped torques applied every step

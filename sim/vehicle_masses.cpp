@@ -7,8 +7,12 @@ namespace omnicaster {
 
 namespace {
 
-double mass_floor(double m) { return std::max(m, kMinBodyMass); }
-double inertia_floor(double i) { return std::max(i, kMinBodyInertia); }
+double mass_floor(double m) {
+  return std::max(m, kMinBodyMass);
+}
+double inertia_floor(double i) {
+  return std::max(i, kMinBodyInertia);
+}
 
 }  // namespace
 
@@ -24,7 +28,8 @@ VehicleMasses vehicle_masses(const RobotParams& params) {
   double yaw_about_origin = params.mass.chassis_yaw_inertia;
   for (int i = 0; i < n; ++i) {
     const double beta = params.geometry.beta[static_cast<std::size_t>(i)];
-    first_moment += m.module_mass * m.module_radius * Eigen::Vector2d(std::cos(beta), std::sin(beta));
+    first_moment +=
+        m.module_mass * m.module_radius * Eigen::Vector2d(std::cos(beta), std::sin(beta));
     // parallel axis: I2 about its own centre, m2 d2² to the base centre
     yaw_about_origin += m.module_yaw_inertia + m.module_mass * m.module_radius * m.module_radius;
   }

@@ -7,8 +7,8 @@
 // - roll and pitch inertias of chassis and wheel (the plane model has none): the wheel is an
 //   axisymmetric disc (I_yaw about every diameter, so its yaw inertia stays I_yaw while it spins),
 //   the chassis gets its yaw inertia about x and y too (a slab with some depth);
-// - the wheel is a sphere of radius r for contact (one point, zero width), and it has the
-//   vertical, roll and pitch freedom of a compliant contact.
+// - the chassis is free in all six directions and rests on the wheel contacts; a wheel collides
+//   as a sphere of radius r (one contact point, zero width, no rim).
 #pragma once
 
 #include <Eigen/Core>
@@ -20,17 +20,17 @@ namespace omnicaster {
 // fork mass as a fraction of the wheel mass m1
 inline constexpr double kForkMassFraction = 0.01;
 // floors for massless entries of the robot file (Bullet needs mass and inertia on every body)
-inline constexpr double kMinBodyMass = 1e-3;      // [kg]
-inline constexpr double kMinBodyInertia = 1e-9;   // [kg m²]
+inline constexpr double kMinBodyMass = 1e-3;     // [kg]
+inline constexpr double kMinBodyInertia = 1e-9;  // [kg m²]
 
 struct VehicleMasses {
   // chassis base: N m2 rigid at d2 (cos β_i, sin β_i) plus the chassis extra at the centre
-  double base_mass;               // N m2 + chassis [kg]
-  Eigen::Vector2d base_com;       // p_BCom, chassis centre of mass from the {B} origin, in {B} [m]
-  Eigen::Vector3d base_inertia;   // about the centre of mass, principal in {B}: (roll, pitch, yaw)
+  double base_mass;              // N m2 + chassis [kg]
+  Eigen::Vector2d base_com;      // p_BCom, chassis centre of mass from the {B} origin, in {B} [m]
+  Eigen::Vector3d base_inertia;  // about the centre of mass, principal in {B}: (roll, pitch, yaw)
   // fork of each module (steer link), centre of mass on the steer axis
-  double fork_mass;               // [kg]
-  Eigen::Vector3d fork_inertia;   // about its centre of mass, in the fork frame [kg m²]
+  double fork_mass;              // [kg]
+  Eigen::Vector3d fork_inertia;  // about its centre of mass, in the fork frame [kg m²]
   // wheel of each module (drive link), frame (u, axle = u⊥, z)
   double wheel_mass;              // m1 [kg]
   Eigen::Vector3d wheel_inertia;  // (I_yaw, I_spin, I_yaw) [kg m²]

@@ -224,4 +224,71 @@ TEST_F(Cli, FailedWriteLeavesNothingBehind) {
   EXPECT_EQ(files(), (std::set<std::string>{"polar.csv"}));
 }
 
+TEST_F(Cli, SimulateIsDeterministicAcrossProcesses) {
+  const std::string spin = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/spin.toml").string();
+  const CliRun a = run("simulate --script " + spin + " --json");
+  const CliRun b = run("simulate --script " + spin + " --json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const json ja = json::parse(a.out), jb = json::parse(b.out);
+  EXPECT_EQ(ja["state_hash"], jb["state_hash"]);
+  EXPECT_EQ(ja["final_pose"], jb["final_pose"]);
+  for (const char* k :
+       {"sim_seconds", "steps", "wall_seconds", "real_time_factor", "twist_rms_error", "final_pose",
+        "final_odometry_pose", "odometry_error", "max_slip_speed", "max_steer_torque",
+        "max_drive_torque", "kinetic_energy_relative_error", "state_hash"}) {
+    EXPECT_TRUE(ja.contains(k)) << k;
+  }
+  EXPECT_EQ(ja["state_hash"].get<std::string>().size(), 16u);
+}
+
+TEST_F(Cli, SimulateTelemetryColumns) {
+  const std::string square = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/square.toml").string();
+  const fs::path csv_path = dir_ / "t.csv";
+  const CliRun r = run("simulate --script " + square + " --telemetry " + csv_path.string() +
+                       " --telemetry-every 100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(slurp(csv_path));
+  std::string header;
+  std::getline(csv, header);
+  std::string expected = "t,x,y,theta,vx,vy,w,vx_ref,vy_ref,w_ref,x_odom,y_odom,theta_odom";
+  for (int i = 0; i < 4; ++i) {
+    for (const char* c :
+         {"steer_", "steer_rate_", "steer_rate_cmd_", "drive_rate_", "drive_rate_cmd_",
+          "steer_torque_", "drive_torque_", "normal_force_", "slip_"}) {
+      expected += "," + std::string(c) + std::to_string(i);
+    }
+  }
+  EXPECT_EQ(header, expected + ",odom_residual");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_GT(rows, 10);
+}
+
+TEST_F(Cli, DivergenceStopsWithTimeAndQuantityAndKeepsTelemetry) {
+  // operational-space gains far past K_v dt ≲ 1 with the torque limits lifted: it must blow up
+  const std::string demo =
+      (fs::path(OMNICASTER_ASSETS_DIR) / "demos/osc-vs-kinematic.toml").string();
+  const fs::path csv_path = dir_ / "t.csv";
+  const CliRun r =
+      run("simulate --script " + demo + " --set controller.kv=5000 --set controller.kp=1000000 " +
+          "--set limits.drive_torque=10000 --set limits.steer_torque=10000 --telemetry " +
+          csv_path.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("diverged at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rate"), std::string::npos) << r.err;
+  std::istringstream csv(slurp(csv_path));
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_GT(rows, 1000);  // what was simulated is kept, a whole file
+}
+
+TEST_F(Cli, SimulateBadInput) {
+  const fs::path script = write(
+      "bad.toml", "robot = \"paper-4\"\nduration = 5.0\n[[event]]\nt = 6.0\ntwist = [0.1, 0, 0]\n");
+  expect_input_error(run("simulate --script " + script.string()), script.string() + ":4:");
+  expect_input_error(run("simulate --script " + (dir_ / "missing.toml").string()), "missing.toml");
+  EXPECT_FALSE(fs::exists(dir_ / "t.csv"));
+}
+
 }  // namespace

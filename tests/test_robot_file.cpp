@@ -221,7 +221,8 @@ TEST(ShippedRobots, AllLoadAndValidate) {
     EXPECT_EQ(p.name, stem);
     EXPECT_TRUE(validate(p).empty());
   }
-  EXPECT_EQ(names, (std::set<std::string>{"paper-3", "paper-4", "paper-5", "xr4000"}));
+  EXPECT_EQ(names,
+            (std::set<std::string>{"paper-3", "paper-4", "paper-5", "small-offset", "xr4000"}));
 }
 
 TEST(ShippedRobots, PaperBaseHasThePapersValues) {

@@ -1,0 +1,82 @@
+// Demo scripts (DESIGN §10): a robot, a duration and timed events (twist commands, waypoints,
+// controller switches, robot-file overrides, camera, panels, screenshots, captions), read from
+// TOML with one precise error for bad input, and written back in the same format for recording.
+// The format is documented in assets/demos/tour.toml, which uses every key.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/input_error.hpp"
+#include "core/robot_params.hpp"
+#include "core/types.hpp"
+
+namespace omnicaster {
+
+// The frame a script's twist is given in: {B} (the default) or the world frame.
+enum class TwistFrame { base, world };
+
+// One [[event]]: what happens at time t. Motion (twist or waypoint) is held until the next motion
+// event; the other fields change only what they name.
+struct ScriptEvent {
+  double t = 0;                // [s], >= 0, <= the script's duration
+  int line = 0;                // line of the [[event]] header, for later error messages
+  std::optional<Twist> twist;  // (vx, vy, w) [m/s, m/s, rad/s], held until the next motion event
+  TwistFrame frame = TwistFrame::base;  // of `twist` (the world frame: vx, vy along world x, y)
+  std::optional<Pose2> waypoint;        // world (x, y) [m], θ [rad] (the file gives θ in degrees)
+  std::optional<ControllerMode> controller;
+  std::vector<std::string> set;  // robot-file overrides "section.key=value" (value as TOML text)
+  std::optional<std::string> camera;               // "follow", "fixed" or "top"
+  std::optional<std::vector<std::string>> panels;  // shown panels, a subset of kScriptPanels
+  std::optional<std::string> screenshot;  // a plain file name ending in .png, in the output dir
+  std::optional<std::string> caption;     // one line, <= 200 characters; "" clears it
+};
+
+struct DemoScript {
+  std::string source;                // name used in errors (the path as given)
+  std::filesystem::path robot_path;  // resolve_robot_path(robot, <the script's directory>)
+  double duration = 0;               // [s], > 0, <= 3600
+  int physics_rate = 1000;           // [Hz], 100..10000 (control runs every physics step)
+  ControllerMode controller = ControllerMode::kinematic;  // initial mode
+  std::vector<ScriptEvent> events;                        // in time order
+};
+
+inline constexpr std::string_view kScriptCameras[] = {"follow", "fixed", "top"};
+inline constexpr std::string_view kScriptPanels[] = {"wheels",     "ellipses",   "polar", "design",
+                                                     "controller", "timeseries", "status"};
+
+// Parses the demo script `text`; `source_name` names it in errors, `script_dir` is the folder a
+// relative robot path is taken from. The robot file must exist and load (its own errors are
+// reported as they are, naming the robot file). Without a top-level `controller` the initial mode
+// is the robot file's controller.mode. Each event's `set` entries are checked by loading the
+// robot file with every override so far; after t = 0 only [limits] and [controller] keys may be
+// set (the vehicle is built by then). Set entries are kept in file order, each value as canonical
+// TOML text ("controller.kv=50.0").
+// @throws InputError "<source_name>:<line>: …" for the first problem found, at the line of the
+//   offending value (a missing key: of its event's header, or line 1 at the top level): TOML
+//   syntax, an unknown key (with the nearest known key), a wrong type, an array of the wrong
+//   size, NaN/inf, an event before the previous one or past `duration`, a missing required key,
+//   an event without any action, twist and waypoint together, `frame` without `twist`, a bad
+//   `set` key or value, an unknown camera or panel, a screenshot name that is not a plain
+//   "<name>.png" (absolute, '/', '\\' or "..", empty, control characters, or given twice), a
+//   caption longer than 200 characters or with control characters; or a robot that does not exist.
+[[nodiscard]] DemoScript parse_demo_script(std::string_view text, const std::string& source_name,
+                                           const std::filesystem::path& script_dir);
+
+// Reads and parses the demo script at `path` (named by path.string() in errors; a relative robot
+// path is taken from path's folder).
+// @throws InputError as parse_demo_script(), or naming the file when it cannot be read.
+[[nodiscard]] DemoScript load_demo_script(const std::filesystem::path& path);
+
+// The script as TOML text that parse_demo_script() reads back to the same DemoScript (every field
+// but `source`, `robot_path` and the events' `line`), with `robot_field` as its `robot` value.
+// Numbers are written exactly (the shortest text that reads back to the same double); a
+// waypoint's θ as the degrees that convert back to the same radians where such a value exists.
+// Used to record interactive sessions.
+// @throws std::invalid_argument for a `set` entry that is not "section.key=<TOML value>".
+std::string format_demo_script(const DemoScript& script, const std::string& robot_field);
+
+}  // namespace omnicaster

@@ -1,0 +1,88 @@
+// A scripted run: demo script → reference → controller (core) → Bullet vehicle (sim) → odometry
+// and telemetry, one control step per physics step (DESIGN §9). Steppable, so the renderer and
+// the interactive window can drive the same loop frame by frame.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/demo_script.hpp"
+#include "core/odometry.hpp"
+#include "core/reference.hpp"
+#include "sim/vehicle.hpp"
+
+namespace omnicaster {
+
+// Fault injection for experiments: scale one module's drive-rate command (a wrong gear ratio).
+struct DriveFault {
+  int module = 0;
+  double factor = 1.0;
+};
+
+// Everything measured and commanded in one control step: a telemetry row.
+struct ControlStep {
+  double t = 0.0;
+  VehicleState state;
+  Reference reference;
+  OdometryEstimate odometry;
+  ControllerMode mode = ControllerMode::kinematic;
+  JointVector rate_command;            // velocity mode (zero in torque mode)
+  JointVector torque_command;          // torque mode: τ after saturation (zero in velocity mode)
+  double model_kinetic_energy = 0.0;   // ½ ẋᵀ Λ_aug ẋ at the measured state
+  double bullet_kinetic_energy = 0.0;  // from the Bullet bodies
+};
+
+// A divergence stops the run: when, and which quantity.
+struct Divergence {
+  double t;
+  std::string what;
+};
+
+class Simulation {
+ public:
+  // @throws InputError for a bad robot file, override or mid-run `set`.
+  Simulation(const DemoScript& script, const std::vector<std::string>& overrides,
+             std::optional<DriveFault> fault = std::nullopt);
+
+  // Applies the events due, runs one control step and one physics step. No-op once done().
+  void step();
+  bool done() const { return divergence_.has_value() || step_index_ >= total_steps_; }
+  const std::optional<Divergence>& divergence() const { return divergence_; }
+
+  const ControlStep& last() const { return last_; }
+  const RobotParams& params() const { return params_; }
+  const Vehicle& vehicle() const { return vehicle_; }
+  const DemoScript& script() const { return script_; }
+  double dt() const { return dt_; }
+  long steps() const { return step_index_; }
+  long total_steps() const { return total_steps_; }
+
+ private:
+  void apply_events();
+  // Advances the reference and commands the vehicle from the measured state.
+  ControlStep control(const VehicleState& measured);
+  void check_divergence();
+
+  DemoScript script_;
+  std::vector<std::string> overrides_;
+  std::optional<DriveFault> fault_;
+  RobotParams params_;
+  double dt_;
+  long total_steps_;
+  Vehicle vehicle_;
+  std::size_t next_event_ = 0;
+  long step_index_ = 0;
+  MotionRequest request_;
+  ControllerMode mode_;
+  Reference reference_;
+  OdometryEstimate odometry_;
+  ControlStep last_;
+  std::vector<double> airborne_since_;  // per wheel: time it left the ground, or < 0
+  std::optional<Divergence> divergence_;
+};
+
+// FNV-1a 64 over the bytes of every state double, as 16 hex digits.
+std::string state_hash(const std::vector<double>& state);
+
+}  // namespace omnicaster

@@ -1,0 +1,7 @@
+# sim: the Bullet vehicle (double precision, DESIGN §7). Links core and Bullet only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+add_library(omnicaster_sim STATIC vehicle_masses.cpp vehicle_builder.cpp vehicle.cpp)
+target_include_directories(omnicaster_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(omnicaster_sim PUBLIC omnicaster_core PRIVATE PkgConfig::BULLET omnicaster_warnings)

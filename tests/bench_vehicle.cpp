@@ -1,0 +1,28 @@
+// Speed of the physics (Google Benchmark): one 1 kHz control step of the Bullet vehicle with the
+// resolved-rate controller in the loop, N casters. items_per_second = steps per second.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "core/controllers.hpp"
+#include "robots_for_tests.hpp"
+#include "sim/vehicle.hpp"
+
+namespace omnicaster {
+namespace {
+
+void BM_VehicleControlStep(benchmark::State& state) {
+  const RobotParams p = with_module_count(testing::paper_robot(), static_cast<int>(state.range(0)));
+  Vehicle v(p);
+  for (auto _ : state) {
+    const double t = v.time();
+    const Twist command(0.4 * std::cos(0.5 * t), 0.3 * std::sin(t), 0.0);  // a figure-8
+    v.command_joint_rates(kinematic_joint_rates(p, v.state().steer, command));
+    v.step();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VehicleControlStep)->Arg(3)->Arg(4)->Arg(8);
+
+}  // namespace
+}  // namespace omnicaster

@@ -1,0 +1,89 @@
+// The scripted vehicle end to end (issue acceptance): tracking, odometry, every shipped demo,
+// determinism, and a perturbed wheel showing up in the odometry residual.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/run_statistics.hpp"
+#include "app/simulation.hpp"
+#include "core/se2.hpp"
+
+namespace omnicaster {
+namespace {
+
+namespace fs = std::filesystem;
+
+DemoScript demo(const std::string& name) {
+  return load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos" / (name + ".toml"));
+}
+
+struct Outcome {
+  RunStatistics stats;
+  ControlStep last;
+  std::optional<Divergence> divergence;
+  std::string hash;
+};
+
+Outcome run(const DemoScript& script, std::optional<DriveFault> fault = std::nullopt) {
+  Simulation sim(script, {}, fault);
+  Outcome out;
+  while (!sim.done()) {
+    sim.step();
+    out.stats.add(sim.last(), sim.params().geometry.count);
+  }
+  out.last = sim.last();
+  out.divergence = sim.divergence();
+  out.hash = state_hash(sim.vehicle().state_vector());
+  return out;
+}
+
+double odometry_error(const ControlStep& s) {
+  return (s.state.pose - s.odometry.pose).head<2>().norm();
+}
+
+TEST(Simulation, Figure8KinematicTracksWithinAMillimetrePerSecond) {
+  const Outcome o = run(demo("figure8"));
+  ASSERT_FALSE(o.divergence) << o.divergence->what;
+  EXPECT_LE(o.stats.linear_rms(), 1e-3);
+  EXPECT_LE(odometry_error(o.last), 5e-3);
+  EXPECT_LT(o.stats.max_energy_error, 0.02);
+  RecordProperty("linear_rms_mm_s", std::to_string(o.stats.linear_rms() * 1e3));
+}
+
+TEST(Simulation, Figure8OperationalSpaceTracksWithinFiveMillimetresPerSecond) {
+  DemoScript script = demo("figure8");
+  script.controller = ControllerMode::operational_space;
+  const Outcome o = run(script);
+  ASSERT_FALSE(o.divergence) << o.divergence->what;
+  EXPECT_LE(o.stats.linear_rms(), 5e-3);
+}
+
+TEST(Simulation, EveryShippedDemoRunsCleanAndEndsOnItsReference) {
+  for (const auto& entry : fs::directory_iterator(fs::path(OMNICASTER_ASSET_DIR) / "demos")) {
+    if (entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    const Outcome o = run(load_demo_script(entry.path()));
+    ASSERT_FALSE(o.divergence) << o.divergence->what;
+    // the final pose matches the SE(2) integral of the (limited) reference twist
+    EXPECT_LT((o.last.state.pose - o.last.reference.pose).head<2>().norm(), 0.01);
+    EXPECT_LT(std::abs(wrap_angle(o.last.state.pose[2] - o.last.reference.pose[2])), 0.0175);  // 1°
+  }
+}
+
+TEST(Simulation, SameScriptSameStateHash) {
+  DemoScript script = demo("spin");
+  script.duration = std::min(script.duration, 3.0);
+  std::erase_if(script.events, [&](const ScriptEvent& e) { return e.t > script.duration; });
+  EXPECT_EQ(run(script).hash, run(script).hash);
+}
+
+TEST(Simulation, PerturbedWheelRaisesResidualAndTorque) {
+  const Outcome clean = run(demo("figure8"));
+  const Outcome faulty = run(demo("figure8"), DriveFault{0, 1.05});
+  ASSERT_FALSE(faulty.divergence);
+  EXPECT_GT(faulty.stats.residual_rms(), 5 * clean.stats.residual_rms());
+  EXPECT_GT(faulty.stats.max_drive_torque, clean.stats.max_drive_torque);
+}
+
+}  // namespace
+}  // namespace omnicaster
