@@ -22,6 +22,7 @@ struct Options {
   std::string telemetry;
   int telemetry_every = 1;
   std::string perturb_drive;
+  std::string controller;
   bool json = false;
 };
 
@@ -76,7 +77,9 @@ std::optional<DriveFault> parse_fault(const std::string& text) {
 void run(const Options& o, std::ostream& out) {
   if (o.telemetry_every < 1)
     throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
-  const DemoScript script = load_demo_script(o.script);
+  DemoScript script = load_demo_script(o.script);
+  if (o.controller == "kinematic") script.controller = ControllerMode::kinematic;
+  if (o.controller == "operational_space") script.controller = ControllerMode::operational_space;
   Simulation sim(script, o.overrides, parse_fault(o.perturb_drive));
   const int n = sim.params().geometry.count;
 
@@ -152,6 +155,8 @@ void add_simulate_command(CLI::App& app, std::ostream& out) {
       ->capture_default_str();
   cmd->add_option("--perturb-drive", options->perturb_drive,
                   "fault injection: scale module MODULE's drive command by FACTOR (MODULE,FACTOR)");
+  cmd->add_option("--controller", options->controller, "start in this mode instead of the script's")
+      ->check(CLI::IsMember({"kinematic", "operational_space"}));
   cmd->add_flag("--json", options->json, "print the summary as JSON");
   cmd->callback([options, &out] { run(*options, out); });
 }
