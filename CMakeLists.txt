@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(omnicaster VERSION 0.1.0 LANGUAGES CXX)
 
 # omnicaster: kinematics and dynamics of omnidirectional bases with powered offset casters.
-# Data flow, one library per folder: core (math) → sim (Bullet vehicle) → app (files, CLI, runs).
+# Data flow, one library per folder: core (math) → sim (Bullet vehicle) → ui (ImGui + GL drawing)
+# → app (files, CLI, runs, platform).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,8 +32,13 @@ target_compile_options(omnicaster_warnings INTERFACE -Wall -Wextra -Wpedantic -W
   # g++ 12 reports std::string concatenation falsely at -O2 (GCC bug 105651)
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
+# the GL loader (generated at build time) and Dear ImGui's OpenGL3 backend compiled against it
+include(ui/cmake/glad.cmake)
+include(ui/cmake/imgui.cmake)
+
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 enable_testing()

@@ -15,6 +15,10 @@ packages=(
   libtomlplusplus-dev               # robot files
   libcli11-dev nlohmann-json3-dev   # command line, JSON output
   libgtest-dev libbenchmark-dev     # tests, benchmarks
+  libimgui-dev python3-glad         # the front end: Dear ImGui, GL loader generated at build time
+  libosmesa6-dev libpng-dev         # headless rendering on the CPU, PNG frames
+  fonts-dejavu-core ffmpeg          # UI font, video encoding
+  libsdl2-dev                       # the window (SDL2 also opens libGL for us)
 )
 jobs=$(nproc)
 
@@ -48,6 +52,8 @@ case "${1:-}" in
     ;;
   sanitize)
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DOMNICASTER_SANITIZE=ON -DOMNICASTER_BENCHMARKS=OFF
+    # Mesa leaks a little at exit: suppressed by name in ui/tests/lsan.supp
+    LSAN_OPTIONS=suppressions=$PWD/ui/tests/lsan.supp \
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build-asan -j "$jobs" --output-on-failure
     ;;

@@ -1,5 +1,7 @@
 # app: files, command line and (later) the platform. Links core and the input/output libraries.
 
+add_subdirectory(platform)
+
 # parsing and writing: robot files, atomic outputs
 add_library(omnicaster_app_io STATIC robot_file.cpp demo_script.cpp atomic_file.cpp)
 target_include_directories(omnicaster_app_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -34,6 +34,13 @@ target_compile_definitions(test_cli PRIVATE
   OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(test_cli omnicaster)
 
+find_package(PNG REQUIRED)
+omnicaster_test(test_headless SOURCES ${PROJECT_SOURCE_DIR}/ui/tests/headless_smoke.cpp
+  LIBS omnicaster_ui omnicaster_platform omnicaster_app_io PNG::PNG)
+target_compile_definitions(test_headless PRIVATE OMNICASTER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/headless")
+include(ui_scene.cmake)
+include(ui_panels.cmake)
+
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(omnicaster_bench benchmarks.cpp bench_vehicle.cpp)

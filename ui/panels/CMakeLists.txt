@@ -1,0 +1,1 @@
+# ui/panels: ImGui panels (owned by the panels work)

@@ -1,0 +1,18 @@
+// PNG encoding in memory, with the settings measured fastest on this platform (DESIGN §8): zlib
+// level 1 and the SUB filter, 8-bit RGB, no time or text chunks (same pixels → same bytes).
+// Pure and thread-safe, so frames can be encoded on a worker thread; write the bytes with
+// write_file_atomically (app/atomic_file.hpp).
+#pragma once
+
+#include <vector>
+
+namespace omnicaster {
+
+// Encodes width×height 8-bit RGB pixels, rows top-down and tightly packed (stride width×3).
+// The overload reuses `png`'s storage; its old contents are replaced.
+// @throws std::invalid_argument for a non-positive size or a null `rgb`.
+// @throws std::runtime_error if libpng fails (its message included).
+std::vector<unsigned char> encode_png(const unsigned char* rgb, int width, int height);
+void encode_png(const unsigned char* rgb, int width, int height, std::vector<unsigned char>& png);
+
+}  // namespace omnicaster

@@ -1,0 +1,1 @@
+# ui/scene: the 3D view (owned by the scene renderer work)

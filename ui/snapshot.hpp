@@ -1,0 +1,119 @@
+// What the front end draws: an immutable snapshot of one moment, built by app/ from the run and
+// the analyses. ui/ reads it and never calls physics; widgets return commands instead (DESIGN §9).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/design_search.hpp"
+#include "core/ellipses.hpp"
+#include "core/robot_params.hpp"
+#include "core/sweeps.hpp"
+#include "core/types.hpp"
+
+namespace omnicaster {
+
+// One wheel module as the sensors see it (DESIGN §2 angles; rates in rad/s, torques in N m).
+struct WheelSnapshot {
+  double beta = 0;            // β_i, steer-axis angle in {B}
+  double steer = 0;           // φ_i from the outward radial
+  double steer_rate = 0;      // φ̇_i measured
+  double steer_rate_cmd = 0;  // φ̇_i commanded (0 in torque mode)
+  double drive = 0;           // ρ_i, wheel spin angle (for visible rolling)
+  double drive_rate = 0;      // ρ̇_i measured
+  double drive_rate_cmd = 0;  // ρ̇_i commanded (0 in torque mode)
+  double steer_torque = 0;    // applied
+  double drive_torque = 0;    // applied
+  double normal_force = 0;    // [N]
+  double friction_force = 0;  // [N], magnitude of the lateral contact force
+  double slip = 0;            // [m/s]
+  bool in_contact = true;
+};
+
+// Analyses that change only with the robot: computed once per design, shared between frames.
+struct DesignAnalyses {
+  std::vector<PolarSample> polar_reference;  // N = 3, 4, 5 in polar symmetry (Fig 6)
+  std::vector<PolarSample> polar_current;    // the current robot (its own N and angles)
+  std::vector<DesignSample> design_grid;     // r-major grid at the current heading (Fig 5)
+  Range wheel_radius_range;                  // the grid's axes
+  Range caster_offset_range;
+  DesignCandidate optimum;                   // the design search's optimum (paper metric)
+};
+
+// Scrolling time series: samples of the last few seconds, oldest first, all the same length.
+struct TimeSeries {
+  std::vector<double> t;
+  std::array<std::vector<double>, 3> twist;      // measured vx, vy, w
+  std::array<std::vector<double>, 3> reference;  // reference vx, vy, w
+  std::vector<std::vector<double>> steer_rate;   // [module][sample]
+  std::vector<std::vector<double>> drive_rate;
+  std::vector<std::vector<double>> steer_torque;
+  std::vector<std::vector<double>> drive_torque;
+};
+
+enum class CameraMode { follow, fixed, top };
+
+// An orbit camera about `target` (world frame, z up).
+struct CameraView {
+  CameraMode mode = CameraMode::follow;
+  double yaw = -2.2;       // [rad], azimuth of the eye about the target, CCW from world +x
+  double pitch = 0.55;     // [rad], elevation above the ground plane (top: ~π/2)
+  double distance = 2.6;   // [m]
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // fixed mode; follow/top track the base
+  double fov_y = 0.7;      // [rad], vertical field of view
+};
+
+// Which panels are shown (names as in demo scripts).
+struct PanelVisibility {
+  bool wheels = true;
+  bool ellipses = true;
+  bool polar = true;
+  bool design = false;
+  bool controller = true;
+  bool timeseries = false;
+  bool status = true;
+};
+
+struct Snapshot {
+  RobotParams params;
+  std::shared_ptr<const DesignAnalyses> design;  // never null
+
+  // time and status line
+  double time = 0;              // sim time [s]
+  double real_time_factor = 0;  // sim seconds per wall second
+  double frame_rate = 0;        // frames per wall second
+  std::string caption;
+  std::string status_note;      // e.g. "headless (OSMesa)", "recording"
+
+  // the base
+  Pose2 pose = Pose2::Zero();               // ground truth, world
+  Twist twist = Twist::Zero();              // ground truth, {B}
+  Pose2 reference_pose = Pose2::Zero();     // world
+  Twist reference_twist = Twist::Zero();    // {B}
+  Pose2 odometry_pose = Pose2::Zero();      // world
+  double odometry_residual = 0;             // [rad/s]
+  ControllerMode mode = ControllerMode::kinematic;
+  std::vector<WheelSnapshot> wheels;        // one per module
+
+  // trails (world xy), oldest first
+  std::vector<Eigen::Vector2d> trail_truth;
+  std::vector<Eigen::Vector2d> trail_odometry;
+
+  // live analyses at the measured steer angles
+  TaskSpaceAnalysis analysis;
+  InertiaMetric metric = InertiaMetric::paper;  // the one the ellipse and polar panels show
+  double common_heading = 0;  // ψ marked on the polar plot: direction of travel in {B}, or the
+                              // mean wheel heading at rest [rad]
+
+  TimeSeries series;
+
+  CameraView camera;
+  PanelVisibility panels;
+  bool show_contact_forces = true;
+};
+
+}  // namespace omnicaster
