@@ -14,8 +14,16 @@ target_compile_definitions(omnicaster_app_io PRIVATE
 add_library(omnicaster_app_sim STATIC simulation.cpp run_statistics.cpp)
 target_link_libraries(omnicaster_app_sim PUBLIC omnicaster_app_io omnicaster_sim PRIVATE omnicaster_warnings)
 
+# headless frames: run → snapshot → 3D view and panels (OSMesa) → PNG worker and ffmpeg
+find_package(Threads REQUIRED)
+add_library(omnicaster_app_render STATIC design_analyses.cpp snapshot_recorder.cpp
+            headless_renderer.cpp frame_writer.cpp)
+target_link_libraries(omnicaster_app_render PUBLIC omnicaster_app_sim omnicaster_ui_scene
+                      omnicaster_ui_panels omnicaster_platform Threads::Threads
+                      PRIVATE omnicaster_warnings)
+
 add_executable(omnicaster main.cpp cli_common.cpp cli_analyze.cpp cli_sweep.cpp cli_design.cpp
-               cli_simulate.cpp)
-target_link_libraries(omnicaster PRIVATE omnicaster_app_sim CLI11::CLI11 nlohmann_json::nlohmann_json
-                      omnicaster_warnings)
+               cli_simulate.cpp cli_render.cpp)
+target_link_libraries(omnicaster PRIVATE omnicaster_app_render CLI11::CLI11
+                      nlohmann_json::nlohmann_json omnicaster_warnings)
 target_compile_definitions(omnicaster PRIVATE OMNICASTER_VERSION="${PROJECT_VERSION}")

@@ -215,9 +215,5 @@ void add_analyze_command(CLI::App& app, std::ostream& out) {
   });
 }
 
-void run_default_analysis(std::ostream& out) {
-  AnalyzeOptions options;
-  print_table(out, analyze(options));
-}
 
 }  // namespace omnicaster

@@ -12,8 +12,9 @@ void add_analyze_command(CLI::App& app, std::ostream& out);
 void add_sweep_command(CLI::App& app, std::ostream& out);
 void add_design_command(CLI::App& app, std::ostream& out);
 void add_simulate_command(CLI::App& app, std::ostream& out);
+void add_render_commands(CLI::App& app, std::ostream& out);  // render, screenshot, figure, demo
 
-// The main job for `omnicaster` with no arguments: a readable analysis of the default robot.
-void run_default_analysis(std::ostream& out);
+// The main job when there is no display: the tour rendered to out/demo/ (frames, MP4, summary).
+void run_demo(std::ostream& out);
 
 }  // namespace omnicaster

@@ -2,6 +2,7 @@
 // exit 2 for bad input and 1 for a runtime failure (DESIGN §10).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -22,10 +23,13 @@ int main(int argc, char** argv) {
   add_sweep_command(app, std::cout);
   add_design_command(app, std::cout);
   add_simulate_command(app, std::cout);
+  add_render_commands(app, std::cout);
+  // a dead ffmpeg must be an error from fwrite, not a silent SIGPIPE
+  std::signal(SIGPIPE, SIG_IGN);
 
   try {
     app.parse(argc, argv);
-    if (app.get_subcommands().empty()) run_default_analysis(std::cout);
+    if (app.get_subcommands().empty()) run_demo(std::cout);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -138,9 +138,7 @@ TEST_F(Cli, ReadableTableByDefault) {
   const CliRun r = run("analyze --robot xr4000");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("condition numbers"), std::string::npos);
-  const CliRun main_job = run("");
-  ASSERT_EQ(main_job.exit_code, 0) << main_job.err;
-  EXPECT_NE(main_job.out.find("paper-4"), std::string::npos);
+  EXPECT_NE(r.out.find("xr4000"), std::string::npos);
 }
 
 TEST_F(Cli, PolarSweepCsvAndJson) {
@@ -289,6 +287,89 @@ TEST_F(Cli, SimulateBadInput) {
   expect_input_error(run("simulate --script " + script.string()), script.string() + ":4:");
   expect_input_error(run("simulate --script " + (dir_ / "missing.toml").string()), "missing.toml");
   EXPECT_FALSE(fs::exists(dir_ / "t.csv"));
+}
+
+// A 1 s script with a caption, a camera change and a screenshot, for the render tests.
+std::string short_script() {
+  return "robot = \"paper-4\"\nduration = 1.0\n"
+         "[[event]]\nt = 0.0\ntwist = [0.2, 0.1, 0.3]\ncaption = \"render test\"\n"
+         "[[event]]\nt = 0.5\ncamera = \"top\"\nscreenshot = \"half.png\"\n";
+}
+
+bool is_png(const fs::path& p) { return slurp(p).rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
+
+TEST_F(Cli, RenderWritesFramesAndScreenshotsReproducibly) {
+  const fs::path script = write("short.toml", short_script());
+  const std::string args = "render --script " + script.string() + " --size 320x240 --fps 10 --json --out ";
+  const CliRun a = run(args + (dir_ / "a").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const json summary = json::parse(a.out);
+  EXPECT_EQ(summary["frames"], 11);
+  for (const char* k : {"frames", "wall_seconds", "frames_per_second", "out_dir", "video"}) EXPECT_TRUE(summary.contains(k)) << k;
+  EXPECT_TRUE(is_png(dir_ / "a" / "frame_00000.png"));
+  EXPECT_TRUE(is_png(dir_ / "a" / "frame_00010.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "a" / "frame_00011.png"));
+  EXPECT_TRUE(is_png(dir_ / "a" / "half.png"));
+  EXPECT_EQ(slurp(dir_ / "a" / "half.png"), slurp(dir_ / "a" / "frame_00005.png"));
+  // the same script twice: byte-identical frames
+  ASSERT_EQ(run(args + (dir_ / "b").string()).exit_code, 0);
+  for (int k = 0; k <= 10; ++k) {
+    const std::string name = "frame_0000" + std::to_string(k % 10) + ".png";
+    const std::string frame = k < 10 ? name : "frame_00010.png";
+    EXPECT_EQ(slurp(dir_ / "a" / frame), slurp(dir_ / "b" / frame)) << frame;
+  }
+  // nothing but frames and the screenshot: no temporary files left
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "a")) files += e.path().filename().string()[0] != '.';
+  EXPECT_EQ(files, 12);
+}
+
+TEST_F(Cli, RenderBadArguments) {
+  const fs::path script = write("short.toml", short_script());
+  const std::string base = "render --script " + script.string();
+  expect_input_error(run(base + " --out " + (dir_ / "o").string() + " --size 100"), "--size");
+  expect_input_error(run(base + " --out " + (dir_ / "o").string() + " --size 99x100"), "--size");
+  expect_input_error(run(base + " --out " + (dir_ / "o").string() + " --panels wheels,bogus"), "bogus");
+  const fs::path escaping = write("escape.toml", "robot = \"paper-4\"\nduration = 1.0\n[[event]]\nt = 0.0\nscreenshot = \"../x.png\"\n");
+  expect_input_error(run("render --script " + escaping.string() + " --out " + (dir_ / "o").string()), "escape.toml:5:");
+  // an output directory that cannot exist: exit 1, one line
+  write("file", "x");
+  const CliRun r = run(base + " --out " + (dir_ / "file" / "sub").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cannot create the output directory"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, RenderVideoNeedsFfmpegAndNamesThePackage) {
+  const fs::path script = write("short.toml", short_script());
+  const std::string cmd = "env PATH=/nonexistent " + std::string(OMNICASTER_BIN) + " render --script " +
+                          script.string() + " --size 320x240 --fps 5 --out " + (dir_ / "v").string() + " --video " +
+                          (dir_ / "v.mp4").string() + " 2>" + (dir_ / "err").string();
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_NE(slurp(dir_ / "err").find("Debian package: ffmpeg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+}
+
+TEST_F(Cli, RenderVideo) {
+  const fs::path script = write("short.toml", short_script());
+  const CliRun r = run("render --script " + script.string() + " --size 320x240 --fps 10 --out " + (dir_ / "v").string() +
+                       " --video " + (dir_ / "v.mp4").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(fs::file_size(dir_ / "v.mp4"), 1000u);
+  EXPECT_EQ(slurp(dir_ / "v.mp4").substr(4, 4), "ftyp");
+}
+
+TEST_F(Cli, ScreenshotAndFigures) {
+  const CliRun r = run("screenshot --robot xr4000 --heading-deg 45 --size 640x360 --out " + (dir_ / "s.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(is_png(dir_ / "s.png"));
+  for (const char* fig : {"fig4", "fig5", "fig6"}) {
+    const fs::path out = dir_ / (std::string(fig) + ".png");
+    const CliRun f = run(std::string("figure ") + fig + " --robot paper-4 --size 800x600 --out " + out.string());
+    ASSERT_EQ(f.exit_code, 0) << f.err;
+    EXPECT_TRUE(is_png(out)) << fig;
+  }
+  expect_input_error(run("figure fig7 --robot paper-4 --out " + (dir_ / "x.png").string()), "fig7");
 }
 
 }  // namespace

@@ -1,0 +1,252 @@
+#include "ui/panels/figures.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ui/panels/draw.hpp"
+#include "ui/panels/widgets.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+using draw::Align;
+
+std::string fmt(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
+// "N = 4, h = 325 mm, r = 50 mm, b = 20 mm, m1 = 1 kg, m2 = 50 kg"
+std::string robot_line(const RobotParams& p, bool with_wheel) {
+  const Geometry& g = p.geometry;
+  std::string s =
+      "N = " + std::to_string(g.count) + ", h = " + fmt("%.0f", g.radius * 1000) + " mm";
+  if (with_wheel) {
+    s += ", r = " + fmt("%.0f", g.wheel_radius * 1000) +
+         " mm, b = " + fmt("%.1f", g.caster_offset * 1000) + " mm";
+  }
+  s += ", m1 = " + fmt("%.3g", p.mass.wheel) + " kg, m2 = " + fmt("%.3g", p.mass.module) + " kg";
+  return s;
+}
+
+std::string metric_name(InertiaMetric m) {
+  return std::string(to_string(m)) + " Λv";
+}
+
+// The title and subtitle at the top; returns the box left below them.
+plot::Box titles(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame,
+                 const std::string& title, const std::string& subtitle) {
+  const float em = theme.em();
+  // each line as large as it may be up to its size, shrunk to fit the width
+  const auto fit = [&](const std::string& s, float scale) {
+    const float w = draw::text_size(theme, s, scale).x;
+    const float room = frame.width() - 2.0f * em;
+    return w > room ? scale * room / w : scale;
+  };
+  const plot::Box t = draw::text(list, theme, {frame.centre().x, frame.min.y + 0.8f * em}, title,
+                                 theme.text, Align::centre, Align::start, fit(title, 1.2f));
+  const plot::Box s = draw::text(list, theme, {frame.centre().x, t.max.y + 0.3f * em}, subtitle,
+                                 theme.text_dim, Align::centre, Align::start, fit(subtitle, 0.85f));
+  return {{frame.min.x + em, s.max.y + 1.0f * em}, {frame.max.x - em, frame.max.y - em}};
+}
+
+void fig4(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, const Snapshot& s) {
+  const float em = theme.em();
+  const TaskSpaceAnalysis& a = s.analysis;
+  double psi_text = s.common_heading;
+  const plot::Box area =
+      titles(list, theme, frame, "Inertia and maneuverability ellipses",
+             robot_line(s.params, true) + "; measured steer angles, heading ψ = " +
+                 fmt("%.0f", psi_text * 180.0 / std::numbers::pi) + "°");
+
+  // inertia ellipses share one scale (their sizes compare), maneuverability has its own
+  const double inertia_major = std::max(
+      {a.inertia_paper.semi_axes[0], a.inertia_locked.semi_axes[0], a.inertia_free.semi_axes[0]});
+  const double inertia_scale = inertia_major > 0 ? 1.0 / inertia_major : 1.0;
+  const double maneuver_scale =
+      a.maneuverability.semi_axes[0] > 0 ? 1.0 / a.maneuverability.semi_axes[0] : 1.0;
+  const auto label = [](const char* name, const Ellipse& e) {
+    return std::string(name) + "  κ = " + plot::format_kappa(e.condition);
+  };
+  widgets::EllipsePlotInput in;
+  in.entries = {{&a.inertia_paper, inertia_scale, theme.series[0], false,
+                 label("inertia, paper Λv", a.inertia_paper)},
+                {&a.inertia_locked, inertia_scale, theme.series[1], false,
+                 label("inertia, locked Λv", a.inertia_locked)},
+                {&a.inertia_free, inertia_scale, theme.series[2], true,
+                 label("inertia, free Λv", a.inertia_free)},
+                {&a.maneuverability, maneuver_scale, theme.series[3], false,
+                 label("maneuverability", a.maneuverability)}};
+  in.x_label = "x in {B}  (normalised)";
+  in.y_label = "y in {B}  (normalised)";
+
+  // the plot square on the left, legend and numbers on the right
+  std::vector<draw::LegendEntry> entries;
+  for (const widgets::EllipseEntry& e : in.entries)
+    entries.push_back({e.label, e.colour, e.dashed});
+  const ImVec2 legend = draw::legend_size(theme, entries, false);
+  const plot::Box plot_box{area.min, {area.max.x - legend.x - 1.5f * em, area.max.y}};
+  widgets::ellipse_plot(list, theme, plot_box, in, widgets::LegendAt::none);
+  const float lx = area.max.x - legend.x;
+  const plot::Box lb =
+      draw::legend(list, theme, {lx, area.min.y + 1.0f * em}, entries, false, true);
+
+  // the numbers
+  float y = lb.max.y + 1.5f * em;
+  const auto line = [&](const std::string& text, ImU32 colour, float scale = 0.85f) {
+    draw::text(list, theme, {lx, y}, text, colour, Align::start, Align::start, scale);
+    y += 1.2f * em * scale / 0.85f;
+  };
+  line("semi-axes (major, minor)", theme.text, 0.9f);
+  for (const auto& [name, e] :
+       {std::pair{"paper", &a.inertia_paper}, std::pair{"locked", &a.inertia_locked},
+        std::pair{"free", &a.inertia_free}}) {
+    // 1/kg = (m/s²)/N: acceleration per unit force, and its inverse, an effective mass
+    line(std::string(name) + ": " + fmt("%.3f", 1000.0 * e->semi_axes[0]) + ", " +
+             fmt("%.3f", 1000.0 * e->semi_axes[1]) + " mm/s² per N",
+         theme.text_dim);
+    line("     = 1 / (" + fmt("%.1f", 1.0 / e->semi_axes[0]) + ", " +
+             fmt("%.1f", 1.0 / e->semi_axes[1]) + " kg)",
+         theme.text_dim);
+  }
+  line("maneuv.: " + fmt("%.1f", 1000.0 * a.maneuverability.semi_axes[0]) + ", " +
+           fmt("%.1f", 1000.0 * a.maneuverability.semi_axes[1]) + " mm/s per rad/s",
+       theme.text_dim);
+  y += 0.8f * em;
+  line("drawn: inertia ÷ " + fmt("%.3f", 1000.0 * inertia_major) + " mm/s² per N,", theme.text_dim);
+  line("maneuverability ÷ " + fmt("%.1f", 1000.0 * a.maneuverability.semi_axes[0]) +
+           " mm/s per rad/s",
+       theme.text_dim);
+  line("major axis of inertia = easiest direction", theme.text_dim);
+}
+
+void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, const Snapshot& s) {
+  const DesignAnalyses& d = *s.design;
+  const plot::Box area =
+      titles(list, theme, frame,
+             "Condition number κ of the inertia ellipse (" + metric_name(s.metric) +
+                 ") over wheel radius and caster offset",
+             robot_line(s.params, false) + "; all wheels parallel; colour: log scale of κ − 1");
+  const plot::DesignMap map =
+      plot::design_map(d.design_grid, d.wheel_radius_range, d.caster_offset_range,
+                       {plot::Quantity::inertia, s.metric});
+  if (map.empty()) {
+    draw::text(list, theme, area.centre(), "no design grid", theme.text, Align::centre,
+               Align::centre);
+    return;
+  }
+  const Geometry& g = s.params.geometry;
+  const DesignCandidate& o = d.optimum;
+  const widgets::DesignMapInput in{
+      .map = &map,
+      .current = Eigen::Vector2d(g.caster_offset, g.wheel_radius),
+      .optimum = o,
+      .optimum_label = "optimum: r = " + fmt("%.1f", o.wheel_radius * 1000) +
+                       " mm, b = " + fmt("%.1f", o.caster_offset * 1000) +
+                       " mm, worst κ over ψ = " + plot::format_kappa(o.worst_condition) +
+                       " (paper)",
+      .current_label = "current: r = " + fmt("%.1f", g.wheel_radius * 1000) +
+                       " mm, b = " + fmt("%.1f", g.caster_offset * 1000) + " mm",
+      .disc_threshold = !s.params.mass.wheel_spin_inertia && !s.params.mass.wheel_yaw_inertia,
+      .contour_threes = true,
+      .smooth = true,
+      .colour_label = "κ  (log scale of κ − 1)"};
+  widgets::design_map_plot(list, theme, area, in, widgets::LegendAt::bottom);
+}
+
+void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, const Snapshot& s) {
+  const DesignAnalyses& d = *s.design;
+  const Geometry& g = s.params.geometry;
+  const plot::Box area = titles(list, theme, frame,
+                                "Condition number κ of the inertia ellipse (" +
+                                    metric_name(s.metric) + ") versus common heading ψ",
+                                "modules in polar symmetry, h = " + fmt("%.0f", g.radius * 1000) +
+                                    " mm, r = " + fmt("%.0f", g.wheel_radius * 1000) +
+                                    " mm, b = " + fmt("%.1f", g.caster_offset * 1000) +
+                                    " mm; radial axis κ, offset: inner circle κ = 1");
+  const widgets::PolarPlotInput in{d.polar_reference,
+                                   d.polar_current,
+                                   {plot::Quantity::inertia, s.metric},
+                                   std::nullopt,
+                                   "current robot (N = " + std::to_string(g.count) + ")",
+                                   true};
+  // legend beside a wide figure, below a squarish one
+  widgets::polar_plot(
+      list, theme, area, in,
+      area.width() > 1.2f * area.height() ? widgets::LegendAt::right : widgets::LegendAt::bottom);
+}
+
+}  // namespace
+
+const char* to_string(FigureKind kind) {
+  switch (kind) {
+    case FigureKind::fig4:
+      return "fig4";
+    case FigureKind::fig5:
+      return "fig5";
+    case FigureKind::fig6:
+      return "fig6";
+  }
+  return "?";
+}
+
+std::optional<FigureKind> parse_figure_kind(std::string_view name) {
+  for (const FigureKind k : {FigureKind::fig4, FigureKind::fig5, FigureKind::fig6}) {
+    if (name == to_string(k)) return k;
+  }
+  return std::nullopt;
+}
+
+float figure_font_size(int width, int height) {
+  return std::clamp(std::round(std::min(width / 1.33f, static_cast<float>(height)) / 40.0f), 13.0f,
+                    64.0f);
+}
+
+void draw_figure(FigureKind kind, const Snapshot& s, int width, int height) {
+  if (!s.design) throw std::invalid_argument("draw_figure: the snapshot has no design analyses");
+  if (width < 1 || height < 1) {
+    throw std::invalid_argument("draw_figure: bad frame size " + std::to_string(width) + "x" +
+                                std::to_string(height));
+  }
+  const float w = static_cast<float>(width);
+  const float h = static_cast<float>(height);
+  ImGui::SetNextWindowPos({0, 0}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({w, h}, ImGuiCond_Always);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(255, 255, 255, 255));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {0, 0});
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
+  if (ImGui::Begin(kFigureWindow, nullptr, flags)) {
+    const draw::Theme theme = draw::paper_theme(ImGui::GetFontSize());
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const plot::Box frame{{0, 0}, {w, h}};
+    switch (kind) {
+      case FigureKind::fig4:
+        fig4(list, theme, frame, s);
+        break;
+      case FigureKind::fig5:
+        fig5(list, theme, frame, s);
+        break;
+      case FigureKind::fig6:
+        fig6(list, theme, frame, s);
+        break;
+    }
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(3);
+  ImGui::PopStyleColor();
+}
+
+}  // namespace omnicaster

@@ -1,0 +1,29 @@
+// Publication figures (issue 4): the panels' widgets alone in one full-frame window, on white,
+// with a title, axis labels and a legend — Fig 4 (ellipses), Fig 5 (design map), Fig 6 (polar).
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "ui/snapshot.hpp"
+
+namespace omnicaster {
+
+enum class FigureKind { fig4, fig5, fig6 };
+const char* to_string(FigureKind kind);                              // "fig4", "fig5", "fig6"
+std::optional<FigureKind> parse_figure_kind(std::string_view name);  // the inverse
+
+inline constexpr const char* kFigureWindow = "Figure";
+
+// The font size [px] a figure of this size reads best with: make the ImguiFrame with it (the
+// figure scales its lines and margins with ImGui's current font size, so any size works).
+float figure_font_size(int width, int height);
+
+// Draws the figure over the whole width×height frame, inside an ImGui frame (between
+// ImguiFrame::begin_frame and end_frame), in a window named kFigureWindow. Fig 4 uses
+// `analysis`; Fig 5 `design->design_grid` and `design->optimum`; Fig 6 `design->polar_reference`
+// and `polar_current`; all use `metric` and `params` for labels.
+// @throws std::invalid_argument for a null `snapshot.design` or a non-positive size.
+void draw_figure(FigureKind kind, const Snapshot& snapshot, int width, int height);
+
+}  // namespace omnicaster

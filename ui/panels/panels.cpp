@@ -1,0 +1,572 @@
+// draw_panels: the visible panels of a snapshot, one ImGui window each, at panel_layout's places.
+#include "ui/panels/panels.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ui/panels/draw.hpp"
+#include "ui/panels/widgets.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+using draw::Align;
+
+// printf of one number, with "−" (U+2212, as wide as a digit) for "-" and no "-0"
+std::string fmt(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  const std::string s = buffer;
+  if (s.empty() || s[0] != '-') return s;
+  if (s.find_first_not_of("-0.") == std::string::npos) return s.substr(1);
+  return "−" + s.substr(1);
+}
+
+plot::Box box_of(ImVec2 min, ImVec2 size) {
+  return {min, {min.x + size.x, min.y + size.y}};
+}
+
+// Right-aligned text in the current table cell (or item width).
+void text_right(const std::string& s, bool dim = false) {
+  const float w = ImGui::CalcTextSize(s.c_str()).x;
+  const float avail = ImGui::GetContentRegionAvail().x;
+  if (avail > w) ImGui::SetCursorPosX(ImGui::GetCursorPosX() + avail - w);
+  if (dim) {
+    ImGui::TextDisabled("%s", s.c_str());
+  } else {
+    ImGui::TextUnformatted(s.c_str());
+  }
+}
+
+// Begins a panel's window at its layout place. Returns false when collapsed (End is still due).
+bool begin_panel(const char* name, const PanelRect& rect, const PanelState& state, bool* open,
+                 ImGuiWindowFlags flags = 0) {
+  const ImGuiCond cond = state.fixed_layout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos({rect.x, rect.y}, cond);
+  ImGui::SetNextWindowSize({std::max(rect.w, 1.0f), std::max(rect.h, 1.0f)}, cond);
+  flags |= ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
+  if (state.fixed_layout) {
+    flags |= ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+  }
+  return ImGui::Begin(name, state.fixed_layout ? nullptr : open, flags);
+}
+
+// The shared condition-number selector: three inertia metrics (a command: the snapshot's metric
+// is shared by the panels) or the maneuverability ellipse (the panel's own choice).
+constexpr const char* kConditionItems[] = {"inertia κ, paper Λv", "inertia κ, locked Λv",
+                                           "inertia κ, free Λv", "maneuverability κ"};
+void condition_combo(const char* id, plot::Quantity& quantity, InertiaMetric metric,
+                     PanelCommands& commands) {
+  // items 0..2 in InertiaMetric order (paper, locked, free)
+  const int current = quantity == plot::Quantity::maneuverability ? 3 : static_cast<int>(metric);
+  int chosen = current;
+  ImGui::SetNextItemWidth(std::min(14.0f * ImGui::GetFontSize(), ImGui::GetContentRegionAvail().x));
+  if (ImGui::Combo(id, &chosen, kConditionItems, 4) && chosen != current) {
+    if (chosen == 3) {
+      quantity = plot::Quantity::maneuverability;
+    } else {
+      quantity = plot::Quantity::inertia;
+      const auto m = static_cast<InertiaMetric>(chosen);
+      if (m != metric) commands.metric = m;
+    }
+  }
+}
+
+ImU32 module_colour(const draw::Theme& theme, int module) {
+  return theme.series[static_cast<std::size_t>(module) % theme.series.size()];
+}
+
+// --- Wheels ------------------------------------------------------------------------------------
+
+void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
+  const float em = ImGui::GetFontSize();
+  const bool torque_mode = s.mode == ControllerMode::operational_space;
+  constexpr int kColumns = 9;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit |
+                                ImGuiTableFlags_ScrollY;
+  if (!ImGui::BeginTable("wheels", kColumns, flags, ImGui::GetContentRegionAvail())) return;
+  // rates: the command (dim) above the measurement
+  const char* headers[kColumns] = {"module",
+                                   "β [°]",
+                                   "φ [°]",
+                                   "φ̇ [rad/s]\ncmd, meas",
+                                   "ρ̇ [rad/s]\ncmd, meas",
+                                   "τ steer\n[N m]",
+                                   "τ drive\n[N m]",
+                                   "normal\n[N]",
+                                   "slip\n[mm/s]"};
+  const float widths[kColumns] = {3.3f, 2.9f, 3.3f, 4.6f, 4.6f, 3.2f, 3.2f, 3.3f, 3.1f};
+  ImGui::TableSetupScrollFreeze(0, 1);
+  for (int c = 0; c < kColumns; ++c) {
+    ImGui::TableSetupColumn(headers[c], ImGuiTableColumnFlags_WidthFixed, widths[c] * em);
+  }
+  ImGui::TableHeadersRow();
+  // rows share the height left under the header, between two text lines and a comfortable dial
+  const float line = ImGui::GetTextLineHeight();
+  const float rows_h = ImGui::GetContentRegionAvail().y;
+  const float row_h =
+      std::clamp(rows_h / static_cast<float>(std::max<std::size_t>(s.wheels.size(), 1)),
+                 2.0f * line + 2.0f, 2.6f * em);
+  for (std::size_t i = 0; i < s.wheels.size(); ++i) {
+    const WheelSnapshot& w = s.wheels[i];
+    const ImU32 colour = module_colour(theme, static_cast<int>(i));
+    ImGui::TableNextRow(0, row_h);
+    const float y0 = ImGui::GetCursorPosY();
+    // one value, vertically centred
+    const auto cell = [&](const std::string& value, bool dim = false) {
+      ImGui::TableNextColumn();
+      ImGui::SetCursorPosY(y0 + 0.5f * (row_h - line) - 2.0f);
+      text_right(value, dim);
+    };
+    // command above measurement
+    const auto pair = [&](double command, double measured) {
+      ImGui::TableNextColumn();
+      ImGui::SetCursorPosY(y0 + 0.5f * row_h - line - 2.0f);
+      text_right(torque_mode ? "—" : fmt("%.2f", command), true);
+      ImGui::SetCursorPosY(y0 + 0.5f * row_h - 2.0f);
+      text_right(fmt("%.2f", measured));
+    };
+    // the module's number and dial
+    ImGui::TableNextColumn();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float d = row_h - 6.0f;
+    draw::text(ImGui::GetWindowDrawList(), theme, {p.x, p.y + 0.5f * row_h - 2.0f},
+               std::to_string(i + 1), colour, Align::start, Align::centre);
+    const ImVec2 dial{p.x + 1.1f * em + 0.5f * d, p.y + 0.5f * row_h - 2.0f};
+    widgets::wheel_dial(ImGui::GetWindowDrawList(), theme, dial, 0.5f * d, w, s.params.limits,
+                        colour);
+    ImGui::Dummy({1.1f * em + d, d});
+    cell(fmt("%.1f", w.beta * kDeg));
+    cell(fmt("%.1f", std::remainder(w.steer, 2 * kPi) * kDeg));
+    pair(w.steer_rate_cmd, w.steer_rate);
+    pair(w.drive_rate_cmd, w.drive_rate);
+    cell(fmt("%.2f", w.steer_torque));
+    cell(fmt("%.2f", w.drive_torque));
+    cell(w.in_contact ? fmt("%.0f", w.normal_force) : "air", !w.in_contact);
+    cell(fmt("%.1f", w.slip * 1000.0));
+  }
+  ImGui::EndTable();
+}
+
+// --- Ellipses ----------------------------------------------------------------------------------
+
+void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& commands) {
+  const float em = ImGui::GetFontSize();
+  ImGui::TextUnformatted("inertia metric:");
+  for (const InertiaMetric m : {InertiaMetric::paper, InertiaMetric::locked, InertiaMetric::free}) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(to_string(m), s.metric == m) && s.metric != m) commands.metric = m;
+  }
+  const Ellipse& inertia = s.analysis.inertia(s.metric);
+  const Ellipse& maneuver = s.analysis.maneuverability;
+
+  // two plots side by side, each in its own units, a table of numbers below
+  const float table_h = 4.0f * ImGui::GetTextLineHeightWithSpacing() + 0.5f * em;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float gap = 0.5f * em;
+  const float plot_w = 0.5f * (avail.x - gap);
+  const float plot_h = std::max(avail.y - table_h, 3.0f * em);
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  // semi-axes in 1/kg = (m/s²)/N, drawn in mm/s² per N; maneuverability in mm/s per rad/s
+  const widgets::EllipsePlotInput in_inertia{
+      {{&inertia, 1000.0, theme.series[0], false, ""}}, "inertia", "mm/s²/N", 1.0, "", ""};
+  widgets::ellipse_plot(list, theme, box_of(origin, {plot_w, plot_h}), in_inertia,
+                        widgets::LegendAt::none);
+  const widgets::EllipsePlotInput in_maneuver{
+      {{&maneuver, 1000.0, theme.series[2], false, ""}}, "maneuv.", "mm/s", 1.0, "", ""};
+  widgets::ellipse_plot(list, theme, box_of({origin.x + plot_w + gap, origin.y}, {plot_w, plot_h}),
+                        in_maneuver, widgets::LegendAt::none);
+  ImGui::Dummy({avail.x, plot_h});
+
+  if (ImGui::BeginTable("ellipse numbers", 3,
+                        ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH)) {
+    ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 0.75f);
+    ImGui::TableSetupColumn((std::string("inertia, ") + to_string(s.metric)).c_str(),
+                            ImGuiTableColumnFlags_WidthStretch, 1.1f);
+    ImGui::TableSetupColumn("maneuverability", ImGuiTableColumnFlags_WidthStretch, 1.1f);
+    ImGui::TableHeadersRow();
+    const auto row = [&](const char* name, const std::string& a, const std::string& b,
+                         bool dim = false) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name);
+      for (const std::string* v : {&a, &b}) {
+        ImGui::TableNextColumn();
+        if (dim) {
+          ImGui::TextDisabled("%s", v->c_str());
+        } else {
+          ImGui::TextUnformatted(v->c_str());
+        }
+      }
+    };
+    const auto axes = [](const Ellipse& e, const char* format) {
+      return fmt(format, 1000.0 * e.semi_axes[0]) + ", " + fmt(format, 1000.0 * e.semi_axes[1]);
+    };
+    row("κ", plot::format_kappa(inertia.condition), plot::format_kappa(maneuver.condition));
+    row("semi-axes", axes(inertia, "%.3f"), axes(maneuver, "%.1f"));
+    row("", "mm/s² per N", "mm/s per rad/s", true);
+    ImGui::EndTable();
+  }
+}
+
+// --- Polar -------------------------------------------------------------------------------------
+
+void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
+                 PanelCommands& commands) {
+  condition_combo("##polar κ", state.polar_quantity, s.metric, commands);
+  ImGui::SameLine();
+  ImGui::Checkbox("N = 3, 4, 5", &state.polar_reference);
+  const plot::ConditionChoice choice{state.polar_quantity, s.metric};
+  const DesignAnalyses& d = *s.design;
+  const std::string current = "now (N = " + std::to_string(s.params.geometry.count) + ")";
+  const widgets::PolarPlotInput in{state.polar_reference
+                                       ? std::span<const PolarSample>(d.polar_reference)
+                                       : std::span<const PolarSample>(),
+                                   d.polar_current, choice, s.common_heading, current};
+
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const ImVec2 size{avail.x, std::max(avail.y - line, 4.0f * line)};
+  widgets::polar_plot(ImGui::GetWindowDrawList(), theme, box_of(origin, size), in,
+                      widgets::LegendAt::bottom);
+  ImGui::Dummy(size);
+
+  // the current robot's range over ψ, and κ now
+  double lo = INFINITY;
+  double hi = -INFINITY;
+  for (const PolarSample& p : d.polar_current) {
+    const double k = choice.of(p.cond);
+    if (std::isfinite(k)) lo = std::min(lo, k), hi = std::max(hi, k);
+  }
+  const double now = state.polar_quantity == plot::Quantity::maneuverability
+                         ? s.analysis.maneuverability.condition
+                         : s.analysis.inertia(s.metric).condition;
+  if (lo <= hi) {
+    ImGui::Text("over ψ %s … %s; now %s", plot::format_kappa(lo).c_str(),
+                plot::format_kappa(hi).c_str(), plot::format_kappa(now).c_str());
+  } else {
+    ImGui::Text("no sweep of the current robot; κ now %s", plot::format_kappa(now).c_str());
+  }
+}
+
+// --- Design map ----------------------------------------------------------------------------------
+
+void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
+                  PanelCommands& commands) {
+  condition_combo("##design κ", state.design_quantity, s.metric, commands);
+  const DesignAnalyses& d = *s.design;
+  const plot::ConditionChoice choice{state.design_quantity, s.metric};
+  const plot::DesignMap map =
+      plot::design_map(d.design_grid, d.wheel_radius_range, d.caster_offset_range, choice);
+  if (map.empty()) {
+    ImGui::TextDisabled("no design grid (%zu samples for %d × %d)", d.design_grid.size(),
+                        d.wheel_radius_range.n, d.caster_offset_range.n);
+    return;
+  }
+  const Geometry& g = s.params.geometry;
+  const DesignCandidate& o = d.optimum;
+  const widgets::DesignMapInput in{
+      .map = &map,
+      .current = Eigen::Vector2d(g.caster_offset, g.wheel_radius),
+      .optimum = o,
+      .optimum_label = "optimum",
+      .current_label = "current",
+      .disc_threshold = !s.params.mass.wheel_spin_inertia && !s.params.mass.wheel_yaw_inertia,
+      .contour_threes = false,
+      .smooth = true,
+      .colour_label = "κ",
+      .compact = true};
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const ImVec2 size{avail.x, std::max(avail.y - line, 4.0f * line)};
+  widgets::design_map_plot(ImGui::GetWindowDrawList(), theme, box_of(origin, size), in,
+                           widgets::LegendAt::bottom);
+  ImGui::Dummy(size);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "κ at the current heading over wheel radius r and caster offset b;\n"
+        "the optimum minimises the worst κ over all headings (paper Λv)");
+  }
+  ImGui::Text("optimum r %s, b %s mm, κ ≤ %s", fmt("%.1f", o.wheel_radius * 1000.0).c_str(),
+              fmt("%.1f", o.caster_offset * 1000.0).c_str(),
+              plot::format_kappa(o.worst_condition).c_str());
+}
+
+// --- Controller --------------------------------------------------------------------------------
+
+void controller_panel(const Snapshot& s) {
+  const ControllerGains& g = s.params.controller;
+  const Limits& l = s.params.limits;
+  const bool osc = s.mode == ControllerMode::operational_space;
+  ImGui::Text("mode: %s", osc ? "operational space (torque)" : "kinematic (resolved rate)");
+  // the gains, the ones in use bright
+  const auto gain = [](bool used, const std::string& text) {
+    if (used) {
+      ImGui::TextUnformatted(text.c_str());
+    } else {
+      ImGui::TextDisabled("%s", text.c_str());
+    }
+  };
+  gain(osc, "kp " + fmt("%.1f", g.kp) + " 1/s²");
+  ImGui::SameLine();
+  gain(osc, "  kv " + fmt("%.1f", g.kv) + " 1/s");
+  ImGui::SameLine();
+  gain(!osc, "  pose " + fmt("%.1f", g.pose_gain) + " 1/s");
+  ImGui::TextDisabled("twist ≤ %.2f m/s, %.2f rad/s", l.linear_speed, l.angular_speed);
+  ImGui::TextDisabled("accel ≤ %.2f m/s², %.2f rad/s²", l.linear_acceleration,
+                      l.angular_acceleration);
+  ImGui::TextDisabled("φ̇ ≤ %.1f, ρ̇ ≤ %.1f rad/s; τ ≤ %.0f, %.0f N m", l.steer_rate, l.drive_rate,
+                      l.steer_torque, l.drive_torque);
+
+  // reference versus measured twist, in {B}
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg;
+  if (ImGui::BeginTable("twist", 4, flags)) {
+    ImGui::TableSetupColumn("{B}", ImGuiTableColumnFlags_WidthStretch, 1.2f);
+    for (const char* h : {"reference", "measured", "error"}) {
+      ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthStretch, 1.0f);
+    }
+    ImGui::TableHeadersRow();
+    const char* names[3] = {"vx [m/s]", "vy [m/s]", "ω [rad/s]"};
+    for (int k = 0; k < 3; ++k) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(names[k]);
+      for (const double v : {s.reference_twist[k], s.twist[k], s.twist[k] - s.reference_twist[k]}) {
+        ImGui::TableNextColumn();
+        text_right(fmt("%.3f", v));
+      }
+    }
+    ImGui::EndTable();
+  }
+  const double pos_err =
+      std::hypot(s.pose[0] - s.reference_pose[0], s.pose[1] - s.reference_pose[1]);
+  const double yaw_err = std::remainder(s.pose[2] - s.reference_pose[2], 2 * kPi);
+  const double drift = std::hypot(s.odometry_pose[0] - s.pose[0], s.odometry_pose[1] - s.pose[1]);
+  ImGui::Text("pose error %s mm, %s°", fmt("%.1f", pos_err * 1000.0).c_str(),
+              fmt("%.2f", yaw_err * kDeg).c_str());
+  ImGui::Text("odometry drift %s mm, residual %s rad/s", fmt("%.1f", drift * 1000.0).c_str(),
+              fmt("%.4f", s.odometry_residual).c_str());
+}
+
+// --- Time series -------------------------------------------------------------------------------
+
+constexpr const char* kSeriesPages[] = {"twist", "joint rates", "torques"};
+
+void timeseries_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state) {
+  const TimeSeries& ts = s.series;
+  const float em = ImGui::GetFontSize();
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0) ImGui::SameLine();
+    if (ImGui::RadioButton(kSeriesPages[k], state.series_page == k)) state.series_page = k;
+  }
+  if (ts.t.size() < 2) {
+    ImGui::TextDisabled("no samples yet");
+    return;
+  }
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+
+  // two plots per page
+  struct Plot {
+    std::string title;
+    std::vector<widgets::TimeLine> lines;
+  };
+  std::array<Plot, 2> plots;
+  std::vector<draw::LegendEntry> entries;
+  const auto per_module = [&](Plot& p, const std::vector<std::vector<double>>& series) {
+    for (std::size_t m = 0; m < series.size(); ++m) {
+      p.lines.push_back({series[m], module_colour(theme, static_cast<int>(m)), false});
+    }
+  };
+  const auto module_legend = [&](std::size_t n) {
+    for (std::size_t m = 0; m < n; ++m) {
+      entries.push_back(
+          {"module " + std::to_string(m + 1), module_colour(theme, static_cast<int>(m))});
+    }
+  };
+  switch (std::clamp(state.series_page, 0, 2)) {
+    case 0:
+      plots[0].title = "vx, vy [m/s]";
+      plots[1].title = "ω [rad/s]";
+      for (std::size_t k = 0; k < 2; ++k) {
+        plots[0].lines.push_back({ts.reference[k], theme.series[k], true});
+        plots[0].lines.push_back({ts.twist[k], theme.series[k], false});
+      }
+      plots[1].lines.push_back({ts.reference[2], theme.series[2], true});
+      plots[1].lines.push_back({ts.twist[2], theme.series[2], false});
+      entries = {{"measured", theme.text_dim, false},
+                 {"reference", theme.text_dim, true},
+                 {"vx", theme.series[0]},
+                 {"vy", theme.series[1]},
+                 {"ω", theme.series[2]}};
+      break;
+    case 1:
+      plots[0].title = "steer φ̇ [rad/s]";
+      plots[1].title = "drive ρ̇ [rad/s]";
+      per_module(plots[0], ts.steer_rate);
+      per_module(plots[1], ts.drive_rate);
+      module_legend(ts.steer_rate.size());
+      break;
+    default:
+      plots[0].title = "steer τ [N m]";
+      plots[1].title = "drive τ [N m]";
+      per_module(plots[0], ts.steer_torque);
+      per_module(plots[1], ts.drive_torque);
+      module_legend(ts.steer_torque.size());
+      break;
+  }
+  const plot::Box legend_box = draw::legend(list, theme, origin, entries, true, false, avail.x);
+  const float top = legend_box.max.y;
+  const float bottom = origin.y + avail.y;
+  // side by side when wide, stacked when tall
+  const bool wide = avail.x > 1.2f * (bottom - top);
+  for (int k = 0; k < 2; ++k) {
+    const plot::Box box =
+        wide ? plot::Box{{origin.x + k * 0.5f * avail.x, top},
+                         {origin.x + (k + 1) * 0.5f * avail.x - 0.4f * em, bottom}}
+             : plot::Box{{origin.x, top + k * 0.5f * (bottom - top)},
+                         {origin.x + avail.x, top + (k + 1) * 0.5f * (bottom - top)}};
+    widgets::time_plot(list, theme, box, ts.t, plots[static_cast<std::size_t>(k)].lines,
+                       plots[static_cast<std::size_t>(k)].title, wide || k == 1);
+  }
+  ImGui::Dummy(avail);
+}
+
+// --- Status line and caption ---------------------------------------------------------------------
+
+void status_panel(const Snapshot& s, PanelCommands& commands) {
+  ImGui::AlignTextToFramePadding();
+  ImGui::Text("t %.2f s", s.time);
+  ImGui::SameLine(0, 2.0f * ImGui::GetFontSize());
+  ImGui::Text("%.2f× real time", s.real_time_factor);
+  ImGui::SameLine(0, 2.0f * ImGui::GetFontSize());
+  ImGui::Text("%.1f frames/s", s.frame_rate);
+  if (!s.status_note.empty()) {
+    ImGui::SameLine(0, 2.0f * ImGui::GetFontSize());
+    ImGui::TextDisabled("%s", s.status_note.c_str());
+  }
+  // camera and contact forces at the right end
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float box = ImGui::GetFrameHeight();
+  const auto radio_w = [&](const char* label) {
+    return box + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+  };
+  const float width = ImGui::CalcTextSize("camera").x + radio_w("follow") + radio_w("fixed") +
+                      radio_w("top") + radio_w("contact forces") + 4.0f * style.ItemSpacing.x +
+                      1.5f * ImGui::GetFontSize();
+  ImGui::SameLine(std::max(ImGui::GetWindowContentRegionMax().x - width, ImGui::GetCursorPosX()));
+  ImGui::TextUnformatted("camera");
+  for (const auto& [mode, label] :
+       {std::pair{CameraMode::follow, "follow"}, std::pair{CameraMode::fixed, "fixed"},
+        std::pair{CameraMode::top, "top"}}) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(label, s.camera.mode == mode) && s.camera.mode != mode) {
+      commands.camera_mode = mode;
+    }
+  }
+  ImGui::SameLine(0, 1.5f * ImGui::GetFontSize());
+  bool forces = s.show_contact_forces;
+  if (ImGui::Checkbox("contact forces", &forces)) commands.show_contact_forces = forces;
+}
+
+void caption_window(const Snapshot& s, const PanelRect& rect) {
+  constexpr float kScale = 1.5f;
+  const float em = ImGui::GetFontSize();
+  const float wrap = std::max(rect.w - 3.0f * em, 8.0f * em);
+  const ImVec2 text = ImGui::CalcTextSize(s.caption.c_str(), nullptr, false, wrap / kScale);
+  const ImVec2 pad = ImGui::GetStyle().WindowPadding;
+  const ImVec2 size{text.x * kScale + 2.0f * pad.x + 2.0f, text.y * kScale + 2.0f * pad.y};
+  ImGui::SetNextWindowPos({rect.x + 0.5f * (rect.w - size.x), rect.y + 0.6f * em},
+                          ImGuiCond_Always);
+  ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav |
+                                 ImGuiWindowFlags_NoFocusOnAppearing;
+  if (ImGui::Begin(kCaptionWindow, nullptr, flags)) {
+    ImGui::SetWindowFontScale(kScale);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(s.caption.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::SetWindowFontScale(1.0f);
+  }
+  ImGui::End();
+}
+
+}  // namespace
+
+PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int height) {
+  if (!s.design) throw std::invalid_argument("draw_panels: the snapshot has no design analyses");
+  if (width < 1 || height < 1) {
+    throw std::invalid_argument("draw_panels: bad frame size " + std::to_string(width) + "x" +
+                                std::to_string(height));
+  }
+  PanelCommands commands;
+  const draw::Theme theme = draw::panel_theme();
+  const PanelVisibility& v = s.panels;
+  const PanelLayout layout =
+      panel_layout(v, static_cast<int>(s.wheels.size()), width, height, ImGui::GetFontSize());
+  PanelVisibility after = v;
+
+  // one window per visible panel; a close button (movable layout only) hides it
+  const auto panel = [&](bool shown, bool PanelVisibility::*flag, const char* name,
+                         const PanelRect& rect, ImGuiWindowFlags flags, auto&& body) {
+    if (!shown) return;
+    bool open = true;
+    if (begin_panel(name, rect, state, &open, flags)) body();
+    ImGui::End();
+    if (!open) after.*flag = false;
+  };
+  const ImGuiWindowFlags plot_flags =
+      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+  panel(v.controller, &PanelVisibility::controller, kControllerWindow, layout.controller, 0, [&] {
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, {ImGui::GetStyle().ItemSpacing.x, 2.0f});
+    controller_panel(s);
+    ImGui::PopStyleVar();
+  });
+  panel(v.wheels, &PanelVisibility::wheels, kWheelsWindow, layout.wheels, 0,
+        [&] { wheels_panel(s, theme); });
+  panel(v.timeseries, &PanelVisibility::timeseries, kTimeSeriesWindow, layout.timeseries,
+        plot_flags, [&] { timeseries_panel(s, theme, state); });
+  panel(v.ellipses, &PanelVisibility::ellipses, kEllipsesWindow, layout.ellipses, plot_flags,
+        [&] { ellipses_panel(s, theme, commands); });
+  panel(v.polar, &PanelVisibility::polar, kPolarWindow, layout.polar, plot_flags,
+        [&] { polar_panel(s, theme, state, commands); });
+  panel(v.design, &PanelVisibility::design, kDesignWindow, layout.design, plot_flags,
+        [&] { design_panel(s, theme, state, commands); });
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding,
+                      {ImGui::GetStyle().WindowPadding.x,
+                       std::max(0.5f * (layout.status.h - ImGui::GetFrameHeight()), 0.0f)});
+  panel(v.status, &PanelVisibility::status, kStatusWindow, layout.status,
+        ImGuiWindowFlags_NoTitleBar | plot_flags, [&] { status_panel(s, commands); });
+  ImGui::PopStyleVar();
+  if (!s.caption.empty()) caption_window(s, layout.caption);
+
+  const auto same = [](const PanelVisibility& a, const PanelVisibility& b) {
+    return a.wheels == b.wheels && a.ellipses == b.ellipses && a.polar == b.polar &&
+           a.design == b.design && a.controller == b.controller && a.timeseries == b.timeseries &&
+           a.status == b.status;
+  };
+  if (!same(after, v)) commands.panels = after;
+  return commands;
+}
+
+}  // namespace omnicaster

@@ -1,0 +1,74 @@
+// The ImGui panels over the 3D view (DESIGN §8, §9): one window per panel, each drawing the
+// snapshot it is given and returning what the user asked for as commands; the caller owns every
+// piece of state (PanelState), so the same inputs draw the same frame.
+#pragma once
+
+#include <optional>
+
+#include "ui/panels/plot_geometry.hpp"
+#include "ui/snapshot.hpp"
+
+namespace omnicaster {
+
+// The window names (fixed: tests and scripts look them up).
+inline constexpr const char* kWheelsWindow = "Wheels";
+inline constexpr const char* kEllipsesWindow = "Ellipses";
+inline constexpr const char* kPolarWindow = "Polar";
+inline constexpr const char* kDesignWindow = "Design map";
+inline constexpr const char* kControllerWindow = "Controller";
+inline constexpr const char* kTimeSeriesWindow = "Time series";
+inline constexpr const char* kStatusWindow = "Status";
+inline constexpr const char* kCaptionWindow = "Caption";  // shown while the caption is non-empty
+
+// Screen rectangles [px] of the panels for a frame size and visibility; width or height 0 for a
+// hidden panel. `scene` is what the panels leave of the frame for the 3D view.
+struct PanelRect {
+  float x = 0;
+  float y = 0;
+  float w = 0;
+  float h = 0;
+};
+struct PanelLayout {
+  PanelRect wheels;
+  PanelRect ellipses;
+  PanelRect polar;
+  PanelRect design;
+  PanelRect controller;
+  PanelRect timeseries;
+  PanelRect status;
+  PanelRect caption;  // where the caption is centred (its top strip of the scene)
+  PanelRect scene;
+};
+// Right column: Ellipses over Polar. Bottom strip above the status line: Wheels, then the Design
+// map. Top strip: Controller, then Time series. The scene is what is left in the middle; the
+// caption is centred along its top. `em` is the font size [px].
+PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int width, int height,
+                         float em);
+
+// What the user may change from the panels, kept by the caller between frames.
+struct PanelState {
+  // true: every window is placed by panel_layout each frame (headless, deterministic);
+  // false: placed there on first use, then the user may move and resize them
+  bool fixed_layout = true;
+  plot::Quantity polar_quantity = plot::Quantity::inertia;   // Polar: inertia κ or maneuverability
+  plot::Quantity design_quantity = plot::Quantity::inertia;  // Design map: the same choice
+  bool polar_reference = true;                               // Polar: draw N = 3, 4, 5
+  int series_page = 0;  // Time series: 0 twist, 1 joint rates, 2 torques
+};
+
+// What the user asked for this frame; empty fields: nothing. The caller applies them to the next
+// snapshot (the panels never change the snapshot or the run).
+struct PanelCommands {
+  std::optional<InertiaMetric> metric;      // Ellipses/Polar/Design metric selector
+  std::optional<CameraMode> camera_mode;    // Status line camera buttons
+  std::optional<bool> show_contact_forces;  // Status line checkbox
+  std::optional<PanelVisibility> panels;    // a window's close button
+  bool any() const { return metric || camera_mode || show_contact_forces || panels; }
+};
+
+// Draws every visible panel of `snapshot.panels` for a width×height frame, inside an ImGui frame
+// (between ImguiFrame::begin_frame and end_frame). Needs `snapshot.design` non-null.
+// @throws std::invalid_argument for a null `snapshot.design` or a non-positive size.
+PanelCommands draw_panels(const Snapshot& snapshot, PanelState& state, int width, int height);
+
+}  // namespace omnicaster

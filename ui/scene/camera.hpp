@@ -1,0 +1,57 @@
+// The 3D view's camera as pure math (no GL): view and projection matrices for a CameraView and the
+// base pose, and the projection of world points to pixels. World frame: z up, metres.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/types.hpp"
+#include "ui/snapshot.hpp"
+
+namespace omnicaster {
+
+// Everything a frame needs from the camera. Matrices follow OpenGL: eye space looks down −z,
+// clip → normalised device coordinates (NDC) by the perspective divide, NDC x, y, z in [−1, 1].
+struct CameraMatrices {
+  Eigen::Matrix4d view;        // world → eye
+  Eigen::Matrix4d projection;  // eye → clip
+  Eigen::Matrix4d view_proj;   // projection · view: world → clip
+  Eigen::Vector3d eye;         // p_WE, the eye in world [m]
+  Eigen::Vector3d target;      // p_WT, the point the view is centred on, in world [m]
+  double near_plane;           // [m]
+  double far_plane;            // [m]
+  bool orthographic;           // top mode
+};
+
+// The pitch the orbit modes actually use: clamped to [0, π/2 − 0.002] so the view never looks
+// from below the floor or degenerates straight down (the top mode is for that).
+double clamped_pitch(double pitch);
+
+// The camera for one frame of width×height pixels (aspect = width / height):
+// - follow: target = the base position on the floor (x, y, 0); the eye orbits it at `distance`,
+//   azimuth θ + `yaw` (so the view turns with the base), elevation `pitch`; perspective.
+// - fixed: as follow about `view.target`, azimuth `yaw` in the world frame.
+// - top: straight down onto the base position, world +x to the right and +y up on screen;
+//   orthographic, framing as a perspective view at `distance` would (half-height d·tan(fov/2)).
+//   yaw and pitch are ignored.
+// @throws std::invalid_argument for a non-positive size, a non-finite pose or camera value, or a
+//   non-positive distance or field of view (fov_y must be in (0, π)).
+CameraMatrices camera_matrices(const CameraView& view, const Pose2& base_pose, int width,
+                               int height);
+
+// Right-handed look-at (gluLookAt): eye space x right, y up, looking down −z.
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& up);
+// gluPerspective: vertical field of view fov_y [rad], aspect = width / height.
+Eigen::Matrix4d perspective(double fov_y, double aspect, double near_plane, double far_plane);
+// glOrtho, symmetric about the view axis.
+Eigen::Matrix4d orthographic(double half_width, double half_height, double near_plane,
+                             double far_plane);
+
+// Where a world point lands in a width×height image, in continuous pixel coordinates with (0, 0)
+// at the top-left corner of the top-left pixel, x right, y down (rows top-down, as
+// OsmesaContext::read_rgb returns them): pixel (i, j) covers [i, i+1) × [j, j+1), its centre is
+// (i + 0.5, j + 0.5). Points behind the eye (clip w ≤ 0) give (NaN, NaN).
+Eigen::Vector2d project_to_pixel(const Eigen::Matrix4d& view_proj, const Eigen::Vector3d& world,
+                                 int width, int height);
+
+}  // namespace omnicaster

@@ -1,0 +1,145 @@
+// What lies on the floor, a few millimetres above z = 0: soft blob shadows, the trails (ground
+// truth under odometry), the inertia and maneuverability ellipses about the base centre
+// (oriented with the base: they live in {B}), the steer arrows.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "core/module_kinematics.hpp"
+#include "ui/scene/scene_geometry.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr int kEllipseSegments = 128;
+constexpr double kEllipseBand = 0.06;          // [m] the shaded band inside each ellipse's rim
+constexpr std::size_t kMaxTrailPoints = 2000;  // longer trails are drawn with a stride
+
+// heights of the layers [m]: each above the one before, all far below the wheel's contact
+constexpr double kShadowZ = 0.0006;
+constexpr double kTrailTruthZ = 0.0012;
+constexpr double kTrailOdometryZ = 0.0016;
+constexpr double kEllipseFillZ = 0.0020;
+constexpr double kEllipseLineZ = 0.0024;
+constexpr double kSteerArrowZ = 0.0030;
+
+// a band between two closed loops of the same length, alpha from inner to outer
+void band(FlatMesh& mesh, const std::vector<Eigen::Vector2d>& inner,
+          const std::vector<Eigen::Vector2d>& outer, double z, palette::Rgb colour,
+          float alpha_inner, float alpha_outer) {
+  for (std::size_t k = 0; k < inner.size(); ++k) {
+    const std::size_t j = (k + 1) % inner.size();
+    const Eigen::Vector3d i0(inner[k].x(), inner[k].y(), z), i1(inner[j].x(), inner[j].y(), z);
+    const Eigen::Vector3d o0(outer[k].x(), outer[k].y(), z), o1(outer[j].x(), outer[j].y(), z);
+    mesh.triangle(i0, o0, o1, colour, alpha_inner, alpha_outer, alpha_outer);
+    mesh.triangle(i0, o1, i1, colour, alpha_inner, alpha_outer, alpha_inner);
+  }
+}
+
+// under the chassis a dark core fading out past its edge; under each wheel a small blob
+void build_shadows(const Snapshot& s, const RobotLayout& layout, FlatMesh& mesh) {
+  const Eigen::Vector2d centre = s.pose.head<2>();
+  const std::vector<Eigen::Vector2d> outline = deck_outline(s.params, layout);
+  std::vector<Eigen::Vector2d> core, edge;
+  core.reserve(outline.size());
+  edge.reserve(outline.size());
+  for (const Eigen::Vector2d& p_B : outline) {
+    const double reach = p_B.norm();
+    core.push_back(base_to_world_point(s.pose, 0.8 * p_B));
+    edge.push_back(base_to_world_point(s.pose, reach > 0 ? p_B * (1.0 + 0.07 / reach) : p_B));
+  }
+  mesh.fan(centre, core, kShadowZ, palette::kShadow, 0.30f, 0.26f);
+  band(mesh, core, edge, kShadowZ, palette::kShadow, 0.26f, 0.0f);
+
+  const double r = s.params.geometry.wheel_radius;
+  for (int i = 0; i < s.params.geometry.count; ++i) {
+    const ModuleGeometry g = module_geometry(s.params, i);
+    const double steer = snapshot_steer(s, i);
+    const double psi = heading(g, steer) + s.pose.z();
+    const Eigen::Vector2d u(std::cos(psi), std::sin(psi)), a(-u.y(), u.x());
+    const Eigen::Vector2d p_C = base_to_world_point(s.pose, contact_point(g, steer));
+    std::array<Eigen::Vector2d, 24> rim;
+    for (std::size_t k = 0; k < rim.size(); ++k) {
+      const double t = kTwoPi * static_cast<double>(k) / rim.size();
+      rim[k] =
+          p_C + std::cos(t) * 0.95 * r * u + std::sin(t) * (0.5 * layout.wheel_width + 0.015) * a;
+    }
+    mesh.fan(p_C, rim, kShadowZ, palette::kShadow, 0.35f, 0.0f);
+  }
+}
+
+// at most kMaxTrailPoints of the trail, evenly strided, the newest point always kept
+std::vector<Eigen::Vector2d> decimated(const std::vector<Eigen::Vector2d>& trail) {
+  if (trail.size() <= kMaxTrailPoints) return trail;
+  const std::size_t stride = (trail.size() + kMaxTrailPoints - 1) / kMaxTrailPoints;
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t k = 0; k < trail.size(); k += stride) out.push_back(trail[k]);
+  if ((trail.size() - 1) % stride != 0) out.push_back(trail.back());
+  return out;
+}
+
+void build_trails(const Snapshot& s, LineMesh& lines) {
+  // the truth wide and the odometry narrow on top, so both show where they coincide; older
+  // parts fainter
+  lines.polyline(decimated(s.trail_truth), kTrailTruthZ, 4.0f, palette::kTrailTruth, 0.35f, 0.9f,
+                 false);
+  lines.polyline(decimated(s.trail_odometry), kTrailOdometryZ, 1.8f, palette::kTrailOdometry, 0.45f,
+                 1.0f, false);
+}
+
+void build_ellipse(const Snapshot& s, const Ellipse& ellipse, palette::Rgb colour, FlatMesh& mesh,
+                   LineMesh& lines) {
+  const DrawnEllipse d = drawn_ellipse(ellipse);
+  if (!d.valid) return;
+  const Eigen::Vector2d major = d.semi_axes[0] * d.directions.col(0);
+  const Eigen::Vector2d minor = d.semi_axes[1] * d.directions.col(1);
+  // the rim, and a soft band inside it (a full fill costs a lot of blending on llvmpipe)
+  std::vector<Eigen::Vector2d> rim(kEllipseSegments), inner(kEllipseSegments);
+  for (int k = 0; k < kEllipseSegments; ++k) {
+    const double t = kTwoPi * k / kEllipseSegments;
+    const Eigen::Vector2d p_B = std::cos(t) * major + std::sin(t) * minor;
+    const double reach = p_B.norm();
+    const auto i = static_cast<std::size_t>(k);
+    rim[i] = base_to_world_point(s.pose, p_B);
+    inner[i] = base_to_world_point(s.pose, p_B * std::max(0.0, 1.0 - kEllipseBand / reach));
+  }
+  band(mesh, inner, rim, kEllipseFillZ, colour, 0.0f, 0.22f);
+  lines.polyline(rim, kEllipseLineZ, 2.4f, colour, 0.95f, 0.95f, true);
+  // the principal axes, thin
+  for (const Eigen::Vector2d& axis : {major, minor}) {
+    const std::array<Eigen::Vector2d, 2> line = {base_to_world_point(s.pose, -axis),
+                                                 base_to_world_point(s.pose, axis)};
+    lines.polyline(line, kEllipseLineZ, 1.2f, colour, 0.55f, 0.55f, false);
+  }
+}
+
+// along u_i, from just ahead of the tyre's footprint
+void build_steer_arrows(const Snapshot& s, FlatMesh& mesh) {
+  const double r = s.params.geometry.wheel_radius;
+  for (int i = 0; i < s.params.geometry.count; ++i) {
+    const ModuleGeometry g = module_geometry(s.params, i);
+    const double steer = snapshot_steer(s, i);
+    const double psi = heading(g, steer) + s.pose.z();
+    const Eigen::Vector2d u(std::cos(psi), std::sin(psi));
+    const Eigen::Vector2d p_C = base_to_world_point(s.pose, contact_point(g, steer));
+    const Eigen::Vector2d from = p_C + (r + 0.012) * u;
+    mesh.floor_arrow(from, from + 0.16 * u, kSteerArrowZ, 0.014, 0.05, palette::kSteerArrow, 0.95f);
+  }
+}
+
+}  // namespace
+
+void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeometry& geometry) {
+  build_shadows(snapshot, layout, geometry.floor_overlays);
+  build_trails(snapshot, geometry.floor_lines);
+  build_ellipse(snapshot, snapshot.analysis.inertia(snapshot.metric), palette::kInertia,
+                geometry.floor_overlays, geometry.floor_lines);
+  build_ellipse(snapshot, snapshot.analysis.maneuverability, palette::kManeuverability,
+                geometry.floor_overlays, geometry.floor_lines);
+  build_steer_arrows(snapshot, geometry.robot_floor);
+}
+
+}  // namespace omnicaster

@@ -1,0 +1,92 @@
+// What the 3D view draws, built on the CPU from a snapshot (no GL): on the floor soft shadows and
+// the ellipses' shaded bands (flat, translucent), the trails and the ellipses' rims and axes
+// (lines of a pixel width), and with the robot its steer arrows (flat) and its solids (lit).
+// World frame, z up, metres; the base pose maps {B} to the world.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/ellipses.hpp"
+#include "core/robot_params.hpp"
+#include "ui/scene/mesh_builder.hpp"
+#include "ui/snapshot.hpp"
+
+namespace omnicaster {
+
+// The drawn robot's dimensions [m], derived from r, b, h and the layout of the steer axes.
+// Heights are z in the world (the floor is z = 0).
+struct RobotLayout {
+  double wheel_width;   // tyre width along u⊥
+  double fork_gap;      // tyre side to fork leg
+  double leg_width;     // fork leg thickness along u⊥
+  double bar_width;     // crown and bridge thickness along u (< b, so C_i shows from above)
+  double crown_bottom;  // the fork crown, just above the tyre
+  double crown_top;
+  double deck_bottom;  // the chassis plate
+  double deck_top;
+  double well_radius;  // inner radius of the steer-bearing ring about each S_i
+  double ring_width;
+};
+RobotLayout robot_layout(const RobotParams& params);
+
+// The chassis plate's outline in {B}, counter-clockwise: the convex polygon through the steer
+// axes (padded to ≥ 0.42 h about the centre for N = 2), with a round well cut about each S_i
+// so each wheel shows from above. Star-shaped about the base centre.
+std::vector<Eigen::Vector2d> deck_outline(const RobotParams& params, const RobotLayout& layout);
+
+// How far from the base centre the floor ellipses' major semi-axes are drawn [m] (DESIGN §5
+// ellipses are in 1/kg and m/s per rad/s; the view scales each to this length).
+inline constexpr double kEllipseDrawnMajor = 0.6;
+// The drawn length of a contact-force arrow carrying the static load m g / N [m].
+inline constexpr double kForceArrowNominal = 0.3;
+
+// The nominal wheel load m g / N [N] that draws as kForceArrowNominal.
+double nominal_wheel_load(const RobotParams& params);
+
+// One ellipse as drawn on the floor: {B} semi-axes scaled so the major one is kEllipseDrawnMajor;
+// empty (`valid` false) if the ellipse is degenerate or not finite.
+struct DrawnEllipse {
+  bool valid = false;
+  double scale = 0;            // metres on the floor per unit of the ellipse (1/kg or m/s/(rad/s))
+  Eigen::Vector2d semi_axes;   // drawn [m], major first
+  Eigen::Matrix2d directions;  // in {B}
+};
+DrawnEllipse drawn_ellipse(const Ellipse& ellipse);
+
+// The triangles of one frame, in drawing order. Reused between frames (clear() keeps the storage).
+struct SceneGeometry {
+  FlatMesh floor_overlays;  // soft shadows, then the ellipses' shaded bands
+  LineMesh floor_lines;     // trails (truth under odometry), then the ellipses' rims and axes
+  FlatMesh robot_floor;     // the steer arrows, anti-aliased with the robot
+  LitMesh solids;           // the robot and the contact-force arrows
+
+  void clear() {
+    floor_overlays.clear();
+    floor_lines.clear();
+    robot_floor.clear();
+    solids.clear();
+  }
+  std::size_t triangle_count() const {
+    return floor_overlays.triangle_count() + floor_lines.triangle_count() +
+           robot_floor.triangle_count() + solids.triangle_count();
+  }
+};
+
+// Fills `geometry` for the snapshot. Uses the first min(N, wheels.size()) wheels (missing ones
+// are drawn at φ = 0, ρ = 0); skips non-finite trail points, wheels and ellipses.
+void build_scene_geometry(const Snapshot& snapshot, SceneGeometry& geometry);
+
+// the parts, for build_scene_geometry: the robot's solids; everything flat
+void build_robot(const Snapshot& snapshot, const RobotLayout& layout, LitMesh& solids);
+void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeometry& geometry);
+
+// Module i's steer angle and drive angle as the snapshot has them (0 where missing or not finite).
+double snapshot_steer(const Snapshot& snapshot, int module);
+double snapshot_drive(const Snapshot& snapshot, int module);
+
+// p_W of a point given in {B} (planar), for the snapshot's base pose.
+Eigen::Vector2d base_to_world_point(const Pose2& pose, const Eigen::Vector2d& p_B);
+
+}  // namespace omnicaster

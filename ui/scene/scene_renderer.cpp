@@ -1,0 +1,371 @@
+// One frame of the 3D view: build the triangles on the CPU; clear to the floor's colour and draw
+// the floor's layers in painter's order without depth (sky band, grid, shadows and bands, trails
+// and rims, fog); then the robot — steer arrows, then the lit solids with depth — multisampled
+// (its screen rectangle or the whole frame), resolved and composited into framebuffer 0.
+#include "ui/scene/scene_renderer.hpp"
+
+#include <glad/gl.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "ui/scene/backdrop.hpp"
+#include "ui/scene/camera.hpp"
+#include "ui/scene/gl_objects.hpp"
+#include "ui/scene/palette.hpp"
+#include "ui/scene/scene_geometry.hpp"
+#include "ui/scene/shaders.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+using Antialiasing = SceneRendererOptions::Antialiasing;
+
+void set_matrix(GLint location, const Eigen::Matrix4d& m) {
+  const Eigen::Matrix4f f = m.cast<float>();  // column-major, as GL wants it
+  glUniformMatrix4fv(location, 1, GL_FALSE, f.data());
+}
+
+// a float attribute of an interleaved vertex struct
+void attribute(GLuint index, GLint size, GLsizei stride, std::size_t offset) {
+  glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offset));
+  glEnableVertexAttribArray(index);
+}
+
+void check_complete(const char* what) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error(std::string("scene: the ") + what +
+                             " framebuffer is incomplete (status " + std::to_string(status) + ")");
+  }
+}
+
+// the light comes from above and over the viewer's left shoulder, so what faces the camera is lit
+Eigen::Vector3d light_direction(const CameraMatrices& camera) {
+  Eigen::Vector2d towards_eye = (camera.eye - camera.target).head<2>();
+  if (camera.orthographic || towards_eye.norm() < 1e-6) towards_eye = {-0.45, -0.9};
+  towards_eye.normalize();
+  const double turn = 0.6;  // [rad], to the viewer's left
+  const Eigen::Vector2d h(std::cos(turn) * towards_eye.x() - std::sin(turn) * towards_eye.y(),
+                          std::sin(turn) * towards_eye.x() + std::cos(turn) * towards_eye.y());
+  return Eigen::Vector3d(0.55 * h.x(), 0.55 * h.y(), 0.83).normalized();
+}
+
+// A pixel rectangle in GL's window coordinates (origin bottom left).
+struct Rect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+};
+
+// the screen rectangle the robot and its arrows cover (2 px of margin), clipped to the frame;
+// the whole frame if part of it is behind the eye
+template <typename Vertex>
+void extend_box(const std::vector<Vertex>& vertices, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  for (const Vertex& v : vertices) {
+    const Eigen::Vector3d p(v.position[0], v.position[1], v.position[2]);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+}
+
+Rect robot_rect(const SceneGeometry& geometry, const CameraMatrices& camera, int width,
+                int height) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(inf), hi = Eigen::Vector3d::Constant(-inf);
+  extend_box(geometry.solids.vertices(), lo, hi);
+  extend_box(geometry.robot_floor.vertices(), lo, hi);
+  if (!(lo.array() <= hi.array()).all()) return {};
+  double x0 = inf, x1 = -inf, y0 = inf, y1 = -inf;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d p((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(),
+                            (corner & 4) ? hi.z() : lo.z());
+    const Eigen::Vector4d clip = camera.view_proj * p.homogeneous();
+    if (clip.w() < 0.5 * camera.near_plane) return {0, 0, width, height};
+    // window coordinates, y up
+    const double x = (clip.x() / clip.w() + 1.0) * 0.5 * width;
+    const double y = (clip.y() / clip.w() + 1.0) * 0.5 * height;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  Rect r;
+  r.x = std::clamp(static_cast<int>(std::floor(x0)) - 2, 0, width);
+  r.y = std::clamp(static_cast<int>(std::floor(y0)) - 2, 0, height);
+  r.width = std::clamp(static_cast<int>(std::ceil(x1)) + 2, 0, width) - r.x;
+  r.height = std::clamp(static_cast<int>(std::ceil(y1)) + 2, 0, height) - r.y;
+  return r;
+}
+
+}  // namespace
+
+struct SceneRenderer::Gl {
+  explicit Gl(const SceneRendererOptions& options)
+      : antialiasing(options.antialiasing),
+        line("line", shaders::kLineVertex, shaders::kLineFragment),
+        flat("flat", shaders::kFlatVertex, shaders::kFlatFragment),
+        lit("lit", shaders::kLitVertex, shaders::kLitFragment),
+        composite("composite", shaders::kFullScreenVertex, shaders::kCompositeFragment) {
+    GLint max_samples = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples = std::clamp(options.samples, 1, std::max(1, static_cast<int>(max_samples)));
+    if (antialiasing == Antialiasing::none) samples = 1;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+
+    // vertex layouts: line (ends, side, width, rgba), flat (position, rgba), lit (position,
+    // normal, rgb); one buffer each, refilled per draw
+    glBindVertexArray(line_vao.get());
+    glBindBuffer(GL_ARRAY_BUFFER, line_vbo.get());
+    attribute(0, 3, sizeof(LineVertex), offsetof(LineVertex, a));
+    attribute(1, 3, sizeof(LineVertex), offsetof(LineVertex, b));
+    attribute(2, 3, sizeof(LineVertex), offsetof(LineVertex, before));
+    attribute(3, 3, sizeof(LineVertex), offsetof(LineVertex, after));
+    attribute(4, 1, sizeof(LineVertex), offsetof(LineVertex, end));
+    attribute(5, 1, sizeof(LineVertex), offsetof(LineVertex, side));
+    attribute(6, 1, sizeof(LineVertex), offsetof(LineVertex, width_px));
+    attribute(7, 4, sizeof(LineVertex), offsetof(LineVertex, colour));
+    glBindVertexArray(flat_vao.get());
+    glBindBuffer(GL_ARRAY_BUFFER, flat_vbo.get());
+    attribute(0, 3, sizeof(FlatVertex), offsetof(FlatVertex, position));
+    attribute(1, 4, sizeof(FlatVertex), offsetof(FlatVertex, colour));
+    glBindVertexArray(lit_vao.get());
+    glBindBuffer(GL_ARRAY_BUFFER, lit_vbo.get());
+    attribute(0, 3, sizeof(LitVertex), offsetof(LitVertex, position));
+    attribute(1, 3, sizeof(LitVertex), offsetof(LitVertex, normal));
+    attribute(2, 3, sizeof(LitVertex), offsetof(LitVertex, colour));
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+    // the uniforms that never change
+    glUseProgram(lit.get());
+    glUniform3f(lit.uniform("u_light"), 0.60f, 0.60f, 0.58f);
+    glUniform3f(lit.uniform("u_sky_ambient"), 0.46f, 0.47f, 0.50f);
+    glUniform3f(lit.uniform("u_ground_ambient"), 0.30f, 0.29f, 0.28f);
+    glUseProgram(composite.get());
+    glUniform1i(composite.uniform("u_frame"), 0);
+    glUseProgram(0);
+
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+      throw std::runtime_error("scene: GL error " + std::to_string(error) +
+                               " while creating the renderer");
+    }
+  }
+
+  // the multisampled target and its resolve texture, grown to at least w×h
+  void reserve_target(int w, int h) {
+    if (w <= target_width && h <= target_height) return;
+    w = std::max(w, target_width);
+    h = std::max(h, target_height);
+    if (w > max_size || h > max_size) {
+      throw std::invalid_argument("scene: frame " + std::to_string(w) + "x" + std::to_string(h) +
+                                  " exceeds GL_MAX_RENDERBUFFER_SIZE " + std::to_string(max_size));
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, colour.get());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth.get());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              depth.get());
+    check_complete("multisampled");
+    glBindTexture(GL_TEXTURE_2D, resolved.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_target.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved.get(), 0);
+    check_complete("resolve");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    target_width = w;
+    target_height = h;
+  }
+
+  template <typename Vertex>
+  static void upload(GLuint vbo, const std::vector<Vertex>& vertices) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+                 vertices.data(), GL_STREAM_DRAW);
+  }
+
+  void draw_flat(const std::vector<FlatVertex>& vertices, const Eigen::Matrix4d& view_proj) {
+    if (vertices.empty()) return;
+    glUseProgram(flat.get());
+    set_matrix(flat.uniform("u_view_proj"), view_proj);
+    glBindVertexArray(flat_vao.get());
+    upload(flat_vbo.get(), vertices);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+  }
+
+  // lines, faded out about fade.xy from fade.z to fade.w (0: not at all)
+  void draw_lines(const std::vector<LineVertex>& vertices, const Eigen::Matrix4d& view_proj,
+                  int width, int height, const Eigen::Vector4d& fade = Eigen::Vector4d::Zero()) {
+    if (vertices.empty()) return;
+    glUseProgram(line.get());
+    set_matrix(line.uniform("u_view_proj"), view_proj);
+    glUniform2f(line.uniform("u_viewport"), static_cast<float>(width), static_cast<float>(height));
+    const Eigen::Vector4f f = fade.cast<float>();
+    glUniform4f(line.uniform("u_fade"), f.x(), f.y(), f.z(), f.w());
+    glBindVertexArray(line_vao.get());
+    upload(line_vbo.get(), vertices);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+  }
+
+  // the floor's layers, blended in painter's order without depth
+  void draw_floor(const CameraMatrices& camera, int width, int height) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    draw_flat(backdrop.sky, Eigen::Matrix4d::Identity());
+    draw_lines(backdrop.grid.vertices(), camera.view_proj, width, height,
+               {backdrop.fade_centre.x(), backdrop.fade_centre.y(), backdrop.fade_start,
+                backdrop.fade_end});
+    draw_flat(geometry.floor_overlays.vertices(), camera.view_proj);
+    draw_lines(geometry.floor_lines.vertices(), camera.view_proj, width, height);
+    glEnable(GL_DEPTH_CLAMP);  // the fog's outer rings lie beyond the far plane
+    draw_flat(backdrop.fog.vertices(), camera.view_proj);
+    glDisable(GL_DEPTH_CLAMP);
+  }
+
+  // the robot: its steer arrows on the floor (blended), then its solids with depth
+  void draw_robot(const CameraMatrices& camera) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    draw_flat(geometry.robot_floor.vertices(), camera.view_proj);
+    glDisable(GL_BLEND);
+    const std::vector<LitVertex>& solids = geometry.solids.vertices();
+    if (solids.empty()) return;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glUseProgram(lit.get());
+    set_matrix(lit.uniform("u_view_proj"), camera.view_proj);
+    const Eigen::Vector3f light = light_direction(camera).cast<float>();
+    glUniform3f(lit.uniform("u_light_direction"), light.x(), light.y(), light.z());
+    glBindVertexArray(lit_vao.get());
+    upload(lit_vbo.get(), solids);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(solids.size()));
+    glDisable(GL_DEPTH_TEST);
+  }
+
+  // the target's (0, 0, w, h) resolved, then drawn into framebuffer 0 at `at` (premultiplied
+  // over what is there if `over`, else replacing it)
+  void resolve_into_default(const Rect& at, bool over) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_target.get());
+    glScissor(0, 0, at.width, at.height);
+    glBlitFramebuffer(0, 0, at.width, at.height, 0, 0, at.width, at.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glScissor(at.x, at.y, at.width, at.height);
+    if (over) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+      glDisable(GL_BLEND);
+    }
+    glUseProgram(composite.get());
+    glUniform2i(composite.uniform("u_offset"), at.x, at.y);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, resolved.get());
+    glBindVertexArray(empty_vao.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDisable(GL_BLEND);
+  }
+
+  Antialiasing antialiasing;
+  GlProgram line, flat, lit, composite;
+  GlName empty_vao{GlName::Kind::vertex_array};
+  GlName line_vao{GlName::Kind::vertex_array};
+  GlName line_vbo{GlName::Kind::buffer};
+  GlName flat_vao{GlName::Kind::vertex_array};
+  GlName flat_vbo{GlName::Kind::buffer};
+  GlName lit_vao{GlName::Kind::vertex_array};
+  GlName lit_vbo{GlName::Kind::buffer};
+  GlName target{GlName::Kind::framebuffer};  // multisampled
+  GlName colour{GlName::Kind::renderbuffer};
+  GlName depth{GlName::Kind::renderbuffer};
+  GlName resolve_target{GlName::Kind::framebuffer};
+  GlName resolved{GlName::Kind::texture};
+  int samples = 1;
+  GLint max_size = 0;
+  int target_width = 0;  // allocated so far
+  int target_height = 0;
+  SceneGeometry geometry;  // reused between frames
+  Backdrop backdrop;
+};
+
+SceneRenderer::SceneRenderer(const SceneRendererOptions& options)
+    : gl_(std::make_unique<Gl>(options)) {
+  stats_.samples = gl_->samples;
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::draw(const Snapshot& snapshot, int width, int height) {
+  // the camera first: it checks the size, pose and view
+  const CameraMatrices camera = camera_matrices(snapshot.camera, snapshot.pose, width, height);
+  Gl& g = *gl_;
+  build_scene_geometry(snapshot, g.geometry);
+  build_backdrop(camera, snapshot.camera, snapshot.pose, width, height, g.backdrop);
+  stats_.triangles = g.geometry.triangle_count() + g.backdrop.sky.size() / 3 +
+                     g.backdrop.grid.triangle_count() + g.backdrop.fog.triangle_count();
+  const Rect frame{0, 0, width, height};
+  const bool whole_frame = g.antialiasing == Antialiasing::frame;
+  if (whole_frame) g.reserve_target(width, height);
+
+  // the floor, into the multisampled target (frame) or straight into framebuffer 0
+  glBindFramebuffer(GL_FRAMEBUFFER, whole_frame ? g.target.get() : 0);
+  glViewport(0, 0, width, height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, width, height);
+  glDisable(GL_CULL_FACE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glClearColor(palette::kFloor.r, palette::kFloor.g, palette::kFloor.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  g.draw_floor(camera, width, height);
+
+  // the robot
+  if (g.antialiasing == Antialiasing::robot) {
+    // into the target at its rectangle's offset, on transparent black: premultiplied colour
+    const Rect r = robot_rect(g.geometry, camera, width, height);
+    stats_.multisampled_pixels = static_cast<long>(r.width) * r.height;
+    if (!r.empty()) {
+      g.reserve_target(r.width, r.height);
+      glBindFramebuffer(GL_FRAMEBUFFER, g.target.get());
+      glViewport(-r.x, -r.y, width, height);
+      glScissor(0, 0, r.width, r.height);
+      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      g.draw_robot(camera);
+      glViewport(0, 0, width, height);
+      g.resolve_into_default(r, true);
+    }
+  } else {
+    g.draw_robot(camera);
+    stats_.multisampled_pixels = whole_frame ? static_cast<long>(width) * height : 0;
+    if (whole_frame) g.resolve_into_default(frame, false);
+  }
+
+  // leave the state documented in the header
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width, height);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(0);
+}
+
+}  // namespace omnicaster

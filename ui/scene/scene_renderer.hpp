@@ -1,0 +1,78 @@
+// The 3D view: draws a Snapshot with GL 3.3 core into framebuffer 0 — sky, floor with a metric
+// grid, blob shadows, trails, the inertia and maneuverability ellipses, fog, the robot (chassis,
+// steer rings, forks, rolling wheels), its steer arrows and contact-force arrows — anti-aliased.
+// Text (grid and module labels, the legend with the ellipses' scales) goes through ImGui: see
+// draw_labels.
+//
+// A frame, in the app's loop:
+//   scene.draw(snapshot, w, h);                    // 1. the 3D view, replaces the whole frame
+//   ui.begin_frame(w, h, dt);                      // 2. ImGui
+//   SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h);
+//   ... panels ...
+//   ui.end_frame();                                // 3. ImGui over the view
+#pragma once
+
+#include <cstddef>
+#include <memory>
+
+#include "ui/snapshot.hpp"
+
+struct ImDrawList;
+
+namespace omnicaster {
+
+struct SceneRendererOptions {
+  // Every line on the floor (grid, trails, ellipse rims) is anti-aliased in its own shader; the
+  // rest needs multisampling:
+  // - robot: only the robot's bounding rectangle on screen is drawn multisampled, then resolved
+  //   and composited over the floor (exact, since the floor lies behind everything standing on
+  //   it). On llvmpipe any multisampled pixel costs several times a plain one, so this keeps
+  //   most of the frame cheap.
+  // - frame: the whole frame multisampled, resolved into framebuffer 0.
+  // - none: straight into framebuffer 0, which then needs a depth buffer (OSMesa's has one).
+  enum class Antialiasing { robot, frame, none } antialiasing = Antialiasing::robot;
+  int samples = 4;  // MSAA samples per pixel (clamped to GL_MAX_SAMPLES)
+};
+
+// What the last draw did (for tests and the status line).
+struct SceneStats {
+  std::size_t triangles =
+      0;            // all triangles drawn: robot, floor overlays and lines, grid, sky, fog
+  int samples = 1;  // MSAA samples in use (1: none)
+  long multisampled_pixels = 0;  // pixels drawn multisampled: the robot's rectangle, or the frame
+};
+
+class SceneRenderer {
+ public:
+  // Compiles the programs and creates the buffers. Needs a current GL 3.3 core context with glad
+  // loaded; uses that context for its whole life.
+  // @throws std::runtime_error if a program fails to build or GL reports an error.
+  explicit SceneRenderer(const SceneRendererOptions& options = {});
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // Draws the snapshot over the whole width×height frame at viewport (0, 0, w, h) of framebuffer
+  // 0 (replacing what was there). The multisampled target grows to what the frame needs. Same
+  // snapshot and size → same pixels. Leaves framebuffer 0 bound for reading and drawing,
+  // viewport (0, 0, w, h), no program, vertex array or texture bound, and depth test, blending,
+  // culling and scissor off.
+  // @throws std::invalid_argument for a non-positive size, a size beyond GL_MAX_RENDERBUFFER_SIZE,
+  //   or a non-finite pose or camera; std::runtime_error if a framebuffer is incomplete.
+  void draw(const Snapshot& snapshot, int width, int height);
+
+  // Text for the view, drawn into `draw_list` (ImGui's background list, inside an ImGui frame):
+  // a legend (bottom left) with the trails' colours and the ellipses' and force arrows' scales,
+  // the 1 m grid lines' values where they meet the frame's edges, and module numbers beside
+  // their rings. No GL; only ImGui.
+  static void draw_labels(ImDrawList* draw_list, const Snapshot& snapshot, int width, int height);
+
+  const SceneStats& stats() const { return stats_; }
+
+ private:
+  struct Gl;  // the GL objects, kept out of this header with the GL types
+  std::unique_ptr<Gl> gl_;
+  SceneStats stats_;
+};
+
+}  // namespace omnicaster
