@@ -215,5 +215,4 @@ void add_analyze_command(CLI::App& app, std::ostream& out) {
   });
 }
 
-
 }  // namespace omnicaster

@@ -32,9 +32,11 @@ struct Size {
 Size parse_size(const std::string& text) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 64 || h < 64 ||
-      w > 7680 || h > 4320 || w % 2 || h % 2) {
-    throw InputError("--size", 0, "expected WIDTHxHEIGHT, even numbers from 64x64 to 7680x4320, got '" + text + "'");
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 64 ||
+      h < 64 || w > 7680 || h > 4320 || w % 2 || h % 2) {
+    throw InputError(
+        "--size", 0,
+        "expected WIDTHxHEIGHT, even numbers from 64x64 to 7680x4320, got '" + text + "'");
   }
   return {w, h};
 }
@@ -49,7 +51,8 @@ PanelVisibility parse_panels(const std::string& text) {
     if (!known) {
       throw InputError("--panels", 0,
                        "unknown panel '" + name +
-                           "' (known: wheels, ellipses, polar, design, controller, timeseries, status; or none)");
+                           "' (known: wheels, ellipses, polar, design, controller, timeseries, "
+                           "status; or none)");
     }
     e.panels->push_back(name);
   }
@@ -93,7 +96,8 @@ struct RenderResult {
 // Plays the script and writes every frame; screenshot events write their named PNG too.
 RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   const Size size = parse_size(o.size);
-  if (o.fps < 1 || o.fps > 240) throw InputError("--fps", 0, "must be a whole number from 1 to 240");
+  if (o.fps < 1 || o.fps > 240)
+    throw InputError("--fps", 0, "must be a whole number from 1 to 240");
   std::optional<PanelVisibility> panels;
   if (!o.panels.empty()) panels = parse_panels(o.panels);
   const DemoScript script = load_demo_script(o.script);
@@ -121,7 +125,8 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     }
     if (sim.divergence()) {
       writer.finish();
-      throw std::runtime_error(o.script + ": diverged at t = " + std::to_string(sim.divergence()->t) +
+      throw std::runtime_error(o.script +
+                               ": diverged at t = " + std::to_string(sim.divergence()->t) +
                                " s: " + sim.divergence()->what);
     }
     // view events due by now (the simulation applies the motion ones itself)
@@ -139,30 +144,36 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     writer.add(std::move(rgb), dir / frame_file(k));
   }
   writer.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.json) {
-    const nlohmann::json summary = {{"frames", frames},
-                                    {"wall_seconds", wall},
-                                    {"frames_per_second", frames / wall},
-                                    {"out_dir", dir.string()},
-                                    {"video", o.video.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.video)}};
+    const nlohmann::json summary = {
+        {"frames", frames},
+        {"wall_seconds", wall},
+        {"frames_per_second", frames / wall},
+        {"out_dir", dir.string()},
+        {"video", o.video.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.video)}};
     out << summary.dump(2) << '\n';
   } else {
-    out << "wrote " << frames << " frames to " << dir.string() << (o.video.empty() ? "" : " and " + o.video) << " in "
-        << wall << " s (" << frames / wall << " frames/s)\n";
+    out << "wrote " << frames << " frames to " << dir.string()
+        << (o.video.empty() ? "" : " and " + o.video) << " in " << wall << " s (" << frames / wall
+        << " frames/s)\n";
   }
   return {frames, wall};
 }
 
-ModuleVector steer_option(const std::string& steer_deg, std::optional<double> heading_deg, const RobotParams& p) {
+ModuleVector steer_option(const std::string& steer_deg, std::optional<double> heading_deg,
+                          const RobotParams& p) {
   if (!steer_deg.empty()) {
     const std::vector<double> deg = parse_number_list(steer_deg, "--steer-deg");
     if (static_cast<int>(deg.size()) != p.geometry.count) {
-      throw InputError("--steer-deg", 0, "needs " + std::to_string(p.geometry.count) + " angles, got " +
-                                             std::to_string(deg.size()));
+      throw InputError("--steer-deg", 0,
+                       "needs " + std::to_string(p.geometry.count) + " angles, got " +
+                           std::to_string(deg.size()));
     }
     ModuleVector steer(p.geometry.count);
-    for (int i = 0; i < p.geometry.count; ++i) steer[i] = to_radians(deg[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < p.geometry.count; ++i)
+      steer[i] = to_radians(deg[static_cast<std::size_t>(i)]);
     return steer;
   }
   return parallel_steer(p, to_radians(heading_deg.value_or(30.0)));
@@ -188,23 +199,29 @@ struct StillOptions {
 void add_render_commands(CLI::App& app, std::ostream& out) {
   // render
   auto render = std::make_shared<RenderOptions>();
-  CLI::App* r = app.add_subcommand("render", "play a demo script headless: PNG frames, optional MP4");
+  CLI::App* r =
+      app.add_subcommand("render", "play a demo script headless: PNG frames, optional MP4");
   r->add_option("--script", render->script, "demo script (TOML)")->required();
-  r->add_option("--set", render->overrides, "override a robot-file key: section.key=value")->take_all();
+  r->add_option("--set", render->overrides, "override a robot-file key: section.key=value")
+      ->take_all();
   r->add_option("--out", render->out, "output directory for frame_00000.png ...")->required();
   r->add_option("--size", render->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   r->add_option("--fps", render->fps, "frames per second of sim time")->capture_default_str();
   r->add_option("--video", render->video, "also encode an H.264 MP4 (needs ffmpeg)");
-  r->add_option("--panels", render->panels, "panels to show: wheels,ellipses,polar,design,controller,timeseries,status");
+  r->add_option("--panels", render->panels,
+                "panels to show: wheels,ellipses,polar,design,controller,timeseries,status");
   r->add_flag("--json", render->json, "print a JSON summary");
   r->callback([render, &out] { render_script(*render, out); });
 
   // screenshot
   auto still = std::make_shared<StillOptions>();
-  CLI::App* s = app.add_subcommand("screenshot", "one frame of a robot standing still, panels included");
+  CLI::App* s =
+      app.add_subcommand("screenshot", "one frame of a robot standing still, panels included");
   still->robot.add_to(*s);
-  auto* steer = s->add_option("--steer-deg", still->steer_deg, "steer angle φ_i of every module, degrees");
-  s->add_option("--heading-deg", still->heading_deg, "all wheels along ψ (degrees)")->excludes(steer);
+  auto* steer =
+      s->add_option("--steer-deg", still->steer_deg, "steer angle φ_i of every module, degrees");
+  s->add_option("--heading-deg", still->heading_deg, "all wheels along ψ (degrees)")
+      ->excludes(steer);
   s->add_option("--out", still->out, "PNG file")->required();
   s->add_option("--size", still->size, "frame size WIDTHxHEIGHT")->default_str("1280x720");
   s->add_option("--panels", still->panels, "panels to show (as render)");
@@ -215,8 +232,9 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
     view.status_note = "headless (OSMesa)";
     view.caption = params.name;
     if (!still->panels.empty()) view.panels = parse_panels(still->panels);
-    const Snapshot snapshot = still_snapshot(params, steer_option(still->steer_deg, still->heading_deg, params),
-                                             compute_design_analyses(params), view);
+    const Snapshot snapshot =
+        still_snapshot(params, steer_option(still->steer_deg, still->heading_deg, params),
+                       compute_design_analyses(params), view);
     HeadlessRenderer renderer(size.width, size.height);
     renderer.render(snapshot, 1.0f / 30.0f);  // ImGui lays windows out on the first frame
     write_png(still->out, renderer.render(snapshot, 1.0f / 30.0f), size);
@@ -226,19 +244,27 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   // figure
   auto figure = std::make_shared<StillOptions>();
   auto kind = std::make_shared<std::string>();
-  CLI::App* f = app.add_subcommand("figure", "a publication figure: fig4 (ellipses), fig5 (design map), fig6 (polar)");
-  f->add_option("kind", *kind, "fig4, fig5 or fig6")->required()->check(CLI::IsMember({"fig4", "fig5", "fig6"}));
+  CLI::App* f = app.add_subcommand(
+      "figure", "a publication figure: fig4 (ellipses), fig5 (design map), fig6 (polar)");
+  f->add_option("kind", *kind, "fig4, fig5 or fig6")
+      ->required()
+      ->check(CLI::IsMember({"fig4", "fig5", "fig6"}));
   figure->robot.add_to(*f);
-  auto* fsteer = f->add_option("--steer-deg", figure->steer_deg, "steer angle φ_i of every module, degrees");
-  f->add_option("--heading-deg", figure->heading_deg, "all wheels along ψ (degrees)")->excludes(fsteer);
+  auto* fsteer =
+      f->add_option("--steer-deg", figure->steer_deg, "steer angle φ_i of every module, degrees");
+  f->add_option("--heading-deg", figure->heading_deg, "all wheels along ψ (degrees)")
+      ->excludes(fsteer);
   f->add_option("--out", figure->out, "PNG file")->required();
   f->add_option("--size", figure->size, "image size WIDTHxHEIGHT")->default_str("1600x1200");
   f->callback([figure, kind, &out] {
     const Size size = parse_size(figure->size.empty() ? "1600x1200" : figure->size);
     const RobotParams params = figure->robot.load();
-    const Snapshot snapshot = still_snapshot(params, steer_option(figure->steer_deg, figure->heading_deg, params),
-                                             compute_design_analyses(params), ViewState{});
-    const FigureKind k = *kind == "fig4" ? FigureKind::fig4 : *kind == "fig5" ? FigureKind::fig5 : FigureKind::fig6;
+    const Snapshot snapshot =
+        still_snapshot(params, steer_option(figure->steer_deg, figure->heading_deg, params),
+                       compute_design_analyses(params), ViewState{});
+    const FigureKind k = *kind == "fig4"   ? FigureKind::fig4
+                         : *kind == "fig5" ? FigureKind::fig5
+                                           : FigureKind::fig6;
     HeadlessRenderer renderer(size.width, size.height);
     renderer.render_figure(k, snapshot);
     write_png(figure->out, renderer.render_figure(k, snapshot), size);
@@ -246,7 +272,8 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   });
 
   // demo
-  CLI::App* d = app.add_subcommand("demo", "render the 30 s tour to out/demo/: PNG frames, MP4, summary.json");
+  CLI::App* d = app.add_subcommand(
+      "demo", "render the 30 s tour to out/demo/: PNG frames, MP4, summary.json");
   d->callback([&out] { run_demo(out); });
 }
 
@@ -263,7 +290,8 @@ void run_demo(std::ostream& out) {
                                   {"out_dir", o.out},
                                   {"video", o.video}};
   write_file_atomically(fs::path(o.out) / "summary.json", summary.dump(2) + "\n");
-  out << "demo: frames in out/demo/frame_*.png, video out/demo/tour.mp4, summary out/demo/summary.json\n";
+  out << "demo: frames in out/demo/frame_*.png, video out/demo/tour.mp4, summary "
+         "out/demo/summary.json\n";
 }
 
 }  // namespace omnicaster

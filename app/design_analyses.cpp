@@ -22,10 +22,11 @@ std::shared_ptr<const DesignAnalyses> compute_design_analyses(const RobotParams&
   out->wheel_radius_range = Range{0.4 * r, 2.5 * r, 48};
   out->caster_offset_range = Range{0.05 * r, 2.0 * r, 48};
   out->design_grid = design_grid(params, out->wheel_radius_range, out->caster_offset_range, 0.0);
-  out->optimum = design_search(params, Interval{out->caster_offset_range.lo, out->caster_offset_range.hi},
-                               Interval{out->wheel_radius_range.lo, out->wheel_radius_range.hi},
-                               InertiaMetric::paper, 11, 2.0 * degree)
-                     .best;
+  out->optimum =
+      design_search(params, Interval{out->caster_offset_range.lo, out->caster_offset_range.hi},
+                    Interval{out->wheel_radius_range.lo, out->wheel_radius_range.hi},
+                    InertiaMetric::paper, 11, 2.0 * degree)
+          .best;
   return out;
 }
 

@@ -43,13 +43,16 @@ FrameWriter::FrameWriter(int width, int height, int fps, const std::filesystem::
     : width_(width), height_(height), video_(video) {
   if (!video_.empty()) {
     const auto ffmpeg = find_in_path("ffmpeg");
-    if (!ffmpeg) throw std::runtime_error("--video needs ffmpeg, which is not installed (Debian package: ffmpeg)");
+    if (!ffmpeg)
+      throw std::runtime_error(
+          "--video needs ffmpeg, which is not installed (Debian package: ffmpeg)");
     video_temp_ = video_.parent_path() / ("." + video_.filename().string() + ".partial.mp4");
     // raw RGB frames on stdin → H.264, yuv420p (plays everywhere)
     const std::string cmd = shell_quote(ffmpeg->string()) +
                             " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
-                            std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
-                            " -i - -an -c:v libx264 -preset veryfast -crf 20 -pix_fmt yuv420p " +
+                            std::to_string(width) + "x" + std::to_string(height) + " -r " +
+                            std::to_string(fps) +
+                            " -i - -an -c:v libx264 -preset ultrafast -crf 18 -pix_fmt yuv420p " +
                             shell_quote(video_temp_.string());
     ffmpeg_ = ::popen(cmd.c_str(), "w");
     if (!ffmpeg_) throw std::runtime_error("cannot start ffmpeg for " + video_.string());
@@ -99,7 +102,8 @@ void FrameWriter::work() {
     changed_.notify_all();
     try {
       const std::vector<unsigned char> png = encode_png(job.rgb.data(), width_, height_);
-      write_file_atomically(job.png, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+      write_file_atomically(
+          job.png, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!failure_) failure_ = std::current_exception();

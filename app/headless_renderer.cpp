@@ -22,11 +22,16 @@ struct HeadlessRenderer::Parts {
   PanelState panels;
 };
 
-HeadlessRenderer::HeadlessRenderer(int width, int height) : parts_(std::make_unique<Parts>(width, height)) {}
+HeadlessRenderer::HeadlessRenderer(int width, int height)
+    : parts_(std::make_unique<Parts>(width, height)) {}
 HeadlessRenderer::~HeadlessRenderer() = default;
 
-int HeadlessRenderer::width() const { return parts_->context.width(); }
-int HeadlessRenderer::height() const { return parts_->context.height(); }
+int HeadlessRenderer::width() const {
+  return parts_->context.width();
+}
+int HeadlessRenderer::height() const {
+  return parts_->context.height();
+}
 
 std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, float dt) {
   const int w = width(), h = height();
@@ -39,7 +44,8 @@ std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, fl
   return parts_->context.read_rgb();
 }
 
-std::vector<unsigned char> HeadlessRenderer::render_figure(FigureKind kind, const Snapshot& snapshot) {
+std::vector<unsigned char> HeadlessRenderer::render_figure(FigureKind kind,
+                                                           const Snapshot& snapshot) {
   const int w = width(), h = height();
   if (!parts_->figure_ui) parts_->figure_ui.emplace(kDejaVuSansPath, figure_font_size(w, h));
   parts_->figure_ui->begin_frame(w, h, 1.0f / 30.0f);

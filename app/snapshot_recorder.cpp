@@ -21,7 +21,9 @@ void trim(TimeSeries& s, double window) {
   std::size_t drop = 0;
   while (drop < s.t.size() && s.t.back() - s.t[drop] > window) ++drop;
   if (drop == 0) return;
-  auto cut = [drop](std::vector<double>& v) { v.erase(v.begin(), v.begin() + static_cast<long>(drop)); };
+  auto cut = [drop](std::vector<double>& v) {
+    v.erase(v.begin(), v.begin() + static_cast<long>(drop));
+  };
   cut(s.t);
   for (auto& v : s.twist) cut(v);
   for (auto& v : s.reference) cut(v);
@@ -81,7 +83,8 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
   s.analysis = analyze_task_space(params, steer);
   s.metric = view.metric;
   double sx = 0, sy = 0;
-  for (const WheelSnapshot& w : s.wheels) sx += std::cos(w.beta + w.steer), sy += std::sin(w.beta + w.steer);
+  for (const WheelSnapshot& w : s.wheels)
+    sx += std::cos(w.beta + w.steer), sy += std::sin(w.beta + w.steer);
   s.common_heading = std::atan2(sy, sx);
   s.camera = view.camera;
   s.panels = view.panels;
@@ -89,7 +92,8 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
   return s;
 }
 
-SnapshotRecorder::SnapshotRecorder(std::shared_ptr<const DesignAnalyses> design, double series_window)
+SnapshotRecorder::SnapshotRecorder(std::shared_ptr<const DesignAnalyses> design,
+                                   double series_window)
     : design_(std::move(design)), series_window_(series_window) {}
 
 void SnapshotRecorder::observe(const ControlStep& step) {
@@ -110,7 +114,8 @@ void SnapshotRecorder::observe(const ControlStep& step) {
       series_.twist[static_cast<std::size_t>(k)].push_back(step.state.twist[k]);
       series_.reference[static_cast<std::size_t>(k)].push_back(step.reference.twist[k]);
     }
-    for (auto* group : {&series_.steer_rate, &series_.drive_rate, &series_.steer_torque, &series_.drive_torque}) {
+    for (auto* group :
+         {&series_.steer_rate, &series_.drive_rate, &series_.steer_torque, &series_.drive_torque}) {
       group->resize(static_cast<std::size_t>(n));
     }
     for (int i = 0; i < n; ++i) {
@@ -124,8 +129,8 @@ void SnapshotRecorder::observe(const ControlStep& step) {
   }
 }
 
-Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view, double real_time_factor,
-                                    double frame_rate) const {
+Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view,
+                                    double real_time_factor, double frame_rate) const {
   const ControlStep& step = sim.last();
   const RobotParams& params = sim.params();
   Snapshot s;

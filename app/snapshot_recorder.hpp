@@ -31,7 +31,8 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
 class SnapshotRecorder {
  public:
   // `design` holds the robot's design analyses (compute_design_analyses).
-  explicit SnapshotRecorder(std::shared_ptr<const DesignAnalyses> design, double series_window = 10.0);
+  explicit SnapshotRecorder(std::shared_ptr<const DesignAnalyses> design,
+                            double series_window = 10.0);
 
   // Call after every simulation step: samples trails every 20 ms and series every 10 ms.
   void observe(const ControlStep& step);

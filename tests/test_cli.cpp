@@ -296,16 +296,20 @@ std::string short_script() {
          "[[event]]\nt = 0.5\ncamera = \"top\"\nscreenshot = \"half.png\"\n";
 }
 
-bool is_png(const fs::path& p) { return slurp(p).rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
+bool is_png(const fs::path& p) {
+  return slurp(p).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
+}
 
 TEST_F(Cli, RenderWritesFramesAndScreenshotsReproducibly) {
   const fs::path script = write("short.toml", short_script());
-  const std::string args = "render --script " + script.string() + " --size 320x240 --fps 10 --json --out ";
+  const std::string args =
+      "render --script " + script.string() + " --size 320x240 --fps 10 --json --out ";
   const CliRun a = run(args + (dir_ / "a").string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const json summary = json::parse(a.out);
   EXPECT_EQ(summary["frames"], 11);
-  for (const char* k : {"frames", "wall_seconds", "frames_per_second", "out_dir", "video"}) EXPECT_TRUE(summary.contains(k)) << k;
+  for (const char* k : {"frames", "wall_seconds", "frames_per_second", "out_dir", "video"})
+    EXPECT_TRUE(summary.contains(k)) << k;
   EXPECT_TRUE(is_png(dir_ / "a" / "frame_00000.png"));
   EXPECT_TRUE(is_png(dir_ / "a" / "frame_00010.png"));
   EXPECT_FALSE(fs::exists(dir_ / "a" / "frame_00011.png"));
@@ -320,7 +324,8 @@ TEST_F(Cli, RenderWritesFramesAndScreenshotsReproducibly) {
   }
   // nothing but frames and the screenshot: no temporary files left
   int files = 0;
-  for (const auto& e : fs::directory_iterator(dir_ / "a")) files += e.path().filename().string()[0] != '.';
+  for (const auto& e : fs::directory_iterator(dir_ / "a"))
+    files += e.path().filename().string()[0] != '.';
   EXPECT_EQ(files, 12);
 }
 
@@ -329,9 +334,14 @@ TEST_F(Cli, RenderBadArguments) {
   const std::string base = "render --script " + script.string();
   expect_input_error(run(base + " --out " + (dir_ / "o").string() + " --size 100"), "--size");
   expect_input_error(run(base + " --out " + (dir_ / "o").string() + " --size 99x100"), "--size");
-  expect_input_error(run(base + " --out " + (dir_ / "o").string() + " --panels wheels,bogus"), "bogus");
-  const fs::path escaping = write("escape.toml", "robot = \"paper-4\"\nduration = 1.0\n[[event]]\nt = 0.0\nscreenshot = \"../x.png\"\n");
-  expect_input_error(run("render --script " + escaping.string() + " --out " + (dir_ / "o").string()), "escape.toml:5:");
+  expect_input_error(run(base + " --out " + (dir_ / "o").string() + " --panels wheels,bogus"),
+                     "bogus");
+  const fs::path escaping =
+      write("escape.toml",
+            "robot = \"paper-4\"\nduration = 1.0\n[[event]]\nt = 0.0\nscreenshot = \"../x.png\"\n");
+  expect_input_error(
+      run("render --script " + escaping.string() + " --out " + (dir_ / "o").string()),
+      "escape.toml:5:");
   // an output directory that cannot exist: exit 1, one line
   write("file", "x");
   const CliRun r = run(base + " --out " + (dir_ / "file" / "sub").string());
@@ -341,9 +351,10 @@ TEST_F(Cli, RenderBadArguments) {
 
 TEST_F(Cli, RenderVideoNeedsFfmpegAndNamesThePackage) {
   const fs::path script = write("short.toml", short_script());
-  const std::string cmd = "env PATH=/nonexistent " + std::string(OMNICASTER_BIN) + " render --script " +
-                          script.string() + " --size 320x240 --fps 5 --out " + (dir_ / "v").string() + " --video " +
-                          (dir_ / "v.mp4").string() + " 2>" + (dir_ / "err").string();
+  const std::string cmd = "env PATH=/nonexistent " + std::string(OMNICASTER_BIN) +
+                          " render --script " + script.string() + " --size 320x240 --fps 5 --out " +
+                          (dir_ / "v").string() + " --video " + (dir_ / "v.mp4").string() + " 2>" +
+                          (dir_ / "err").string();
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 1);
   EXPECT_NE(slurp(dir_ / "err").find("Debian package: ffmpeg"), std::string::npos);
@@ -352,20 +363,22 @@ TEST_F(Cli, RenderVideoNeedsFfmpegAndNamesThePackage) {
 
 TEST_F(Cli, RenderVideo) {
   const fs::path script = write("short.toml", short_script());
-  const CliRun r = run("render --script " + script.string() + " --size 320x240 --fps 10 --out " + (dir_ / "v").string() +
-                       " --video " + (dir_ / "v.mp4").string());
+  const CliRun r = run("render --script " + script.string() + " --size 320x240 --fps 10 --out " +
+                       (dir_ / "v").string() + " --video " + (dir_ / "v.mp4").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(fs::file_size(dir_ / "v.mp4"), 1000u);
   EXPECT_EQ(slurp(dir_ / "v.mp4").substr(4, 4), "ftyp");
 }
 
 TEST_F(Cli, ScreenshotAndFigures) {
-  const CliRun r = run("screenshot --robot xr4000 --heading-deg 45 --size 640x360 --out " + (dir_ / "s.png").string());
+  const CliRun r = run("screenshot --robot xr4000 --heading-deg 45 --size 640x360 --out " +
+                       (dir_ / "s.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(is_png(dir_ / "s.png"));
   for (const char* fig : {"fig4", "fig5", "fig6"}) {
     const fs::path out = dir_ / (std::string(fig) + ".png");
-    const CliRun f = run(std::string("figure ") + fig + " --robot paper-4 --size 800x600 --out " + out.string());
+    const CliRun f =
+        run(std::string("figure ") + fig + " --robot paper-4 --size 800x600 --out " + out.string());
     ASSERT_EQ(f.exit_code, 0) << f.err;
     EXPECT_TRUE(is_png(out)) << fig;
   }

@@ -41,7 +41,7 @@ struct DesignAnalyses {
   std::vector<DesignSample> design_grid;     // r-major grid at the current heading (Fig 5)
   Range wheel_radius_range;                  // the grid's axes
   Range caster_offset_range;
-  DesignCandidate optimum;                   // the design search's optimum (paper metric)
+  DesignCandidate optimum;  // the design search's optimum (paper metric)
 };
 
 // Scrolling time series: samples of the last few seconds, oldest first, all the same length.
@@ -60,11 +60,11 @@ enum class CameraMode { follow, fixed, top };
 // An orbit camera about `target` (world frame, z up).
 struct CameraView {
   CameraMode mode = CameraMode::follow;
-  double yaw = -2.2;       // [rad], azimuth of the eye about the target, CCW from world +x
-  double pitch = 0.55;     // [rad], elevation above the ground plane (top: ~π/2)
-  double distance = 2.6;   // [m]
+  double yaw = -2.2;      // [rad], azimuth of the eye about the target, CCW from world +x
+  double pitch = 0.55;    // [rad], elevation above the ground plane (top: ~π/2)
+  double distance = 2.6;  // [m]
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // fixed mode; follow/top track the base
-  double fov_y = 0.7;      // [rad], vertical field of view
+  double fov_y = 0.7;                                // [rad], vertical field of view
 };
 
 // Which panels are shown (names as in demo scripts).
@@ -87,17 +87,17 @@ struct Snapshot {
   double real_time_factor = 0;  // sim seconds per wall second
   double frame_rate = 0;        // frames per wall second
   std::string caption;
-  std::string status_note;      // e.g. "headless (OSMesa)", "recording"
+  std::string status_note;  // e.g. "headless (OSMesa)", "recording"
 
   // the base
-  Pose2 pose = Pose2::Zero();               // ground truth, world
-  Twist twist = Twist::Zero();              // ground truth, {B}
-  Pose2 reference_pose = Pose2::Zero();     // world
-  Twist reference_twist = Twist::Zero();    // {B}
-  Pose2 odometry_pose = Pose2::Zero();      // world
-  double odometry_residual = 0;             // [rad/s]
+  Pose2 pose = Pose2::Zero();             // ground truth, world
+  Twist twist = Twist::Zero();            // ground truth, {B}
+  Pose2 reference_pose = Pose2::Zero();   // world
+  Twist reference_twist = Twist::Zero();  // {B}
+  Pose2 odometry_pose = Pose2::Zero();    // world
+  double odometry_residual = 0;           // [rad/s]
   ControllerMode mode = ControllerMode::kinematic;
-  std::vector<WheelSnapshot> wheels;        // one per module
+  std::vector<WheelSnapshot> wheels;  // one per module
 
   // trails (world xy), oldest first
   std::vector<Eigen::Vector2d> trail_truth;
