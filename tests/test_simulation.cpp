@@ -2,6 +2,7 @@
 // determinism, and a perturbed wheel showing up in the odometry residual.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/run_statistics.hpp"
@@ -68,6 +69,33 @@ TEST(Simulation, EveryShippedDemoRunsCleanAndEndsOnItsReference) {
     EXPECT_LT((o.last.state.pose - o.last.reference.pose).head<2>().norm(), 0.01);
     EXPECT_LT(std::abs(wrap_angle(o.last.state.pose[2] - o.last.reference.pose[2])), 0.0175);  // 1°
   }
+}
+
+TEST(Simulation, SwitchingControllersWhileMovingIsBumpless) {
+  DemoScript script = demo("figure8");
+  script.duration = 8.0;
+  std::erase_if(script.events, [&](const ScriptEvent& e) { return e.t > script.duration; });
+  ScriptEvent to_osc;
+  to_osc.t = 4.0;  // mid-curve, at speed
+  to_osc.controller = ControllerMode::operational_space;
+  script.events.insert(std::find_if(script.events.begin(), script.events.end(),
+                                    [](const ScriptEvent& e) { return e.t > 4.0; }),
+                       to_osc);
+  Simulation sim(script, {});
+  double worst_before = 0, worst_after = 0, speed_at_switch = 0;
+  while (!sim.done()) {
+    sim.step();
+    const ControlStep& s = sim.last();
+    const double error = (s.state.twist - s.reference.twist).head<2>().norm();
+    if (std::abs(s.t - 4.0) < 0.5 * sim.dt()) speed_at_switch = s.reference.twist.head<2>().norm();
+    if (s.t > 3.5 && s.t <= 4.0) worst_before = std::max(worst_before, error);
+    if (s.t > 4.0 && s.t <= 4.5) worst_after = std::max(worst_after, error);
+  }
+  ASSERT_FALSE(sim.divergence());
+  EXPECT_GT(speed_at_switch, 0.1);  // the switch happens at speed
+  EXPECT_LT(worst_after, 0.01);     // no jump at the switch: the reference carries on unchanged
+  RecordProperty("worst_before_mm_s", std::to_string(worst_before * 1e3));
+  RecordProperty("worst_after_mm_s", std::to_string(worst_after * 1e3));
 }
 
 TEST(Simulation, SameScriptSameStateHash) {
