@@ -38,22 +38,6 @@ struct Analysis {
   std::vector<std::string> warnings;
 };
 
-ModuleVector steer_from(const AnalyzeOptions& o, const RobotParams& p) {
-  const int n = p.geometry.count;
-  if (!o.steer_deg.empty()) {
-    const std::vector<double> deg = parse_number_list(o.steer_deg, "--steer-deg");
-    if (static_cast<int>(deg.size()) != n) {
-      throw InputError("--steer-deg", 0,
-                       "needs " + std::to_string(n) + " angles (one per module), got " +
-                           std::to_string(deg.size()));
-    }
-    ModuleVector steer(n);
-    for (int i = 0; i < n; ++i) steer[i] = to_radians(deg[static_cast<std::size_t>(i)]);
-    return steer;
-  }
-  return parallel_steer(p, to_radians(o.heading_deg.value_or(0.0)));
-}
-
 // A number for the readable table; round-off residue (|v| < 1e-12) prints as 0.
 std::string fixed(double v, int digits = 4) {
   if (std::abs(v) < 1e-12) v = 0.0;
@@ -65,7 +49,7 @@ std::string fixed(double v, int digits = 4) {
 Analysis analyze(const AnalyzeOptions& o) {
   Analysis a;
   a.params = o.robot.load();
-  a.steer = steer_from(o, a.params);
+  a.steer = parse_steer(o.steer_deg, o.heading_deg, a.params, 0.0);
   const std::vector<double> t = parse_number_list(o.twist, "--twist");
   if (t.size() != 3)
     throw InputError("--twist", 0, "needs vx,vy,w (3 numbers), got " + std::to_string(t.size()));

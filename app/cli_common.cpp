@@ -8,6 +8,7 @@
 #include "app/atomic_file.hpp"
 #include "app/input_error.hpp"
 #include "app/robot_file.hpp"
+#include "core/platform_kinematics.hpp"
 
 namespace omnicaster {
 
@@ -73,6 +74,23 @@ Interval parse_interval(const std::string& text, const std::string& option) {
   const double lo = parse_number(parts[0], option, text), hi = parse_number(parts[1], option, text);
   if (!(lo > 0 && hi >= lo)) throw InputError(option, 0, "needs 0 < lo <= hi, got '" + text + "'");
   return {lo, hi};
+}
+
+ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> heading_deg,
+                         const RobotParams& params, double default_heading_deg) {
+  const int n = params.geometry.count;
+  if (steer_deg.empty()) {
+    return parallel_steer(params, to_radians(heading_deg.value_or(default_heading_deg)));
+  }
+  const std::vector<double> deg = parse_number_list(steer_deg, "--steer-deg");
+  if (static_cast<int>(deg.size()) != n) {
+    throw InputError("--steer-deg", 0,
+                     "needs " + std::to_string(n) + " angles (one per module), got " +
+                         std::to_string(deg.size()));
+  }
+  ModuleVector steer(n);
+  for (int i = 0; i < n; ++i) steer[i] = to_radians(deg[static_cast<std::size_t>(i)]);
+  return steer;
 }
 
 double to_radians(double degrees) {

@@ -12,6 +12,7 @@
 
 #include "core/design_search.hpp"
 #include "core/robot_params.hpp"
+#include "core/types.hpp"
 
 namespace omnicaster {
 
@@ -31,6 +32,11 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 Range parse_range(const std::string& text, const std::string& option);
 // "lo:hi" (0 < lo ≤ hi). @throws InputError naming `option`.
 Interval parse_interval(const std::string& text, const std::string& option);
+
+// The steer angles of --steer-deg a,b,... (one per module), else every wheel along
+// --heading-deg ψ, else along `default_heading_deg`. @throws InputError for a bad list.
+ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> heading_deg,
+                         const RobotParams& params, double default_heading_deg);
 
 double to_radians(double degrees);
 double to_degrees(double radians);

@@ -162,23 +162,6 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   return {frames, wall};
 }
 
-ModuleVector steer_option(const std::string& steer_deg, std::optional<double> heading_deg,
-                          const RobotParams& p) {
-  if (!steer_deg.empty()) {
-    const std::vector<double> deg = parse_number_list(steer_deg, "--steer-deg");
-    if (static_cast<int>(deg.size()) != p.geometry.count) {
-      throw InputError("--steer-deg", 0,
-                       "needs " + std::to_string(p.geometry.count) + " angles, got " +
-                           std::to_string(deg.size()));
-    }
-    ModuleVector steer(p.geometry.count);
-    for (int i = 0; i < p.geometry.count; ++i)
-      steer[i] = to_radians(deg[static_cast<std::size_t>(i)]);
-    return steer;
-  }
-  return parallel_steer(p, to_radians(heading_deg.value_or(30.0)));
-}
-
 void write_png(const fs::path& path, const std::vector<unsigned char>& rgb, Size size) {
   FrameWriter writer(size.width, size.height, 1, {});
   writer.add(rgb, path);
@@ -233,7 +216,7 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
     view.caption = params.name;
     if (!still->panels.empty()) view.panels = parse_panels(still->panels);
     const Snapshot snapshot =
-        still_snapshot(params, steer_option(still->steer_deg, still->heading_deg, params),
+        still_snapshot(params, parse_steer(still->steer_deg, still->heading_deg, params, 30.0),
                        compute_design_analyses(params), view);
     HeadlessRenderer renderer(size.width, size.height);
     renderer.render(snapshot, 1.0f / 30.0f);  // ImGui lays windows out on the first frame
@@ -260,7 +243,7 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
     const Size size = parse_size(figure->size.empty() ? "1600x1200" : figure->size);
     const RobotParams params = figure->robot.load();
     const Snapshot snapshot =
-        still_snapshot(params, steer_option(figure->steer_deg, figure->heading_deg, params),
+        still_snapshot(params, parse_steer(figure->steer_deg, figure->heading_deg, params, 30.0),
                        compute_design_analyses(params), ViewState{});
     const FigureKind k = *kind == "fig4"   ? FigureKind::fig4
                          : *kind == "fig5" ? FigureKind::fig5

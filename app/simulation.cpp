@@ -28,13 +28,6 @@ std::vector<std::string> initial_overrides(const DemoScript& script,
   return overrides;
 }
 
-bool changes_only_limits_or_controller(const std::vector<std::string>& set) {
-  for (const std::string& s : set) {
-    if (s.rfind("limits.", 0) != 0 && s.rfind("controller.", 0) != 0) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 Simulation::Simulation(const DemoScript& script, const std::vector<std::string>& overrides,
@@ -67,11 +60,7 @@ void Simulation::apply_events() {
     if (e.waypoint) request_ = {MotionRequest::Kind::waypoint, Twist::Zero(), false, *e.waypoint};
     if (e.controller) mode_ = *e.controller;  // bumpless: the reference carries on unchanged
     if (!e.set.empty() && e.t > 0.0) {
-      if (!changes_only_limits_or_controller(e.set)) {
-        throw InputError(script_.source, e.line,
-                         "set: after t = 0 only [limits] and [controller] keys may change (the "
-                         "vehicle is built)");
-      }
+      // parse_demo_script allows only [limits] and [controller] keys after t = 0
       overrides_.insert(overrides_.end(), e.set.begin(), e.set.end());
       const RobotParams updated = load_robot_file(script_.robot_path, overrides_);
       params_.limits = updated.limits;

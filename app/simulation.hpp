@@ -41,7 +41,8 @@ struct Divergence {
 
 class Simulation {
  public:
-  // @throws InputError for a bad robot file, override or mid-run `set`.
+  // `script` as parse_demo_script returns it (its `set` entries after t = 0 touch only [limits]
+  // and [controller]). @throws InputError for a bad robot file, override or mid-run `set`.
   Simulation(const DemoScript& script, const std::vector<std::string>& overrides,
              std::optional<DriveFault> fault = std::nullopt);
 

@@ -71,15 +71,7 @@ const char* to_string(InertiaMetric metric) {
 }
 
 const Ellipse& TaskSpaceAnalysis::inertia(InertiaMetric metric) const {
-  switch (metric) {
-    case InertiaMetric::locked:
-      return inertia_locked;
-    case InertiaMetric::free:
-      return inertia_free;
-    case InertiaMetric::paper:
-      break;
-  }
-  return inertia_paper;
+  return select_metric(metric, inertia_paper, inertia_locked, inertia_free);
 }
 
 TaskSpaceAnalysis analyze_task_space(const RobotParams& params, const ModuleVector& steer) {

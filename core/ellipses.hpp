@@ -26,6 +26,20 @@ Ellipse maneuverability_ellipse(const InverseJacobian& inverse_jacobian);
 enum class InertiaMetric { paper, locked, free };
 const char* to_string(InertiaMetric metric);
 
+// The one of three values that `metric` names.
+template <typename T>
+const T& select_metric(InertiaMetric metric, const T& paper, const T& locked, const T& free) {
+  switch (metric) {
+    case InertiaMetric::locked:
+      return locked;
+    case InertiaMetric::free:
+      return free;
+    case InertiaMetric::paper:
+      break;
+  }
+  return paper;
+}
+
 // Everything the analyses and panels show for one configuration.
 struct TaskSpaceAnalysis {
   PlatformInertias inertias;

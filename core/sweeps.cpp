@@ -9,15 +9,7 @@
 namespace omnicaster {
 
 double ConditionNumbers::inertia(InertiaMetric metric) const {
-  switch (metric) {
-    case InertiaMetric::locked:
-      return inertia_locked;
-    case InertiaMetric::free:
-      return inertia_free;
-    case InertiaMetric::paper:
-      break;
-  }
-  return inertia_paper;
+  return select_metric(metric, inertia_paper, inertia_locked, inertia_free);
 }
 
 ConditionNumbers condition_numbers(const TaskSpaceAnalysis& analysis) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/robot_file.hpp"
+#include "input_checks_for_tests.hpp"
 
 namespace omnicaster {
 namespace {
@@ -47,14 +48,8 @@ constexpr std::string_view kBase =
     "screenshot = \"shot.png\"\n"           // 18
     "caption = \"OSC\"\n";                  // 19
 
-// `text` with the one occurrence of `from` replaced by `to`.
-std::string replaced(std::string text, std::string_view from, std::string_view to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the text";
-  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "'" << from << "' is ambiguous";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing_input::Match;
+using testing_input::replaced;
 
 std::string with(std::string_view from, std::string_view to) {
   return replaced(std::string(kBase), from, to);
@@ -73,29 +68,13 @@ DemoScript parse(std::string_view text, const std::filesystem::path& dir = demos
   return parse_demo_script(text, "test.toml", dir);
 }
 
-enum class Match { exact, prefix };
-
 // Parsing `text` throws one InputError at `file`:`line` whose message is `message` (or starts
 // with it); what() is one line.
 testing::AssertionResult Refuses(std::string_view text, int line, std::string_view message,
                                  Match match = Match::exact,
                                  const std::filesystem::path& dir = demos_dir(),
                                  const std::string& file = "test.toml") {
-  try {
-    (void)parse(text, dir);
-  } catch (const InputError& e) {
-    const bool message_ok =
-        match == Match::exact ? e.message() == message : e.message().starts_with(message);
-    if (e.file() == file && e.line() == line && message_ok &&
-        std::string_view(e.what()).find('\n') == std::string_view::npos) {
-      return testing::AssertionSuccess();
-    }
-    return testing::AssertionFailure()
-           << "got:    " << e.what()
-           << "\nwanted: " << InputError(file, line, std::string(message)).what()
-           << (match == Match::prefix ? "..." : "");
-  }
-  return testing::AssertionFailure() << "accepted, wanted an InputError: " << message;
+  return testing_input::refuses([&] { return parse(text, dir); }, file, line, message, match);
 }
 
 // A scratch folder for files, removed at the end of the test.

@@ -1,6 +1,7 @@
 // Robot files (DESIGN §10): the shipped files, --set overrides, and every bad input refused with
 // its message and line. Each bad case is the valid kBase with one thing changed.
 #include "app/robot_file.hpp"
+#include "input_checks_for_tests.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,14 +38,8 @@ constexpr std::string_view kBase =
     "[controller]\n"                    // 13
     "mode = \"kinematic\"\n";           // 14
 
-// `text` with the one occurrence of `from` replaced by `to`.
-std::string replaced(std::string text, std::string_view from, std::string_view to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the text";
-  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "'" << from << "' is ambiguous";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing_input::Match;
+using testing_input::replaced;
 
 std::string with(std::string_view from, std::string_view to) {
   return replaced(std::string(kBase), from, to);
@@ -72,28 +67,13 @@ Where at_override(std::string_view text) {
   return {"--set " + std::string(text), 0};
 }
 
-enum class Match { exact, prefix };
-
 // Parsing `text` with `overrides` throws one InputError at `where` whose message is `message`
 // (or starts with it); what() is one line.
 testing::AssertionResult Refuses(std::string_view text, const std::vector<std::string>& overrides,
                                  const Where& where, std::string_view message,
                                  Match match = Match::exact) {
-  try {
-    (void)parse(text, overrides);
-  } catch (const InputError& e) {
-    const bool message_ok =
-        match == Match::exact ? e.message() == message : e.message().starts_with(message);
-    if (e.file() == where.file && e.line() == where.line && message_ok &&
-        std::string_view(e.what()).find('\n') == std::string_view::npos) {
-      return testing::AssertionSuccess();
-    }
-    return testing::AssertionFailure()
-           << "got:    " << e.what()
-           << "\nwanted: " << InputError(where.file, where.line, std::string(message)).what()
-           << (match == Match::prefix ? "..." : "");
-  }
-  return testing::AssertionFailure() << "accepted, wanted an InputError: " << message;
+  return testing_input::refuses([&] { return parse(text, overrides); }, where.file, where.line,
+                                message, match);
 }
 
 testing::AssertionResult Refuses(std::string_view text, const Where& where,
