@@ -22,8 +22,12 @@ target_link_libraries(omnicaster_app_render PUBLIC omnicaster_app_sim omnicaster
                       omnicaster_ui_panels omnicaster_platform Threads::Threads
                       PRIVATE omnicaster_warnings)
 
+# interactive sessions without the window: teleoperation, recording, live design edits
+add_library(omnicaster_app_drive STATIC teleop.cpp drive_session.cpp)
+target_link_libraries(omnicaster_app_drive PUBLIC omnicaster_app_render PRIVATE omnicaster_warnings)
+
 add_executable(omnicaster main.cpp cli_common.cpp cli_analyze.cpp cli_sweep.cpp cli_design.cpp
-               cli_simulate.cpp cli_render.cpp)
-target_link_libraries(omnicaster PRIVATE omnicaster_app_render CLI11::CLI11
+               cli_simulate.cpp cli_render.cpp cli_drive.cpp)
+target_link_libraries(omnicaster PRIVATE omnicaster_app_drive omnicaster_window CLI11::CLI11
                       nlohmann_json::nlohmann_json omnicaster_warnings)
 target_compile_definitions(omnicaster PRIVATE OMNICASTER_VERSION="${PROJECT_VERSION}")

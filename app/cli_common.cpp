@@ -1,5 +1,7 @@
 #include "app/cli_common.hpp"
 
+#include <cstdio>
+
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -133,5 +135,18 @@ void write_output(const std::string& path, const std::string& content, std::ostr
     write_file_atomically(path, content);
   }
 }
+
+Size parse_size(const std::string& text, const std::string& option) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 64 ||
+      h < 64 || w > 7680 || h > 4320 || w % 2 || h % 2) {
+    throw InputError(
+        option, 0,
+        "expected WIDTHxHEIGHT, even numbers from 64x64 to 7680x4320, got '" + text + "'");
+  }
+  return {w, h};
+}
+
 
 }  // namespace omnicaster

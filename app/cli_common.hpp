@@ -26,6 +26,14 @@ struct RobotOptions {
   RobotParams load() const;
 };
 
+// A frame size, "WIDTHxHEIGHT": even numbers from 64x64 to 7680x4320.
+struct Size {
+  int width = 1280;
+  int height = 720;
+};
+// @throws InputError naming `option`.
+Size parse_size(const std::string& text, const std::string& option = "--size");
+
 // "a,b,c" → numbers. @throws InputError naming `option` on a malformed list.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 // "lo:hi:n" (n ≥ 1, 0 < lo ≤ hi). @throws InputError naming `option`.

@@ -24,23 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Size {
-  int width = 1280;
-  int height = 720;
-};
-
-Size parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 64 ||
-      h < 64 || w > 7680 || h > 4320 || w % 2 || h % 2) {
-    throw InputError(
-        "--size", 0,
-        "expected WIDTHxHEIGHT, even numbers from 64x64 to 7680x4320, got '" + text + "'");
-  }
-  return {w, h};
-}
-
 PanelVisibility parse_panels(const std::string& text) {
   ScriptEvent e;
   e.panels.emplace();
@@ -120,7 +103,9 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     const double t = static_cast<double>(k) / o.fps;
     // physics at its own rate up to this frame's time
     while (!sim.done() && (sim.steps() + 0.5) * sim.dt() <= t) {
+      const int rebuilds = sim.rebuilds();
       sim.step();
+      if (sim.rebuilds() != rebuilds) recorder.restart(compute_design_analyses(sim.params()));
       recorder.observe(sim.last());
     }
     if (sim.divergence()) {

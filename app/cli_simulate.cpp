@@ -88,7 +88,11 @@ void run(const Options& o, std::ostream& out) {
   const auto start = std::chrono::steady_clock::now();
   while (!sim.done()) {
     sim.step();
-    acc.add(sim.last(), n);
+    acc.add(sim.last(), sim.params().geometry.count);
+    if (!o.telemetry.empty() && sim.params().geometry.count != n) {
+      throw InputError(o.script, 0,
+                       "--telemetry needs one module count, and a `set` changes it mid-run");
+    }
     if (!o.telemetry.empty() && sim.steps() % o.telemetry_every == 0) {
       telemetry.rows.push_back(telemetry_row(sim.last(), n));
     }

@@ -16,5 +16,8 @@ void add_render_commands(CLI::App& app, std::ostream& out);  // render, screensh
 
 // The main job when there is no display: the tour rendered to out/demo/ (frames, MP4, summary).
 void run_demo(std::ostream& out);
+void add_drive_command(CLI::App& app, std::ostream& out);  // drive: the SDL2 window
+// No subcommand: the window when a display exists, else (or if it cannot open) the demo.
+void run_interactive_or_demo(std::ostream& out);
 
 }  // namespace omnicaster

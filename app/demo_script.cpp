@@ -35,16 +35,14 @@ using toml_helpers::type_name;
 
 constexpr std::array<std::string_view, 5> kTopLevelKeys = {"robot", "duration", "physics_rate",
                                                            "controller", "event"};
-constexpr std::array<std::string_view, 10> kEventKeys = {
-    "t",   "twist",  "frame",  "waypoint",   "controller",
-    "set", "camera", "panels", "screenshot", "caption"};
+constexpr std::array<std::string_view, 11> kEventKeys = {
+    "t",      "twist",  "frame",  "waypoint",   "controller", "set",
+    "reset",  "camera", "panels", "screenshot", "caption"};
 // the event keys that do something (`t` says when, `frame` qualifies `twist`)
-constexpr std::array<std::string_view, 8> kActionKeys = {
-    "twist", "waypoint", "controller", "set", "camera", "panels", "screenshot", "caption"};
+constexpr std::array<std::string_view, 9> kActionKeys = {
+    "twist", "waypoint", "controller", "set", "reset", "camera", "panels", "screenshot", "caption"};
 constexpr std::array<std::string_view, 2> kFrameNames = {"base", "world"};
 constexpr std::array<std::string_view, 2> kModeNames = {"kinematic", "operational_space"};
-// the robot-file tables a `set` may change once the vehicle is built (after t = 0)
-constexpr std::array<std::string_view, 2> kMidRunTables = {"limits", "controller"};
 
 constexpr double kMaxDuration = 3600.0;          // [s]
 constexpr std::int64_t kMinPhysicsRate = 100;    // [Hz]
@@ -363,7 +361,7 @@ void flatten_set(const toml::table& table, const std::string& prefix, std::vecto
 }
 
 // The overrides "section.key=value" of a `set`, checked by loading the robot file with them.
-std::vector<std::string> read_set(const toml::node& node, double t, EventContext& ctx) {
+std::vector<std::string> read_set(const toml::node& node, EventContext& ctx) {
   const Locator& at = ctx.at;
   const toml::table* table = node.as_table();
   if (table == nullptr) {
@@ -406,17 +404,6 @@ std::vector<std::string> read_set(const toml::node& node, double t, EventContext
     at.fail(&node, "set: the robot file no longer loads: " + std::string(e.what()));
   }
 
-  // once the vehicle is built only limits and gains can change
-  if (t > 0) {
-    for (const SetEntry& e : entries) {
-      const std::string_view table_name = std::string_view(e.key).substr(0, e.key.find('.'));
-      if (!contains(kMidRunTables, table_name)) {
-        at.fail(e.value, "set: " + in_quotes(e.key) +
-                             " cannot change after t = 0 (the vehicle is built by then): only "
-                             "[limits] and [controller] keys can");
-      }
-    }
-  }
   ctx.overrides = std::move(all);
   return overrides;
 }
@@ -498,7 +485,13 @@ ScriptEvent read_event(const toml::table& table, EventContext& ctx) {
 
   // the rest
   if (const toml::node* mode = table.get("controller")) event.controller = mode_of(*mode, at);
-  if (const toml::node* set = table.get("set")) event.set = read_set(*set, event.t, ctx);
+  if (const toml::node* set = table.get("set")) event.set = read_set(*set, ctx);
+  if (const toml::node* reset = table.get("reset")) {
+    const toml::value<bool>* value = reset->as_boolean();
+    if (value == nullptr) at.fail(reset, "reset: expected true, got " + type_name(*reset));
+    if (!value->get()) at.fail(reset, "reset: only 'true' means something (leave the key out)");
+    event.reset = true;
+  }
   if (const toml::node* camera = table.get("camera")) {
     event.camera =
         std::string(kScriptCameras[choice_of(*camera, "camera", "camera", kScriptCameras, at)]);
@@ -667,6 +660,7 @@ std::string format_demo_script(const DemoScript& script, const std::string& robo
         entries += (entries.empty() ? "" : ", ") + set_entry_text(s);
       out += "set = { " + entries + " }\n";
     }
+    if (e.reset) out += "reset = true\n";
     if (e.camera) out += "camera = " + toml_string(*e.camera) + "\n";
     if (e.panels) {
       std::string names;

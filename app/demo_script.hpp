@@ -28,7 +28,9 @@ struct ScriptEvent {
   TwistFrame frame = TwistFrame::base;  // of `twist` (the world frame: vx, vy along world x, y)
   std::optional<Pose2> waypoint;        // world (x, y) [m], θ [rad] (the file gives θ in degrees)
   std::optional<ControllerMode> controller;
-  std::vector<std::string> set;  // robot-file overrides "section.key=value" (value as TOML text)
+  std::vector<std::string> set;  // robot-file overrides "section.key=value" (value as TOML text);
+                                 // after t = 0 a geometry or mass key rebuilds the vehicle in place
+  bool reset = false;            // the base put back at the origin, at rest
   std::optional<std::string> camera;               // "follow", "fixed" or "top"
   std::optional<std::vector<std::string>> panels;  // shown panels, a subset of kScriptPanels
   std::optional<std::string> screenshot;  // a plain file name ending in .png, in the output dir
@@ -52,14 +54,14 @@ inline constexpr std::string_view kScriptPanels[] = {"wheels",     "ellipses",  
 // relative robot path is taken from. The robot file must exist and load (its own errors are
 // reported as they are, naming the robot file). Without a top-level `controller` the initial mode
 // is the robot file's controller.mode. Each event's `set` entries are checked by loading the
-// robot file with every override so far; after t = 0 only [limits] and [controller] keys may be
-// set (the vehicle is built by then). Set entries are kept in file order, each value as canonical
+// robot file with every override so far (after t = 0 a key outside [limits] and [controller]
+// rebuilds the vehicle where it stands: see Simulation). Set entries are kept in file order, each value as canonical
 // TOML text ("controller.kv=50.0").
 // @throws InputError "<source_name>:<line>: …" for the first problem found, at the line of the
 //   offending value (a missing key: of its event's header, or line 1 at the top level): TOML
 //   syntax, an unknown key (with the nearest known key), a wrong type, an array of the wrong
 //   size, NaN/inf, an event before the previous one or past `duration`, a missing required key,
-//   an event without any action, twist and waypoint together, `frame` without `twist`, a bad
+//   an event without any action, twist and waypoint together, `reset` other than true, `frame` without `twist`, a bad
 //   `set` key or value, an unknown camera or panel, a screenshot name that is not a plain
 //   "<name>.png" (absolute, '/', '\\' or "..", empty, control characters, or given twice), a
 //   caption longer than 200 characters or with control characters; or a robot that does not exist.

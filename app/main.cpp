@@ -24,12 +24,13 @@ int main(int argc, char** argv) {
   add_design_command(app, std::cout);
   add_simulate_command(app, std::cout);
   add_render_commands(app, std::cout);
+  add_drive_command(app, std::cout);
   // a dead ffmpeg must be an error from fwrite, not a silent SIGPIPE
   std::signal(SIGPIPE, SIG_IGN);
 
   try {
     app.parse(argc, argv);
-    if (app.get_subcommands().empty()) run_demo(std::cout);
+    if (app.get_subcommands().empty()) run_interactive_or_demo(std::cout);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

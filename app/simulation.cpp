@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 #include "app/input_error.hpp"
 #include "app/robot_file.hpp"
@@ -59,14 +60,57 @@ void Simulation::apply_events() {
                   Pose2::Zero()};
     if (e.waypoint) request_ = {MotionRequest::Kind::waypoint, Twist::Zero(), false, *e.waypoint};
     if (e.controller) mode_ = *e.controller;  // bumpless: the reference carries on unchanged
+    bool redesigned = false;
     if (!e.set.empty() && e.t > 0.0) {
-      // parse_demo_script allows only [limits] and [controller] keys after t = 0
       overrides_.insert(overrides_.end(), e.set.begin(), e.set.end());
       const RobotParams updated = load_robot_file(script_.robot_path, overrides_);
-      params_.limits = updated.limits;
-      params_.controller = updated.controller;
+      for (const std::string& entry : e.set) {
+        const std::string table = entry.substr(0, entry.find('.'));
+        redesigned = redesigned || (table != "limits" && table != "controller");
+      }
+      if (redesigned) {
+        params_ = updated;
+      } else {
+        params_.limits = updated.limits;
+        params_.controller = updated.controller;
+      }
+    }
+    if (e.reset) {
+      rebuild(Pose2::Zero());
+    } else if (redesigned) {
+      rebuild(last_.state.pose);
     }
   }
+}
+
+void Simulation::rebuild(const Pose2& at) {
+  vehicle_ = Vehicle(params_, at, dt_);
+  const int n = params_.geometry.count;
+  airborne_since_.assign(static_cast<std::size_t>(n), -1.0);
+  odometry_ = OdometryEstimate{};
+  odometry_.pose = at;
+  odometry_.module_residual = ModuleVector::Zero(n);
+  reference_ = Reference{};
+  reference_.pose = at;
+  last_.state = vehicle_.state();
+  last_.odometry = odometry_;
+  last_.reference = reference_;
+  last_.rate_command = JointVector::Zero(2 * n);
+  last_.torque_command = JointVector::Zero(2 * n);
+  ++rebuilds_;
+}
+
+void Simulation::append_event(const ScriptEvent& event) {
+  const double last = script_.events.empty() ? 0.0 : script_.events.back().t;
+  if (!(event.t >= time() - 0.5 * dt_) || event.t < last) {
+    throw std::invalid_argument("Simulation::append_event: an event at t = " +
+                                std::to_string(event.t) + " s is in the past");
+  }
+  script_.events.push_back(event);
+}
+
+void Simulation::drop_pending_events() {
+  script_.events.resize(next_event_);
 }
 
 ControlStep Simulation::control(const VehicleState& s) {

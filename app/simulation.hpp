@@ -3,6 +3,7 @@
 // the interactive window can drive the same loop frame by frame.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,14 +42,30 @@ struct Divergence {
 
 class Simulation {
  public:
-  // `script` as parse_demo_script returns it (its `set` entries after t = 0 touch only [limits]
-  // and [controller]). @throws InputError for a bad robot file, override or mid-run `set`.
+  // `script` as parse_demo_script returns it. A `set` after t = 0 that touches only [limits] and
+  // [controller] changes them in place; one that touches the design (geometry, masses) rebuilds
+  // the vehicle where it stands; a `reset` rebuilds it at the origin. A rebuilt vehicle starts
+  // at rest with its wheels at their initial steer angles, its odometry and reference at its
+  // pose, and the motion request carries on.
+  // @throws InputError for a bad robot file, override or mid-run `set`.
   Simulation(const DemoScript& script, const std::vector<std::string>& overrides,
              std::optional<DriveFault> fault = std::nullopt);
 
   // Applies the events due, runs one control step and one physics step. No-op once done().
   void step();
   bool done() const { return divergence_.has_value() || step_index_ >= total_steps_; }
+
+  // Interactive use: the run no longer ends at the script's duration.
+  void run_open_ended() { total_steps_ = std::numeric_limits<long>::max(); }
+  // Adds an event at or after the current time and the last event (the caller has checked a
+  // `set` loads); it applies at the step whose time is nearest its t.
+  // @throws std::invalid_argument for an event in the past.
+  void append_event(const ScriptEvent& event);
+  // Drops the events not yet applied (taking over a replay).
+  void drop_pending_events();
+  double time() const { return static_cast<double>(step_index_) * dt_; }
+  // How many times the vehicle was rebuilt (a design `set` or a `reset`).
+  int rebuilds() const { return rebuilds_; }
   const std::optional<Divergence>& divergence() const { return divergence_; }
 
   const ControlStep& last() const { return last_; }
@@ -56,11 +73,13 @@ class Simulation {
   const Vehicle& vehicle() const { return vehicle_; }
   const DemoScript& script() const { return script_; }
   double dt() const { return dt_; }
+  ControllerMode controller_mode() const { return mode_; }
   long steps() const { return step_index_; }
   long total_steps() const { return total_steps_; }
 
  private:
   void apply_events();
+  void rebuild(const Pose2& at);
   // Advances the reference and commands the vehicle from the measured state.
   ControlStep control(const VehicleState& measured);
   void check_divergence();
@@ -81,6 +100,7 @@ class Simulation {
   ControlStep last_;
   std::vector<double> airborne_since_;  // per wheel: time it left the ground, or < 0
   std::optional<Divergence> divergence_;
+  int rebuilds_ = 0;
 };
 
 // FNV-1a 64 over the bytes of every state double, as 16 hex digits.

@@ -96,6 +96,11 @@ SnapshotRecorder::SnapshotRecorder(std::shared_ptr<const DesignAnalyses> design,
                                    double series_window)
     : design_(std::move(design)), series_window_(series_window) {}
 
+void SnapshotRecorder::restart(std::shared_ptr<const DesignAnalyses> design) {
+  design_ = std::move(design);
+  series_ = TimeSeries{};
+}
+
 void SnapshotRecorder::observe(const ControlStep& step) {
   if (step.t + 1e-9 >= next_trail_) {
     next_trail_ = step.t + 0.02;

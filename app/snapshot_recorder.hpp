@@ -36,6 +36,9 @@ class SnapshotRecorder {
 
   // Call after every simulation step: samples trails every 20 ms and series every 10 ms.
   void observe(const ControlStep& step);
+  // After the vehicle was rebuilt (Simulation::rebuilds): the new design's analyses, and the
+  // time series start again (the module count may have changed); the trails carry on.
+  void restart(std::shared_ptr<const DesignAnalyses> design);
 
   // The moment `step` as a snapshot, with the view and the figures of the status line.
   Snapshot snapshot(const Simulation& sim, const ViewState& view, double real_time_factor,

@@ -56,3 +56,13 @@ if(OMNICASTER_FUZZ)
     target_compile_definitions(${f} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
   endforeach()
 endif()
+
+# interactive driving: the session, teleoperation and a virtual SDL gamepad (no window)
+omnicaster_test(test_drive SOURCES test_drive.cpp LIBS omnicaster_app_drive omnicaster_window)
+target_compile_definitions(test_drive PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# the window end to end under an Xvfb the test starts (xvfb, xdotool), keys sent by xdotool
+add_test(NAME drive_under_xvfb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drive_under_xvfb.sh $<TARGET_FILE:omnicaster>
+                 ${CMAKE_CURRENT_BINARY_DIR}/drive_under_xvfb)
+set_tests_properties(drive_under_xvfb PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)

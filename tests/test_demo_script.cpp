@@ -121,6 +121,7 @@ testing::AssertionResult SameEvent(const ScriptEvent& a, const ScriptEvent& b) {
   }
   if (a.controller != b.controller) return testing::AssertionFailure() << "controller at " << a.t;
   if (a.set != b.set) return testing::AssertionFailure() << "set at " << a.t;
+  if (a.reset != b.reset) return testing::AssertionFailure() << "reset at " << a.t;
   if (a.camera != b.camera) return testing::AssertionFailure() << "camera at " << a.t;
   if (a.panels != b.panels) return testing::AssertionFailure() << "panels at " << a.t;
   if (a.screenshot != b.screenshot) return testing::AssertionFailure() << "screenshot at " << a.t;
@@ -592,6 +593,7 @@ TEST(FormatDemoScript, AwkwardValuesRoundTrip) {
              "controller.mode=\"kinematic\""};
   set.screenshot = "a b.png";
   set.controller = ControllerMode::kinematic;
+  set.reset = true;
   s.events = {twist, waypoint, set};
 
   const DemoScript back = parse(format_demo_script(s, "paper-4"));
@@ -659,7 +661,7 @@ TEST(BadScript, UnknownKeyWithoutANearOne) {
                       "controller, event)"));
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "speed = 3"), 12,
                       "unknown key 'speed' in [[event]] (known keys: t, twist, frame, waypoint, "
-                      "controller, set, camera, panels, screenshot, caption)"));
+                      "controller, set, reset, camera, panels, screenshot, caption)"));
   // keys in the wrong place: a top-level key after [[event]] belongs to the event
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "duration = 30.0"), 12,
                       "unknown key 'duration' in [[event]] (top-level keys go before the first "
@@ -669,11 +671,11 @@ TEST(BadScript, UnknownKeyWithoutANearOne) {
   // the first unknown key in the file is reported, not the first by name
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "zz = 1\naa = 2"), 12,
                       "unknown key 'zz' in [[event]] (known keys: t, twist, frame, waypoint, "
-                      "controller, set, camera, panels, screenshot, caption)"));
+                      "controller, set, reset, camera, panels, screenshot, caption)"));
   // control characters in a key are escaped, so the error stays one line
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "\"a\\nb\" = 3"), 12,
                       "unknown key 'a\\x0ab' in [[event]] (known keys: t, twist, frame, "
-                      "waypoint, controller, set, camera, panels, screenshot, caption)"));
+                      "waypoint, controller, set, reset, camera, panels, screenshot, caption)"));
 }
 
 TEST(BadScript, EventsThatAreNotTables) {
@@ -804,10 +806,10 @@ TEST(BadScript, EventActions) {
   EXPECT_TRUE(Refuses(replaced(with("waypoint = [1.0, 0.5, 90.0]\n", ""), "camera = \"top\"\n", ""),
                       9,
                       "[[event]] without an action (give one of: twist, waypoint, controller, "
-                      "set, camera, panels, screenshot, caption)"));
+                      "set, reset, camera, panels, screenshot, caption)"));
   EXPECT_TRUE(Refuses(with_event(""), 20,
                       "[[event]] without an action (give one of: twist, waypoint, controller, "
-                      "set, camera, panels, screenshot, caption)"));
+                      "set, reset, camera, panels, screenshot, caption)"));
   // one motion command per event, reported at the second
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "twist = [0, 0, 0]"), 12,
                       "twist and waypoint in one event: both command the motion, give each its "
@@ -914,15 +916,20 @@ TEST(BadScript, SetAccumulatesOverEvents) {
                       Match::prefix));
 }
 
-TEST(BadScript, SetAfterTheStartOnlyLimitsAndGains) {
-  EXPECT_TRUE(Refuses(with("{ \"controller.kv\" = 50.0 }",
-                           "{ \"limits.steer_rate\" = 5.0, \"geometry.caster_offset\" = 0.03 }"),
-                      16,
-                      "set: 'geometry.caster_offset' cannot change after t = 0 (the vehicle is "
-                      "built by then): only [limits] and [controller] keys can"));
-  EXPECT_TRUE(Refuses(with("{ \"controller.kv\" = 50.0 }", "{ \"name\" = \"other\" }"), 16,
-                      "set: 'name' cannot change after t = 0 (the vehicle is built by then): "
-                      "only [limits] and [controller] keys can"));
+TEST(GoodScript, SetAfterTheStartMayChangeTheDesignAndResetIsAnAction) {
+  // a geometry key mid-run rebuilds the vehicle (Simulation); the parser keeps it
+  const DemoScript script =
+      parse(with_event("set = { \"geometry.caster_offset\" = 0.03 }\n[[event]]\nt = 16.0\nreset = true"));
+  ASSERT_EQ(script.events.size(), 5u);
+  EXPECT_EQ(script.events[3].set, std::vector<std::string>{"geometry.caster_offset=0.03"});
+  EXPECT_FALSE(script.events[3].reset);
+  EXPECT_TRUE(script.events[4].reset);
+}
+
+TEST(BadScript, ResetIsTrueOrAbsent) {
+  EXPECT_TRUE(Refuses(with_event("reset = false"), 22,
+                      "reset: only 'true' means something (leave the key out)"));
+  EXPECT_TRUE(Refuses(with_event("reset = 1"), 22, "reset: expected true, got an integer"));
 }
 
 TEST(BadScript, RobotThatDoesNotExist) {

@@ -1,0 +1,84 @@
+// An interactive session, without the window: the Simulation the user drives or a replay plays,
+// every input turned into a timed demo-script event (so the recording replays exactly), the
+// snapshots the front end draws, and live design edits checked before they apply.
+//
+// Determinism: inputs take effect at the physics step they are given before, stamped with that
+// step's time; the window's frame rate only decides how many steps run between inputs.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/demo_script.hpp"
+#include "app/simulation.hpp"
+#include "app/snapshot_recorder.hpp"
+
+namespace omnicaster {
+
+class DriveSession {
+ public:
+  // Driving `robot` (a name in assets/robots or a path) with command-line overrides; `robot`
+  // is also what a recording names.
+  // @throws InputError for a bad robot file or override.
+  DriveSession(const std::string& robot, const std::vector<std::string>& overrides,
+               int physics_rate = 1000);
+  // Replaying `script`: its events play until take_over() or its end.
+  // @throws InputError as Simulation.
+  DriveSession(const DemoScript& script, const std::vector<std::string>& overrides);
+
+  // ---- inputs (each recorded as an event at the current time when it changes something)
+  // The motion request: recorded when the twist or frame differs from the last one.
+  void command_twist(const Twist& twist, TwistFrame frame);
+  void toggle_controller();
+  void set_camera(CameraMode mode);
+  void reset_pose();
+  // "section.key=value" robot-file overrides applied at once (a design key rebuilds the vehicle
+  // where it stands). Returns the validation message, and changes nothing, if the robot file
+  // with them does not load.
+  std::optional<std::string> edit_design(const std::vector<std::string>& sets);
+  // Records a screenshot named `file_name` (a plain "<name>.png") at the current time.
+  void record_screenshot(const std::string& file_name);
+
+  // ---- stepping
+  // One physics step; false (and nothing) when a replay has reached its end or the run
+  // diverged.
+  bool step();
+  bool replaying() const { return replaying_; }
+  // Ends a replay here: its later events are dropped and the user drives on.
+  void take_over();
+
+  // ---- outputs
+  // The session so far as a demo script (from its start: the state is only reproducible from
+  // there), `duration` = now (at least one step).
+  DemoScript recording() const;
+  std::string recording_text() const;
+  Snapshot snapshot(double real_time_factor, double frame_rate) const;
+
+  const Simulation& simulation() const { return *sim_; }
+  ViewState& view() { return view_; }
+  const ViewState& view() const { return view_; }
+  const Twist& commanded_twist() const { return twist_; }
+  TwistFrame commanded_frame() const { return frame_; }
+
+ private:
+  void add_event(ScriptEvent event);
+  // every loaded override so far: the command line's and each `set` event's
+  std::vector<std::string> all_overrides() const;
+
+  std::string robot_field_;
+  std::vector<std::string> cli_overrides_;
+  DemoScript script_;  // what the simulation was built from (events appended as they happen)
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<SnapshotRecorder> recorder_;
+  ViewState view_;
+  bool replaying_ = false;
+  std::size_t next_view_event_ = 0;  // replay: the next event whose view fields are due
+  Twist twist_ = Twist::Zero();
+  TwistFrame frame_ = TwistFrame::base;
+  ControllerMode mode_;
+};
+
+}  // namespace omnicaster

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# The interactive window end to end, under an Xvfb this test starts itself, driven by xdotool:
+# record a drive (W 1 s, Q 1 s, F12, Esc), check the recording and the screenshot, simulate the
+# recording, replay it in the window at 20 and 60 fps (same final pose as simulate), and check
+# `drive` without a display. Usage: drive_under_xvfb.sh OMNICASTER_BINARY WORK_DIR
+set -euo pipefail
+bin=$1
+work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# a display of our own: Xvfb picks a free number and writes it to fd 3
+exec 3> display.txt
+Xvfb -displayfd 3 -screen 0 1600x900x24 -nolisten tcp >xvfb.log 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null || true' EXIT
+for _ in $(seq 100); do [ -s display.txt ] && break; sleep 0.1; done
+[ -s display.txt ] || fail "Xvfb did not start: $(cat xvfb.log)"
+export DISPLAY=:$(head -1 display.txt)
+
+# 1. drive and record: hold W 1 s, then Q 1 s, F12, Esc
+"$bin" drive --record rec.toml --out shots --json >drive.json 2>drive.err &
+app=$!
+window=$(timeout 30 xdotool search --sync --name '^omnicaster$' | head -1) || fail "no window"
+xdotool windowfocus --sync "$window"
+sleep 1
+xdotool keydown w; sleep 1; xdotool keyup w
+xdotool keydown q; sleep 1; xdotool keyup q
+sleep 0.3
+xdotool key F12
+sleep 0.5
+xdotool key Escape
+timeout 30 tail --pid=$app -f /dev/null || fail "the app did not quit on Esc"
+wait $app || fail "drive exited with $?: $(cat drive.err)"
+
+# 2. the recording has those events; the screenshot is a real frame
+grep -q 'twist = \[0.4, 0.0, 0.0\]' rec.toml || fail "no forward twist in the recording"
+grep -q 'twist = \[0.0, 0.0, 0.8\]' rec.toml || fail "no CCW twist in the recording"
+grep -q 'screenshot = "shot-0001.png"' rec.toml || fail "no screenshot event"
+python3 - shots/shot-0001.png <<'PY'
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+pos, idat, size = 8, b"", None
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    if kind == b"IHDR": size = struct.unpack(">II", body[:8])
+    if kind == b"IDAT": idat += body
+    pos += 12 + n
+raw = zlib.decompress(idat)
+w, h = size
+stride = 3 * w + 1
+# unfilter is not needed to count: sample the SUB-filtered rows' distinct bytes per row start
+colours = set()
+for y in range(0, h, 8):
+    row = bytearray(raw[y * stride + 1:(y + 1) * stride])
+    for i in range(3, len(row)):  # undo the SUB filter
+        row[i] = (row[i] + row[i - 3]) & 255
+    colours.update(bytes(row[i:i + 3]) for i in range(0, len(row), 24))
+print(f"screenshot {w}x{h}, {len(colours)} distinct colours sampled")
+assert (w, h) == (1280, 720), f"size {w}x{h}"
+assert len(colours) > 200, "a blank or nearly blank frame"
+PY
+
+# 3. simulating the recording ends ahead (+x) and rotated CCW
+"$bin" simulate --script rec.toml --json >sim.json
+python3 - <<'PY' || fail "simulated recording not ahead and CCW"
+import json
+x, y, theta = json.load(open("sim.json"))["final_pose"]
+d = json.load(open("drive.json"))
+print(f"final pose ({x:.4f}, {y:.4f}, {theta:.4f} rad); window: {d['frames_per_second_median']:.1f} frames/s median at 1280x720, {d['renderer']}")
+assert x > 0.2 and theta > 0.3
+assert max(abs(a - b) for a, b in zip(d["final_pose"], (x, y, theta))) <= 1e-9, "live != simulate"
+PY
+
+# 4. replay in the window at 20 and 60 fps: the same final pose as simulate
+for fps in 20 60; do
+  "$bin" drive --replay rec.toml --exit-when-done --max-fps $fps --speed 3 --json \
+    >replay$fps.json 2>replay$fps.err || fail "replay at $fps fps: $(cat replay$fps.err)"
+  python3 - $fps <<'PY' || fail "replay at $1 fps differs from simulate"
+import json, sys
+s = json.load(open("sim.json"))["final_pose"]
+r = json.load(open(f"replay{sys.argv[1]}.json"))
+diff = max(abs(a - b) for a, b in zip(s, r["final_pose"]))
+print(f"replay at {sys.argv[1]} fps: {r['frames']} frames, |pose - simulate| = {diff:.1e}")
+assert diff <= 1e-9
+PY
+done
+
+# 5. no display: one line, exit 2
+set +e
+env -u DISPLAY -u WAYLAND_DISPLAY "$bin" drive >nodisplay.out 2>nodisplay.err
+code=$?
+set -e
+[ $code -eq 2 ] || fail "drive without a display exited $code"
+grep -q "no display" nodisplay.err || fail "message: $(cat nodisplay.err)"
+grep -q "omnicaster demo" nodisplay.err || fail "no suggestion: $(cat nodisplay.err)"
+[ "$(wc -l <nodisplay.err)" -eq 1 ] || fail "not one line: $(cat nodisplay.err)"
+echo "drive_under_xvfb: all checks passed"

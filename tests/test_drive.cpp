@@ -1,0 +1,253 @@
+// Interactive driving without a window: teleoperation mappings, a virtual SDL gamepad driving a
+// session, live design edits (refused ones change nothing), and recordings that replay exactly.
+#include <SDL.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/drive_session.hpp"
+#include "app/platform/gamepads.hpp"
+#include "app/teleop.hpp"
+#include "ui/panels/robot_editor.hpp"
+
+namespace omnicaster {
+namespace {
+
+void step_for(DriveSession& session, double seconds) {
+  const long n = std::lround(seconds / session.simulation().dt());
+  for (long k = 0; k < n; ++k) ASSERT_TRUE(session.step());
+}
+
+// A fresh Simulation on the recording, run to its end: the final pose.
+Pose2 replayed_pose(const DriveSession& session) {
+  const DemoScript script = parse_demo_script(session.recording_text(), "recording", ".");
+  Simulation sim(script, {});
+  while (!sim.done()) sim.step();
+  EXPECT_FALSE(sim.divergence().has_value());
+  return sim.last().state.pose;
+}
+
+// ---- teleoperation mappings
+
+TEST(Teleop, KeysAskForAFractionOfEachLimitAndOppositeKeysCancel) {
+  const Limits limits;
+  KeyboardDrive keys;
+  EXPECT_TRUE(keyboard_twist(keys, limits).isZero());
+  keys.forward = true;
+  keys.ccw = true;
+  EXPECT_TRUE(keyboard_twist(keys, limits)
+                  .isApprox(Twist(kNormalSpeedFraction * limits.linear_speed, 0,
+                                  kNormalSpeedFraction * limits.angular_speed)));
+  keys.fast = true;
+  keys.back = true;  // cancels forward
+  keys.left = true;
+  EXPECT_TRUE(keyboard_twist(keys, limits)
+                  .isApprox(Twist(0, limits.linear_speed, limits.angular_speed)));
+}
+
+TEST(Teleop, RadialDeadZoneIsZeroInsideAndContinuousOutside) {
+  EXPECT_TRUE(radial_dead_zone({0.1, 0.1}, 0.15).isZero());  // |s| = 0.141
+  const Eigen::Vector2d just_out = radial_dead_zone({0.0, 0.151}, 0.15);
+  EXPECT_NEAR(just_out.norm(), 0.001 / 0.85, 1e-12);
+  // the direction is kept (radial, not per axis) and full travel is 1
+  const Eigen::Vector2d diagonal = radial_dead_zone({0.5, 0.5}, 0.15);
+  EXPECT_NEAR(diagonal.x(), diagonal.y(), 1e-15);
+  EXPECT_NEAR(radial_dead_zone({1.0, 0.0}, 0.15).norm(), 1.0, 1e-15);
+  EXPECT_NEAR(radial_dead_zone({1.0, 1.0}, 0.15).norm(), 1.0, 1e-15);
+}
+
+TEST(Teleop, PadNeedsTheDeadmanAndMapsSticksToTheBaseFrame) {
+  const Limits limits;
+  GamepadInput pad;
+  pad.connected = true;
+  pad.left_y = -1.0;  // pushed up
+  pad.right_x = -1.0;  // pushed left
+  EXPECT_TRUE(gamepad_twist(pad, {}, limits).isZero());  // no deadman
+  pad.deadman = true;
+  const Twist t = gamepad_twist(pad, {}, limits);
+  EXPECT_NEAR(t.x(), kNormalSpeedFraction * limits.linear_speed, 1e-12);  // up → forward
+  EXPECT_NEAR(t.y(), 0.0, 1e-12);
+  EXPECT_NEAR(t.z(), kNormalSpeedFraction * limits.angular_speed, 1e-12);  // left → CCW
+  pad.left_x = -1.0;  // also left: +y, and the pair stays within one stick's travel
+  pad.turbo = true;
+  const Twist diagonal = gamepad_twist(pad, {}, limits);
+  EXPECT_GT(diagonal.y(), 0.0);
+  EXPECT_NEAR(diagonal.head<2>().norm(), limits.linear_speed, 1e-12);
+  pad.connected = false;
+  EXPECT_TRUE(gamepad_twist(pad, {}, limits).isZero());
+}
+
+// ---- a virtual gamepad through SDL_GameController
+
+class VirtualPad : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+    ASSERT_EQ(SDL_Init(SDL_INIT_GAMECONTROLLER), 0) << SDL_GetError();
+  }
+  void TearDown() override { SDL_Quit(); }
+
+  static void pump(Gamepads& pads) {
+    SDL_GameControllerUpdate();
+    for (SDL_Event e; SDL_PollEvent(&e);) pads.handle(e);
+  }
+};
+
+TEST_F(VirtualPad, StickMovesTheBaseAndReleasingTheDeadmanStopsIt) {
+  Gamepads pads("leftshoulder", "rightshoulder");
+  EXPECT_EQ(pads.count(), 0);
+  EXPECT_FALSE(pads.read().connected);  // no device: nothing, and no failure
+
+  // plug a pad in (SDL's virtual joystick, with the standard controller layout)
+  const int device = SDL_JoystickAttachVirtual(SDL_JOYSTICK_TYPE_GAMECONTROLLER,
+                                               SDL_CONTROLLER_AXIS_MAX,
+                                               SDL_CONTROLLER_BUTTON_MAX, 0);
+  ASSERT_GE(device, 0) << SDL_GetError();
+  SDL_Joystick* stick = SDL_JoystickOpen(device);
+  ASSERT_NE(stick, nullptr) << SDL_GetError();
+  pump(pads);
+  ASSERT_EQ(pads.count(), 1) << "hot-plug not seen";
+
+  DriveSession session("paper-4", {});
+  const auto drive = [&](double seconds) {
+    const long n = std::lround(seconds / session.simulation().dt());
+    for (long k = 0; k < n; ++k) {
+      if (k % 16 == 0) {  // a 60 Hz window polls the pad about every 16 steps
+        pump(pads);
+        session.command_twist(
+            gamepad_twist(pads.read(), {}, session.simulation().params().limits),
+            TwistFrame::base);
+      }
+      ASSERT_TRUE(session.step());
+    }
+  };
+  // full left stick up with the deadman held: the base drives forward
+  SDL_JoystickSetVirtualAxis(stick, SDL_CONTROLLER_AXIS_LEFTY, -32767);
+  SDL_JoystickSetVirtualButton(stick, SDL_CONTROLLER_BUTTON_LEFTSHOULDER, 1);
+  drive(2.0);
+  const Pose2 moved = session.simulation().last().state.pose;
+  EXPECT_GT(moved.x(), 0.4);
+  EXPECT_NEAR(session.simulation().last().state.twist.x(),
+              kNormalSpeedFraction * session.simulation().params().limits.linear_speed, 0.01);
+
+  // deadman released, stick still up: the base ramps to a stop and stays
+  SDL_JoystickSetVirtualButton(stick, SDL_CONTROLLER_BUTTON_LEFTSHOULDER, 0);
+  drive(1.5);
+  EXPECT_LT(session.simulation().last().state.twist.head<2>().norm(), 2e-3);
+  const double stopped_at = session.simulation().last().state.pose.x();
+  drive(0.5);
+  EXPECT_NEAR(session.simulation().last().state.pose.x(), stopped_at, 1e-3);
+
+  // unplugged with the deadman held: zero as well
+  SDL_JoystickSetVirtualButton(stick, SDL_CONTROLLER_BUTTON_LEFTSHOULDER, 1);
+  SDL_JoystickClose(stick);
+  ASSERT_EQ(SDL_JoystickDetachVirtual(device), 0);
+  pump(pads);
+  EXPECT_EQ(pads.count(), 0);
+  EXPECT_FALSE(pads.read().connected);
+}
+
+TEST_F(VirtualPad, UnknownButtonNameIsRefused) {
+  try {
+    Gamepads pads("shoulder", "rightshoulder");
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--deadman: unknown game controller button 'shoulder'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// ---- live design edits
+
+TEST(LiveEdit, InvalidEditKeepsTheLastValidVehicle) {
+  DriveSession session("paper-4", {});
+  session.command_twist({0.3, 0.0, 0.0}, TwistFrame::base);
+  step_for(session, 1.0);
+  const RobotParams before = session.simulation().params();
+  const std::size_t events = session.recording().events.size();
+
+  // a negative caster offset, and more modules than supported: refused with the message
+  const std::optional<std::string> refused = session.edit_design({"geometry.caster_offset=-0.01"});
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_NE(refused->find("caster_offset"), std::string::npos) << *refused;
+  EXPECT_TRUE(session.edit_design(count_overrides(9)).has_value());
+  step_for(session, 0.2);
+  EXPECT_EQ(session.simulation().rebuilds(), 0);
+  EXPECT_EQ(session.simulation().params().geometry.caster_offset, before.geometry.caster_offset);
+  EXPECT_EQ(session.simulation().params().geometry.count, 4);
+  EXPECT_EQ(session.recording().events.size(), events);  // nothing recorded
+  EXPECT_GT(session.simulation().last().state.twist.x(), 0.29);  // still driving
+}
+
+TEST(LiveEdit, ValidEditRebuildsWhereTheBaseStandsAndReplaysExactly) {
+  DriveSession session("paper-4", {});
+  session.command_twist({0.3, 0.1, 0.2}, TwistFrame::base);
+  step_for(session, 1.5);
+  const Pose2 at = session.simulation().last().state.pose;
+
+  // five modules: rebuilt in place at rest, with the analyses of the new design
+  ASSERT_FALSE(session.edit_design(count_overrides(5)).has_value());
+  ASSERT_TRUE(session.step());
+  EXPECT_EQ(session.simulation().rebuilds(), 1);
+  EXPECT_EQ(session.simulation().params().geometry.count, 5);
+  EXPECT_LT((session.simulation().last().state.pose.head<2>() - at.head<2>()).norm(), 2e-3);
+  const Snapshot s = session.snapshot(1.0, 60.0);
+  EXPECT_EQ(s.wheels.size(), 5u);
+  ASSERT_FALSE(s.design->polar_current.empty());
+  EXPECT_EQ(s.design->polar_current.front().count, 5);  // the polar plot of the new design
+  step_for(session, 1.0);  // and drives on with the held request
+  EXPECT_GT((session.simulation().last().state.pose.head<2>() - at.head<2>()).norm(), 0.1);
+
+  // a caster offset change too, then the reset key: back at the origin
+  ASSERT_FALSE(session.edit_design({"geometry.caster_offset=0.03"}).has_value());
+  step_for(session, 0.5);
+  session.reset_pose();
+  step_for(session, 0.001);
+  EXPECT_LT(session.simulation().last().state.pose.head<2>().norm(), 1e-3);
+  step_for(session, 0.5);
+
+  // the recording reproduces the session's final pose (to the last bit here)
+  const Pose2 live = session.simulation().last().state.pose;
+  EXPECT_LT((replayed_pose(session) - live).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Recording, EditsBeforeTheFirstStepAndControllerSwitchesReplay) {
+  DriveSession session("paper-4", {"limits.linear_speed=0.8"});
+  ASSERT_FALSE(session.edit_design({"geometry.radius=0.3"}).has_value());  // at t = 0
+  session.command_twist({0.0, 0.4, 0.5}, TwistFrame::world);
+  step_for(session, 1.0);
+  session.toggle_controller();
+  session.set_camera(CameraMode::top);
+  step_for(session, 1.0);
+  EXPECT_EQ(session.simulation().controller_mode(), ControllerMode::operational_space);
+  EXPECT_EQ(session.simulation().params().geometry.radius, 0.3);
+  EXPECT_EQ(session.simulation().params().limits.linear_speed, 0.8);
+  EXPECT_EQ(session.view().camera.mode, CameraMode::top);
+  const Pose2 live = session.simulation().last().state.pose;
+  EXPECT_GT(live.y(), 0.3);
+  EXPECT_LT((replayed_pose(session) - live).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Recording, ReplayTakenOverKeepsWhatWasPlayedAndDropsTheRest) {
+  DemoScript script =
+      parse_demo_script("robot = \"paper-4\"\nduration = 4.0\n[[event]]\nt = 0.0\n"
+                        "twist = [0.3, 0.0, 0.0]\n[[event]]\nt = 2.0\ntwist = [0.0, 0.3, 0.0]\n",
+                        "replay.toml", ".");
+  DriveSession session(script, {});
+  EXPECT_TRUE(session.replaying());
+  step_for(session, 1.0);
+  session.take_over();
+  session.command_twist({0.0, 0.0, 0.5}, TwistFrame::base);
+  step_for(session, 3.5);  // past the script's end: driving is open-ended
+  const DemoScript r = session.recording();
+  ASSERT_EQ(r.events.size(), 2u);  // the played twist, then the takeover's; the t = 2 one dropped
+  EXPECT_EQ(r.events[1].t, session.recording().events[1].t);
+  EXPECT_NEAR(r.duration, 4.5, 1e-9);
+  const Pose2 live = session.simulation().last().state.pose;
+  EXPECT_LT(std::abs(live.y()), 0.01);  // the dropped sideways twist never ran
+  EXPECT_LT((replayed_pose(session) - live).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
+}  // namespace omnicaster

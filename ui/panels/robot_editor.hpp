@@ -1,0 +1,36 @@
+// The interactive window's design editor: N, h, r, b and the masses of the robot the snapshot
+// shows, as fields. A finished edit comes back as robot-file overrides for the caller to check
+// and apply (the panel never changes the run); a refused edit's message is shown under the fields.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ui/snapshot.hpp"
+
+namespace omnicaster {
+
+inline constexpr const char* kRobotWindow = "Robot";
+
+// The fields' values, kept by the caller between frames: what the user typed stays there (also
+// when refused) until the robot itself changes.
+struct RobotEditorState {
+  int count = 0;
+  std::array<double, 6> values{};  // h, r, b [m], wheel, module, chassis mass [kg]
+  std::array<double, 6> shown{};   // the robot's values the fields were last filled from
+  int shown_count = -1;
+};
+
+// The overrides for one edited field (N also respaces the steer axes evenly):
+// e.g. {"geometry.count=5", "geometry.angles_deg=[0, 72, 144, 216, 288]"}.
+std::vector<std::string> count_overrides(int count);
+
+// Draws the window (inside an ImGui frame); `refusal` is the last refused edit's message, or
+// empty. Returns the overrides of a field the user has just confirmed (Enter or its ± buttons),
+// else nothing.
+// The window starts collapsed at (x, y) [px]; the user may move and open it.
+std::vector<std::string> draw_robot_editor(const Snapshot& snapshot, RobotEditorState& state,
+                                           const std::string& refusal, float x, float y);
+
+}  // namespace omnicaster
