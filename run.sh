@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # omnicaster's entry script: installs what is missing (Debian 12, apt), builds, and runs.
-#   ./run.sh [ARGS...]       build (Release) and run the main job: omnicaster ARGS
+#   ./run.sh [ARGS...]       build (Release) and run the main job: omnicaster ARGS (no ARGS: the
+#                            window when a display exists, else the headless demo)
 #   ./run.sh test            build and run the whole test suite with ctest
 #   ./run.sh sanitize        build with AddressSanitizer + UBSan (build-asan/) and run the tests
 #   ./run.sh fuzz [SECONDS]  build the libFuzzer targets with clang and run each (default 60 s)
@@ -19,6 +20,7 @@ packages=(
   libosmesa6-dev libpng-dev         # headless rendering on the CPU, PNG frames
   fonts-dejavu-core ffmpeg          # UI font, video encoding
   libsdl2-dev                       # the window (SDL2 also opens libGL for us)
+  xvfb xdotool libgl1-mesa-dri      # window tests: a virtual X server with GLX, keys sent to it
 )
 jobs=$(nproc)
 

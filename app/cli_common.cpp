@@ -148,5 +148,4 @@ Size parse_size(const std::string& text, const std::string& option) {
   return {w, h};
 }
 
-
 }  // namespace omnicaster

@@ -3,8 +3,8 @@
 // in whole steps of the script's dt whatever the frame rate; every input is an event stamped with
 // the step it applies at, so a recording replays to the same state.
 #include <SDL.h>
-#include <imgui.h>
 #include <backends/imgui_impl_sdl.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <atomic>
@@ -71,7 +71,7 @@ struct LoopState {
   bool world_frame = false;  // F: twist commands in the world frame
   bool stopped = false;      // Space: zero until the driving keys change
   KeyboardDrive last_keys;
-  double speed = 1.0;    // sim seconds per wall second
+  double speed = 1.0;     // sim seconds per wall second
   double owed_steps = 0;  // fractional physics steps carried to the next frame
   bool screenshot = false;
   bool toggle_recording = false;
@@ -217,7 +217,8 @@ void drive_window(const DriveSession& session, LoopState& loop, const SdlWindow&
     }
     ImGui::Checkbox("paused (P, . steps)", &loop.paused);
     ImGui::Text("%s · %s frame · %s", session.replaying() ? "replay" : "driving",
-                loop.world_frame ? "world" : "base", loop.recording ? "recording" : "not recording");
+                loop.world_frame ? "world" : "base",
+                loop.recording ? "recording" : "not recording");
     ImGui::TextDisabled("%s", window.description().c_str());
     ImGui::TextDisabled("W/S A/D Q/E drive, Shift fast, Space stop, F frame");
     ImGui::TextDisabled("Tab controller, C camera, R reset, F12 shot");
@@ -244,8 +245,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
                      "render --script FILE --out DIR` for frames without a window");
   }
   const Size size = parse_size(o.size);
-  if (o.max_fps < 1 || o.max_fps > 1000)
-    throw InputError("--max-fps", 0, "must be from 1 to 1000");
+  if (o.max_fps < 1 || o.max_fps > 1000) throw InputError("--max-fps", 0, "must be from 1 to 1000");
   if (!(o.speed >= kMinSpeed && o.speed <= kMaxSpeed))
     throw InputError("--speed", 0, "must be from 0.1 to 1000");
   std::unique_ptr<DriveSession> session =
@@ -313,8 +313,8 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
     const bool pad_drives = pad.connected && pad.deadman;
     if (session->replaying() && (any_motion(keys) || pad_drives)) session->take_over();
     if (!session->replaying()) {
-      Twist twist = pad_drives ? gamepad_twist(pad, pad_config, limits)
-                               : keyboard_twist(keys, limits);
+      Twist twist =
+          pad_drives ? gamepad_twist(pad, pad_config, limits) : keyboard_twist(keys, limits);
       if (loop.stopped) twist = Twist::Zero();
       twist = command_or_stop(twist, frames > 0 ? wall_dt : 0.0, limits.command_timeout);
       session->command_twist(twist, loop.world_frame ? TwistFrame::world : TwistFrame::base);
@@ -341,7 +341,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
     }
     if (session->simulation().divergence()) {
       info << "omnicaster: diverged at t = " << session->simulation().divergence()->t
-          << " s: " << session->simulation().divergence()->what << '\n';
+           << " s: " << session->simulation().divergence()->what << '\n';
       loop.paused = true;
     }
     const bool replay_over = session->replaying() && session->simulation().done();
@@ -360,16 +360,16 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
     const PanelCommands commands = draw_panels(snapshot, panels, w, h);
     // the editor and the drive window start collapsed at the top of the view, out of the way
     const float em = ImGui::GetFontSize();
-    const PanelRect view = panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()),
-                                        w, h, em)
-                               .scene;
+    const PanelRect view =
+        panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w, h, em).scene;
     const std::vector<std::string> edits =
         draw_robot_editor(snapshot, editor, refusal, view.x + 0.5f * em, view.y + 0.5f * em);
     drive_window(*session, loop, window, view.x + 0.5f * em, view.y + 2.4f * em);
     ui.end_frame();
     if (commands.metric) session->view().metric = *commands.metric;
     if (commands.camera_mode) session->set_camera(*commands.camera_mode);
-    if (commands.show_contact_forces) session->view().show_contact_forces = *commands.show_contact_forces;
+    if (commands.show_contact_forces)
+      session->view().show_contact_forces = *commands.show_contact_forces;
     if (commands.panels) session->view().panels = *commands.panels;
     if (!edits.empty()) refusal = session->edit_design(edits).value_or("");
 
@@ -380,8 +380,8 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
       const fs::path path = free_path(out_dir, "shot", ".png");
       std::vector<unsigned char> png;
       encode_png(window.read_rgb().data(), w, h, png);
-      write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()),
-                                                   png.size()));
+      write_file_atomically(
+          path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
       session->record_screenshot(path.filename().string());
       info << "screenshot " << path.string() << '\n';
     }

@@ -36,8 +36,8 @@ using toml_helpers::type_name;
 constexpr std::array<std::string_view, 5> kTopLevelKeys = {"robot", "duration", "physics_rate",
                                                            "controller", "event"};
 constexpr std::array<std::string_view, 11> kEventKeys = {
-    "t",      "twist",  "frame",  "waypoint",   "controller", "set",
-    "reset",  "camera", "panels", "screenshot", "caption"};
+    "t",     "twist",  "frame",  "waypoint",   "controller", "set",
+    "reset", "camera", "panels", "screenshot", "caption"};
 // the event keys that do something (`t` says when, `frame` qualifies `twist`)
 constexpr std::array<std::string_view, 9> kActionKeys = {
     "twist", "waypoint", "controller", "set", "reset", "camera", "panels", "screenshot", "caption"};

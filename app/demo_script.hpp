@@ -55,14 +55,15 @@ inline constexpr std::string_view kScriptPanels[] = {"wheels",     "ellipses",  
 // reported as they are, naming the robot file). Without a top-level `controller` the initial mode
 // is the robot file's controller.mode. Each event's `set` entries are checked by loading the
 // robot file with every override so far (after t = 0 a key outside [limits] and [controller]
-// rebuilds the vehicle where it stands: see Simulation). Set entries are kept in file order, each value as canonical
-// TOML text ("controller.kv=50.0").
+// rebuilds the vehicle where it stands: see Simulation). Set entries are kept in file order, each
+// value as canonical TOML text ("controller.kv=50.0").
 // @throws InputError "<source_name>:<line>: …" for the first problem found, at the line of the
 //   offending value (a missing key: of its event's header, or line 1 at the top level): TOML
 //   syntax, an unknown key (with the nearest known key), a wrong type, an array of the wrong
 //   size, NaN/inf, an event before the previous one or past `duration`, a missing required key,
-//   an event without any action, twist and waypoint together, `reset` other than true, `frame` without `twist`, a bad
-//   `set` key or value, an unknown camera or panel, a screenshot name that is not a plain
+//   an event without any action, twist and waypoint together, `reset` other than true, `frame`
+//   without `twist`, a bad `set` key or value, an unknown camera or panel, a screenshot name that
+//   is not a plain
 //   "<name>.png" (absolute, '/', '\\' or "..", empty, control characters, or given twice), a
 //   caption longer than 200 characters or with control characters; or a robot that does not exist.
 [[nodiscard]] DemoScript parse_demo_script(std::string_view text, const std::string& source_name,

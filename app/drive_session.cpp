@@ -25,8 +25,8 @@ std::string camera_name(CameraMode mode) {
 
 // A name from assets/robots stays a name; a path becomes absolute, so the recording can move.
 std::string recorded_robot(const std::string& robot) {
-  const bool is_path = robot.find('/') != std::string::npos ||
-                       (robot.size() > 5 && robot.ends_with(".toml"));
+  const bool is_path =
+      robot.find('/') != std::string::npos || (robot.size() > 5 && robot.ends_with(".toml"));
   return is_path ? std::filesystem::absolute(robot).lexically_normal().string() : robot;
 }
 

@@ -74,16 +74,20 @@ assert x > 0.2 and theta > 0.3
 assert max(abs(a - b) for a, b in zip(d["final_pose"], (x, y, theta))) <= 1e-9, "live != simulate"
 PY
 
-# 4. replay in the window at 20 and 60 fps: the same final pose as simulate
-for fps in 20 60; do
-  "$bin" drive --replay rec.toml --exit-when-done --max-fps $fps --speed 3 --json \
+# 4. replay in the window at 20 and 60 fps (and through OSMesa at 30): the same final pose as
+# simulate
+for run in "20" "60" "30 --software"; do
+  fps=${run%% *}
+  extra=${run#"$fps"}
+  # shellcheck disable=SC2086
+  "$bin" drive --replay rec.toml --exit-when-done --max-fps $fps --speed 3 --json $extra \
     >replay$fps.json 2>replay$fps.err || fail "replay at $fps fps: $(cat replay$fps.err)"
   python3 - $fps <<'PY' || fail "replay at $1 fps differs from simulate"
 import json, sys
 s = json.load(open("sim.json"))["final_pose"]
 r = json.load(open(f"replay{sys.argv[1]}.json"))
 diff = max(abs(a - b) for a, b in zip(s, r["final_pose"]))
-print(f"replay at {sys.argv[1]} fps: {r['frames']} frames, |pose - simulate| = {diff:.1e}")
+print(f"replay at {sys.argv[1]} fps ({r['renderer']}): {r['frames']} frames, |pose - simulate| = {diff:.1e}")
 assert diff <= 1e-9
 PY
 done

@@ -918,8 +918,8 @@ TEST(BadScript, SetAccumulatesOverEvents) {
 
 TEST(GoodScript, SetAfterTheStartMayChangeTheDesignAndResetIsAnAction) {
   // a geometry key mid-run rebuilds the vehicle (Simulation); the parser keeps it
-  const DemoScript script =
-      parse(with_event("set = { \"geometry.caster_offset\" = 0.03 }\n[[event]]\nt = 16.0\nreset = true"));
+  const DemoScript script = parse(
+      with_event("set = { \"geometry.caster_offset\" = 0.03 }\n[[event]]\nt = 16.0\nreset = true"));
   ASSERT_EQ(script.events.size(), 5u);
   EXPECT_EQ(script.events[3].set, std::vector<std::string>{"geometry.caster_offset=0.03"});
   EXPECT_FALSE(script.events[3].reset);

@@ -41,8 +41,8 @@ TEST(Teleop, KeysAskForAFractionOfEachLimitAndOppositeKeysCancel) {
   keys.fast = true;
   keys.back = true;  // cancels forward
   keys.left = true;
-  EXPECT_TRUE(keyboard_twist(keys, limits)
-                  .isApprox(Twist(0, limits.linear_speed, limits.angular_speed)));
+  EXPECT_TRUE(
+      keyboard_twist(keys, limits).isApprox(Twist(0, limits.linear_speed, limits.angular_speed)));
 }
 
 TEST(Teleop, RadialDeadZoneIsZeroInsideAndContinuousOutside) {
@@ -60,8 +60,8 @@ TEST(Teleop, PadNeedsTheDeadmanAndMapsSticksToTheBaseFrame) {
   const Limits limits;
   GamepadInput pad;
   pad.connected = true;
-  pad.left_y = -1.0;  // pushed up
-  pad.right_x = -1.0;  // pushed left
+  pad.left_y = -1.0;                                     // pushed up
+  pad.right_x = -1.0;                                    // pushed left
   EXPECT_TRUE(gamepad_twist(pad, {}, limits).isZero());  // no deadman
   pad.deadman = true;
   const Twist t = gamepad_twist(pad, {}, limits);
@@ -99,9 +99,8 @@ TEST_F(VirtualPad, StickMovesTheBaseAndReleasingTheDeadmanStopsIt) {
   EXPECT_FALSE(pads.read().connected);  // no device: nothing, and no failure
 
   // plug a pad in (SDL's virtual joystick, with the standard controller layout)
-  const int device = SDL_JoystickAttachVirtual(SDL_JOYSTICK_TYPE_GAMECONTROLLER,
-                                               SDL_CONTROLLER_AXIS_MAX,
-                                               SDL_CONTROLLER_BUTTON_MAX, 0);
+  const int device = SDL_JoystickAttachVirtual(
+      SDL_JOYSTICK_TYPE_GAMECONTROLLER, SDL_CONTROLLER_AXIS_MAX, SDL_CONTROLLER_BUTTON_MAX, 0);
   ASSERT_GE(device, 0) << SDL_GetError();
   SDL_Joystick* stick = SDL_JoystickOpen(device);
   ASSERT_NE(stick, nullptr) << SDL_GetError();
@@ -114,9 +113,8 @@ TEST_F(VirtualPad, StickMovesTheBaseAndReleasingTheDeadmanStopsIt) {
     for (long k = 0; k < n; ++k) {
       if (k % 16 == 0) {  // a 60 Hz window polls the pad about every 16 steps
         pump(pads);
-        session.command_twist(
-            gamepad_twist(pads.read(), {}, session.simulation().params().limits),
-            TwistFrame::base);
+        session.command_twist(gamepad_twist(pads.read(), {}, session.simulation().params().limits),
+                              TwistFrame::base);
       }
       ASSERT_TRUE(session.step());
     }
@@ -176,7 +174,7 @@ TEST(LiveEdit, InvalidEditKeepsTheLastValidVehicle) {
   EXPECT_EQ(session.simulation().rebuilds(), 0);
   EXPECT_EQ(session.simulation().params().geometry.caster_offset, before.geometry.caster_offset);
   EXPECT_EQ(session.simulation().params().geometry.count, 4);
-  EXPECT_EQ(session.recording().events.size(), events);  // nothing recorded
+  EXPECT_EQ(session.recording().events.size(), events);          // nothing recorded
   EXPECT_GT(session.simulation().last().state.twist.x(), 0.29);  // still driving
 }
 
@@ -196,7 +194,7 @@ TEST(LiveEdit, ValidEditRebuildsWhereTheBaseStandsAndReplaysExactly) {
   EXPECT_EQ(s.wheels.size(), 5u);
   ASSERT_FALSE(s.design->polar_current.empty());
   EXPECT_EQ(s.design->polar_current.front().count, 5);  // the polar plot of the new design
-  step_for(session, 1.0);  // and drives on with the held request
+  step_for(session, 1.0);                               // and drives on with the held request
   EXPECT_GT((session.simulation().last().state.pose.head<2>() - at.head<2>()).norm(), 0.1);
 
   // a caster offset change too, then the reset key: back at the origin
@@ -230,10 +228,10 @@ TEST(Recording, EditsBeforeTheFirstStepAndControllerSwitchesReplay) {
 }
 
 TEST(Recording, ReplayTakenOverKeepsWhatWasPlayedAndDropsTheRest) {
-  DemoScript script =
-      parse_demo_script("robot = \"paper-4\"\nduration = 4.0\n[[event]]\nt = 0.0\n"
-                        "twist = [0.3, 0.0, 0.0]\n[[event]]\nt = 2.0\ntwist = [0.0, 0.3, 0.0]\n",
-                        "replay.toml", ".");
+  DemoScript script = parse_demo_script(
+      "robot = \"paper-4\"\nduration = 4.0\n[[event]]\nt = 0.0\n"
+      "twist = [0.3, 0.0, 0.0]\n[[event]]\nt = 2.0\ntwist = [0.0, 0.3, 0.0]\n",
+      "replay.toml", ".");
   DriveSession session(script, {});
   EXPECT_TRUE(session.replaying());
   step_for(session, 1.0);

@@ -46,8 +46,8 @@ void Gamepads::handle(const SDL_Event& event) {
   if (event.type == SDL_CONTROLLERDEVICEREMOVED) {
     // `which` is the joystick instance id here
     std::erase_if(pads_, [&](SDL_GameController* pad) {
-      const bool gone = SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(pad)) ==
-                        event.cdevice.which;
+      const bool gone =
+          SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(pad)) == event.cdevice.which;
       if (gone) SDL_GameControllerClose(pad);
       return gone;
     });

@@ -56,9 +56,8 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height, bool softw
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
     SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 8);
-    parts_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED,
-                                      SDL_WINDOWPOS_CENTERED, width, height,
-                                      flags | SDL_WINDOW_OPENGL);
+    parts_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                      width, height, flags | SDL_WINDOW_OPENGL);
     if (parts_->window != nullptr) parts_->gl = SDL_GL_CreateContext(parts_->window);
     if (parts_->gl != nullptr && SDL_GL_MakeCurrent(parts_->window, parts_->gl) == 0 &&
         gladLoadGL(reinterpret_cast<GLADloadfunc>(SDL_GL_GetProcAddress)) != 0) {
@@ -73,6 +72,8 @@ SdlWindow::SdlWindow(const std::string& title, int width, int height, bool softw
     if (parts_->window != nullptr) SDL_DestroyWindow(parts_->window);
     parts_->window = nullptr;
   }
+  // the window's surface must not come from a GL renderer: its context would displace OSMesa's
+  SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
   parts_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
                                     width, height, flags);
   if (parts_->window == nullptr) {
@@ -142,8 +143,8 @@ void SdlWindow::present() {
   }
   std::vector<unsigned char> rgb = parts_->osmesa->read_rgb();
   const int w = parts_->osmesa->width(), h = parts_->osmesa->height();
-  SDL_Surface* frame = SDL_CreateRGBSurfaceWithFormatFrom(rgb.data(), w, h, 24, w * 3,
-                                                          SDL_PIXELFORMAT_RGB24);
+  SDL_Surface* frame =
+      SDL_CreateRGBSurfaceWithFormatFrom(rgb.data(), w, h, 24, w * 3, SDL_PIXELFORMAT_RGB24);
   SDL_Surface* screen = SDL_GetWindowSurface(parts_->window);
   if (frame != nullptr && screen != nullptr) {
     SDL_BlitSurface(frame, nullptr, screen, nullptr);

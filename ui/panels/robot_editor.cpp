@@ -24,8 +24,8 @@ constexpr std::array<Field, 6> kFields = {{
 }};
 
 std::array<double, 6> values_of(const RobotParams& p) {
-  return {p.geometry.radius,       p.geometry.wheel_radius, p.geometry.caster_offset,
-          p.mass.wheel,            p.mass.module,           p.mass.chassis};
+  return {p.geometry.radius, p.geometry.wheel_radius, p.geometry.caster_offset,
+          p.mass.wheel,      p.mass.module,           p.mass.chassis};
 }
 
 std::string number_text(double v) {
