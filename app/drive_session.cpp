@@ -51,7 +51,8 @@ DriveSession::DriveSession(const std::string& robot, const std::vector<std::stri
   put_overrides_first(script_, overrides);
   sim_ = std::make_unique<Simulation>(script_, std::vector<std::string>{});
   sim_->run_open_ended();
-  recorder_ = std::make_unique<SnapshotRecorder>(compute_design_analyses(sim_->params()));
+  recorder_ = std::make_unique<SnapshotRecorder>(nullptr);
+  ++builds_;
 }
 
 DriveSession::DriveSession(const DemoScript& script, const std::vector<std::string>& overrides)
@@ -61,7 +62,8 @@ DriveSession::DriveSession(const DemoScript& script, const std::vector<std::stri
       replaying_(true) {
   put_overrides_first(script_, overrides);
   sim_ = std::make_unique<Simulation>(script_, std::vector<std::string>{});
-  recorder_ = std::make_unique<SnapshotRecorder>(compute_design_analyses(sim_->params()));
+  recorder_ = std::make_unique<SnapshotRecorder>(nullptr);
+  ++builds_;
   while (next_view_event_ < script_.events.size() && script_.events[next_view_event_].t <= 0.0) {
     apply_view_event(script_.events[next_view_event_++], view_);
   }
@@ -74,7 +76,8 @@ void DriveSession::add_event(ScriptEvent event) {
     // nothing has run yet: build the run again, so t = 0 overrides apply as a script's would
     sim_ = std::make_unique<Simulation>(script_, std::vector<std::string>{});
     if (!replaying_) sim_->run_open_ended();
-    recorder_ = std::make_unique<SnapshotRecorder>(compute_design_analyses(sim_->params()));
+    recorder_ = std::make_unique<SnapshotRecorder>(nullptr);
+    ++builds_;
   } else {
     sim_->append_event(event);
   }
@@ -146,7 +149,7 @@ bool DriveSession::step() {
   if (sim_->done()) return false;
   const int rebuilds = sim_->rebuilds();
   sim_->step();
-  if (sim_->rebuilds() != rebuilds) recorder_->restart(compute_design_analyses(sim_->params()));
+  if (sim_->rebuilds() != rebuilds) recorder_->restart(nullptr);
   recorder_->observe(sim_->last());
   if (replaying_) {
     // a replay's view events (camera, panels, caption) as their time comes
@@ -181,7 +184,13 @@ std::string DriveSession::recording_text() const {
 }
 
 Snapshot DriveSession::snapshot(double real_time_factor, double frame_rate) const {
-  return recorder_->snapshot(*sim_, view_, real_time_factor, frame_rate);
+  if (!design_ || design_key_ != vehicle_key()) {
+    design_ = compute_design_analyses(sim_->params());
+    design_key_ = vehicle_key();
+  }
+  Snapshot s = recorder_->snapshot(*sim_, view_, real_time_factor, frame_rate);
+  s.design = design_;
+  return s;
 }
 
 }  // namespace omnicaster

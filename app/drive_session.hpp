@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/demo_script.hpp"
@@ -73,6 +74,13 @@ class DriveSession {
   DemoScript script_;  // what the simulation was built from (events appended as they happen)
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<SnapshotRecorder> recorder_;
+  // the design analyses (polar sweeps, design map) of the current vehicle, computed when a
+  // snapshot first needs them after a rebuild: they cost more than many physics steps
+  mutable std::shared_ptr<const DesignAnalyses> design_;
+  mutable std::pair<long, int> design_key_{-1, -1};  // the vehicle they belong to: vehicle_key()
+  long builds_ = 0;  // Simulations built (an edit at t = 0 builds it anew)
+  // (Simulations built, rebuilds of this one): names the current vehicle
+  std::pair<long, int> vehicle_key() const { return {builds_, sim_->rebuilds()}; }
   ViewState view_;
   bool replaying_ = false;
   std::size_t next_view_event_ = 0;  // replay: the next event whose view fields are due

@@ -61,8 +61,13 @@ endif()
 omnicaster_test(test_drive SOURCES test_drive.cpp LIBS omnicaster_app_drive omnicaster_window)
 target_compile_definitions(test_drive PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
-# the window end to end under an Xvfb the test starts (xvfb, xdotool), keys sent by xdotool
-add_test(NAME drive_under_xvfb
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drive_under_xvfb.sh $<TARGET_FILE:omnicaster>
-                 ${CMAKE_CURRENT_BINARY_DIR}/drive_under_xvfb)
-set_tests_properties(drive_under_xvfb PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+# the window end to end under an Xvfb the test starts (xvfb, xdotool), keys sent by xdotool.
+# Release only: under the sanitizers the X11/GLX driver stack leaks from libraries unloaded at
+# exit (nothing to suppress by name), and the Debug physics runs slower than real time, so a
+# key held for a second no longer means a distance. test_drive covers the session logic there.
+if(NOT OMNICASTER_SANITIZE)
+  add_test(NAME drive_under_xvfb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drive_under_xvfb.sh $<TARGET_FILE:omnicaster>
+                   ${CMAKE_CURRENT_BINARY_DIR}/drive_under_xvfb)
+  set_tests_properties(drive_under_xvfb PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+endif()

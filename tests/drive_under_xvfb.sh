@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The interactive window end to end, under an Xvfb this test starts itself, driven by xdotool:
 # record a drive (W 1 s, Q 1 s, F12, Esc), check the recording and the screenshot, simulate the
-# recording, replay it in the window at 20 and 60 fps (same final pose as simulate), and check
+# recording, replay it in the window at 20 and 60 fps (same final pose as simulate), interrupt a
+# recording drive with SIGINT (the file is still written), and check
 # `drive` without a display. Usage: drive_under_xvfb.sh OMNICASTER_BINARY WORK_DIR
 set -euo pipefail
 bin=$1
@@ -92,7 +93,21 @@ assert diff <= 1e-9
 PY
 done
 
-# 5. no display: one line, exit 2
+# 5. Ctrl+C while driving: the recording is written, nothing lost
+"$bin" drive --record interrupted.toml --out shots >interrupted.out 2>&1 &
+app=$!
+window=$(timeout 30 xdotool search --sync --name '^omnicaster$' | head -1) || fail "no window"
+xdotool windowfocus --sync "$window"
+sleep 0.5
+xdotool keydown d; sleep 0.5
+kill -INT $app
+wait $app || fail "drive exited with $? on SIGINT: $(cat interrupted.out)"
+xdotool keyup d
+grep -q 'twist = \[0.0, -0.4, 0.0\]' interrupted.toml || fail "SIGINT lost the recording"
+"$bin" simulate --script interrupted.toml --json >/dev/null || fail "the interrupted recording does not load"
+echo "SIGINT: $(grep -c '^\[\[event\]\]' interrupted.toml) events recorded"
+
+# 6. no display: one line, exit 2
 set +e
 env -u DISPLAY -u WAYLAND_DISPLAY "$bin" drive >nodisplay.out 2>nodisplay.err
 code=$?

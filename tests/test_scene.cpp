@@ -158,9 +158,9 @@ TEST_F(SceneTest, TopViewPutsTheWheelsOnTheirContactPoints) {
   const std::vector<unsigned char> rgb = render(gl, scene, s);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   EXPECT_EQ(scene.stats().samples, 4);
-  // only the robot's rectangle is multisampled: about its 1 m by 1 m, 0.6 m by 0.6 m apart
-  EXPECT_GT(scene.stats().multisampled_pixels, 200 * 200);
-  EXPECT_LT(scene.stats().multisampled_pixels, kWidth * kHeight / 2);
+  // only the robot's rectangle is supersampled: about its 1 m by 1 m, 0.6 m by 0.6 m apart
+  EXPECT_GT(scene.stats().antialiased_pixels, 200 * 200);
+  EXPECT_LT(scene.stats().antialiased_pixels, kWidth * kHeight / 2);
   expect_wheels_on_contact_points(s, rgb, "top view");
 
   // the wheels are the only orange: every orange pixel is within a wheel's reach of its contact
@@ -244,34 +244,41 @@ TEST_F(SceneTest, SameSnapshotSameBytes) {
   }
 }
 
-TEST_F(SceneTest, RobotRectangleMatchesTheWholeFrameMultisampled) {
-  // the robot composited from its multisampled rectangle is the robot multisampled with the
-  // whole frame: the same pixels but for rounding at the edges (a premultiplied resolve)
+TEST_F(SceneTest, SupersampledRobotAgreesWithTheWholeFrameMultisampled) {
+  // two independent anti-aliasing paths — the robot's rectangle drawn at 2×2 samples and
+  // averaged, and the whole frame multisampled by GL and resolved — give nearly the same frame;
+  // the aliased frame differs from both by more than twice as much, at the robot's edges (part
+  // of SSAA vs MSAA is the floor, multisampled only in the second)
+  const auto total_difference = [](const std::vector<unsigned char>& a,
+                                   const std::vector<unsigned char>& b) {
+    long sum = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) sum += std::abs(a[k] - b[k]);
+    return sum;
+  };
   for (const CameraMode mode : {CameraMode::top, CameraMode::follow}) {
     Snapshot s = paper_snapshot(mode);
     s.show_contact_forces = true;
-    const std::vector<unsigned char> rect = render(gl, scene, s);
+    const std::vector<unsigned char> supersampled = render(gl, scene, s);
+    EXPECT_EQ(scene.stats().samples, 4);
     SceneRendererOptions options;
     options.antialiasing = SceneRendererOptions::Antialiasing::frame;
     SceneRenderer whole(options);
-    const std::vector<unsigned char> frame = render(gl, whole, s);
-    EXPECT_EQ(whole.stats().multisampled_pixels, kWidth * kHeight);
-    int worst = 0;
-    std::size_t off_by_more_than_2 = 0;
-    for (std::size_t k = 0; k < rect.size(); ++k) {
-      const int d = std::abs(rect[k] - frame[k]);
-      worst = std::max(worst, d);
-      off_by_more_than_2 += d > 2;
-    }
-    EXPECT_LE(off_by_more_than_2, rect.size() / 2000) << "worst " << worst;
-    // and without anti-aliasing the robot's edges are hard: more pixels differ
+    const std::vector<unsigned char> multisampled = render(gl, whole, s);
+    EXPECT_EQ(whole.stats().antialiased_pixels, kWidth * kHeight);
     options.antialiasing = SceneRendererOptions::Antialiasing::none;
     SceneRenderer plain(options);
     const std::vector<unsigned char> aliased = render(gl, plain, s);
     EXPECT_EQ(plain.stats().samples, 1);
-    std::size_t differ = 0;
-    for (std::size_t k = 0; k < rect.size(); ++k) differ += std::abs(rect[k] - aliased[k]) > 2;
-    EXPECT_GT(differ, 4 * off_by_more_than_2);
+
+    const long aa_vs_aa = total_difference(supersampled, multisampled);
+    const long aliased_vs_msaa = total_difference(aliased, multisampled);
+    const long aliased_vs_ssaa = total_difference(aliased, supersampled);
+    std::printf(
+        "%s view: sum |SSAA - MSAA| = %ld, |aliased - MSAA| = %ld, |aliased - SSAA| = %ld\n",
+        mode == CameraMode::top ? "top" : "follow", aa_vs_aa, aliased_vs_msaa, aliased_vs_ssaa);
+    EXPECT_GT(aa_vs_aa, 0);
+    EXPECT_LT(2 * aa_vs_aa, aliased_vs_msaa);
+    EXPECT_LT(2 * aa_vs_aa, aliased_vs_ssaa);
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   }
 }
@@ -489,12 +496,11 @@ TEST(ScenePictures, FollowAndTopViewsAndTimings) {
     options.antialiasing = mode;
     SceneRenderer renderer(options);
     const Timing t = time_frames(renderer, false);
-    std::printf("  antialiasing %s: %.2f ms wall (%.2f ms CPU), %d samples, %ld px multisampled\n",
+    std::printf("  antialiasing %s: %.2f ms wall (%.2f ms CPU), %d samples, %ld px anti-aliased\n",
                 mode == SceneRendererOptions::Antialiasing::robot   ? "robot"
                 : mode == SceneRendererOptions::Antialiasing::frame ? "frame"
                                                                     : "none",
-                t.wall_ms, t.cpu_ms, renderer.stats().samples,
-                renderer.stats().multisampled_pixels);
+                t.wall_ms, t.cpu_ms, renderer.stats().samples, renderer.stats().antialiased_pixels);
   }
   EXPECT_LE(scene.stats().triangles, 20000u);
 }

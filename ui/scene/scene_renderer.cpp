@@ -1,7 +1,8 @@
 // One frame of the 3D view: build the triangles on the CPU; clear to the floor's colour and draw
 // the floor's layers in painter's order without depth (sky band, grid, shadows and bands, trails
-// and rims, fog); then the robot — steer arrows, then the lit solids with depth — multisampled
-// (its screen rectangle or the whole frame), resolved and composited into framebuffer 0.
+// and rims, fog); then the robot — steer arrows, then the lit solids with depth — anti-aliased:
+// its screen rectangle supersampled 2×2 and averaged over the floor, or the whole frame
+// multisampled and resolved into framebuffer 0.
 #include "ui/scene/scene_renderer.hpp"
 
 #include <glad/gl.h>
@@ -110,11 +111,13 @@ struct SceneRenderer::Gl {
         line("line", shaders::kLineVertex, shaders::kLineFragment),
         flat("flat", shaders::kFlatVertex, shaders::kFlatFragment),
         lit("lit", shaders::kLitVertex, shaders::kLitFragment),
-        composite("composite", shaders::kFullScreenVertex, shaders::kCompositeFragment) {
+        composite("composite", shaders::kFullScreenVertex, shaders::kCompositeFragment),
+        downsample("downsample", shaders::kFullScreenVertex, shaders::kDownsampleFragment) {
     GLint max_samples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     samples = std::clamp(options.samples, 1, std::max(1, static_cast<int>(max_samples)));
     if (antialiasing == Antialiasing::none) samples = 1;
+    if (antialiasing == Antialiasing::robot) samples = 4;  // 2×2 supersampling
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
 
     // vertex layouts: line (ends, side, width, rgba), flat (position, rgba), lit (position,
@@ -148,6 +151,8 @@ struct SceneRenderer::Gl {
     glUniform3f(lit.uniform("u_ground_ambient"), 0.30f, 0.29f, 0.28f);
     glUseProgram(composite.get());
     glUniform1i(composite.uniform("u_frame"), 0);
+    glUseProgram(downsample.get());
+    glUniform1i(downsample.uniform("u_frame"), 0);
     glUseProgram(0);
 
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
@@ -186,6 +191,60 @@ struct SceneRenderer::Gl {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     target_width = w;
     target_height = h;
+  }
+
+  // the supersampled target (colour texture, depth), grown to at least w×h
+  void reserve_supersampled(int w, int h) {
+    if (w <= super_width && h <= super_height) return;
+    w = std::max(w, super_width);
+    h = std::max(h, super_height);
+    if (w > max_size || h > max_size) {
+      throw std::invalid_argument("scene: supersampled robot " + std::to_string(w) + "x" +
+                                  std::to_string(h) + " exceeds GL_MAX_RENDERBUFFER_SIZE " +
+                                  std::to_string(max_size));
+    }
+    glBindTexture(GL_TEXTURE_2D, super_colour.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, super_depth.get());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, super_target.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, super_colour.get(),
+                           0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              super_depth.get());
+    check_complete("supersampled");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    super_width = w;
+    super_height = h;
+  }
+
+  // the robot drawn at 2×2 samples per pixel of its rectangle `r`, then averaged over framebuffer
+  // 0 (premultiplied: the target starts transparent black)
+  void draw_robot_supersampled(const CameraMatrices& camera, const Rect& r, int width, int height) {
+    reserve_supersampled(2 * r.width, 2 * r.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, super_target.get());
+    glViewport(-2 * r.x, -2 * r.y, 2 * width, 2 * height);
+    glScissor(0, 0, 2 * r.width, 2 * r.height);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    draw_robot(camera);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glScissor(r.x, r.y, r.width, r.height);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(downsample.get());
+    glUniform2i(downsample.uniform("u_offset"), r.x, r.y);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, super_colour.get());
+    glBindVertexArray(empty_vao.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDisable(GL_BLEND);
   }
 
   template <typename Vertex>
@@ -255,9 +314,8 @@ struct SceneRenderer::Gl {
     glDisable(GL_DEPTH_TEST);
   }
 
-  // the target's (0, 0, w, h) resolved, then drawn into framebuffer 0 at `at` (premultiplied
-  // over what is there if `over`, else replacing it)
-  void resolve_into_default(const Rect& at, bool over) {
+  // the multisampled target's (0, 0, w, h) resolved, then drawn into framebuffer 0 at `at`
+  void resolve_into_default(const Rect& at) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target.get());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_target.get());
     glScissor(0, 0, at.width, at.height);
@@ -265,12 +323,7 @@ struct SceneRenderer::Gl {
                       GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glScissor(at.x, at.y, at.width, at.height);
-    if (over) {
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    } else {
-      glDisable(GL_BLEND);
-    }
+    glDisable(GL_BLEND);
     glUseProgram(composite.get());
     glUniform2i(composite.uniform("u_offset"), at.x, at.y);
     glActiveTexture(GL_TEXTURE0);
@@ -278,11 +331,10 @@ struct SceneRenderer::Gl {
     glBindVertexArray(empty_vao.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindTexture(GL_TEXTURE_2D, 0);
-    glDisable(GL_BLEND);
   }
 
   Antialiasing antialiasing;
-  GlProgram line, flat, lit, composite;
+  GlProgram line, flat, lit, composite, downsample;
   GlName empty_vao{GlName::Kind::vertex_array};
   GlName line_vao{GlName::Kind::vertex_array};
   GlName line_vbo{GlName::Kind::buffer};
@@ -295,6 +347,11 @@ struct SceneRenderer::Gl {
   GlName depth{GlName::Kind::renderbuffer};
   GlName resolve_target{GlName::Kind::framebuffer};
   GlName resolved{GlName::Kind::texture};
+  GlName super_target{GlName::Kind::framebuffer};  // the robot supersampled 2×2
+  GlName super_colour{GlName::Kind::texture};
+  GlName super_depth{GlName::Kind::renderbuffer};
+  int super_width = 0;  // allocated so far
+  int super_height = 0;
   int samples = 1;
   GLint max_size = 0;
   int target_width = 0;  // allocated so far
@@ -337,24 +394,13 @@ void SceneRenderer::draw(const Snapshot& snapshot, int width, int height) {
 
   // the robot
   if (g.antialiasing == Antialiasing::robot) {
-    // into the target at its rectangle's offset, on transparent black: premultiplied colour
     const Rect r = robot_rect(g.geometry, camera, width, height);
-    stats_.multisampled_pixels = static_cast<long>(r.width) * r.height;
-    if (!r.empty()) {
-      g.reserve_target(r.width, r.height);
-      glBindFramebuffer(GL_FRAMEBUFFER, g.target.get());
-      glViewport(-r.x, -r.y, width, height);
-      glScissor(0, 0, r.width, r.height);
-      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-      g.draw_robot(camera);
-      glViewport(0, 0, width, height);
-      g.resolve_into_default(r, true);
-    }
+    stats_.antialiased_pixels = static_cast<long>(r.width) * r.height;
+    if (!r.empty()) g.draw_robot_supersampled(camera, r, width, height);
   } else {
     g.draw_robot(camera);
-    stats_.multisampled_pixels = whole_frame ? static_cast<long>(width) * height : 0;
-    if (whole_frame) g.resolve_into_default(frame, false);
+    stats_.antialiased_pixels = whole_frame ? static_cast<long>(width) * height : 0;
+    if (whole_frame) g.resolve_into_default(frame);
   }
 
   // leave the state documented in the header

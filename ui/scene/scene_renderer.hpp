@@ -23,23 +23,23 @@ namespace omnicaster {
 
 struct SceneRendererOptions {
   // Every line on the floor (grid, trails, ellipse rims) is anti-aliased in its own shader; the
-  // rest needs multisampling:
-  // - robot: only the robot's bounding rectangle on screen is drawn multisampled, then resolved
-  //   and composited over the floor (exact, since the floor lies behind everything standing on
-  //   it). On llvmpipe any multisampled pixel costs several times a plain one, so this keeps
-  //   most of the frame cheap.
+  // robot's edges need more:
+  // - robot: only the robot's bounding rectangle on screen is drawn at 2×2 samples per pixel
+  //   (supersampled), then averaged and composited over the floor (exact, since the floor lies
+  //   behind everything standing on it). On llvmpipe this is cheaper than its multisampling,
+  //   whose cost per pixel is the same at any sample count (llvmpipe has only 4×).
   // - frame: the whole frame multisampled, resolved into framebuffer 0.
   // - none: straight into framebuffer 0, which then needs a depth buffer (OSMesa's has one).
   enum class Antialiasing { robot, frame, none } antialiasing = Antialiasing::robot;
-  int samples = 4;  // MSAA samples per pixel (clamped to GL_MAX_SAMPLES)
+  int samples = 4;  // MSAA samples per pixel for `frame` (clamped to GL_MAX_SAMPLES)
 };
 
 // What the last draw did (for tests and the status line).
 struct SceneStats {
   std::size_t triangles =
       0;            // all triangles drawn: robot, floor overlays and lines, grid, sky, fog
-  int samples = 1;  // MSAA samples in use (1: none)
-  long multisampled_pixels = 0;  // pixels drawn multisampled: the robot's rectangle, or the frame
+  int samples = 1;  // samples per anti-aliased pixel: 4 (robot: 2×2; frame: MSAA), or 1 (none)
+  long antialiased_pixels = 0;  // the robot's rectangle, or the whole frame
 };
 
 class SceneRenderer {

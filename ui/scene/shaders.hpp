@@ -143,13 +143,25 @@ void main() {
 }
 )";
 
-// the resolved multisampled target drawn into framebuffer 0, texel for pixel, shifted by the
-// target's offset in the frame (premultiplied colour: blend it with ONE, ONE_MINUS_SRC_ALPHA)
+// the resolved multisampled frame drawn into framebuffer 0, texel for pixel, shifted by u_offset
 inline constexpr const char* kCompositeFragment = R"(#version 330 core
 uniform sampler2D u_frame;
 uniform ivec2 u_offset;
 out vec4 frag;
 void main() { frag = texelFetch(u_frame, ivec2(gl_FragCoord.xy) - u_offset, 0); }
+)";
+
+// the supersampled robot target drawn into framebuffer 0: each pixel the mean of its 2×2 texels
+// (premultiplied colour: blend it with ONE, ONE_MINUS_SRC_ALPHA)
+inline constexpr const char* kDownsampleFragment = R"(#version 330 core
+uniform sampler2D u_frame;
+uniform ivec2 u_offset;
+out vec4 frag;
+void main() {
+  ivec2 p = 2 * (ivec2(gl_FragCoord.xy) - u_offset);
+  frag = 0.25 * (texelFetch(u_frame, p, 0) + texelFetch(u_frame, p + ivec2(1, 0), 0) +
+                 texelFetch(u_frame, p + ivec2(0, 1), 0) + texelFetch(u_frame, p + ivec2(1, 1), 0));
+}
 )";
 
 }  // namespace omnicaster::shaders
