@@ -1,5 +1,6 @@
-// PNG encoding in memory, with the settings measured fastest on this platform (DESIGN §8): zlib
-// level 1 and the SUB filter, 8-bit RGB, no time or text chunks (same pixels → same bytes).
+// PNG encoding in memory, with the settings measured fastest on this platform: the SUB filter and
+// libdeflate at level 2 (faster than DESIGN §8's zlib level 1, and smaller), one IDAT chunk,
+// 8-bit RGB, no time or text chunks (same pixels → same bytes).
 // Pure and thread-safe, so frames can be encoded on a worker thread; write the bytes with
 // write_file_atomically (app/atomic_file.hpp).
 #pragma once
@@ -11,7 +12,7 @@ namespace omnicaster {
 // Encodes width×height 8-bit RGB pixels, rows top-down and tightly packed (stride width×3).
 // The overload reuses `png`'s storage; its old contents are replaced.
 // @throws std::invalid_argument for a non-positive size or a null `rgb`.
-// @throws std::runtime_error if libpng fails (its message included).
+// @throws std::runtime_error if libdeflate or libpng fails (libpng's message included).
 std::vector<unsigned char> encode_png(const unsigned char* rgb, int width, int height);
 void encode_png(const unsigned char* rgb, int width, int height, std::vector<unsigned char>& png);
 
