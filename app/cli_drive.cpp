@@ -71,8 +71,9 @@ struct LoopState {
   bool world_frame = false;  // F: twist commands in the world frame
   bool stopped = false;      // Space: zero until the driving keys change
   KeyboardDrive last_keys;
-  double speed = 1.0;     // sim seconds per wall second
-  double owed_steps = 0;  // fractional physics steps carried to the next frame
+  double speed = 1.0;       // sim seconds per wall second
+  double owed_steps = 0;    // fractional physics steps carried to the next frame
+  double draw_seconds = 0;  // the last frame's drawing, screenshot and present [s]
   bool screenshot = false;
   bool toggle_recording = false;
   bool recording = false;
@@ -320,9 +321,12 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
       session->command_twist(twist, loop.world_frame ? TwistFrame::world : TwistFrame::base);
     }
 
-    // 3. physics: whole steps, `speed` sim seconds per wall second, within this frame's budget
+    // 3. physics: whole steps, `speed` sim seconds per wall second, within this frame's budget;
+    // at high speed it may take twice the drawing's time, so the frame rate drops before the
+    // simulation's speed does
     const double dt = session->simulation().dt();
     const double budget = 1.0 / o.max_fps;
+    const double physics_limit = std::max(0.8 * budget, 2.0 * loop.draw_seconds);
     long steps = 0;
     if (loop.single_step) {
       steps = 1;
@@ -334,7 +338,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
     }
     for (long k = 0; k < steps; ++k) {
       if (!session->step()) break;
-      if (Clock::now() - frame_start > std::chrono::duration<double>(0.8 * budget)) {
+      if (Clock::now() - frame_start > std::chrono::duration<double>(physics_limit)) {
         loop.owed_steps = 0;  // the machine's limit: drop the rest, never fall behind forever
         break;
       }
@@ -348,6 +352,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
     if (replay_over && o.exit_when_done) loop.quit = true;
 
     // 4. the frame: 3D view, then the panels, the design editor and the drive window
+    const auto draw_start = Clock::now();
     int w = 0, h = 0;
     window.frame_size(w, h);
     const double fps = frame_seconds.empty() ? 0.0 : 1.0 / std::max(wall_dt, 1e-6);
@@ -399,6 +404,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
 
     // 6. show it, then wait out the rest of the frame (vsync may do nothing, e.g. under Xvfb)
     window.present();
+    loop.draw_seconds = std::chrono::duration<double>(Clock::now() - draw_start).count();
     ++frames;
     const auto next = frame_start + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(budget));

@@ -7,6 +7,7 @@
 
 #include "app/drive_session.hpp"
 #include "app/platform/gamepads.hpp"
+#include "app/robot_file.hpp"
 #include "app/teleop.hpp"
 #include "ui/panels/robot_editor.hpp"
 
@@ -176,6 +177,17 @@ TEST(LiveEdit, InvalidEditKeepsTheLastValidVehicle) {
   EXPECT_EQ(session.simulation().params().geometry.count, 4);
   EXPECT_EQ(session.recording().events.size(), events);          // nothing recorded
   EXPECT_GT(session.simulation().last().state.twist.x(), 0.29);  // still driving
+}
+
+TEST(LiveEdit, ChangingNSpacesTheSteerAxesEvenly) {
+  const std::vector<std::string> sets = count_overrides(5);
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0], "geometry.count=5");
+  const RobotParams p = load_robot_file(asset_dir() / "robots" / "paper-4.toml", sets);
+  ASSERT_EQ(p.geometry.count, 5);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(p.geometry.beta[static_cast<std::size_t>(i)], 2 * M_PI * i / 5, 1e-12) << i;
+  }
 }
 
 TEST(LiveEdit, ValidEditRebuildsWhereTheBaseStandsAndReplaysExactly) {
