@@ -278,137 +278,154 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
   auto last_frame = started;
   std::vector<double> frame_seconds;
   long frames = 0;
-  while (!loop.quit && !stop_requested.load()) {
-    const auto frame_start = Clock::now();
-    const double wall_dt = std::chrono::duration<double>(frame_start - last_frame).count();
-    last_frame = frame_start;
-    if (frames > 0) frame_seconds.push_back(wall_dt);
+  try {
+    while (!loop.quit && !stop_requested.load()) {
+      const auto frame_start = Clock::now();
+      const double wall_dt = std::chrono::duration<double>(frame_start - last_frame).count();
+      last_frame = frame_start;
+      if (frames > 0) frame_seconds.push_back(wall_dt);
 
-    // 1. events
-    ImGui::SetCurrentContext(ui.context());
-    const ImGuiIO& io = ImGui::GetIO();
-    for (SDL_Event e; SDL_PollEvent(&e);) {
-      ImGui_ImplSDL2_ProcessEvent(&e);
-      pads.handle(e);
-      if (e.type == SDL_QUIT) loop.quit = true;
-      if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) loop.quit = true;
-      if (e.type == SDL_KEYDOWN && !e.key.repeat && !io.WantCaptureKeyboard) {
-        handle_key(e.key, *session, loop);
-      }
-      if (e.type == SDL_MOUSEBUTTONUP) loop.dragging_orbit = loop.dragging_pan = false;
-      if (!io.WantCaptureMouse || loop.dragging_orbit || loop.dragging_pan) {
-        if (e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEWHEEL ||
-            e.type == SDL_MOUSEMOTION) {
-          handle_mouse(e, *session, loop);
+      // 1. events
+      ImGui::SetCurrentContext(ui.context());
+      const ImGuiIO& io = ImGui::GetIO();
+      for (SDL_Event e; SDL_PollEvent(&e);) {
+        ImGui_ImplSDL2_ProcessEvent(&e);
+        pads.handle(e);
+        if (e.type == SDL_QUIT) loop.quit = true;
+        if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) loop.quit = true;
+        if (e.type == SDL_KEYDOWN && !e.key.repeat && !io.WantCaptureKeyboard) {
+          handle_key(e.key, *session, loop);
+        }
+        if (e.type == SDL_MOUSEBUTTONUP) loop.dragging_orbit = loop.dragging_pan = false;
+        if (!io.WantCaptureMouse || loop.dragging_orbit || loop.dragging_pan) {
+          if (e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEWHEEL ||
+              e.type == SDL_MOUSEMOTION) {
+            handle_mouse(e, *session, loop);
+          }
         }
       }
-    }
 
-    // 2. input → twist request (the pad while its deadman is held, else the keys); input during
-    // a replay takes it over; a frame stalled past the command timeout sends zero
-    const KeyboardDrive keys = io.WantCaptureKeyboard ? KeyboardDrive{} : held_keys();
-    const GamepadInput pad = pads.read();
-    const Limits& limits = session->simulation().params().limits;
-    if (!same_keys(keys, loop.last_keys)) loop.stopped = false;
-    loop.last_keys = keys;
-    const bool pad_drives = pad.connected && pad.deadman;
-    if (session->replaying() && (any_motion(keys) || pad_drives)) session->take_over();
-    if (!session->replaying()) {
-      Twist twist =
-          pad_drives ? gamepad_twist(pad, pad_config, limits) : keyboard_twist(keys, limits);
-      if (loop.stopped) twist = Twist::Zero();
-      twist = command_or_stop(twist, frames > 0 ? wall_dt : 0.0, limits.command_timeout);
-      session->command_twist(twist, loop.world_frame ? TwistFrame::world : TwistFrame::base);
-    }
-
-    // 3. physics: whole steps, `speed` sim seconds per wall second, within this frame's budget;
-    // at high speed it may take twice the drawing's time, so the frame rate drops before the
-    // simulation's speed does
-    const double dt = session->simulation().dt();
-    const double budget = 1.0 / o.max_fps;
-    const double physics_limit = std::max(0.8 * budget, 2.0 * loop.draw_seconds);
-    long steps = 0;
-    if (loop.single_step) {
-      steps = 1;
-      loop.single_step = false;
-    } else if (!loop.paused) {
-      loop.owed_steps += loop.speed * std::min(wall_dt, 0.1) / dt;
-      steps = static_cast<long>(loop.owed_steps);
-      loop.owed_steps -= static_cast<double>(steps);
-    }
-    for (long k = 0; k < steps; ++k) {
-      if (!session->step()) break;
-      if (Clock::now() - frame_start > std::chrono::duration<double>(physics_limit)) {
-        loop.owed_steps = 0;  // the machine's limit: drop the rest, never fall behind forever
-        break;
+      // 2. input → twist request (the pad while its deadman is held, else the keys); input during
+      // a replay takes it over; a frame stalled past the command timeout sends zero
+      const KeyboardDrive keys = io.WantCaptureKeyboard ? KeyboardDrive{} : held_keys();
+      const GamepadInput pad = pads.read();
+      const Limits& limits = session->simulation().params().limits;
+      if (!same_keys(keys, loop.last_keys)) loop.stopped = false;
+      loop.last_keys = keys;
+      const bool pad_drives = pad.connected && pad.deadman;
+      if (session->replaying() && (any_motion(keys) || pad_drives)) session->take_over();
+      if (!session->replaying()) {
+        Twist twist =
+            pad_drives ? gamepad_twist(pad, pad_config, limits) : keyboard_twist(keys, limits);
+        if (loop.stopped) twist = Twist::Zero();
+        twist = command_or_stop(twist, frames > 0 ? wall_dt : 0.0, limits.command_timeout);
+        session->command_twist(twist, loop.world_frame ? TwistFrame::world : TwistFrame::base);
       }
-    }
-    if (session->simulation().divergence()) {
-      info << "omnicaster: diverged at t = " << session->simulation().divergence()->t
-           << " s: " << session->simulation().divergence()->what << '\n';
-      loop.paused = true;
-    }
-    const bool replay_over = session->replaying() && session->simulation().done();
-    if (replay_over && o.exit_when_done) loop.quit = true;
 
-    // 4. the frame: 3D view, then the panels, the design editor and the drive window
-    const auto draw_start = Clock::now();
-    int w = 0, h = 0;
-    window.frame_size(w, h);
-    const double fps = frame_seconds.empty() ? 0.0 : 1.0 / std::max(wall_dt, 1e-6);
-    session->view().status_note = status_note(*session, loop, window);
-    const Snapshot snapshot = session->snapshot(loop.paused ? 0.0 : loop.speed, fps);
-    scene.draw(snapshot, w, h);
-    ImGui_ImplSDL2_NewFrame();
-    ui.begin_frame(w, h, static_cast<float>(std::clamp(wall_dt, 1e-4, 0.5)));
-    SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h);
-    const PanelCommands commands = draw_panels(snapshot, panels, w, h);
-    // the editor and the drive window start collapsed at the top of the view, out of the way
-    const float em = ImGui::GetFontSize();
-    const PanelRect view =
-        panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w, h, em).scene;
-    const std::vector<std::string> edits =
-        draw_robot_editor(snapshot, editor, refusal, view.x + 0.5f * em, view.y + 0.5f * em);
-    drive_window(*session, loop, window, view.x + 0.5f * em, view.y + 2.4f * em);
-    ui.end_frame();
-    if (commands.metric) session->view().metric = *commands.metric;
-    if (commands.camera_mode) session->set_camera(*commands.camera_mode);
-    if (commands.show_contact_forces)
-      session->view().show_contact_forces = *commands.show_contact_forces;
-    if (commands.panels) session->view().panels = *commands.panels;
-    if (!edits.empty()) refusal = session->edit_design(edits).value_or("");
+      // 3. physics: whole steps, `speed` sim seconds per wall second, within this frame's budget;
+      // at high speed it may take twice the drawing's time, so the frame rate drops before the
+      // simulation's speed does
+      const double dt = session->simulation().dt();
+      const double budget = 1.0 / o.max_fps;
+      const double physics_limit = std::max(0.8 * budget, 2.0 * loop.draw_seconds);
+      long steps = 0;
+      if (loop.single_step) {
+        steps = 1;
+        loop.single_step = false;
+      } else if (!loop.paused) {
+        loop.owed_steps += loop.speed * std::min(wall_dt, 0.1) / dt;
+        steps = static_cast<long>(loop.owed_steps);
+        loop.owed_steps -= static_cast<double>(steps);
+      }
+      for (long k = 0; k < steps; ++k) {
+        if (!session->step()) break;
+        if (Clock::now() - frame_start > std::chrono::duration<double>(physics_limit)) {
+          loop.owed_steps = 0;  // the machine's limit: drop the rest, never fall behind forever
+          break;
+        }
+      }
+      if (session->simulation().divergence()) {
+        info << "omnicaster: diverged at t = " << session->simulation().divergence()->t
+             << " s: " << session->simulation().divergence()->what << '\n';
+        loop.paused = true;
+      }
+      const bool replay_over = session->replaying() && session->simulation().done();
+      if (replay_over && o.exit_when_done) loop.quit = true;
 
-    // 5. a screenshot is this frame, read before it is shown; recording on/off
-    if (loop.screenshot) {
-      loop.screenshot = false;
-      fs::create_directories(out_dir);
-      const fs::path path = free_path(out_dir, "shot", ".png");
-      std::vector<unsigned char> png;
-      encode_png(window.read_rgb().data(), w, h, png);
-      write_file_atomically(
-          path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-      session->record_screenshot(path.filename().string());
-      info << "screenshot " << path.string() << '\n';
+      // 4. the frame: 3D view, then the panels, the design editor and the drive window
+      const auto draw_start = Clock::now();
+      int w = 0, h = 0;
+      window.frame_size(w, h);
+      const double fps = frame_seconds.empty() ? 0.0 : 1.0 / std::max(wall_dt, 1e-6);
+      session->view().status_note = status_note(*session, loop, window);
+      const Snapshot snapshot = session->snapshot(loop.paused ? 0.0 : loop.speed, fps);
+      scene.draw(snapshot, w, h);
+      ImGui_ImplSDL2_NewFrame();
+      ui.begin_frame(w, h, static_cast<float>(std::clamp(wall_dt, 1e-4, 0.5)));
+      SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h);
+      const PanelCommands commands = draw_panels(snapshot, panels, w, h);
+      // the editor and the drive window start collapsed at the top of the view, out of the way
+      const float em = ImGui::GetFontSize();
+      const PanelRect view =
+          panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w, h, em).scene;
+      const std::vector<std::string> edits =
+          draw_robot_editor(snapshot, editor, refusal, view.x + 0.5f * em, view.y + 0.5f * em);
+      drive_window(*session, loop, window, view.x + 0.5f * em, view.y + 2.4f * em);
+      ui.end_frame();
+      if (commands.metric) session->view().metric = *commands.metric;
+      if (commands.camera_mode) session->set_camera(*commands.camera_mode);
+      if (commands.show_contact_forces)
+        session->view().show_contact_forces = *commands.show_contact_forces;
+      if (commands.panels) session->view().panels = *commands.panels;
+      if (!edits.empty()) refusal = session->edit_design(edits).value_or("");
+
+      // 5. a screenshot is this frame, read before it is shown; recording on/off
+      if (loop.screenshot) {
+        loop.screenshot = false;
+        fs::create_directories(out_dir);
+        const fs::path path = free_path(out_dir, "shot", ".png");
+        std::vector<unsigned char> png;
+        encode_png(window.read_rgb().data(), w, h, png);
+        write_file_atomically(
+            path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        session->record_screenshot(path.filename().string());
+        info << "screenshot " << path.string() << '\n';
+      }
+      if (loop.toggle_recording) {
+        loop.toggle_recording = false;
+        if (loop.recording) {
+          write_recording(*session, loop.recording_path, info);
+          loop.recording = false;
+        } else {
+          if (o.record.empty()) loop.recording_path = free_path(out_dir, "recording", ".toml");
+          loop.recording = true;
+          info << "recording to " << loop.recording_path.string()
+               << " (from the session's start)\n";
+        }
+      }
+
+      // 6. show it, then wait out the rest of the frame (vsync may do nothing, e.g. under Xvfb)
+      window.present();
+      loop.draw_seconds = std::chrono::duration<double>(Clock::now() - draw_start).count();
+      ++frames;
+      const auto next = frame_start + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(budget));
+      std::this_thread::sleep_until(next);
     }
-    if (loop.toggle_recording) {
-      loop.toggle_recording = false;
-      if (loop.recording) {
+  } catch (...) {
+    // a failure mid-session (an unwritable screenshot, a full disk): keep what was recorded
+    if (loop.recording) {
+      try {
         write_recording(*session, loop.recording_path, info);
-        loop.recording = false;
-      } else {
-        if (o.record.empty()) loop.recording_path = free_path(out_dir, "recording", ".toml");
-        loop.recording = true;
-        info << "recording to " << loop.recording_path.string() << " (from the session's start)\n";
+      } catch (const std::exception& e) {
+        info << "omnicaster: the recording could not be written either: " << e.what() << '\n';
       }
     }
-
-    // 6. show it, then wait out the rest of the frame (vsync may do nothing, e.g. under Xvfb)
-    window.present();
-    loop.draw_seconds = std::chrono::duration<double>(Clock::now() - draw_start).count();
-    ++frames;
-    const auto next = frame_start + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(budget));
-    std::this_thread::sleep_until(next);
+    ImGui::SetCurrentContext(ui.context());
+    ImGui_ImplSDL2_Shutdown();
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    throw;
   }
   ImGui::SetCurrentContext(ui.context());
   ImGui_ImplSDL2_Shutdown();
