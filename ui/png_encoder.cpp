@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -43,10 +44,24 @@ void on_flush(png_structp) {}
 // The image data: each row SUB-filtered (a leading filter byte 1, then every byte minus the one
 // a pixel to its left; PNG spec §9.2), the whole compressed as one zlib stream by libdeflate at
 // level 2, about 1.5× faster than zlib's level 1 and 15% smaller.
-bool compress_rows(const unsigned char* rgb, int width, int height,
-                   std::vector<unsigned char>& idat) {
+// Buffers and the compressor, kept per thread from frame to frame: fresh megabytes each frame cost
+// as much kernel time (page faults) as libdeflate saves. Caches only: no result depends on them.
+struct Scratch {
+  std::vector<unsigned char> filtered;
+  std::vector<unsigned char> idat;
+  std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor{
+      nullptr, libdeflate_free_compressor};
+};
+
+Scratch& thread_scratch() {
+  thread_local Scratch scratch;
+  return scratch;
+}
+
+bool compress_rows(const unsigned char* rgb, int width, int height, Scratch& scratch) {
   const std::size_t stride = static_cast<std::size_t>(width) * 3;
-  std::vector<unsigned char> filtered((stride + 1) * static_cast<std::size_t>(height));
+  std::vector<unsigned char>& filtered = scratch.filtered;
+  filtered.resize((stride + 1) * static_cast<std::size_t>(height));
   for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y) {
     const unsigned char* in = rgb + y * stride;
     unsigned char* out = filtered.data() + y * (stride + 1);
@@ -55,12 +70,12 @@ bool compress_rows(const unsigned char* rgb, int width, int height,
     for (std::size_t i = 3; i < stride; ++i)
       out[1 + i] = static_cast<unsigned char>(in[i] - in[i - 3]);
   }
-  libdeflate_compressor* compressor = libdeflate_alloc_compressor(2);
-  if (compressor == nullptr) return false;
-  idat.resize(libdeflate_zlib_compress_bound(compressor, filtered.size()));
-  const std::size_t size = libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(),
-                                                    idat.data(), idat.size());
-  libdeflate_free_compressor(compressor);
+  if (!scratch.compressor) scratch.compressor.reset(libdeflate_alloc_compressor(2));
+  if (!scratch.compressor) return false;
+  std::vector<unsigned char>& idat = scratch.idat;
+  idat.resize(libdeflate_zlib_compress_bound(scratch.compressor.get(), filtered.size()));
+  const std::size_t size = libdeflate_zlib_compress(scratch.compressor.get(), filtered.data(),
+                                                    filtered.size(), idat.data(), idat.size());
   idat.resize(size);
   return size > 0;
 }
@@ -103,12 +118,12 @@ void encode_png(const unsigned char* rgb, int width, int height, std::vector<uns
   png.clear();
   png.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));  // ~1/3 of raw
   Sink sink{&png, false, "libpng could not allocate its structures"};
-  std::vector<unsigned char> idat;
-  if (!compress_rows(rgb, width, height, idat)) {
+  Scratch& scratch = thread_scratch();
+  if (!compress_rows(rgb, width, height, scratch)) {
     png.clear();
     throw std::runtime_error("PNG encoding failed: libdeflate could not compress the rows");
   }
-  if (!write_png(width, height, idat, &sink)) {
+  if (!write_png(width, height, scratch.idat, &sink)) {
     png.clear();
     throw std::runtime_error(std::string("PNG encoding failed: ") + sink.message);
   }
