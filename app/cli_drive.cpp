@@ -198,11 +198,6 @@ bool any_motion(const KeyboardDrive& k) {
   return k.forward || k.back || k.left || k.right || k.ccw || k.cw;
 }
 
-bool same_keys(const KeyboardDrive& a, const KeyboardDrive& b) {
-  return a.forward == b.forward && a.back == b.back && a.left == b.left && a.right == b.right &&
-         a.ccw == b.ccw && a.cw == b.cw && a.fast == b.fast;
-}
-
 // The small window of the drive's own controls: speed, pause, recording, the keys.
 void drive_window(const DriveSession& session, LoopState& loop, const SdlWindow& window, float x,
                   float y) {
@@ -310,7 +305,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
       const KeyboardDrive keys = io.WantCaptureKeyboard ? KeyboardDrive{} : held_keys();
       const GamepadInput pad = pads.read();
       const Limits& limits = session->simulation().params().limits;
-      if (!same_keys(keys, loop.last_keys)) loop.stopped = false;
+      if (keys != loop.last_keys) loop.stopped = false;
       loop.last_keys = keys;
       const bool pad_drives = pad.connected && pad.deadman;
       if (session->replaying() && (any_motion(keys) || pad_drives)) session->take_over();

@@ -14,6 +14,7 @@ struct KeyboardDrive {
   bool left = false, right = false;    // A, D
   bool ccw = false, cw = false;        // Q, E
   bool fast = false;                   // Shift
+  bool operator==(const KeyboardDrive&) const = default;
 };
 
 // The fraction of each speed limit a key or a full stick asks for without and with fast/turbo.

@@ -234,17 +234,24 @@ struct SceneRenderer::Gl {
     draw_robot(camera);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
-    glScissor(r.x, r.y, r.width, r.height);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glUseProgram(downsample.get());
-    glUniform2i(downsample.uniform("u_offset"), r.x, r.y);
+    draw_texture_at(downsample, super_colour.get(), r);
+    glDisable(GL_BLEND);
+  }
+
+  // `program` (a full-screen pass reading `texture` as u_frame, shifted by u_offset) over
+  // framebuffer 0's rectangle `at`
+  void draw_texture_at(const GlProgram& program, GLuint texture, const Rect& at) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glScissor(at.x, at.y, at.width, at.height);
+    glUseProgram(program.get());
+    glUniform2i(program.uniform("u_offset"), at.x, at.y);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, super_colour.get());
+    glBindTexture(GL_TEXTURE_2D, texture);
     glBindVertexArray(empty_vao.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindTexture(GL_TEXTURE_2D, 0);
-    glDisable(GL_BLEND);
   }
 
   template <typename Vertex>
@@ -321,16 +328,8 @@ struct SceneRenderer::Gl {
     glScissor(0, 0, at.width, at.height);
     glBlitFramebuffer(0, 0, at.width, at.height, 0, 0, at.width, at.height, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glScissor(at.x, at.y, at.width, at.height);
     glDisable(GL_BLEND);
-    glUseProgram(composite.get());
-    glUniform2i(composite.uniform("u_offset"), at.x, at.y);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, resolved.get());
-    glBindVertexArray(empty_vao.get());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    draw_texture_at(composite, resolved.get(), at);
   }
 
   Antialiasing antialiasing;
