@@ -264,6 +264,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
   const GamepadConfig pad_config;
   PanelState panels;
   panels.fixed_layout = false;
+  LayerCache layers;  // the plots' unchanging layers, as pictures
   RobotEditorState editor;
   std::string refusal;
   std::signal(SIGINT, request_stop);
@@ -358,7 +359,7 @@ int run_drive(const DriveOptions& o, std::ostream& out) {
       ImGui_ImplSDL2_NewFrame();
       ui.begin_frame(w, h, static_cast<float>(std::clamp(wall_dt, 1e-4, 0.5)));
       SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h);
-      const PanelCommands commands = draw_panels(snapshot, panels, w, h);
+      const PanelCommands commands = draw_panels(snapshot, panels, w, h, &layers);
       // the editor and the drive window start collapsed at the top of the view, out of the way
       const float em = ImGui::GetFontSize();
       const PanelRect view =

@@ -20,6 +20,7 @@ struct HeadlessRenderer::Parts {
   ImguiFrame ui;
   std::optional<ImguiFrame> figure_ui;  // figures read best with a larger font
   PanelState panels;
+  LayerCache layers;  // after ui: it renders through ImGui's backend
 };
 
 HeadlessRenderer::HeadlessRenderer(int width, int height)
@@ -39,7 +40,7 @@ std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, fl
   parts_->scene.draw(snapshot, w, h);
   parts_->ui.begin_frame(w, h, dt);
   SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h);
-  draw_panels(snapshot, parts_->panels, w, h);
+  draw_panels(snapshot, parts_->panels, w, h, &parts_->layers);
   parts_->ui.end_frame();
   return parts_->context.read_rgb();
 }

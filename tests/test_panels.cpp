@@ -23,6 +23,7 @@
 #include "core/sweeps.hpp"
 #include "tests/robots_for_tests.hpp"
 #include "ui/imgui_frame.hpp"
+#include "ui/panels/draw.hpp"
 #include "ui/panels/figures.hpp"
 #include "ui/panels/panels.hpp"
 #include "ui/panels/plot_geometry.hpp"
@@ -334,6 +335,51 @@ TEST(PlotGeometry, AxesAndSeries) {
   EXPECT_NEAR(bottom, to_screen.map(0, -9.0).y, 1e-3);
 }
 
+// the distance from p to the segment a-b
+float distance_to_segment(ImVec2 p, ImVec2 a, ImVec2 b) {
+  const float dx = b.x - a.x, dy = b.y - a.y;
+  const float len2 = dx * dx + dy * dy;
+  const float u =
+      len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0f, 1.0f) : 0.0f;
+  return std::hypot(p.x - (a.x + u * dx), p.y - (a.y + u * dy));
+}
+
+TEST(PlotGeometry, SimplifiedPolylineStaysWithinItsTolerance) {
+  // a flat stretch, a step, a ramp and a sine: the shapes of the time series
+  std::vector<ImVec2> line;
+  for (int k = 0; k <= 600; ++k) {
+    const float x = 0.5f * static_cast<float>(k);
+    const float y = k < 150   ? 40.0f
+                    : k < 151 ? 10.0f
+                    : k < 300 ? 10.0f + 0.1f * static_cast<float>(k - 151)
+                              : 30.0f + 12.0f * std::sin(0.05f * static_cast<float>(k));
+    line.push_back({x, y});
+  }
+  const float tolerance = 0.3f;
+  const std::vector<ImVec2> kept = draw::simplified(line, tolerance);
+  ASSERT_GE(kept.size(), 2u);
+  EXPECT_EQ(kept.front().x, line.front().x);
+  EXPECT_EQ(kept.back().x, line.back().x);
+  EXPECT_LT(kept.size(), line.size() / 4);
+  // every dropped point lies within the tolerance of the kept polyline, measured from scratch
+  for (const ImVec2& p : line) {
+    float nearest = 1e9f;
+    for (std::size_t k = 0; k + 1 < kept.size(); ++k) {
+      nearest = std::min(nearest, distance_to_segment(p, kept[k], kept[k + 1]));
+    }
+    EXPECT_LE(nearest, tolerance + 1e-4f) << p.x << ", " << p.y;
+  }
+  // the flat stretch and the ramp are one segment each (plus the step's corners)
+  const auto kept_between = [&](float lo, float hi) {
+    return std::count_if(kept.begin(), kept.end(), [&](ImVec2 p) { return p.x > lo && p.x < hi; });
+  };
+  EXPECT_LE(kept_between(0.1f, 74.0f), 1);
+  EXPECT_LE(kept_between(76.0f, 149.0f), 1);
+  // fewer than three points come back as they are
+  const std::vector<ImVec2> two = {{0, 0}, {1, 1}};
+  EXPECT_EQ(draw::simplified(two, tolerance).size(), 2u);
+}
+
 TEST(PanelLayoutTest, InsideTheFrameAndApart) {
   for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}, std::pair{1024, 600}}) {
     for (int mask = 0; mask < 128; ++mask) {
@@ -378,12 +424,12 @@ TEST(PanelLayoutTest, InsideTheFrameAndApart) {
 // --- (2) real frames: the windows by name --------------------------------------------------------
 
 void render(OsmesaContext& gl, ImguiFrame& ui, const Snapshot& s, PanelState& state,
-            PanelCommands* commands = nullptr) {
+            PanelCommands* commands = nullptr, LayerCache* layers = nullptr) {
   ui.begin_frame(gl.width(), gl.height(), kDt);
   glViewport(0, 0, gl.width(), gl.height());
   glClearColor(0.33f, 0.37f, 0.42f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  const PanelCommands c = draw_panels(s, state, gl.width(), gl.height());
+  const PanelCommands c = draw_panels(s, state, gl.width(), gl.height(), layers);
   if (commands) *commands = c;
   ui.end_frame();
 }
@@ -536,7 +582,81 @@ TEST(Panels, FiguresDrawAndBadInputsThrow) {
   render_figure(gl, ui, FigureKind::fig6, e);
 }
 
-// --- (3) determinism
+// --- (3) cached layers ---------------------------------------------------------------------------
+
+// the largest difference of one channel, and how many channels differ
+struct Difference {
+  int largest = 0;
+  long count = 0;
+};
+Difference difference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+  Difference d;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const int e = std::abs(static_cast<int>(a[k]) - static_cast<int>(b[k]));
+    d.largest = std::max(d.largest, e);
+    d.count += e > 0;
+  }
+  return d;
+}
+
+std::vector<unsigned char> frame_of(OsmesaContext& gl, ImguiFrame& ui, const Snapshot& s,
+                                    PanelState& state, LayerCache* layers) {
+  render(gl, ui, s, state, nullptr, layers);
+  return gl.read_rgb();
+}
+
+TEST(Panels, CachedLayersMatchTheDirectDrawingAndAreRedrawnOnlyWhenTheirDataChange) {
+  OsmesaContext gl(kWidth, kHeight);
+  ImguiFrame ui;
+  Snapshot s = paper_snapshot(21, 21, deg(1));
+  s.panels = all_panels();
+  PanelState state;
+  LayerCache layers;
+  render(gl, ui, s, state);  // ImGui lays the windows out on the first frame
+  const std::vector<unsigned char> direct = frame_of(gl, ui, s, state, nullptr);
+  const std::vector<unsigned char> cached = frame_of(gl, ui, s, state, &layers);
+  EXPECT_EQ(layers.pictures_drawn(), 2);  // the polar plot and the design map
+  // the same frame but for 8-bit rounding of the premultiplied pictures
+  const Difference d = difference(direct, cached);
+  std::printf("cached against direct: %ld channels differ, by at most %d\n", d.count, d.largest);
+  EXPECT_LE(d.largest, 3);
+  EXPECT_LT(d.count, static_cast<long>(direct.size()) / 200);
+  // (the two plots are a real part of the frame: without them it differs a lot)
+  Snapshot bare = s;
+  bare.panels.polar = bare.panels.design = false;
+  render(gl, ui, bare, state);
+  EXPECT_GT(difference(direct, frame_of(gl, ui, bare, state, nullptr)).count, 50000);
+  render(gl, ui, s, state, nullptr, &layers);
+
+  // the same data: the same pictures, the same bytes
+  EXPECT_TRUE(frame_of(gl, ui, s, state, &layers) == cached);
+  EXPECT_EQ(layers.pictures_drawn(), 2);
+
+  // a new heading moves the polar plot's marker over the same picture
+  Snapshot turned = s;
+  turned.common_heading = s.common_heading + deg(70);
+  const std::vector<unsigned char> turned_cached = frame_of(gl, ui, turned, state, &layers);
+  EXPECT_EQ(layers.pictures_drawn(), 2);
+  EXPECT_GT(difference(turned_cached, cached).count, 50);
+  EXPECT_LE(difference(turned_cached, frame_of(gl, ui, turned, state, nullptr)).largest, 3);
+
+  // another quantity on the polar plot: that picture alone is drawn again, and back
+  state.polar_quantity = plot::Quantity::maneuverability;
+  frame_of(gl, ui, s, state, &layers);
+  EXPECT_EQ(layers.pictures_drawn(), 3);
+  state.polar_quantity = plot::Quantity::inertia;
+  EXPECT_TRUE(frame_of(gl, ui, s, state, &layers) == cached);
+  EXPECT_EQ(layers.pictures_drawn(), 4);
+
+  // new analyses (equal numbers, another object): both drawn again
+  Snapshot copy = s;
+  copy.design = std::make_shared<DesignAnalyses>(*s.design);
+  frame_of(gl, ui, copy, state, &layers);
+  EXPECT_EQ(layers.pictures_drawn(), 6);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// --- (4) determinism
 // ------------------------------------------------------------------------------
 
 TEST(Panels, SameSnapshotSameBytes) {

@@ -178,7 +178,8 @@ void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
                                    {plot::Quantity::inertia, s.metric},
                                    std::nullopt,
                                    "current robot (N = " + std::to_string(g.count) + ")",
-                                   true};
+                                   true,
+                                   {}};
   // legend beside a wide figure, below a squarish one
   widgets::polar_plot(
       list, theme, area, in,

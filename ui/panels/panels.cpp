@@ -226,27 +226,51 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
 // --- Polar -------------------------------------------------------------------------------------
 
 void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
-                 PanelCommands& commands) {
+                 PanelCommands& commands, LayerCache* layers) {
   condition_combo("##polar κ", state.polar_quantity, s.metric, commands);
   ImGui::SameLine();
   ImGui::Checkbox("N = 3, 4, 5", &state.polar_reference);
   const plot::ConditionChoice choice{state.polar_quantity, s.metric};
   const DesignAnalyses& d = *s.design;
   const std::string current = "now (N = " + std::to_string(s.params.geometry.count) + ")";
-  const widgets::PolarPlotInput in{state.polar_reference
-                                       ? std::span<const PolarSample>(d.polar_reference)
-                                       : std::span<const PolarSample>(),
-                                   d.polar_current, choice, s.common_heading, current};
+  widgets::PolarPlotInput in{state.polar_reference ? std::span<const PolarSample>(d.polar_reference)
+                                                   : std::span<const PolarSample>(),
+                             d.polar_current,
+                             choice,
+                             s.common_heading,
+                             current,
+                             false,
+                             {}};
+  // the legend names the marker, the line below gives ψ: the plot stays the same as ψ changes
+  in.heading_label = "heading now";
 
   const float line = ImGui::GetTextLineHeightWithSpacing();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 size{avail.x, std::max(avail.y - line, 4.0f * line)};
-  widgets::polar_plot(ImGui::GetWindowDrawList(), theme, box_of(origin, size), in,
-                      widgets::LegendAt::bottom);
+  const plot::Box box = box_of(origin, size);
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  if (layers) {
+    // all but the heading from the picture of the data; the heading over it
+    widgets::PolarPlotInput still = in;
+    still.heading.reset();
+    std::size_t key = 0;
+    hash_combine(key, static_cast<int>(choice.quantity));
+    hash_combine(key, static_cast<int>(choice.metric));
+    hash_combine(key, state.polar_reference);
+    hash_combine(key, still.heading_label);
+    hash_combine(key, current);
+    layers->draw(list, kPolarWindow, box.min, box.max, s.design, key, [&](ImDrawList* l) {
+      widgets::polar_plot(l, theme, box, still, widgets::LegendAt::bottom);
+    });
+    widgets::polar_heading(list, theme,
+                           widgets::polar_frame(theme, box, still, widgets::LegendAt::bottom), in);
+  } else {
+    widgets::polar_plot(list, theme, box, in, widgets::LegendAt::bottom);
+  }
   ImGui::Dummy(size);
 
-  // the current robot's range over ψ, and κ now
+  // ψ and κ now, and the current robot's range over ψ
   double lo = INFINITY;
   double hi = -INFINITY;
   for (const PolarSample& p : d.polar_current) {
@@ -256,18 +280,21 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
   const double now = state.polar_quantity == plot::Quantity::maneuverability
                          ? s.analysis.maneuverability.condition
                          : s.analysis.inertia(s.metric).condition;
+  const std::string heading =
+      "ψ " + fmt("%.0f", std::remainder(s.common_heading, 2 * kPi) * kDeg) + "°: ";
   if (lo <= hi) {
-    ImGui::Text("over ψ %s … %s; now %s", plot::format_kappa(lo).c_str(),
-                plot::format_kappa(hi).c_str(), plot::format_kappa(now).c_str());
+    ImGui::Text("%sκ %s; over ψ %s … %s", heading.c_str(), plot::format_kappa(now).c_str(),
+                plot::format_kappa(lo).c_str(), plot::format_kappa(hi).c_str());
   } else {
-    ImGui::Text("no sweep of the current robot; κ now %s", plot::format_kappa(now).c_str());
+    ImGui::Text("%sκ %s; no sweep of the current robot", heading.c_str(),
+                plot::format_kappa(now).c_str());
   }
 }
 
 // --- Design map ----------------------------------------------------------------------------------
 
 void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
-                  PanelCommands& commands) {
+                  PanelCommands& commands, LayerCache* layers) {
   condition_combo("##design κ", state.design_quantity, s.metric, commands);
   const DesignAnalyses& d = *s.design;
   const plot::ConditionChoice choice{state.design_quantity, s.metric};
@@ -295,8 +322,23 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 size{avail.x, std::max(avail.y - line, 4.0f * line)};
-  widgets::design_map_plot(ImGui::GetWindowDrawList(), theme, box_of(origin, size), in,
-                           widgets::LegendAt::bottom);
+  const plot::Box box = box_of(origin, size);
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  const auto plot = [&](ImDrawList* l) {
+    widgets::design_map_plot(l, theme, box, in, widgets::LegendAt::bottom);
+  };
+  if (layers) {
+    // the whole map changes only with the design (its analyses) and the choice of κ
+    std::size_t key = 0;
+    hash_combine(key, static_cast<int>(choice.quantity));
+    hash_combine(key, static_cast<int>(choice.metric));
+    hash_combine(key, g.caster_offset);
+    hash_combine(key, g.wheel_radius);
+    hash_combine(key, in.disc_threshold);
+    layers->draw(list, kDesignWindow, box.min, box.max, s.design, key, plot);
+  } else {
+    plot(list);
+  }
   ImGui::Dummy(size);
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip(
@@ -513,7 +555,8 @@ void caption_window(const Snapshot& s, const PanelRect& rect) {
 
 }  // namespace
 
-PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int height) {
+PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int height,
+                          LayerCache* layers) {
   if (!s.design) throw std::invalid_argument("draw_panels: the snapshot has no design analyses");
   if (width < 1 || height < 1) {
     throw std::invalid_argument("draw_panels: bad frame size " + std::to_string(width) + "x" +
@@ -549,9 +592,9 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
   panel(v.ellipses, &PanelVisibility::ellipses, kEllipsesWindow, layout.ellipses, plot_flags,
         [&] { ellipses_panel(s, theme, commands); });
   panel(v.polar, &PanelVisibility::polar, kPolarWindow, layout.polar, plot_flags,
-        [&] { polar_panel(s, theme, state, commands); });
+        [&] { polar_panel(s, theme, state, commands, layers); });
   panel(v.design, &PanelVisibility::design, kDesignWindow, layout.design, plot_flags,
-        [&] { design_panel(s, theme, state, commands); });
+        [&] { design_panel(s, theme, state, commands, layers); });
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding,
                       {ImGui::GetStyle().WindowPadding.x,
                        std::max(0.5f * (layout.status.h - ImGui::GetFrameHeight()), 0.0f)});

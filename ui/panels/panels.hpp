@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "ui/layer_cache.hpp"
 #include "ui/panels/plot_geometry.hpp"
 #include "ui/snapshot.hpp"
 
@@ -67,8 +68,11 @@ struct PanelCommands {
 };
 
 // Draws every visible panel of `snapshot.panels` for a width×height frame, inside an ImGui frame
-// (between ImguiFrame::begin_frame and end_frame). Needs `snapshot.design` non-null.
+// (between ImguiFrame::begin_frame and end_frame). Needs `snapshot.design` non-null. With
+// `layers`, the plots' unchanging layers (the design map; the polar plot but its heading) come
+// from pictures kept there; without, every layer is drawn each frame.
 // @throws std::invalid_argument for a null `snapshot.design` or a non-positive size.
-PanelCommands draw_panels(const Snapshot& snapshot, PanelState& state, int width, int height);
+PanelCommands draw_panels(const Snapshot& snapshot, PanelState& state, int width, int height,
+                          LayerCache* layers = nullptr);
 
 }  // namespace omnicaster

@@ -21,25 +21,43 @@ ImVec2 add(ImVec2 a, ImVec2 b) {
   return {a.x + b.x, a.y + b.y};
 }
 
-// the box left for the plot once a legend takes its strip; draws the legend
-plot::Box place_legend(ImDrawList* list, const draw::Theme& theme, plot::Box box,
-                       std::span<const LegendEntry> entries, LegendAt at,
-                       plot::Box* legend_box = nullptr) {
-  if (entries.empty() || at == LegendAt::none) return box;
+// Where a legend goes in `box` (its top-left corner, horizontal or not), and the box left for the
+// plot once it takes its strip.
+struct LegendPlace {
+  ImVec2 top_left{0, 0};
+  bool horizontal = false;
+  plot::Box used;  // the legend's own box
+  plot::Box rest;  // what is left for the plot
+};
+LegendPlace legend_place(const draw::Theme& theme, const plot::Box& box,
+                         std::span<const LegendEntry> entries, LegendAt at) {
+  LegendPlace place;
+  place.rest = box;
+  if (entries.empty() || at == LegendAt::none) return place;
   const float em = theme.em();
-  plot::Box used;
-  if (at == LegendAt::bottom) {
+  place.horizontal = at == LegendAt::bottom;
+  if (place.horizontal) {
     const ImVec2 size = draw::legend_size(theme, entries, true, box.width());
-    used = draw::legend(list, theme, {box.centre().x - 0.5f * size.x, box.max.y - size.y}, entries,
-                        true, false, box.width());
-    box.max.y -= size.y + 0.2f * em;
+    place.top_left = {box.centre().x - 0.5f * size.x, box.max.y - size.y};
+    place.rest.max.y -= size.y + 0.2f * em;
+    place.used = {place.top_left, add(place.top_left, size)};
   } else {
     const ImVec2 size = draw::legend_size(theme, entries, false);
-    used = draw::legend(list, theme, {box.max.x - size.x, box.min.y + em}, entries, false, true);
-    box.max.x -= size.x + em;
+    place.top_left = {box.max.x - size.x, box.min.y + em};
+    place.rest.max.x -= size.x + em;
+    place.used = {place.top_left, add(place.top_left, size)};
   }
-  if (legend_box) *legend_box = used;
-  return box;
+  return place;
+}
+
+// the box left for the plot once a legend takes its strip; draws the legend
+plot::Box place_legend(ImDrawList* list, const draw::Theme& theme, plot::Box box,
+                       std::span<const LegendEntry> entries, LegendAt at) {
+  const LegendPlace place = legend_place(theme, box, entries, at);
+  if (entries.empty() || at == LegendAt::none) return box;
+  draw::legend(list, theme, place.top_left, entries, place.horizontal, !place.horizontal,
+               place.horizontal ? box.width() : 1e9f);
+  return place.rest;
 }
 
 // the N of each curve, in first-appearance order
@@ -73,17 +91,28 @@ std::string degrees(double rad, int decimals = 0) {
 
 // --- polar plot --------------------------------------------------------------------------------
 
-plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
-                            const PolarPlotInput& in, LegendAt legend) {
+namespace {
+
+// Everything of a polar plot but its drawing: the legend, the notes under it, the frame.
+struct PolarLayout {
+  std::vector<LegendEntry> entries;
+  LegendPlace legend;
+  std::vector<std::string> notes;
+  ImVec2 note_at{0, 0};
+  float note_h = 0;
+  plot::PolarFrame frame;
+};
+
+PolarLayout polar_layout(const draw::Theme& theme, const plot::Box& box, const PolarPlotInput& in,
+                         LegendAt legend) {
   const float em = theme.em();
-  const std::vector<int> counts = counts_of(in.reference);
+  PolarLayout out;
   const plot::RadialScale scale = plot::radial_scale(std::max(
       plot::max_condition(in.reference, in.choice), plot::max_condition(in.current, in.choice)));
 
   // legend; with details each N's κ range, and which curves coincide at this scale
   const std::vector<plot::PolarCurve> data =
       plot::polar_curves(in.reference, in.choice, {{0, 0}, 1.0f, scale});
-  std::vector<LegendEntry> entries;
   for (std::size_t k = 0; k < data.size(); ++k) {
     std::string label = "N = " + std::to_string(data[k].count);
     double lo = INFINITY;
@@ -94,14 +123,15 @@ plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const pl
     if (in.details && lo <= hi) {
       label += ":  " + plot::format_kappa(lo) + " … " + plot::format_kappa(hi);
     }
-    entries.push_back({label, theme.series[k % theme.series.size()]});
+    out.entries.push_back({label, theme.series[k % theme.series.size()]});
   }
-  if (!in.current.empty()) entries.push_back({in.current_label, theme.highlight, true});
-  if (in.heading) {
-    entries.push_back({"ψ = " + degrees(*in.heading) + " (now)", theme.highlight, false, true,
-                       draw::Marker::circle, theme.background});
+  if (!in.current.empty()) out.entries.push_back({in.current_label, theme.highlight, true});
+  if (in.heading || !in.heading_label.empty()) {
+    const std::string label =
+        !in.heading_label.empty() ? in.heading_label : "ψ = " + degrees(*in.heading) + " (now)";
+    out.entries.push_back(
+        {label, theme.highlight, false, true, draw::Marker::circle, theme.background});
   }
-  std::vector<std::string> notes;
   for (std::size_t a = 0; in.details && legend != LegendAt::none && a < data.size(); ++a) {
     for (std::size_t b = a + 1; b < data.size(); ++b) {
       if (data[a].kappa.size() != data[b].kappa.size()) continue;
@@ -115,28 +145,51 @@ plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const pl
       char note[128];
       std::snprintf(note, sizeof note, "N = %d and N = %d coincide here (|Δκ| < 1e%d)",
                     data[a].count, data[b].count, exponent);
-      notes.push_back(note);
+      out.notes.push_back(note);
     }
   }
-  const float note_h = 1.1f * em;
-  plot::Box legend_box;
-  plot::Box area = place_legend(list, theme, box, entries, legend, &legend_box);
-  ImVec2 note_at{legend_box.min.x, legend_box.max.y + 0.6f * em};
-  if (legend == LegendAt::bottom && !notes.empty()) {
-    area.max.y -= note_h * static_cast<float>(notes.size());
-    note_at = {box.centre().x, area.max.y};
-  }
-  for (const std::string& note : notes) {
-    draw::text(list, theme, note_at, note, theme.text_dim,
-               legend == LegendAt::bottom ? Align::centre : Align::start, Align::start, 0.85f);
-    note_at.y += note_h;
+  out.note_h = 1.1f * em;
+  out.legend = legend_place(theme, box, out.entries, legend);
+  plot::Box area = out.legend.rest;
+  out.note_at = {out.legend.used.min.x, out.legend.used.max.y + 0.6f * em};
+  if (legend == LegendAt::bottom && !out.notes.empty()) {
+    area.max.y -= out.note_h * static_cast<float>(out.notes.size());
+    out.note_at = {box.centre().x, area.max.y};
   }
 
   // frame: room for the angle labels around
   const ImVec2 label = draw::text_size(theme, "330°");
   const float radius = std::max(
       4.0f, std::min(0.5f * area.width() - label.x - 0.6f * em, 0.5f * area.height() - 1.5f * em));
-  const plot::PolarFrame frame{area.centre(), radius, scale};
+  out.frame = {area.centre(), radius, scale};
+  return out;
+}
+
+}  // namespace
+
+plot::PolarFrame polar_frame(const draw::Theme& theme, const plot::Box& box,
+                             const PolarPlotInput& in, LegendAt legend) {
+  return polar_layout(theme, box, in, legend).frame;
+}
+
+plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
+                            const PolarPlotInput& in, LegendAt legend) {
+  const float em = theme.em();
+  const std::vector<int> counts = counts_of(in.reference);
+  const PolarLayout layout = polar_layout(theme, box, in, legend);
+  if (!layout.entries.empty() && legend != LegendAt::none) {
+    draw::legend(list, theme, layout.legend.top_left, layout.entries, layout.legend.horizontal,
+                 !layout.legend.horizontal, layout.legend.horizontal ? box.width() : 1e9f);
+  }
+  ImVec2 note_at = layout.note_at;
+  for (const std::string& note : layout.notes) {
+    draw::text(list, theme, note_at, note, theme.text_dim,
+               legend == LegendAt::bottom ? Align::centre : Align::start, Align::start, 0.85f);
+    note_at.y += layout.note_h;
+  }
+  const plot::PolarFrame& frame = layout.frame;
+  const plot::RadialScale& scale = frame.scale;
+  const float radius = frame.radius;
   const ImVec2 c = frame.centre;
 
   // discs: the plot, and the offset zone inside κ = 1
@@ -198,19 +251,23 @@ plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const pl
     draw::boxed_text(list, theme, at, s, theme.text_dim, theme.label_background);
   }
 
-  // the current heading: a ray, and a dot on the current curve
-  if (in.heading) {
-    const double psi = *in.heading;
-    draw::dashed_line(list, c, frame.point(psi, scale.outer), theme.highlight, 1.2f * theme.thin,
-                      0.3f * em, 0.25f * em);
-    std::span<const PolarSample> on = in.current.empty() ? in.reference : in.current;
-    const double kappa = kappa_near(on, in.choice, psi);
-    if (std::isfinite(kappa)) {
-      draw::marker(list, frame.point(psi, kappa), draw::Marker::circle, 0.7f * em, theme.highlight,
-                   theme.background, theme.thin);
-    }
-  }
+  polar_heading(list, theme, frame, in);
   return frame;
+}
+
+void polar_heading(ImDrawList* list, const draw::Theme& theme, const plot::PolarFrame& frame,
+                   const PolarPlotInput& in) {
+  if (!in.heading) return;
+  const float em = theme.em();
+  const double psi = *in.heading;
+  draw::dashed_line(list, frame.centre, frame.point(psi, frame.scale.outer), theme.highlight,
+                    1.2f * theme.thin, 0.3f * em, 0.25f * em);
+  std::span<const PolarSample> on = in.current.empty() ? in.reference : in.current;
+  const double kappa = kappa_near(on, in.choice, psi);
+  if (std::isfinite(kappa)) {
+    draw::marker(list, frame.point(psi, kappa), draw::Marker::circle, 0.7f * em, theme.highlight,
+                 theme.background, theme.thin);
+  }
 }
 
 // --- ellipses ----------------------------------------------------------------------------------
@@ -513,12 +570,14 @@ void time_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
     list->AddLine({area.min.x, y0}, {area.max.x, y0}, theme.axis, theme.thin);
   }
   list->PushClipRect(area.min, area.max, true);
+  // a whole number of pixels: ImGui then draws each segment as one textured quad, not three
+  const float width = std::max(1.0f, std::floor(0.75f * theme.line));
   for (const TimeLine& l : lines) {
-    const std::vector<ImVec2> p = draw::thinned(plot::series_polyline(t, l.y, to_screen), 1.5f);
+    const std::vector<ImVec2> p = draw::simplified(plot::series_polyline(t, l.y, to_screen));
     if (l.dashed) {
-      draw::dashed_polyline(list, p, false, l.colour, 0.75f * theme.line, 0.4f * em, 0.3f * em);
+      draw::dashed_polyline(list, p, false, l.colour, width, 0.4f * em, 0.3f * em);
     } else {
-      list->AddPolyline(p.data(), static_cast<int>(p.size()), l.colour, 0, 0.75f * theme.line);
+      list->AddPolyline(p.data(), static_cast<int>(p.size()), l.colour, 0, width);
     }
   }
   list->PopClipRect();

@@ -32,11 +32,21 @@ struct PolarPlotInput {
   std::optional<double> heading;  // the current common heading ψ [rad], marked
   std::string current_label;      // legend text of `current`
   bool details = false;           // figure: κ ranges in the legend, notes on coinciding curves
+  // the legend's entry for the heading: "ψ = 30° (now)" if empty, else this (a legend that stays
+  // the same while ψ changes, for a cached layer drawn without `heading`)
+  std::string heading_label;
 };
 // κ versus ψ on the offset radial axis of plot::RadialScale (inner circle κ = 1); the scale fits
 // the largest κ of both sets. Returns the frame it drew in.
 plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
                             const PolarPlotInput& in, LegendAt legend);
+// The frame polar_plot draws in, without drawing.
+plot::PolarFrame polar_frame(const draw::Theme& theme, const plot::Box& box,
+                             const PolarPlotInput& in, LegendAt legend);
+// The heading of `in` alone (a ray, and a dot on the curve), as polar_plot draws it last: over a
+// cached picture of the rest.
+void polar_heading(ImDrawList* list, const draw::Theme& theme, const plot::PolarFrame& frame,
+                   const PolarPlotInput& in);
 
 // --- ellipses (Fig 4) ---------------------------------------------------------------------------
 

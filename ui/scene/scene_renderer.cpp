@@ -18,7 +18,7 @@
 
 #include "ui/scene/backdrop.hpp"
 #include "ui/scene/camera.hpp"
-#include "ui/scene/gl_objects.hpp"
+#include "ui/gl_objects.hpp"
 #include "ui/scene/palette.hpp"
 #include "ui/scene/scene_geometry.hpp"
 #include "ui/scene/shaders.hpp"

@@ -1,5 +1,5 @@
-// Owning handles for the few GL object kinds the 3D view uses, and a linked program. Each needs the
-// GL context current that it was made in, at construction and destruction alike.
+// Owning handles for the few GL object kinds the 3D view and the layer cache use, and a linked
+// program. Each needs the GL context current that it was made in, at construction and destruction.
 #pragma once
 
 #include <glad/gl.h>

@@ -1,4 +1,4 @@
-#include "ui/scene/gl_objects.hpp"
+#include "ui/gl_objects.hpp"
 
 #include <stdexcept>
 #include <utility>
