@@ -283,6 +283,30 @@ TEST_F(SceneTest, SupersampledRobotAgreesWithTheWholeFrameMultisampled) {
   }
 }
 
+TEST_F(SceneTest, CullingTheRobotsBackFacesHidesNothingVisible) {
+  // every solid is wound counter-clockwise from outside: culling its back faces leaves the frame
+  // as it was but for a few silhouette pixels where a back face showed through a seam; a face
+  // wound the wrong way would leave a hole of many pixels
+  for (const CameraMode mode : {CameraMode::top, CameraMode::follow}) {
+    Snapshot s = paper_snapshot(mode);
+    s.show_contact_forces = true;
+    const std::vector<unsigned char> culled = render(gl, scene, s);
+    SceneRendererOptions options;
+    options.cull_back_faces = false;
+    SceneRenderer all_faces(options);
+    const std::vector<unsigned char> drawn = render(gl, all_faces, s);
+    long differing = 0;
+    for (std::size_t k = 0; k < culled.size(); k += 3) {
+      differing +=
+          culled[k] != drawn[k] || culled[k + 1] != drawn[k + 1] || culled[k + 2] != drawn[k + 2];
+    }
+    std::printf("%s view: %ld of %ld antialiased pixels differ with back faces drawn\n",
+                mode == CameraMode::top ? "top" : "follow", differing,
+                scene.stats().antialiased_pixels);
+    EXPECT_LT(differing, scene.stats().antialiased_pixels / 500);
+  }
+}
+
 TEST_F(SceneTest, SteerAndHeadingMoveTheWheels) {
   Snapshot s = paper_snapshot(CameraMode::top);
   const std::vector<unsigned char> before = render(gl, scene, s);

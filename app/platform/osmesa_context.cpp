@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace omnicaster {
 
@@ -23,6 +24,17 @@ void check_size(int width, int height) {
                              std::to_string(height) + " (each side must be 1.." +
                              std::to_string(kMaxSide) + ")");
   }
+}
+
+bool has_extension(std::string_view name) {
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint k = 0; k < count; ++k) {
+    const auto* e =
+        reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(k)));
+    if (e != nullptr && name == e) return true;
+  }
+  return false;
 }
 
 std::string gl_string(GLenum name) {
@@ -65,6 +77,10 @@ OsmesaContext::OsmesaContext(int width, int height)
     if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
       throw std::runtime_error("OSMesa gave OpenGL " + gl_string(GL_VERSION) +
                                ", 3.3 core is needed");
+    }
+    if (!has_extension("GL_MESA_pack_invert")) {
+      throw std::runtime_error("OSMesa's " + gl_string(GL_RENDERER) +
+                               " lacks GL_MESA_pack_invert (read_rgb needs it)");
     }
   } catch (...) {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
@@ -120,21 +136,14 @@ void OsmesaContext::resize(int width, int height) {
 }
 
 void OsmesaContext::read_rgb(std::vector<unsigned char>& rgb) const {
-  // finish the frame: llvmpipe then has the pixels in buffer_, top-down
-  glFinish();
+  // glReadPixels waits for llvmpipe and converts to RGB itself; glFinish and a copy out of
+  // buffer_ would cost OSMesa's copy of the whole frame into buffer_ first (2 ms of CPU a frame)
   rgb.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
-  // the frame is the bottom-left corner: its top row is buffer row buffer_height_ - height_
-  unsigned char* dst = rgb.data();
-  for (int y = 0; y < height_; ++y) {
-    const unsigned char* src =
-        buffer_.data() +
-        (static_cast<std::size_t>(buffer_height_ - height_ + y) * buffer_width_) * 4;
-    for (int x = 0; x < width_; ++x, src += 4, dst += 3) {
-      dst[0] = src[0];
-      dst[1] = src[1];
-      dst[2] = src[2];
-    }
-  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glPixelStorei(kPackInvertMesa, 1);  // rows top-down
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  glPixelStorei(kPackInvertMesa, 0);
 }
 
 std::vector<unsigned char> OsmesaContext::read_rgb() const {

@@ -39,8 +39,9 @@ class OsmesaContext {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Finishes rendering and copies the frame (the default framebuffer's bottom-left width×height)
-  // out as width×height×3 bytes, RGB, rows top-down. The overload reuses `rgb`'s storage.
+  // Finishes rendering and reads the frame (the default framebuffer's bottom-left width×height)
+  // out as width×height×3 bytes, RGB, rows top-down. Binds framebuffer 0 for reading. The
+  // overload reuses `rgb`'s storage.
   std::vector<unsigned char> read_rgb() const;
   void read_rgb(std::vector<unsigned char>& rgb) const;
 
@@ -57,6 +58,7 @@ class OsmesaContext {
   int buffer_width_ = 0;  // the default framebuffer, ≥ the frame
   int buffer_height_ = 0;
   std::vector<unsigned char> buffer_;  // buffer_width_×buffer_height_×4, RGBA, rows top-down
+  static constexpr unsigned kPackInvertMesa = 0x8758;  // GL_MESA_pack_invert: rows top-down
 };
 
 }  // namespace omnicaster

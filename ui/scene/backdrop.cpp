@@ -14,7 +14,6 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr float kMajorWidth = 1.4f;  // [px]
 constexpr float kMinorWidth = 1.0f;
 constexpr float kAxisWidth = 2.6f;
-constexpr int kMinorPieces = 8;  // per 0.1 m line, for its fade towards the disc's edge
 constexpr int kFogRings = 6;
 constexpr int kFogSectors = 72;
 constexpr double kHorizonRadius = 5000.0;  // [m] the last fog ring: below a pixel from the horizon
@@ -31,7 +30,7 @@ palette::Rgb mix(palette::Rgb a, palette::Rgb b, double t) {
 }
 
 void build_grid(const CameraMatrices& camera, const CameraView& view, const Pose2& base, int width,
-                int height, LineMesh& grid) {
+                int height, LineMesh& minor_grid, LineMesh& grid) {
   const Eigen::Vector2d t = camera.target.head<2>();
   // how far the lines reach about the target: the view's corners (top) or the fog's end
   double reach = fog_range(view).end;
@@ -40,7 +39,7 @@ void build_grid(const CameraMatrices& camera, const CameraView& view, const Pose
     reach = std::hypot(half_height, half_height * width / height) + 1.0;
   }
 
-  // 0.1 m lines inside the disc about the base, fading out towards its edge
+  // 0.1 m lines: chords of the disc about the base (the shader fades them towards its edge)
   const Eigen::Vector2d b = base.head<2>();
   const double radius = kMinorGridRadius;
   for (int axis = 0; axis < 2; ++axis) {
@@ -50,21 +49,11 @@ void build_grid(const CameraMatrices& camera, const CameraView& view, const Pose
       if (k % 10 == 0) continue;  // a 1 m line
       const double offset = 0.1 * k - b[axis];
       const double half_chord = std::sqrt(std::max(radius * radius - offset * offset, 0.0));
-      for (int piece = 0; piece < kMinorPieces; ++piece) {
-        const auto at = [&](int j) {
-          const double along = -half_chord + 2 * half_chord * j / kMinorPieces;
-          Eigen::Vector3d p(0, 0, 0);
-          p[axis] = 0.1 * k;
-          p[1 - axis] = b[1 - axis] + along;
-          return p;
-        };
-        const Eigen::Vector3d p0 = at(piece), p1 = at(piece + 1);
-        const auto fade = [&](const Eigen::Vector3d& p) {
-          return static_cast<float>(1.0 -
-                                    smoothstep(0.6 * radius, radius, (p.head<2>() - b).norm()));
-        };
-        grid.segment(p0, p1, kMinorWidth, palette::kGridMinor, fade(p0), fade(p1));
-      }
+      Eigen::Vector3d p0(0, 0, 0), p1(0, 0, 0);
+      p0[axis] = p1[axis] = 0.1 * k;
+      p0[1 - axis] = b[1 - axis] - half_chord;
+      p1[1 - axis] = b[1 - axis] + half_chord;
+      minor_grid.segment(p0, p1, kMinorWidth, palette::kGridMinor, 1.0f, 1.0f);
     }
   }
 
@@ -166,7 +155,8 @@ void build_backdrop(const CameraMatrices& camera, const CameraView& view, const 
     backdrop.fade_end = std::max(backdrop.fade_end, backdrop.fade_start + 1.0);
   }
   build_sky(camera, view, height, backdrop.sky);
-  build_grid(camera, view, base_pose, width, height, backdrop.grid);
+  backdrop.minor_fade_centre = base_pose.head<2>();
+  build_grid(camera, view, base_pose, width, height, backdrop.minor_grid, backdrop.grid);
   build_fog(camera, view, backdrop.fog);
 }
 

@@ -26,16 +26,20 @@ inline constexpr double kMinorGridRadius = 1.6;
 
 struct Backdrop {
   std::vector<FlatVertex> sky;  // in normalised device coordinates (z = 0), opaque
-  LineMesh grid;                // minor lines, 1 m lines, then the world axes
+  LineMesh minor_grid;          // 0.1 m lines, faded in the shader about the base (minor_fade)
+  LineMesh grid;                // 1 m lines, then the world axes
   FlatMesh fog;                 // world, z = 0: rings of rising opacity out to the horizon
   // where the grid fades out (its lines would crowd to a band below the horizon): about (x, y)
   // from `fade_start` to `fade_end` [m]; fade_end = 0 for none (top view)
   Eigen::Vector2d fade_centre = Eigen::Vector2d::Zero();
   double fade_start = 0;
   double fade_end = 0;
+  // the minor lines' fade: about the base from 0.6 to 1 × kMinorGridRadius
+  Eigen::Vector2d minor_fade_centre = Eigen::Vector2d::Zero();
 
   void clear() {
     sky.clear();
+    minor_grid.clear();
     grid.clear();
     fog.clear();
   }
@@ -44,7 +48,8 @@ struct Backdrop {
 // Fills `backdrop` for the camera (from camera_matrices for the same view and base pose).
 // Grid: 1 m lines (world axes tinted: x axis red, y axis green) over the fogged extent about the
 // target (perspective) or the view (top), faded where 1 m cells shrink below ~6 px on screen;
-// 0.1 m lines within kMinorGridRadius of the base, fading towards its edge.
+// 0.1 m lines within kMinorGridRadius of the base, fading towards its edge (one segment each: the
+// fade is the line shader's, since llvmpipe's cost is about a microsecond per triangle).
 void build_backdrop(const CameraMatrices& camera, const CameraView& view, const Pose2& base_pose,
                     int width, int height, Backdrop& backdrop);
 

@@ -43,6 +43,13 @@ void LitMesh::triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
 void LitMesh::triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                        const Eigen::Vector3d& na, const Eigen::Vector3d& nb,
                        const Eigen::Vector3d& nc, palette::Rgb colour) {
+  // counter-clockwise seen from the side the normals face, so back faces can be culled
+  if ((b - a).cross(c - a).dot(na + nb + nc) < 0) {
+    push(a, na, colour);
+    push(c, nc, colour);
+    push(b, nb, colour);
+    return;
+  }
   push(a, na, colour);
   push(b, nb, colour);
   push(c, nc, colour);

@@ -16,9 +16,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "ui/gl_objects.hpp"
 #include "ui/scene/backdrop.hpp"
 #include "ui/scene/camera.hpp"
-#include "ui/gl_objects.hpp"
 #include "ui/scene/palette.hpp"
 #include "ui/scene/scene_geometry.hpp"
 #include "ui/scene/shaders.hpp"
@@ -108,6 +108,7 @@ Rect robot_rect(const SceneGeometry& geometry, const CameraMatrices& camera, int
 struct SceneRenderer::Gl {
   explicit Gl(const SceneRendererOptions& options)
       : antialiasing(options.antialiasing),
+        cull_back_faces(options.cull_back_faces),
         line("line", shaders::kLineVertex, shaders::kLineFragment),
         flat("flat", shaders::kFlatVertex, shaders::kFlatFragment),
         lit("lit", shaders::kLitVertex, shaders::kLitFragment),
@@ -290,6 +291,9 @@ struct SceneRenderer::Gl {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     draw_flat(backdrop.sky, Eigen::Matrix4d::Identity());
+    draw_lines(backdrop.minor_grid.vertices(), camera.view_proj, width, height,
+               {backdrop.minor_fade_centre.x(), backdrop.minor_fade_centre.y(),
+                0.6 * kMinorGridRadius, kMinorGridRadius});
     draw_lines(backdrop.grid.vertices(), camera.view_proj, width, height,
                {backdrop.fade_centre.x(), backdrop.fade_centre.y(), backdrop.fade_start,
                 backdrop.fade_end});
@@ -311,6 +315,11 @@ struct SceneRenderer::Gl {
     if (solids.empty()) return;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
+    if (cull_back_faces) {
+      glEnable(GL_CULL_FACE);  // LitMesh winds every triangle counter-clockwise from outside
+      glCullFace(GL_BACK);
+      glFrontFace(GL_CCW);
+    }
     glUseProgram(lit.get());
     set_matrix(lit.uniform("u_view_proj"), camera.view_proj);
     const Eigen::Vector3f light = light_direction(camera).cast<float>();
@@ -319,6 +328,7 @@ struct SceneRenderer::Gl {
     upload(lit_vbo.get(), solids);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(solids.size()));
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
   }
 
   // the multisampled target's (0, 0, w, h) resolved, then drawn into framebuffer 0 at `at`
@@ -333,6 +343,7 @@ struct SceneRenderer::Gl {
   }
 
   Antialiasing antialiasing;
+  bool cull_back_faces;
   GlProgram line, flat, lit, composite, downsample;
   GlName empty_vao{GlName::Kind::vertex_array};
   GlName line_vao{GlName::Kind::vertex_array};
@@ -373,7 +384,8 @@ void SceneRenderer::draw(const Snapshot& snapshot, int width, int height) {
   build_scene_geometry(snapshot, g.geometry);
   build_backdrop(camera, snapshot.camera, snapshot.pose, width, height, g.backdrop);
   stats_.triangles = g.geometry.triangle_count() + g.backdrop.sky.size() / 3 +
-                     g.backdrop.grid.triangle_count() + g.backdrop.fog.triangle_count();
+                     g.backdrop.minor_grid.triangle_count() + g.backdrop.grid.triangle_count() +
+                     g.backdrop.fog.triangle_count();
   const Rect frame{0, 0, width, height};
   const bool whole_frame = g.antialiasing == Antialiasing::frame;
   if (whole_frame) g.reserve_target(width, height);

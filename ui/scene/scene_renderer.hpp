@@ -32,6 +32,9 @@ struct SceneRendererOptions {
   // - none: straight into framebuffer 0, which then needs a depth buffer (OSMesa's has one).
   enum class Antialiasing { robot, frame, none } antialiasing = Antialiasing::robot;
   int samples = 4;  // MSAA samples per pixel for `frame` (clamped to GL_MAX_SAMPLES)
+  // the robot's back faces skipped before rasterization (half its triangles; about 2 ms a frame
+  // supersampled on llvmpipe); off only to check that nothing visible is culled
+  bool cull_back_faces = true;
 };
 
 // What the last draw did (for tests and the status line).
