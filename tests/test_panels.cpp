@@ -375,6 +375,11 @@ TEST(PlotGeometry, SimplifiedPolylineStaysWithinItsTolerance) {
   };
   EXPECT_LE(kept_between(0.1f, 74.0f), 1);
   EXPECT_LE(kept_between(76.0f, 149.0f), 1);
+  // a path that doubles back on itself keeps its turning point
+  const std::vector<ImVec2> back = {{0, 0}, {50, 0}, {100, 0}, {50, 0.1f}, {0, 0.1f}};
+  const std::vector<ImVec2> turned = draw::simplified(back, tolerance);
+  ASSERT_EQ(turned.size(), 3u);
+  EXPECT_EQ(turned[1].x, 100.0f);
   // fewer than three points come back as they are
   const std::vector<ImVec2> two = {{0, 0}, {1, 1}};
   EXPECT_EQ(draw::simplified(two, tolerance).size(), 2u);

@@ -246,6 +246,28 @@ TEST(SceneGeometry, TriangleBudgetAndDeterminism) {
   EXPECT_GT(a.triangle_count(), 0u);
 }
 
+TEST(SceneGeometry, TrailsAreSimplifiedButKeepTheirTurns) {
+  // 2 s out along x and 2 s back, sampled every 20 ms as the recorder does: two straight runs
+  Snapshot s;
+  s.params = testing::paper_robot();
+  s.design = std::make_shared<DesignAnalyses>();
+  for (int k = 0; k <= 100; ++k) s.trail_truth.emplace_back(0.01 * k, 0.0);
+  for (int k = 1; k <= 100; ++k) s.trail_truth.emplace_back(1.0 - 0.01 * k, 0.002);
+  s.trail_odometry = s.trail_truth;
+  SceneGeometry trails;
+  build_scene_geometry(s, trails);
+  s.trail_truth.clear();
+  s.trail_odometry.clear();
+  SceneGeometry none;
+  build_scene_geometry(s, none);
+  // two trails of three segments each (out, the turn, back), two triangles a segment
+  EXPECT_EQ(trails.floor_lines.triangle_count() - none.floor_lines.triangle_count(), 12u);
+  // the turning point is kept: the lines reach x = 1 m
+  float reach = 0.0f;
+  for (const LineVertex& v : trails.floor_lines.vertices()) reach = std::max(reach, v.b[0]);
+  EXPECT_FLOAT_EQ(reach, 1.0f);
+}
+
 TEST(SceneGeometry, RandomRobotsGiveFiniteGeometry) {
   testing::RandomRobots random(7);
   for (int k = 0; k < 40; ++k) {

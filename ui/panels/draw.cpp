@@ -4,7 +4,10 @@
 #include <cfloat>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
+
+#include "ui/douglas_peucker.hpp"
 
 namespace omnicaster::draw {
 
@@ -138,36 +141,10 @@ std::vector<ImVec2> thinned(std::span<const ImVec2> points, float min_px) {
 }
 
 std::vector<ImVec2> simplified(std::span<const ImVec2> points, float tolerance_px) {
-  const std::size_t n = points.size();
-  if (n < 3) return {points.begin(), points.end()};
-  // Douglas–Peucker: keep the point farthest from the chord of each span while it is farther
-  // than the tolerance (a stack of spans instead of recursion)
-  std::vector<char> keep(n, 0);
-  keep.front() = keep.back() = 1;
-  std::vector<std::pair<std::size_t, std::size_t>> spans{{0, n - 1}};
-  while (!spans.empty()) {
-    const auto [first, last] = spans.back();
-    spans.pop_back();
-    const ImVec2 a = points[first];
-    const ImVec2 chord = sub(points[last], a);
-    const float chord_length = length(chord);
-    float farthest = -1.0f;
-    std::size_t at = first;
-    for (std::size_t k = first + 1; k < last; ++k) {
-      const ImVec2 d = sub(points[k], a);
-      // the distance to the chord's line, or to its first end when the ends coincide
-      const float distance =
-          chord_length > 1e-6f ? std::abs(chord.x * d.y - chord.y * d.x) / chord_length : length(d);
-      if (distance > farthest) farthest = distance, at = k;
-    }
-    if (farthest > tolerance_px) {
-      keep[at] = 1;
-      if (at - first > 1) spans.emplace_back(first, at);
-      if (last - at > 1) spans.emplace_back(at, last);
-    }
-  }
+  const std::vector<char> keep = douglas_peucker(
+      points, tolerance_px, [](ImVec2 p) { return std::pair<double, double>(p.x, p.y); });
   std::vector<ImVec2> out;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < points.size(); ++k) {
     if (keep[k]) out.push_back(points[k]);
   }
   return out;

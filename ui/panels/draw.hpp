@@ -51,9 +51,9 @@ void vertical_text(ImDrawList* list, const Theme& theme, ImVec2 centre, const st
 // The points with those closer than `min_px` to the last kept one dropped (the last always kept):
 // fewer vertices for llvmpipe, whose cost is per vertex more than per pixel.
 std::vector<ImVec2> thinned(std::span<const ImVec2> points, float min_px = 2.0f);
-// The points of an open polyline without those within `tolerance_px` of the line through their
-// kept neighbours (Douglas–Peucker; the ends always kept): a flat or straight stretch becomes one
-// segment. llvmpipe's cost is about a microsecond per triangle.
+// The points of an open polyline without those within `tolerance_px` of the polyline through the
+// kept ones (Douglas–Peucker, ui/douglas_peucker.hpp): a flat or straight stretch becomes one
+// segment.
 std::vector<ImVec2> simplified(std::span<const ImVec2> points, float tolerance_px = 0.3f);
 
 // A polyline drawn as dashes of `dash` px separated by `gap` px.

@@ -596,8 +596,8 @@ void wheel_dial(ImDrawList* list, const draw::Theme& theme, ImVec2 c, float radi
     const ImVec2 d = dir(a);
     return ImVec2{c.x + d.x * r, c.y + d.y * r};
   };
-  list->AddCircleFilled(c, radius, theme.background, 48);
-  list->AddCircle(c, radius, theme.frame, 48, theme.thin);
+  list->AddCircleFilled(c, radius, theme.background, 24);
+  list->AddCircle(c, radius, theme.frame, 24, theme.thin);
   // the steer axis' direction from the base centre: a tick on the rim
   list->AddLine(at(wheel.beta, 0.78f * radius), at(wheel.beta, radius), theme.text_dim,
                 2.0f * theme.thin);

@@ -5,8 +5,11 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <span>
+#include <utility>
 
 #include "core/module_kinematics.hpp"
+#include "ui/douglas_peucker.hpp"
 #include "ui/scene/scene_geometry.hpp"
 
 namespace omnicaster {
@@ -17,6 +20,7 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kEllipseSegments = 128;
 constexpr double kEllipseBand = 0.06;          // [m] the shaded band inside each ellipse's rim
 constexpr std::size_t kMaxTrailPoints = 2000;  // longer trails are drawn with a stride
+constexpr double kTrailTolerance = 0.001;      // [m] (a third of a pixel at 3 m in the follow view)
 
 // heights of the layers [m]: each above the one before, all far below the wheel's contact
 constexpr double kShadowZ = 0.0006;
@@ -71,13 +75,21 @@ void build_shadows(const Snapshot& s, const RobotLayout& layout, FlatMesh& mesh)
   }
 }
 
-// at most kMaxTrailPoints of the trail, evenly strided, the newest point always kept
+// the trail without the points within kTrailTolerance of the path through the others (a straight
+// run is one segment), then at most kMaxTrailPoints of those, evenly strided, the newest kept
 std::vector<Eigen::Vector2d> decimated(const std::vector<Eigen::Vector2d>& trail) {
-  if (trail.size() <= kMaxTrailPoints) return trail;
-  const std::size_t stride = (trail.size() + kMaxTrailPoints - 1) / kMaxTrailPoints;
+  const std::vector<char> keep = douglas_peucker(
+      std::span<const Eigen::Vector2d>(trail), kTrailTolerance,
+      [](const Eigen::Vector2d& p) { return std::pair<double, double>(p.x(), p.y()); });
+  std::vector<Eigen::Vector2d> kept;
+  for (std::size_t k = 0; k < trail.size(); ++k) {
+    if (keep[k]) kept.push_back(trail[k]);
+  }
+  if (kept.size() <= kMaxTrailPoints) return kept;
+  const std::size_t stride = (kept.size() + kMaxTrailPoints - 1) / kMaxTrailPoints;
   std::vector<Eigen::Vector2d> out;
-  for (std::size_t k = 0; k < trail.size(); k += stride) out.push_back(trail[k]);
-  if ((trail.size() - 1) % stride != 0) out.push_back(trail.back());
+  for (std::size_t k = 0; k < kept.size(); k += stride) out.push_back(kept[k]);
+  if ((kept.size() - 1) % stride != 0) out.push_back(kept.back());
   return out;
 }
 
