@@ -67,39 +67,40 @@ struct Rect {
 };
 
 // the screen rectangle the robot and its arrows cover (2 px of margin), clipped to the frame;
-// the whole frame if part of it is behind the eye
+// the whole frame if part of them is behind the eye (every vertex projected: the corners of their
+// box in the world would cover up to twice the area on screen)
 template <typename Vertex>
-void extend_box(const std::vector<Vertex>& vertices, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+bool extend_rect(const std::vector<Vertex>& vertices, const CameraMatrices& camera, int width,
+                 int height, Eigen::Array4d& box) {
+  const Eigen::Matrix4f view_proj = camera.view_proj.cast<float>();
+  const float near_w = static_cast<float>(0.5 * camera.near_plane);
   for (const Vertex& v : vertices) {
-    const Eigen::Vector3d p(v.position[0], v.position[1], v.position[2]);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    const Eigen::Vector4f clip =
+        view_proj * Eigen::Vector4f(v.position[0], v.position[1], v.position[2], 1.0f);
+    if (clip.w() < near_w) return false;
+    // window coordinates, y up
+    const double x = (clip.x() / clip.w() + 1.0) * 0.5 * width;
+    const double y = (clip.y() / clip.w() + 1.0) * 0.5 * height;
+    box = box.min(Eigen::Array4d(x, y, INFINITY, INFINITY))
+              .max(Eigen::Array4d(-INFINITY, -INFINITY, x, y));
   }
+  return true;
 }
 
 Rect robot_rect(const SceneGeometry& geometry, const CameraMatrices& camera, int width,
                 int height) {
   const double inf = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(inf), hi = Eigen::Vector3d::Constant(-inf);
-  extend_box(geometry.solids.vertices(), lo, hi);
-  extend_box(geometry.robot_floor.vertices(), lo, hi);
-  if (!(lo.array() <= hi.array()).all()) return {};
-  double x0 = inf, x1 = -inf, y0 = inf, y1 = -inf;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d p((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(),
-                            (corner & 4) ? hi.z() : lo.z());
-    const Eigen::Vector4d clip = camera.view_proj * p.homogeneous();
-    if (clip.w() < 0.5 * camera.near_plane) return {0, 0, width, height};
-    // window coordinates, y up
-    const double x = (clip.x() / clip.w() + 1.0) * 0.5 * width;
-    const double y = (clip.y() / clip.w() + 1.0) * 0.5 * height;
-    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  Eigen::Array4d box(inf, inf, -inf, -inf);  // x0, y0, x1, y1
+  if (!extend_rect(geometry.solids.vertices(), camera, width, height, box) ||
+      !extend_rect(geometry.robot_floor.vertices(), camera, width, height, box)) {
+    return {0, 0, width, height};
   }
+  if (!(box[0] <= box[2] && box[1] <= box[3])) return {};
   Rect r;
-  r.x = std::clamp(static_cast<int>(std::floor(x0)) - 2, 0, width);
-  r.y = std::clamp(static_cast<int>(std::floor(y0)) - 2, 0, height);
-  r.width = std::clamp(static_cast<int>(std::ceil(x1)) + 2, 0, width) - r.x;
-  r.height = std::clamp(static_cast<int>(std::ceil(y1)) + 2, 0, height) - r.y;
+  r.x = std::clamp(static_cast<int>(std::floor(box[0])) - 2, 0, width);
+  r.y = std::clamp(static_cast<int>(std::floor(box[1])) - 2, 0, height);
+  r.width = std::clamp(static_cast<int>(std::ceil(box[2])) + 2, 0, width) - r.x;
+  r.height = std::clamp(static_cast<int>(std::ceil(box[3])) + 2, 0, height) - r.y;
   return r;
 }
 
