@@ -48,8 +48,10 @@ class LayerCache {
   struct Picture {
     GlName texture{GlName::Kind::texture};
     GlName framebuffer{GlName::Kind::framebuffer};
-    int width = 0;
+    int width = 0;  // of the valid picture; 0: none
     int height = 0;
+    int texture_width = 0;  // of the texture's storage
+    int texture_height = 0;
     ImVec2 min{0, 0};
     ImVec2 max{0, 0};
     std::shared_ptr<const void> source;
