@@ -519,6 +519,53 @@ TEST(Panels, EachRequestedWindowExistsByName) {
   EXPECT_FALSE(shown(kCaptionWindow));
 }
 
+TEST(Panels, FixedLayoutWindowsAreOpaqueOverTheView) {
+  // what lies under a window of the fixed layout (here the clear colour) does not show through
+  // it, and the frame elsewhere is untouched
+  OsmesaContext gl(kWidth, kHeight);
+  ImguiFrame ui;
+  Snapshot s = paper_snapshot();
+  s.panels = all_panels();
+  s.caption.clear();
+  PanelState state;
+  const auto frame_over = [&](float grey) {
+    ui.begin_frame(gl.width(), gl.height(), kDt);
+    glViewport(0, 0, gl.width(), gl.height());
+    glClearColor(grey, grey, grey, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    draw_panels(s, state, gl.width(), gl.height());
+    ui.end_frame();
+    return gl.read_rgb();
+  };
+  frame_over(0.0f);
+  const std::vector<unsigned char> dark = frame_over(0.0f);
+  const std::vector<unsigned char> light = frame_over(1.0f);
+  EXPECT_EQ(state.background_fill.rectangles.size(), 7u);
+  const PanelLayout layout = panel_layout(s.panels, 4, kWidth, kHeight, ImGui::GetFontSize());
+  long inside = 0, inside_same = 0, outside = 0, outside_same = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::size_t k = 3 * (static_cast<std::size_t>(y) * kWidth + x);
+      const bool same = dark[k] == light[k] && dark[k + 1] == light[k + 1];
+      // within a window by `margin` px (its edge pixels, partly covered, count as neither)
+      const auto in = [&](const PanelRect& r, float margin) {
+        return x >= r.x + margin && x < r.x + r.w - margin && y >= r.y + margin &&
+               y < r.y + r.h - margin;
+      };
+      bool covered = false, near = false;
+      for (const Named& p : kPanels) {
+        covered = covered || in(layout.*p.rect, 1.0f);
+        near = near || in(layout.*p.rect, -1.0f);
+      }
+      if (covered) inside += 1, inside_same += same;
+      if (!near) outside += 1, outside_same += same;
+    }
+  }
+  EXPECT_EQ(inside_same, inside);
+  EXPECT_GT(outside, 20000);
+  EXPECT_LT(outside_same, outside / 100);
+}
+
 TEST(Panels, MovableLayoutAndCloseButtonCommand) {
   OsmesaContext gl(kWidth, kHeight);
   ImguiFrame ui;

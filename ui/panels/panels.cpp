@@ -1,6 +1,7 @@
 // draw_panels: the visible panels of a snapshot, one ImGui window each, at panel_layout's places.
 #include "ui/panels/panels.hpp"
 
+#include <glad/gl.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -47,6 +48,22 @@ void text_right(const std::string& s, bool dim = false) {
     ImGui::TextDisabled("%s", s.c_str());
   } else {
     ImGui::TextUnformatted(s.c_str());
+  }
+}
+
+// A draw-list callback: clears each of the fill's rectangles of the framebuffer to its colour.
+void clear_backgrounds(const ImDrawList*, const ImDrawCmd* cmd) {
+  const auto& fill = *static_cast<const PanelState::BackgroundFill*>(cmd->UserCallbackData);
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(fill.colour[0], fill.colour[1], fill.colour[2], 1.0f);
+  for (const PanelRect& r : fill.rectangles) {
+    // pixels whose centres the window covers; GL's rows run bottom-up
+    const int x0 = static_cast<int>(std::lround(r.x));
+    const int x1 = static_cast<int>(std::lround(r.x + r.w));
+    const int y0 = static_cast<int>(std::lround(r.y));
+    const int y1 = static_cast<int>(std::lround(r.y + r.h));
+    glScissor(x0, fill.frame_height - y1, std::max(x1 - x0, 0), std::max(y1 - y0, 0));
+    glClear(GL_COLOR_BUFFER_BIT);
   }
 }
 
@@ -569,11 +586,25 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
       panel_layout(v, static_cast<int>(s.wheels.size()), width, height, ImGui::GetFontSize());
   PanelVisibility after = v;
 
+  // fixed layout: the windows' backgrounds are cleared in one step after ImGui's background list
+  // (the labels) and before the windows, not filled by each window through ImGui's shader,
+  // which samples its font texture at every pixel (3 ms a frame with every panel on llvmpipe)
+  state.background_fill.rectangles.clear();
+  state.background_fill.frame_height = height;
+  const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+  // opaque: the window's colour over the floor's, as the translucent window looked
+  const float over = 0.83f * (1.0f - bg.w);
+  state.background_fill.colour = {bg.x * bg.w + over, bg.y * bg.w + over, bg.z * bg.w + over};
+
   // one window per visible panel; a close button (movable layout only) hides it
   const auto panel = [&](bool shown, bool PanelVisibility::*flag, const char* name,
                          const PanelRect& rect, ImGuiWindowFlags flags, auto&& body) {
     if (!shown) return;
     bool open = true;
+    if (state.fixed_layout) {
+      flags |= ImGuiWindowFlags_NoBackground;
+      state.background_fill.rectangles.push_back(rect);
+    }
     if (begin_panel(name, rect, state, &open, flags)) body();
     ImGui::End();
     if (!open) after.*flag = false;
@@ -602,6 +633,10 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
         ImGuiWindowFlags_NoTitleBar | plot_flags, [&] { status_panel(s, commands); });
   ImGui::PopStyleVar();
   if (!s.caption.empty()) caption_window(s, layout.caption);
+  if (!state.background_fill.rectangles.empty()) {
+    ImGui::GetBackgroundDrawList()->AddCallback(clear_backgrounds, &state.background_fill);
+    ImGui::GetBackgroundDrawList()->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  }
 
   const auto same = [](const PanelVisibility& a, const PanelVisibility& b) {
     return a.wheels == b.wheels && a.ellipses == b.ellipses && a.polar == b.polar &&

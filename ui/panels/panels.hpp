@@ -3,7 +3,9 @@
 // piece of state (PanelState), so the same inputs draw the same frame.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <vector>
 
 #include "ui/layer_cache.hpp"
 #include "ui/panels/plot_geometry.hpp"
@@ -55,6 +57,15 @@ struct PanelState {
   plot::Quantity design_quantity = plot::Quantity::inertia;  // Design map: the same choice
   bool polar_reference = true;                               // Polar: draw N = 3, 4, 5
   int series_page = 0;  // Time series: 0 twist, 1 joint rates, 2 torques
+
+  // Filled by draw_panels with a fixed layout, read when ImGui renders that frame: the windows'
+  // rectangles, cleared to an opaque background colour between the labels and the windows.
+  struct BackgroundFill {
+    std::vector<PanelRect> rectangles;
+    std::array<float, 3> colour{};
+    int frame_height = 0;
+  };
+  BackgroundFill background_fill;
 };
 
 // What the user asked for this frame; empty fields: nothing. The caller applies them to the next
