@@ -251,6 +251,7 @@ TEST(SceneGeometry, TrailsAreSimplifiedButKeepTheirTurns) {
   Snapshot s;
   s.params = testing::paper_robot();
   s.design = std::make_shared<DesignAnalyses>();
+  s.analysis = analyze_task_space(s.params, ModuleVector::Zero(4));
   for (int k = 0; k <= 100; ++k) s.trail_truth.emplace_back(0.01 * k, 0.0);
   for (int k = 1; k <= 100; ++k) s.trail_truth.emplace_back(1.0 - 0.01 * k, 0.002);
   s.trail_odometry = s.trail_truth;
@@ -262,9 +263,13 @@ TEST(SceneGeometry, TrailsAreSimplifiedButKeepTheirTurns) {
   build_scene_geometry(s, none);
   // two trails of three segments each (out, the turn, back), two triangles a segment
   EXPECT_EQ(trails.floor_lines.triangle_count() - none.floor_lines.triangle_count(), 12u);
-  // the turning point is kept: the lines reach x = 1 m
+  // the turning point is kept: the trails (drawn first) reach x = 1 m
+  const std::size_t trail_vertices =
+      trails.floor_lines.vertices().size() - none.floor_lines.vertices().size();
   float reach = 0.0f;
-  for (const LineVertex& v : trails.floor_lines.vertices()) reach = std::max(reach, v.b[0]);
+  for (std::size_t k = 0; k < trail_vertices; ++k) {
+    reach = std::max(reach, trails.floor_lines.vertices()[k].b[0]);
+  }
   EXPECT_FLOAT_EQ(reach, 1.0f);
 }
 
