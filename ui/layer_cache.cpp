@@ -34,30 +34,24 @@ void LayerCache::draw(ImDrawList* list, const std::string& name, ImVec2 min, ImV
   }
   Picture& picture = pictures_[name];
   if (!(picture.source == source && picture.key == key && same(picture.min, min) &&
-        same(picture.max, max) && picture.width > 0)) {
+        same(picture.max, max) && picture.valid)) {
     picture.min = min;
     picture.max = max;
     picture.source = std::move(source);
     picture.key = key;
-    picture.width = 0;  // not valid until rendered
-    render(picture, layer);
+    picture.valid = false;  // until rendered
+    render(picture, lo, static_cast<int>(hi.x - lo.x), static_cast<int>(hi.y - lo.y), layer);
+    picture.valid = true;
     ++pictures_drawn_;
   }
   const auto texture = static_cast<std::intptr_t>(picture.texture.get());
   list->AddCallback(premultiplied_blending, nullptr);
   // GL's rows run bottom-up: the texture's top row is v = 1
-  list->AddImage(
-      reinterpret_cast<ImTextureID>(texture), lo,
-      {lo.x + static_cast<float>(picture.width), lo.y + static_cast<float>(picture.height)}, {0, 1},
-      {1, 0});
+  list->AddImage(reinterpret_cast<ImTextureID>(texture), lo, hi, {0, 1}, {1, 0});
   list->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 
-void LayerCache::render(Picture& picture, const Layer& layer) {
-  const ImVec2 lo{std::floor(picture.min.x), std::floor(picture.min.y)};
-  const int width = static_cast<int>(std::ceil(picture.max.x) - lo.x);
-  const int height = static_cast<int>(std::ceil(picture.max.y) - lo.y);
-
+void LayerCache::render(Picture& picture, ImVec2 lo, int width, int height, const Layer& layer) {
   // the layer in a draw list of its own, clipped to its box
   ImDrawList layer_list(ImGui::GetDrawListSharedData());
   layer_list._ResetForNewFrame();
@@ -109,8 +103,6 @@ void LayerCache::render(Picture& picture, const Layer& layer) {
   data.FramebufferScale = {1.0f, 1.0f};
   ImGui_ImplOpenGL3_RenderDrawData(&data);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_framebuffer));
-  picture.width = width;
-  picture.height = height;
 }
 
 }  // namespace omnicaster

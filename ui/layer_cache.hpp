@@ -48,8 +48,7 @@ class LayerCache {
   struct Picture {
     GlName texture{GlName::Kind::texture};
     GlName framebuffer{GlName::Kind::framebuffer};
-    int width = 0;  // of the valid picture; 0: none
-    int height = 0;
+    bool valid = false;     // drawn from min, max, source and key
     int texture_width = 0;  // of the texture's storage
     int texture_height = 0;
     ImVec2 min{0, 0};
@@ -57,7 +56,8 @@ class LayerCache {
     std::shared_ptr<const void> source;
     std::size_t key = 0;
   };
-  void render(Picture& picture, const Layer& layer);
+  // `layer` into the picture's texture, width×height pixels from `lo` (the box in whole pixels)
+  void render(Picture& picture, ImVec2 lo, int width, int height, const Layer& layer);
 
   std::map<std::string, Picture> pictures_;
   long pictures_drawn_ = 0;

@@ -101,6 +101,14 @@ void condition_combo(const char* id, plot::Quantity& quantity, InertiaMetric met
   }
 }
 
+// the start of a cached layer's key: which condition number it shows
+std::size_t choice_key(const plot::ConditionChoice& choice) {
+  std::size_t key = 0;
+  hash_combine(key, static_cast<int>(choice.quantity));
+  hash_combine(key, static_cast<int>(choice.metric));
+  return key;
+}
+
 ImU32 module_colour(const draw::Theme& theme, int module) {
   return theme.series[static_cast<std::size_t>(module) % theme.series.size()];
 }
@@ -271,9 +279,7 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
     // all but the heading from the picture of the data; the heading over it
     widgets::PolarPlotInput still = in;
     still.heading.reset();
-    std::size_t key = 0;
-    hash_combine(key, static_cast<int>(choice.quantity));
-    hash_combine(key, static_cast<int>(choice.metric));
+    std::size_t key = choice_key(choice);
     hash_combine(key, state.polar_reference);
     hash_combine(key, still.heading_label);
     hash_combine(key, current);
@@ -346,9 +352,7 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
   };
   if (layers) {
     // the whole map changes only with the design (its analyses) and the choice of κ
-    std::size_t key = 0;
-    hash_combine(key, static_cast<int>(choice.quantity));
-    hash_combine(key, static_cast<int>(choice.metric));
+    std::size_t key = choice_key(choice);
     hash_combine(key, g.caster_offset);
     hash_combine(key, g.wheel_radius);
     hash_combine(key, in.disc_threshold);

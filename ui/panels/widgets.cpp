@@ -50,13 +50,19 @@ LegendPlace legend_place(const draw::Theme& theme, const plot::Box& box,
   return place;
 }
 
+// draws the legend where legend_place put it in `box`
+void draw_placed_legend(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
+                        std::span<const LegendEntry> entries, const LegendPlace& place) {
+  draw::legend(list, theme, place.top_left, entries, place.horizontal, !place.horizontal,
+               place.horizontal ? box.width() : 1e9f);
+}
+
 // the box left for the plot once a legend takes its strip; draws the legend
 plot::Box place_legend(ImDrawList* list, const draw::Theme& theme, plot::Box box,
                        std::span<const LegendEntry> entries, LegendAt at) {
-  const LegendPlace place = legend_place(theme, box, entries, at);
   if (entries.empty() || at == LegendAt::none) return box;
-  draw::legend(list, theme, place.top_left, entries, place.horizontal, !place.horizontal,
-               place.horizontal ? box.width() : 1e9f);
+  const LegendPlace place = legend_place(theme, box, entries, at);
+  draw_placed_legend(list, theme, box, entries, place);
   return place.rest;
 }
 
@@ -178,8 +184,7 @@ plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const pl
   const std::vector<int> counts = counts_of(in.reference);
   const PolarLayout layout = polar_layout(theme, box, in, legend);
   if (!layout.entries.empty() && legend != LegendAt::none) {
-    draw::legend(list, theme, layout.legend.top_left, layout.entries, layout.legend.horizontal,
-                 !layout.legend.horizontal, layout.legend.horizontal ? box.width() : 1e9f);
+    draw_placed_legend(list, theme, box, layout.entries, layout.legend);
   }
   ImVec2 note_at = layout.note_at;
   for (const std::string& note : layout.notes) {
