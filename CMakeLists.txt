@@ -3,7 +3,7 @@ project(omnicaster VERSION 0.1.0 LANGUAGES CXX)
 
 # omnicaster: kinematics and dynamics of omnidirectional bases with powered offset casters.
 # Data flow, one library per folder: core (math) → sim (Bullet vehicle) → ui (ImGui + GL drawing)
-# → app (files, CLI, runs, platform).
+# → app (files, runs, frames, sessions, platform, window, CLI).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,16 +15,26 @@ endif()
 option(OMNICASTER_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(OMNICASTER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(OMNICASTER_BENCHMARKS "Build the Google Benchmark target omnicaster_bench" ON)
+# OFF: the model alone (core, sim, and the files and runs of app/), with Eigen, Bullet, toml++ and
+# the test libraries; no ImGui, OSMesa, SDL2, PNG or glad.
+option(OMNICASTER_UI "Build the front end, the platform and the omnicaster program" ON)
 
 if(OMNICASTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Determinism: a fixed step and a replay give the same states bit for bit. Floating-point
+# contraction (a*b+c fused into one rounding) would make results depend on the instructions the
+# compiler picks, so it is off everywhere (it matters only where FMA exists, e.g. -march=native).
+add_compile_options(-ffp-contract=off)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
+if(OMNICASTER_UI)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
+endif()
 
 # our warnings, as errors, on our targets only
 add_library(omnicaster_warnings INTERFACE)
@@ -32,13 +42,14 @@ target_compile_options(omnicaster_warnings INTERFACE -Wall -Wextra -Wpedantic -W
   # g++ 12 reports std::string concatenation falsely at -O2 (GCC bug 105651)
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
-# the GL loader (generated at build time) and Dear ImGui's OpenGL3 backend compiled against it
-include(ui/cmake/glad.cmake)
-include(ui/cmake/imgui.cmake)
-
 add_subdirectory(core)
 add_subdirectory(sim)
-add_subdirectory(ui)
+if(OMNICASTER_UI)
+  # the GL loader (generated at build time) and Dear ImGui's OpenGL3 backend compiled against it
+  include(ui/cmake/glad.cmake)
+  include(ui/cmake/imgui.cmake)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 enable_testing()

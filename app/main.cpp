@@ -5,8 +5,9 @@
 #include <csignal>
 #include <iostream>
 
-#include "app/commands.hpp"
-#include "app/input_error.hpp"
+#include "app/cli/commands.hpp"
+#include "app/files/input_error.hpp"
+#include "app/run/stop_signals.hpp"
 
 #ifndef OMNICASTER_VERSION
 #define OMNICASTER_VERSION "dev"
@@ -40,6 +41,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "omnicaster: " << e.what() << " (see --help)\n";
     return 2;
+  } catch (const Interrupted& e) {
+    std::cerr << "omnicaster: " << e.what() << '\n';
+    return e.exit_code();
   } catch (const InputError& e) {
     std::cerr << "omnicaster: " << e.what() << '\n';
     return 2;

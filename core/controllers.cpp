@@ -15,15 +15,15 @@ JointVector kinematic_joint_rates(const RobotParams& params, const ModuleVector&
   return inverse_kinematics(params, measured_steer, twist_command);
 }
 
-Eigen::Vector3d operational_space_force(const Eigen::Matrix3d& task_space_inertia,
-                                        const Twist& desired_acceleration,
-                                        const Twist& desired_twist, const Twist& estimated_twist,
-                                        const Eigen::Vector3d& pose_error, double kp, double kv) {
+Wrench operational_space_force(const Eigen::Matrix3d& task_space_inertia,
+                               const TwistRate& desired_acceleration, const Twist& desired_twist,
+                               const Twist& estimated_twist, const Eigen::Vector3d& pose_error,
+                               double kp, double kv) {
   return task_space_inertia *
          (desired_acceleration + kv * (desired_twist - estimated_twist) + kp * pose_error);
 }
 
-JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Eigen::Vector3d& force) {
+JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Wrench& force) {
   return forward_jacobian.transpose() * force;
 }
 

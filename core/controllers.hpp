@@ -18,12 +18,12 @@ JointVector kinematic_joint_rates(const RobotParams& params, const ModuleVector&
 
 // Operational-space force (Khatib): F = Λ_aug (ẍ_d + K_v (ẋ_d − ẋ̂) + K_p (x_d − x̂)),
 // everything in {B}; `pose_error` is x_d − x̂ in {B} (see pose_error_in_base).
-Eigen::Vector3d operational_space_force(const Eigen::Matrix3d& task_space_inertia,
-                                        const Twist& desired_acceleration,
-                                        const Twist& desired_twist, const Twist& estimated_twist,
-                                        const Eigen::Vector3d& pose_error, double kp, double kv);
+Wrench operational_space_force(const Eigen::Matrix3d& task_space_inertia,
+                               const TwistRate& desired_acceleration, const Twist& desired_twist,
+                               const Twist& estimated_twist, const Eigen::Vector3d& pose_error,
+                               double kp, double kv);
 
 // Minimum-norm joint torques producing F: τ = J_LPIᵀ F, so that (J_aug⁻¹)ᵀ τ = F and τᵀq̇ = Fᵀẋ.
-JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Eigen::Vector3d& force);
+JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Wrench& force);
 
 }  // namespace omnicaster

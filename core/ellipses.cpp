@@ -58,18 +58,6 @@ Ellipse maneuverability_ellipse(const InverseJacobian& inverse_jacobian) {
   return out;
 }
 
-const char* to_string(InertiaMetric metric) {
-  switch (metric) {
-    case InertiaMetric::paper:
-      return "paper";
-    case InertiaMetric::locked:
-      return "locked";
-    case InertiaMetric::free:
-      return "free";
-  }
-  return "?";
-}
-
 const Ellipse& TaskSpaceAnalysis::inertia(InertiaMetric metric) const {
   return select_metric(metric, inertia_paper, inertia_locked, inertia_free);
 }

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "core/name_table.hpp"
 #include "core/platform_dynamics.hpp"
 #include "core/types.hpp"
 
@@ -24,7 +25,11 @@ Ellipse inertia_ellipse(const Eigen::Matrix2d& translational_inertia);
 Ellipse maneuverability_ellipse(const InverseJacobian& inverse_jacobian);
 
 enum class InertiaMetric { paper, locked, free };
-const char* to_string(InertiaMetric metric);
+inline constexpr NameTable<InertiaMetric, 3> kInertiaMetrics{{{
+    {InertiaMetric::paper, "paper"},
+    {InertiaMetric::locked, "locked"},
+    {InertiaMetric::free, "free"},
+}}};
 
 // The one of three values that `metric` names.
 template <typename T>

@@ -11,7 +11,7 @@ ModuleGeometry module_geometry(const RobotParams& params, int module) {
   const Geometry& g = params.geometry;
   expect(g.wheel_radius > 0.0 && g.caster_offset > 0.0,
          "needs r > 0 and b > 0 (validate the robot)");
-  return {g.beta[static_cast<std::size_t>(module)], g.radius, g.wheel_radius, g.caster_offset};
+  return {g.beta[static_cast<std::size_t>(module)], g.base_radius, g.wheel_radius, g.caster_offset};
 }
 
 Eigen::Vector2d steer_axis(const ModuleGeometry& g) {

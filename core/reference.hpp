@@ -19,7 +19,7 @@ struct MotionRequest {
 struct Reference {
   Pose2 pose = Pose2::Zero();          // x_d, world frame
   Twist twist = Twist::Zero();         // ẋ_d in {B}, within every limit
-  Twist acceleration = Twist::Zero();  // ẍ_d in {B}
+  TwistRate acceleration = TwistRate::Zero();  // ẍ_d in {B}
 };
 
 // The reference one step of dt later. A waypoint is approached at params.controller.pose_gain

@@ -1,8 +1,9 @@
 #include "core/robot_params.hpp"
 
+#include "core/number_text.hpp"
+
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 namespace omnicaster {
 
@@ -15,7 +16,7 @@ ModuleInertia resolve_module_inertia(const RobotParams& params) {
       .module_mass = m.module,
       .wheel_spin_inertia = m.wheel_spin_inertia.value_or(m.wheel * r * r / 2.0),
       .wheel_yaw_inertia = m.wheel_yaw_inertia.value_or(m.wheel * r * r / 4.0),
-      .module_radius = m.module_radius.value_or(params.geometry.radius),
+      .module_radius = m.module_radius.value_or(params.geometry.base_radius),
       .module_yaw_inertia = m.module_yaw_inertia.value_or(m.module * 0.1 * 0.1),
   };
 }
@@ -35,32 +36,22 @@ RobotParams with_module_count(const RobotParams& params, int count) {
   return out;
 }
 
-namespace {
-
-std::string str(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-}  // namespace
-
 std::vector<ParamProblem> validate(const RobotParams& params) {
   std::vector<ParamProblem> problems;
   auto need = [&](bool ok, const char* key, const std::string& message) {
     if (!ok) problems.push_back({key, message});
   };
   auto positive = [&](double v, const char* key) {
-    need(std::isfinite(v) && v > 0.0, key, "must be a finite number > 0, got " + str(v));
+    need(std::isfinite(v) && v > 0.0, key, "must be a finite number > 0, got " + number_text(v));
   };
   auto non_negative = [&](double v, const char* key) {
-    need(std::isfinite(v) && v >= 0.0, key, "must be a finite number >= 0, got " + str(v));
+    need(std::isfinite(v) && v >= 0.0, key, "must be a finite number >= 0, got " + number_text(v));
   };
 
   const Geometry& g = params.geometry;
   need(g.count >= kMinModules && g.count <= kMaxModules, "geometry.count",
        "must be between 2 and 8 modules, got " + std::to_string(g.count));
-  positive(g.radius, "geometry.radius");
+  positive(g.base_radius, "geometry.radius");
   positive(g.wheel_radius, "geometry.wheel_radius");
   positive(g.caster_offset, "geometry.caster_offset");
   for (int i = 0; i < g.count && i < kMaxModules; ++i) {
@@ -104,12 +95,12 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
         const double bi = g.beta[static_cast<std::size_t>(i)];
         const double bj = g.beta[static_cast<std::size_t>(j)];
         const double dist =
-            g.radius * std::hypot(std::cos(bi) - std::cos(bj), std::sin(bi) - std::sin(bj));
+            g.base_radius * std::hypot(std::cos(bi) - std::cos(bj), std::sin(bi) - std::sin(bj));
         if (dist < 2.0 * reach) {
           problems.push_back(
               {"geometry.angles_deg", "modules " + std::to_string(i) + " and " + std::to_string(j) +
-                                          " overlap: steer axes " + str(dist) +
-                                          " m apart, but each wheel sweeps " + str(reach) +
+                                          " overlap: steer axes " + number_text(dist) +
+                                          " m apart, but each wheel sweeps " + number_text(reach) +
                                           " m (caster_offset + wheel_radius) around its axis"});
         }
       }

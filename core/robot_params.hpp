@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
+
 namespace omnicaster {
 
 inline constexpr int kMinModules = 2;
@@ -16,7 +18,7 @@ inline constexpr int kMaxModules = 8;
 // Where the modules sit and what they are made of.
 struct Geometry {
   int count = 4;                           // N, number of caster modules
-  double radius = 0.325;                   // h [m], base centre to each steer axis
+  double base_radius = 0.325;              // h [m], base centre to each steer axis
   std::array<double, kMaxModules> beta{};  // β_i [rad], angle of steer axis i; first `count` used
   double wheel_radius = 0.05;              // r [m]
   double caster_offset = 0.02;             // b [m], steer axis to contact point (trailing)
@@ -49,6 +51,10 @@ struct Limits {
 };
 
 enum class ControllerMode { kinematic, operational_space };
+inline constexpr NameTable<ControllerMode, 2> kControllerModes{{{
+    {ControllerMode::kinematic, "kinematic"},
+    {ControllerMode::operational_space, "operational_space"},
+}}};
 
 struct ControllerGains {
   ControllerMode mode = ControllerMode::kinematic;

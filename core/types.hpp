@@ -9,8 +9,14 @@ namespace omnicaster {
 
 inline constexpr int kMaxJoints = 2 * kMaxModules;
 
-// Twist (vx, vy, w): velocity of the {B} origin and yaw rate, both in {B} (DESIGN §2).
+// Twist (vx, vy, w): velocity of the {B} origin and yaw rate, both in {B} (core/README.md, Conventions).
 using Twist = Eigen::Vector3d;
+// Rate of change of the twist's components (v̇x, v̇y, ẇ) in {B} [m/s², m/s², rad/s²]: the
+// operational-space acceleration ẍ.
+using TwistRate = Eigen::Vector3d;
+// Wrench (Fx, Fy, Mz) on the base at the {B} origin, in {B} [N, N, N m]: the operational-space
+// force F.
+using Wrench = Eigen::Vector3d;
 // Planar pose (x, y, θ) of {B} in the world frame.
 using Pose2 = Eigen::Vector3d;
 

@@ -96,7 +96,7 @@ void add_wheel_colliders(BulletWorld& w, const RobotParams& params) {
 // plate over the steer axes, for bookkeeping (its mass and inertia are set explicitly, not from
 // it).
 void add_chassis_collider(BulletWorld& w, const RobotParams& params) {
-  const double h = params.geometry.radius;
+  const double h = params.geometry.base_radius;
   w.chassis_shape =
       std::make_unique<btBoxShape>(btVector3(h, h, 0.25 * params.geometry.wheel_radius));
   w.chassis_collider = std::make_unique<btMultiBodyLinkCollider>(w.body.get(), -1);

@@ -1,4 +1,5 @@
-# Tests: GoogleTest through ctest; each formula against an independent check.
+# Tests: GoogleTest through ctest; each formula against an independent check. With
+# OMNICASTER_UI=OFF only the model's tests (core, sim, files, runs) are built.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -13,33 +14,20 @@ function(omnicaster_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main omnicaster_warnings)
+  target_compile_definitions(${name} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# ---- the model: core, sim, files and runs (no front end)
 omnicaster_test(test_core
   SOURCES test_kinematics.cpp test_dynamics.cpp test_analyses.cpp test_errata.cpp
           test_command_limits.cpp test_controllers.cpp test_reference.cpp
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
-omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_app_io)
-target_compile_definitions(test_robot_file PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-omnicaster_test(test_demo_script SOURCES test_demo_script.cpp LIBS omnicaster_app_io)
 omnicaster_test(test_vehicle SOURCES test_vehicle.cpp LIBS omnicaster_sim)
-omnicaster_test(test_simulation SOURCES test_simulation.cpp LIBS omnicaster_app_sim)
-foreach(t test_demo_script test_simulation)
-  target_compile_definitions(${t} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-endforeach()
-omnicaster_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli PRIVATE
-  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-add_dependencies(test_cli omnicaster)
-
-find_package(PNG REQUIRED)
-omnicaster_test(test_headless SOURCES ${PROJECT_SOURCE_DIR}/ui/tests/headless_smoke.cpp
-  LIBS omnicaster_ui omnicaster_platform omnicaster_app_io PNG::PNG)
-target_compile_definitions(test_headless PRIVATE OMNICASTER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/headless")
-include(ui_scene.cmake)
-include(ui_panels.cmake)
+omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_files)
+omnicaster_test(test_demo_script SOURCES test_demo_script.cpp LIBS omnicaster_files)
+omnicaster_test(test_simulation SOURCES test_simulation.cpp LIBS omnicaster_run)
 
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -52,14 +40,33 @@ if(OMNICASTER_FUZZ)
     add_executable(${f} ${f}.cpp)
     target_compile_options(${f} PRIVATE -fsanitize=fuzzer)
     target_link_options(${f} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${f} PRIVATE omnicaster_app_io)
+    target_link_libraries(${f} PRIVATE omnicaster_files)
     target_compile_definitions(${f} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
   endforeach()
 endif()
 
+if(NOT OMNICASTER_UI)
+  return()
+endif()
+
+# ---- the front end, the platform and the program
+
+# the binary end to end: JSON keys, CSV headers, exit codes, atomic writes, signals
+omnicaster_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli PRIVATE
+  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(test_cli omnicaster)
+
+# headless rendering end to end: OSMesa, GL 3.3, ImGui, PNG
+find_package(PNG REQUIRED)
+omnicaster_test(test_headless SOURCES test_headless.cpp
+  LIBS omnicaster_ui omnicaster_platform omnicaster_files PNG::PNG)
+target_compile_definitions(test_headless PRIVATE OMNICASTER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/headless")
+include(ui_scene.cmake)
+include(ui_panels.cmake)
+
 # interactive driving: the session, teleoperation and a virtual SDL gamepad (no window)
-omnicaster_test(test_drive SOURCES test_drive.cpp LIBS omnicaster_app_drive omnicaster_window)
-target_compile_definitions(test_drive PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+omnicaster_test(test_drive SOURCES test_drive.cpp LIBS omnicaster_session omnicaster_platform)
 
 # the window end to end under an Xvfb the test starts (xvfb, xdotool), keys sent by xdotool.
 # Release only: under the sanitizers the X11/GLX driver stack leaks from libraries unloaded at

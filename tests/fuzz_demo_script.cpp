@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "app/demo_script.hpp"
+#include "app/files/demo_script.hpp"
 
 #ifndef OMNICASTER_ASSET_DIR
 #error "OMNICASTER_ASSET_DIR must be defined as a string literal: the source tree's assets/ folder"

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "app/robot_file.hpp"
+#include "app/files/robot_file.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "app/input_error.hpp"
+#include "app/files/input_error.hpp"
 
 namespace omnicaster::testing_input {
 

@@ -20,7 +20,7 @@ inline RobotParams paper_robot(int count = 4) {
   RobotParams p;
   p.name = "paper";
   p.geometry.count = count;
-  p.geometry.radius = 0.325;
+  p.geometry.base_radius = 0.325;
   p.geometry.wheel_radius = 0.05;
   p.geometry.caster_offset = 0.02;
   p.geometry.beta = polar_symmetric_angles(count, 0.0);
@@ -38,7 +38,7 @@ class RandomRobots {
 
   RobotParams robot() {
     RobotParams p = paper_robot(std::uniform_int_distribution<>(2, 8)(rng_));
-    p.geometry.radius = uniform(0.2, 0.6);
+    p.geometry.base_radius = uniform(0.2, 0.6);
     p.geometry.wheel_radius = uniform(0.02, 0.1);
     p.geometry.caster_offset = uniform(0.005, 0.08);
     for (int i = 0; i < p.geometry.count; ++i) {
@@ -47,7 +47,7 @@ class RandomRobots {
     }
     p.mass.wheel = uniform(0.5, 3.0);
     p.mass.module = uniform(5.0, 60.0);
-    p.mass.module_radius = p.geometry.radius * uniform(0.5, 1.2);
+    p.mass.module_radius = p.geometry.base_radius * uniform(0.5, 1.2);
     p.mass.module_yaw_inertia = uniform(0.0, 1.0);
     p.mass.chassis = uniform(0.0, 40.0);
     p.mass.chassis_yaw_inertia = uniform(0.0, 3.0);

@@ -1,7 +1,7 @@
 // Demo scripts (DESIGN §10): the shipped demos, the round trip through format_demo_script, and
 // every bad input refused with its message and line. Each bad case is the valid kBase with one
 // thing changed.
-#include "app/demo_script.hpp"
+#include "app/files/demo_script.hpp"
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/robot_file.hpp"
+#include "app/files/robot_file.hpp"
 #include "input_checks_for_tests.hpp"
 
 namespace omnicaster {
@@ -177,13 +177,15 @@ TEST(DemoScript, ParsesTheBase) {
   EXPECT_EQ(go.waypoint->x(), 1.0);
   EXPECT_EQ(go.waypoint->y(), 0.5);
   EXPECT_DOUBLE_EQ(go.waypoint->z(), kPi / 2);  // degrees in the file, radians inside
-  EXPECT_EQ(go.camera, "top");
+  EXPECT_EQ(go.camera, CameraMode::top);
 
   const ScriptEvent& osc = s.events[2];
   EXPECT_EQ(osc.line, 13);
   EXPECT_EQ(osc.controller, ControllerMode::operational_space);
   EXPECT_EQ(osc.set, std::vector<std::string>{"controller.kv=50.0"});
-  EXPECT_EQ(osc.panels, (std::vector<std::string>{"wheels", "polar"}));
+  PanelVisibility wheels_and_polar = PanelVisibility::none();
+  wheels_and_polar.wheels = wheels_and_polar.polar = true;
+  EXPECT_EQ(osc.panels, wheels_and_polar);
   EXPECT_EQ(osc.screenshot, "shot.png");
   EXPECT_EQ(osc.caption, "OSC");
 }
@@ -255,7 +257,7 @@ TEST(DemoScript, SetAtTheStartMayChangeAnyKey) {
 TEST(DemoScript, EmptyPanelsAndCaptionClear) {
   const DemoScript s =
       parse(replaced(with("[\"wheels\", \"polar\"]", "[]"), "caption = \"OSC\"", "caption = \"\""));
-  EXPECT_EQ(s.events[2].panels, std::vector<std::string>{});
+  EXPECT_EQ(s.events[2].panels, PanelVisibility::none());
   EXPECT_EQ(s.events[2].caption, "");
 }
 
@@ -526,8 +528,8 @@ TEST(ShippedDemos, SmallOffsetSteersFast) {
 TEST(ShippedDemos, TourShowsEverything) {
   const DemoScript s = shipped("tour");
   EXPECT_EQ(s.duration, 30.0);
-  std::set<std::string> cameras;
-  std::set<std::string> panels;
+  std::set<CameraMode> cameras;
+  PanelVisibility panels = PanelVisibility::none();
   std::vector<std::string> screenshots;
   int captions = 0;
   bool spin = false;
@@ -536,7 +538,9 @@ TEST(ShippedDemos, TourShowsEverything) {
   std::optional<double> switch_time;
   for (const ScriptEvent& e : s.events) {
     if (e.camera) cameras.insert(*e.camera);
-    if (e.panels) panels.insert(e.panels->begin(), e.panels->end());
+    for (const PanelName& p : kPanels) {
+      if (e.panels && (*e.panels).*p.shown) panels.*p.shown = true;
+    }
     if (e.screenshot) screenshots.push_back(*e.screenshot);
     if (e.caption && !e.caption->empty()) ++captions;
     if (e.controller == ControllerMode::operational_space) switch_time = e.t;
@@ -548,8 +552,8 @@ TEST(ShippedDemos, TourShowsEverything) {
       directions.insert({(v.x() > 0) - (v.x() < 0), (v.y() > 0) - (v.y() < 0)});
     }
   }
-  EXPECT_EQ(cameras, (std::set<std::string>{"follow", "fixed", "top"}));
-  EXPECT_EQ(panels.size(), std::size(kScriptPanels));
+  EXPECT_EQ(cameras, (std::set<CameraMode>{CameraMode::follow, CameraMode::fixed, CameraMode::top}));
+  EXPECT_EQ(panels, (PanelVisibility{true, true, true, true, true, true, true}));
   EXPECT_EQ(screenshots, (std::vector<std::string>{"tour_start.png", "tour_end.png"}));
   EXPECT_GE(captions, 3);
   EXPECT_TRUE(spin);
@@ -585,8 +589,8 @@ TEST(FormatDemoScript, AwkwardValuesRoundTrip) {
   ScriptEvent waypoint;
   waypoint.t = 0.1;
   waypoint.waypoint = Pose2(-12345678.9, 2.0 / 3.0, 33.3 * (kPi / 180));
-  waypoint.panels = std::vector<std::string>{};
-  waypoint.camera = "fixed";
+  waypoint.panels = PanelVisibility::none();
+  waypoint.camera = CameraMode::fixed;
   ScriptEvent set;
   set.t = 0.1;
   set.set = {"limits.steer_rate=11", "controller.kv=0.30000000000000004",

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "app/drive_session.hpp"
+#include "app/session/drive_session.hpp"
 #include "app/platform/gamepads.hpp"
-#include "app/robot_file.hpp"
-#include "app/teleop.hpp"
+#include "app/files/robot_file.hpp"
+#include "app/session/teleop.hpp"
 #include "ui/panels/robot_editor.hpp"
 
 namespace omnicaster {
@@ -231,7 +231,7 @@ TEST(Recording, EditsBeforeTheFirstStepAndControllerSwitchesReplay) {
   session.set_camera(CameraMode::top);
   step_for(session, 1.0);
   EXPECT_EQ(session.simulation().controller_mode(), ControllerMode::operational_space);
-  EXPECT_EQ(session.simulation().params().geometry.radius, 0.3);
+  EXPECT_EQ(session.simulation().params().geometry.base_radius, 0.3);
   EXPECT_EQ(session.simulation().params().limits.linear_speed, 0.8);
   EXPECT_EQ(session.view().camera.mode, CameraMode::top);
   const Pose2 live = session.simulation().last().state.pose;

@@ -102,7 +102,7 @@ TEST(Dynamics, ParallelWheelsClosedForms) {
     p.geometry.caster_offset = random.uniform(0.005, 0.1);
     p.geometry.wheel_radius = random.uniform(0.02, 0.1);
     const ModuleInertia m = resolve_module_inertia(p);
-    const double r = p.geometry.wheel_radius, b = p.geometry.caster_offset, h = p.geometry.radius;
+    const double r = p.geometry.wheel_radius, b = p.geometry.caster_offset, h = p.geometry.base_radius;
     const int n = p.geometry.count;
     const double psi = random.uniform(-3, 3);
     const ModuleVector steer = parallel_steer(p, psi);

@@ -169,7 +169,7 @@ TEST(PlatformKinematics, CoincidentContactPointsHaveNoForwardKinematics) {
   // b = h and every wheel trailing straight inwards: all contact points at the base centre,
   // so a rotation about it moves no joint (erratum 8: rb ≠ 0 is not enough)
   RobotParams p = testing::paper_robot(3);
-  p.geometry.caster_offset = p.geometry.radius;
+  p.geometry.caster_offset = p.geometry.base_radius;
   const ModuleVector steer = ModuleVector::Zero(3);
   EXPECT_LT(contact_point_spread(p, steer), 1e-12);
   const InverseJacobian Jinv = augmented_inverse_jacobian(p, steer);

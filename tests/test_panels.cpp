@@ -304,8 +304,8 @@ TEST(PlotGeometry, AxesAndSeries) {
   EXPECT_DOUBLE_EQ(ticks.range.hi, 1.5);
   EXPECT_EQ(ticks.values.size(), 5u);
   EXPECT_EQ(ticks.decimals, 1);
-  EXPECT_EQ(plot::format_number(-1.25, 2), "−1.25");
-  EXPECT_EQ(plot::format_number(-0.0001, 2), "0.00");
+  EXPECT_EQ(format_number(-1.25, 2), "−1.25");
+  EXPECT_EQ(format_number(-0.0001, 2), "0.00");
 
   // auto range covers the data; a flat signal stays min_span wide
   const std::vector<double> a = {0.1, 0.4, -0.2};
@@ -608,10 +608,10 @@ TEST(Panels, FiguresDrawAndBadInputsThrow) {
   const Snapshot s = paper_snapshot();
   for (const FigureKind k : {FigureKind::fig4, FigureKind::fig5, FigureKind::fig6}) {
     render_figure(gl, ui, k, s);
-    EXPECT_TRUE(shown(kFigureWindow)) << to_string(k);
-    EXPECT_EQ(parse_figure_kind(to_string(k)), k);
+    EXPECT_TRUE(shown(kFigureWindow)) << kFigureKinds.name(k);
+    EXPECT_EQ(kFigureKinds.find(kFigureKinds.name(k)), k);
   }
-  EXPECT_EQ(parse_figure_kind("fig7"), std::nullopt);
+  EXPECT_EQ(kFigureKinds.find("fig7"), std::nullopt);
 
   Snapshot bad = s;
   bad.design = nullptr;
@@ -741,7 +741,7 @@ TEST(Panels, SameSnapshotSameBytes) {
       }
     }
     for (std::size_t k = 1; k < figures.size(); ++k) {
-      EXPECT_TRUE(figures[k] == figures[0]) << to_string(kind) << " frame " << k;
+      EXPECT_TRUE(figures[k] == figures[0]) << kFigureKinds.name(kind) << " frame " << k;
     }
   }
 }
@@ -808,7 +808,7 @@ TEST(Panels, FrameTimingsAndPngs) {
   ImguiFrame ui(kDejaVuSansPath, figure_font_size(1600, 1200));
   for (const FigureKind k : {FigureKind::fig4, FigureKind::fig5, FigureKind::fig6}) {
     for (int f = 0; f < 2; ++f) render_figure(gl, ui, k, fine);
-    write_png(std::string("/tmp/panels_") + to_string(k) + ".png", gl);
+    write_png("/tmp/panels_" + std::string(kFigureKinds.name(k)) + ".png", gl);
   }
   // six modules under the operational-space controller, the locked metric, all panels
   {

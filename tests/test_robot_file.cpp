@@ -1,6 +1,6 @@
 // Robot files (DESIGN §10): the shipped files, --set overrides, and every bad input refused with
 // its message and line. Each bad case is the valid kBase with one thing changed.
-#include "app/robot_file.hpp"
+#include "app/files/robot_file.hpp"
 #include "input_checks_for_tests.hpp"
 
 #include <gtest/gtest.h>
@@ -103,7 +103,7 @@ TEST(RobotFile, ParsesTheBase) {
   const RobotParams p = parse(kBase);
   EXPECT_EQ(p.name, "test");
   EXPECT_EQ(p.geometry.count, 4);
-  EXPECT_DOUBLE_EQ(p.geometry.radius, 0.325);
+  EXPECT_DOUBLE_EQ(p.geometry.base_radius, 0.325);
   EXPECT_DOUBLE_EQ(p.geometry.beta[1], kPi / 2);
   EXPECT_DOUBLE_EQ(p.geometry.beta[3], 3 * kPi / 2);
   EXPECT_DOUBLE_EQ(p.geometry.wheel_radius, 0.05);
@@ -141,7 +141,7 @@ TEST(RobotFile, ReadsEveryKey) {
   EXPECT_EQ(p.name, "full");
   const Geometry& g = p.geometry;
   EXPECT_EQ(g.count, 3);
-  EXPECT_DOUBLE_EQ(g.radius, 0.4);
+  EXPECT_DOUBLE_EQ(g.base_radius, 0.4);
   EXPECT_DOUBLE_EQ(g.beta[0], 10 * kPi / 180);
   EXPECT_DOUBLE_EQ(g.beta[1], 130 * kPi / 180);
   EXPECT_DOUBLE_EQ(g.beta[2], 250 * kPi / 180);
@@ -210,7 +210,7 @@ TEST(ShippedRobots, PaperBaseHasThePapersValues) {
     SCOPED_TRACE(count);
     const RobotParams p = load_robot_file(resolve_robot_path("paper-" + std::to_string(count)));
     EXPECT_EQ(p.geometry.count, count);
-    EXPECT_DOUBLE_EQ(p.geometry.radius, 0.325);
+    EXPECT_DOUBLE_EQ(p.geometry.base_radius, 0.325);
     EXPECT_DOUBLE_EQ(p.geometry.wheel_radius, 0.05);
     EXPECT_DOUBLE_EQ(p.geometry.caster_offset, 0.02);
     EXPECT_DOUBLE_EQ(p.mass.wheel, 1.0);
@@ -224,7 +224,7 @@ TEST(ShippedRobots, PaperBaseHasThePapersValues) {
 TEST(ShippedRobots, Xr4000) {
   const RobotParams p = load_robot_file(resolve_robot_path("xr4000"));
   EXPECT_EQ(p.geometry.count, 4);
-  EXPECT_DOUBLE_EQ(p.geometry.radius, 0.2159);
+  EXPECT_DOUBLE_EQ(p.geometry.base_radius, 0.2159);
   EXPECT_DOUBLE_EQ(p.geometry.wheel_radius, 0.055);
   EXPECT_DOUBLE_EQ(p.geometry.caster_offset, 0.020);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -288,7 +288,7 @@ TEST(Overrides, ChangeAValue) {
   EXPECT_DOUBLE_EQ(parse(kBase, {"geometry.caster_offset=0.03"}).geometry.caster_offset, 0.03);
   EXPECT_DOUBLE_EQ(parse(kBase, {"mass.wheel = 2"}).mass.wheel, 2.0);
   EXPECT_EQ(parse(kBase, {"name=\"other\""}).name, "other");
-  EXPECT_DOUBLE_EQ(parse(kBase, {"geometry.radius=0.3", "geometry.radius=0.4"}).geometry.radius,
+  EXPECT_DOUBLE_EQ(parse(kBase, {"geometry.radius=0.3", "geometry.radius=0.4"}).geometry.base_radius,
                    0.4);  // the last one wins
 }
 

@@ -457,7 +457,7 @@ TEST(ScenePictures, FollowAndTopViewsAndTimings) {
   for (const int n : {2, 3, 5, 8}) {
     Snapshot s = paper_snapshot(CameraMode::top);
     s.params = testing::paper_robot(n);
-    s.params.geometry.radius = n == 8 ? 0.45 : 0.325;
+    s.params.geometry.base_radius = n == 8 ? 0.45 : 0.325;
     ModuleVector steer(n);
     s.wheels.clear();
     for (int i = 0; i < n; ++i) {

@@ -174,7 +174,7 @@ TEST(SceneGeometry, DeckOutlineAvoidsTheWellsAndIsStarShaped) {
       const double angle = std::atan2(p.y(), p.x());
       EXPECT_GT(angle, previous) << "N = " << n;  // counter-clockwise, one point per angle
       previous = angle;
-      EXPECT_GT(p.norm(), 0.2 * params.geometry.radius) << "N = " << n;
+      EXPECT_GT(p.norm(), 0.2 * params.geometry.base_radius) << "N = " << n;
       for (int i = 0; i < n; ++i) {
         const Eigen::Vector2d s = steer_axis(module_geometry(params, i));
         EXPECT_GE((p - s).norm(), layout.well_radius - 1e-9) << "N = " << n << ", module " << i;

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "app/run_statistics.hpp"
-#include "app/simulation.hpp"
+#include "app/run/run_statistics.hpp"
+#include "app/run/simulation.hpp"
 #include "core/se2.hpp"
 
 namespace omnicaster {

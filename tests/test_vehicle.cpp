@@ -27,7 +27,7 @@ RobotParams lopsided_robot() {
   p.geometry.beta = {0.0, deg(100), deg(230)};
   p.geometry.wheel_radius = 0.075;
   p.geometry.caster_offset = 0.05;
-  p.mass.module_radius = 0.8 * p.geometry.radius;
+  p.mass.module_radius = 0.8 * p.geometry.base_radius;
   p.mass.module_yaw_inertia = 0.3;
   p.mass.chassis = 10.0;
   p.mass.chassis_yaw_inertia = 0.5;

@@ -6,7 +6,8 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _omnicaster_root)
 
-add_library(omnicaster_ui STATIC imgui_frame.cpp png_encoder.cpp gl_objects.cpp layer_cache.cpp)
+add_library(omnicaster_ui STATIC imgui_frame.cpp png_encoder.cpp gl_objects.cpp layer_cache.cpp
+            format.cpp)
 target_include_directories(omnicaster_ui PUBLIC ${_omnicaster_root})
 target_link_libraries(omnicaster_ui PUBLIC omnicaster_imgui_gl omnicaster_core PRIVATE PNG::PNG
                       PkgConfig::LIBDEFLATE omnicaster_warnings)

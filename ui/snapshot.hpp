@@ -14,6 +14,7 @@
 #include "core/robot_params.hpp"
 #include "core/sweeps.hpp"
 #include "core/types.hpp"
+#include "ui/view_options.hpp"
 
 namespace omnicaster {
 
@@ -55,8 +56,6 @@ struct TimeSeries {
   std::vector<std::vector<double>> drive_torque;
 };
 
-enum class CameraMode { follow, fixed, top };
-
 // An orbit camera about `target` (world frame, z up).
 struct CameraView {
   CameraMode mode = CameraMode::follow;
@@ -65,17 +64,6 @@ struct CameraView {
   double distance = 2.6;  // [m]
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // fixed mode; follow/top track the base
   double fov_y = 0.7;                                // [rad], vertical field of view
-};
-
-// Which panels are shown (names as in demo scripts).
-struct PanelVisibility {
-  bool wheels = true;
-  bool ellipses = true;
-  bool polar = true;
-  bool design = false;
-  bool controller = true;
-  bool timeseries = false;
-  bool status = true;
 };
 
 struct Snapshot {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/teleop.hpp"
+#include "app/session/teleop.hpp"
 
 union SDL_Event;
 struct _SDL_GameController;

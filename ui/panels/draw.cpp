@@ -339,7 +339,7 @@ float axes_left_margin(const Theme& theme, const AxisSpec& y) {
   float widest = 0.0f;
   for (const double v : y.ticks.values) {
     widest = std::max(widest,
-                      text_size(theme, plot::format_number(v * y.label_scale, y.ticks.decimals)).x);
+                      text_size(theme, format_number(v * y.label_scale, y.ticks.decimals)).x);
   }
   return widest + 0.5f * theme.em() + (y.label.empty() ? 0.0f : 1.6f * theme.em());
 }
@@ -363,7 +363,7 @@ void axes(ImDrawList* list, const Theme& theme, const plot::Transform& to_screen
     if (grid) list->AddLine({px, b.min.y}, {px, b.max.y}, theme.grid, theme.thin);
     list->AddLine({px, b.max.y}, {px, b.max.y + tick}, theme.frame, theme.thin);
     text(list, theme, {px, b.max.y + tick + 0.1f * theme.em()},
-         plot::format_number(v * x.label_scale, x.ticks.decimals), theme.text, Align::centre,
+         format_number(v * x.label_scale, x.ticks.decimals), theme.text, Align::centre,
          Align::start);
   }
   float widest = 0.0f;
@@ -373,7 +373,7 @@ void axes(ImDrawList* list, const Theme& theme, const plot::Transform& to_screen
     if (grid) list->AddLine({b.min.x, py}, {b.max.x, py}, theme.grid, theme.thin);
     list->AddLine({b.min.x - tick, py}, {b.min.x, py}, theme.frame, theme.thin);
     const plot::Box t = text(list, theme, {b.min.x - tick - 0.15f * theme.em(), py},
-                             plot::format_number(v * y.label_scale, y.ticks.decimals), theme.text,
+                             format_number(v * y.label_scale, y.ticks.decimals), theme.text,
                              Align::end, Align::centre);
     widest = std::max(widest, t.width());
   }

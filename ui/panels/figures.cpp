@@ -12,6 +12,7 @@
 
 #include "ui/panels/draw.hpp"
 #include "ui/panels/widgets.hpp"
+#include "core/units.hpp"
 
 namespace omnicaster {
 
@@ -19,27 +20,22 @@ namespace {
 
 using draw::Align;
 
-std::string fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 // "N = 4, h = 325 mm, r = 50 mm, b = 20 mm, m1 = 1 kg, m2 = 50 kg"
 std::string robot_line(const RobotParams& p, bool with_wheel) {
   const Geometry& g = p.geometry;
   std::string s =
-      "N = " + std::to_string(g.count) + ", h = " + fmt("%.0f", g.radius * 1000) + " mm";
+      "N = " + std::to_string(g.count) + ", h = " + format_value("%.0f", g.base_radius * 1000) + " mm";
   if (with_wheel) {
-    s += ", r = " + fmt("%.0f", g.wheel_radius * 1000) +
-         " mm, b = " + fmt("%.1f", g.caster_offset * 1000) + " mm";
+    s += ", r = " + format_value("%.0f", g.wheel_radius * 1000) +
+         " mm, b = " + format_value("%.1f", g.caster_offset * 1000) + " mm";
   }
-  s += ", m1 = " + fmt("%.3g", p.mass.wheel) + " kg, m2 = " + fmt("%.3g", p.mass.module) + " kg";
+  s += ", m1 = " + format_value("%.3g", p.mass.wheel) + " kg, m2 = " + format_value("%.3g", p.mass.module) + " kg";
   return s;
 }
 
 std::string metric_name(InertiaMetric m) {
-  return std::string(to_string(m)) + " Λv";
+  return std::string(kInertiaMetrics.name(m)) + " Λv";
 }
 
 // The title and subtitle at the top; returns the box left below them.
@@ -66,7 +62,7 @@ void fig4(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
   const plot::Box area =
       titles(list, theme, frame, "Inertia and maneuverability ellipses",
              robot_line(s.params, true) + "; measured steer angles, heading ψ = " +
-                 fmt("%.0f", psi_text * 180.0 / std::numbers::pi) + "°");
+                 format_value("%.0f", rad_to_deg(psi_text)) + "°");
 
   // inertia ellipses share one scale (their sizes compare), maneuverability has its own
   const double inertia_major = std::max(
@@ -111,19 +107,19 @@ void fig4(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
        {std::pair{"paper", &a.inertia_paper}, std::pair{"locked", &a.inertia_locked},
         std::pair{"free", &a.inertia_free}}) {
     // 1/kg = (m/s²)/N: acceleration per unit force, and its inverse, an effective mass
-    line(std::string(name) + ": " + fmt("%.3f", 1000.0 * e->semi_axes[0]) + ", " +
-             fmt("%.3f", 1000.0 * e->semi_axes[1]) + " mm/s² per N",
+    line(std::string(name) + ": " + format_value("%.3f", 1000.0 * e->semi_axes[0]) + ", " +
+             format_value("%.3f", 1000.0 * e->semi_axes[1]) + " mm/s² per N",
          theme.text_dim);
-    line("     = 1 / (" + fmt("%.1f", 1.0 / e->semi_axes[0]) + ", " +
-             fmt("%.1f", 1.0 / e->semi_axes[1]) + " kg)",
+    line("     = 1 / (" + format_value("%.1f", 1.0 / e->semi_axes[0]) + ", " +
+             format_value("%.1f", 1.0 / e->semi_axes[1]) + " kg)",
          theme.text_dim);
   }
-  line("maneuv.: " + fmt("%.1f", 1000.0 * a.maneuverability.semi_axes[0]) + ", " +
-           fmt("%.1f", 1000.0 * a.maneuverability.semi_axes[1]) + " mm/s per rad/s",
+  line("maneuv.: " + format_value("%.1f", 1000.0 * a.maneuverability.semi_axes[0]) + ", " +
+           format_value("%.1f", 1000.0 * a.maneuverability.semi_axes[1]) + " mm/s per rad/s",
        theme.text_dim);
   y += 0.8f * em;
-  line("drawn: inertia ÷ " + fmt("%.3f", 1000.0 * inertia_major) + " mm/s² per N,", theme.text_dim);
-  line("maneuverability ÷ " + fmt("%.1f", 1000.0 * a.maneuverability.semi_axes[0]) +
+  line("drawn: inertia ÷ " + format_value("%.3f", 1000.0 * inertia_major) + " mm/s² per N,", theme.text_dim);
+  line("maneuverability ÷ " + format_value("%.1f", 1000.0 * a.maneuverability.semi_axes[0]) +
            " mm/s per rad/s",
        theme.text_dim);
   line("major axis of inertia = easiest direction", theme.text_dim);
@@ -150,12 +146,12 @@ void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
       .map = &map,
       .current = Eigen::Vector2d(g.caster_offset, g.wheel_radius),
       .optimum = o,
-      .optimum_label = "optimum: r = " + fmt("%.1f", o.wheel_radius * 1000) +
-                       " mm, b = " + fmt("%.1f", o.caster_offset * 1000) +
+      .optimum_label = "optimum: r = " + format_value("%.1f", o.wheel_radius * 1000) +
+                       " mm, b = " + format_value("%.1f", o.caster_offset * 1000) +
                        " mm, worst κ over ψ = " + plot::format_kappa(o.worst_condition) +
                        " (paper)",
-      .current_label = "current: r = " + fmt("%.1f", g.wheel_radius * 1000) +
-                       " mm, b = " + fmt("%.1f", g.caster_offset * 1000) + " mm",
+      .current_label = "current: r = " + format_value("%.1f", g.wheel_radius * 1000) +
+                       " mm, b = " + format_value("%.1f", g.caster_offset * 1000) + " mm",
       .disc_threshold = !s.params.mass.wheel_spin_inertia && !s.params.mass.wheel_yaw_inertia,
       .contour_threes = true,
       .smooth = true,
@@ -169,9 +165,9 @@ void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
   const plot::Box area = titles(list, theme, frame,
                                 "Condition number κ of the inertia ellipse (" +
                                     metric_name(s.metric) + ") versus common heading ψ",
-                                "modules in polar symmetry, h = " + fmt("%.0f", g.radius * 1000) +
-                                    " mm, r = " + fmt("%.0f", g.wheel_radius * 1000) +
-                                    " mm, b = " + fmt("%.1f", g.caster_offset * 1000) +
+                                "modules in polar symmetry, h = " + format_value("%.0f", g.base_radius * 1000) +
+                                    " mm, r = " + format_value("%.0f", g.wheel_radius * 1000) +
+                                    " mm, b = " + format_value("%.1f", g.caster_offset * 1000) +
                                     " mm; radial axis κ, offset: inner circle κ = 1");
   const widgets::PolarPlotInput in{d.polar_reference,
                                    d.polar_current,
@@ -187,25 +183,6 @@ void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
 }
 
 }  // namespace
-
-const char* to_string(FigureKind kind) {
-  switch (kind) {
-    case FigureKind::fig4:
-      return "fig4";
-    case FigureKind::fig5:
-      return "fig5";
-    case FigureKind::fig6:
-      return "fig6";
-  }
-  return "?";
-}
-
-std::optional<FigureKind> parse_figure_kind(std::string_view name) {
-  for (const FigureKind k : {FigureKind::fig4, FigureKind::fig5, FigureKind::fig6}) {
-    if (name == to_string(k)) return k;
-  }
-  return std::nullopt;
-}
 
 float figure_font_size(int width, int height) {
   return std::clamp(std::round(std::min(width / 1.33f, static_cast<float>(height)) / 40.0f), 13.0f,

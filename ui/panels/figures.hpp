@@ -10,8 +10,11 @@
 namespace omnicaster {
 
 enum class FigureKind { fig4, fig5, fig6 };
-const char* to_string(FigureKind kind);                              // "fig4", "fig5", "fig6"
-std::optional<FigureKind> parse_figure_kind(std::string_view name);  // the inverse
+inline constexpr NameTable<FigureKind, 3> kFigureKinds{{{
+    {FigureKind::fig4, "fig4"},
+    {FigureKind::fig5, "fig5"},
+    {FigureKind::fig6, "fig6"},
+}}};
 
 inline constexpr const char* kFigureWindow = "Figure";
 

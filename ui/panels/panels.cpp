@@ -15,25 +15,16 @@
 
 #include "ui/panels/draw.hpp"
 #include "ui/panels/widgets.hpp"
+#include "core/units.hpp"
 
 namespace omnicaster {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = 180.0 / kPi;
 
 using draw::Align;
 
-// printf of one number, with "−" (U+2212, as wide as a digit) for "-" and no "-0"
-std::string fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  const std::string s = buffer;
-  if (s.empty() || s[0] != '-') return s;
-  if (s.find_first_not_of("-0.") == std::string::npos) return s.substr(1);
-  return "−" + s.substr(1);
-}
 
 plot::Box box_of(ImVec2 min, ImVec2 size) {
   return {min, {min.x + size.x, min.y + size.y}};
@@ -160,9 +151,9 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
     const auto pair = [&](double command, double measured) {
       ImGui::TableNextColumn();
       ImGui::SetCursorPosY(y0 + 0.5f * row_h - line - 2.0f);
-      text_right(torque_mode ? "—" : fmt("%.2f", command), true);
+      text_right(torque_mode ? "—" : format_value("%.2f", command), true);
       ImGui::SetCursorPosY(y0 + 0.5f * row_h - 2.0f);
-      text_right(fmt("%.2f", measured));
+      text_right(format_value("%.2f", measured));
     };
     // the module's number and dial
     ImGui::TableNextColumn();
@@ -174,14 +165,14 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
     widgets::wheel_dial(ImGui::GetWindowDrawList(), theme, dial, 0.5f * d, w, s.params.limits,
                         colour);
     ImGui::Dummy({1.1f * em + d, d});
-    cell(fmt("%.1f", w.beta * kDeg));
-    cell(fmt("%.1f", std::remainder(w.steer, 2 * kPi) * kDeg));
+    cell(format_value("%.1f", rad_to_deg(w.beta)));
+    cell(format_value("%.1f", rad_to_deg(std::remainder(w.steer, 2 * kPi))));
     pair(w.steer_rate_cmd, w.steer_rate);
     pair(w.drive_rate_cmd, w.drive_rate);
-    cell(fmt("%.2f", w.steer_torque));
-    cell(fmt("%.2f", w.drive_torque));
-    cell(w.in_contact ? fmt("%.0f", w.normal_force) : "air", !w.in_contact);
-    cell(fmt("%.1f", w.slip * 1000.0));
+    cell(format_value("%.2f", w.steer_torque));
+    cell(format_value("%.2f", w.drive_torque));
+    cell(w.in_contact ? format_value("%.0f", w.normal_force) : "air", !w.in_contact);
+    cell(format_value("%.1f", w.slip * 1000.0));
   }
   ImGui::EndTable();
 }
@@ -193,7 +184,7 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
   ImGui::TextUnformatted("inertia metric:");
   for (const InertiaMetric m : {InertiaMetric::paper, InertiaMetric::locked, InertiaMetric::free}) {
     ImGui::SameLine();
-    if (ImGui::RadioButton(to_string(m), s.metric == m) && s.metric != m) commands.metric = m;
+    if (ImGui::RadioButton(std::string(kInertiaMetrics.name(m)).c_str(), s.metric == m) && s.metric != m) commands.metric = m;
   }
   const Ellipse& inertia = s.analysis.inertia(s.metric);
   const Ellipse& maneuver = s.analysis.maneuverability;
@@ -220,7 +211,7 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
   if (ImGui::BeginTable("ellipse numbers", 3,
                         ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH)) {
     ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 0.75f);
-    ImGui::TableSetupColumn((std::string("inertia, ") + to_string(s.metric)).c_str(),
+    ImGui::TableSetupColumn(("inertia, " + std::string(kInertiaMetrics.name(s.metric))).c_str(),
                             ImGuiTableColumnFlags_WidthStretch, 1.1f);
     ImGui::TableSetupColumn("maneuverability", ImGuiTableColumnFlags_WidthStretch, 1.1f);
     ImGui::TableHeadersRow();
@@ -239,7 +230,7 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
       }
     };
     const auto axes = [](const Ellipse& e, const char* format) {
-      return fmt(format, 1000.0 * e.semi_axes[0]) + ", " + fmt(format, 1000.0 * e.semi_axes[1]);
+      return format_value(format, 1000.0 * e.semi_axes[0]) + ", " + format_value(format, 1000.0 * e.semi_axes[1]);
     };
     row("κ", plot::format_kappa(inertia.condition), plot::format_kappa(maneuver.condition));
     row("semi-axes", axes(inertia, "%.3f"), axes(maneuver, "%.1f"));
@@ -304,7 +295,7 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
                          ? s.analysis.maneuverability.condition
                          : s.analysis.inertia(s.metric).condition;
   const std::string heading =
-      "ψ " + fmt("%.0f", std::remainder(s.common_heading, 2 * kPi) * kDeg) + "°: ";
+      "ψ " + format_value("%.0f", rad_to_deg(std::remainder(s.common_heading, 2 * kPi))) + "°: ";
   if (lo <= hi) {
     ImGui::Text("%sκ %s; over ψ %s … %s", heading.c_str(), plot::format_kappa(now).c_str(),
                 plot::format_kappa(lo).c_str(), plot::format_kappa(hi).c_str());
@@ -366,8 +357,8 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
         "κ at the current heading over wheel radius r and caster offset b;\n"
         "the optimum minimises the worst κ over all headings (paper Λv)");
   }
-  ImGui::Text("optimum r %s, b %s mm, κ ≤ %s", fmt("%.1f", o.wheel_radius * 1000.0).c_str(),
-              fmt("%.1f", o.caster_offset * 1000.0).c_str(),
+  ImGui::Text("optimum r %s, b %s mm, κ ≤ %s", format_value("%.1f", o.wheel_radius * 1000.0).c_str(),
+              format_value("%.1f", o.caster_offset * 1000.0).c_str(),
               plot::format_kappa(o.worst_condition).c_str());
 }
 
@@ -386,11 +377,11 @@ void controller_panel(const Snapshot& s) {
       ImGui::TextDisabled("%s", text.c_str());
     }
   };
-  gain(osc, "kp " + fmt("%.1f", g.kp) + " 1/s²");
+  gain(osc, "kp " + format_value("%.1f", g.kp) + " 1/s²");
   ImGui::SameLine();
-  gain(osc, "  kv " + fmt("%.1f", g.kv) + " 1/s");
+  gain(osc, "  kv " + format_value("%.1f", g.kv) + " 1/s");
   ImGui::SameLine();
-  gain(!osc, "  pose " + fmt("%.1f", g.pose_gain) + " 1/s");
+  gain(!osc, "  pose " + format_value("%.1f", g.pose_gain) + " 1/s");
   ImGui::TextDisabled("twist ≤ %.2f m/s, %.2f rad/s", l.linear_speed, l.angular_speed);
   ImGui::TextDisabled("accel ≤ %.2f m/s², %.2f rad/s²", l.linear_acceleration,
                       l.angular_acceleration);
@@ -413,7 +404,7 @@ void controller_panel(const Snapshot& s) {
       ImGui::TextUnformatted(names[k]);
       for (const double v : {s.reference_twist[k], s.twist[k], s.twist[k] - s.reference_twist[k]}) {
         ImGui::TableNextColumn();
-        text_right(fmt("%.3f", v));
+        text_right(format_value("%.3f", v));
       }
     }
     ImGui::EndTable();
@@ -422,10 +413,10 @@ void controller_panel(const Snapshot& s) {
       std::hypot(s.pose[0] - s.reference_pose[0], s.pose[1] - s.reference_pose[1]);
   const double yaw_err = std::remainder(s.pose[2] - s.reference_pose[2], 2 * kPi);
   const double drift = std::hypot(s.odometry_pose[0] - s.pose[0], s.odometry_pose[1] - s.pose[1]);
-  ImGui::Text("pose error %s mm, %s°", fmt("%.1f", pos_err * 1000.0).c_str(),
-              fmt("%.2f", yaw_err * kDeg).c_str());
-  ImGui::Text("odometry drift %s mm, residual %s rad/s", fmt("%.1f", drift * 1000.0).c_str(),
-              fmt("%.4f", s.odometry_residual).c_str());
+  ImGui::Text("pose error %s mm, %s°", format_value("%.1f", pos_err * 1000.0).c_str(),
+              format_value("%.2f", rad_to_deg(yaw_err)).c_str());
+  ImGui::Text("odometry drift %s mm, residual %s rad/s", format_value("%.1f", drift * 1000.0).c_str(),
+              format_value("%.4f", s.odometry_residual).c_str());
 }
 
 // --- Time series -------------------------------------------------------------------------------

@@ -91,19 +91,6 @@ Ticks auto_range(std::span<const std::span<const double>> series, double min_spa
   return nice_ticks({lo, hi}, target, true);
 }
 
-std::string format_number(double value, int decimals) {
-  if (!std::isfinite(value)) return std::isnan(value) ? "NaN" : value > 0 ? "∞" : "−∞";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", std::clamp(decimals, 0, 12), value);
-  std::string s = buffer;
-  if (s[0] == '-') {
-    // -0.000 prints as 0.000
-    if (s.find_first_not_of("-0.") == std::string::npos) return s.substr(1);
-    return "−" + s.substr(1);
-  }
-  return s;
-}
-
 std::string format_kappa(double kappa) {
   if (!std::isfinite(kappa)) return format_number(kappa, 0);
   const double d = std::abs(kappa - 1.0);
@@ -120,7 +107,7 @@ double ConditionChoice::of(const ConditionNumbers& cond) const {
 
 std::string ConditionChoice::label() const {
   if (quantity == Quantity::maneuverability) return "maneuverability ellipse";
-  return std::string("inertia ellipse (") + to_string(metric) + " Λv)";
+  return "inertia ellipse (" + std::string(kInertiaMetrics.name(metric)) + " Λv)";
 }
 
 // --- polar plot --------------------------------------------------------------------------------

@@ -14,6 +14,7 @@
 
 #include "core/ellipses.hpp"
 #include "core/sweeps.hpp"
+#include "ui/format.hpp"
 
 namespace omnicaster::plot {
 
@@ -65,8 +66,6 @@ Ticks nice_ticks(Interval data, int target = 5, bool expand = true);
 Ticks auto_range(std::span<const std::span<const double>> series, double min_span = 1e-3,
                  int target = 4);
 
-// "%.*f" with `decimals`, and "−" (U+2212) instead of "-"; -0 prints as 0.
-std::string format_number(double value, int decimals);
 // A condition number with the decimals that show κ − 1 to three significant digits, at most 6
 // ("1.00113", "2.50", "1.000000"); "∞" for a degenerate ellipse.
 std::string format_kappa(double kappa);

@@ -2,8 +2,6 @@
 
 #include <imgui.h>
 
-#include <cstdio>
-
 namespace omnicaster {
 
 namespace {
@@ -24,29 +22,13 @@ constexpr std::array<Field, 6> kFields = {{
 }};
 
 std::array<double, 6> values_of(const RobotParams& p) {
-  return {p.geometry.radius, p.geometry.wheel_radius, p.geometry.caster_offset,
+  return {p.geometry.base_radius, p.geometry.wheel_radius, p.geometry.caster_offset,
           p.mass.wheel,      p.mass.module,           p.mass.chassis};
-}
-
-std::string number_text(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  std::string s = text;
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // a TOML float
-  return s;
 }
 
 }  // namespace
 
-std::vector<std::string> count_overrides(int count) {
-  std::string angles = "[";
-  for (int i = 0; i < count; ++i) {
-    angles += (i ? ", " : "") + number_text(360.0 * i / count);
-  }
-  return {"geometry.count=" + std::to_string(count), "geometry.angles_deg=" + angles + "]"};
-}
-
-std::vector<std::string> draw_robot_editor(const Snapshot& s, RobotEditorState& state,
+std::optional<DesignEdit> draw_robot_editor(const Snapshot& s, RobotEditorState& state,
                                            const std::string& refusal, float x, float y) {
   // refill the fields when the robot changed (an edit applied, a replay's set)
   const std::array<double, 6> now = values_of(s.params);
@@ -55,7 +37,7 @@ std::vector<std::string> draw_robot_editor(const Snapshot& s, RobotEditorState& 
     state.count = state.shown_count = s.params.geometry.count;
   }
 
-  std::vector<std::string> sets;
+  std::optional<DesignEdit> edit;
   const float em = ImGui::GetFontSize();
   ImGui::SetNextWindowPos({x, y}, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize({19.0f * em, 14.5f * em}, ImGuiCond_FirstUseEver);
@@ -65,12 +47,12 @@ std::vector<std::string> draw_robot_editor(const Snapshot& s, RobotEditorState& 
     ImGui::PushItemWidth(8.0f * em);
     constexpr ImGuiInputTextFlags kOnEnter = ImGuiInputTextFlags_EnterReturnsTrue;
     if (ImGui::InputInt("N, modules", &state.count, 1, 1, kOnEnter)) {
-      sets = count_overrides(state.count);
+      edit = DesignEdit{"geometry.count", static_cast<double>(state.count)};
     }
     for (std::size_t k = 0; k < kFields.size(); ++k) {
       const Field& f = kFields[k];
       if (ImGui::InputDouble(f.label, &state.values[k], f.step, 10 * f.step, f.format, kOnEnter)) {
-        sets = {std::string(f.key) + "=" + number_text(state.values[k])};
+        edit = DesignEdit{f.key, state.values[k]};
       }
     }
     ImGui::PopItemWidth();
@@ -83,7 +65,7 @@ std::vector<std::string> draw_robot_editor(const Snapshot& s, RobotEditorState& 
     }
   }
   ImGui::End();
-  return sets;
+  return edit;
 }
 
 }  // namespace omnicaster

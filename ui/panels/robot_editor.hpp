@@ -1,9 +1,10 @@
 // The interactive window's design editor: N, h, r, b and the masses of the robot the snapshot
-// shows, as fields. A finished edit comes back as robot-file overrides for the caller to check
-// and apply (the panel never changes the run); a refused edit's message is shown under the fields.
+// shows, as fields. A finished edit comes back as a command for the caller to check and apply
+// (the panel never changes the run); a refused edit's message is shown under the fields.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,15 +23,17 @@ struct RobotEditorState {
   int shown_count = -1;
 };
 
-// The overrides for one edited field (N also respaces the steer axes evenly):
-// e.g. {"geometry.count=5", "geometry.angles_deg=[0, 72, 144, 216, 288]"}.
-std::vector<std::string> count_overrides(int count);
+// One confirmed field: its robot-file key ("geometry.count", "mass.wheel", ...) and value (SI;
+// a whole number for the count).
+struct DesignEdit {
+  std::string key;
+  double value = 0;
+};
 
 // Draws the window (inside an ImGui frame); `refusal` is the last refused edit's message, or
-// empty. Returns the overrides of a field the user has just confirmed (Enter or its ± buttons),
-// else nothing.
+// empty. Returns the field the user has just confirmed (Enter or its ± buttons), else nothing.
 // The window starts collapsed at (x, y) [px]; the user may move and open it.
-std::vector<std::string> draw_robot_editor(const Snapshot& snapshot, RobotEditorState& state,
-                                           const std::string& refusal, float x, float y);
+std::optional<DesignEdit> draw_robot_editor(const Snapshot& snapshot, RobotEditorState& state,
+                                            const std::string& refusal, float x, float y);
 
 }  // namespace omnicaster

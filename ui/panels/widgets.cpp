@@ -1,4 +1,5 @@
 #include "ui/panels/widgets.hpp"
+#include "core/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +91,7 @@ double kappa_near(std::span<const PolarSample> samples, plot::ConditionChoice ch
 }
 
 std::string degrees(double rad, int decimals = 0) {
-  return plot::format_number(rad * 180.0 / kPi, decimals) + "°";
+  return format_number(rad_to_deg(rad), decimals) + "°";
 }
 
 }  // namespace
@@ -204,7 +205,7 @@ plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const pl
   // spokes every 30° with their angle labels (every 90° on a small plot)
   const int label_every = radius < 9.0f * em ? 90 : 30;
   for (int deg = 0; deg < 360; deg += 30) {
-    const double a = deg * kPi / 180.0;
+    const double a = deg_to_rad(deg);
     const ImVec2 dir{static_cast<float>(std::cos(a)), static_cast<float>(-std::sin(a))};
     list->AddLine(
         add(c, {dir.x * radius * scale.inner_fraction, dir.y * radius * scale.inner_fraction}),
@@ -250,7 +251,7 @@ plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const pl
   // ring labels just right of the 90° spoke, under each ring
   for (const double ring : scale.rings) {
     const float r = radius * scale.fraction(ring);
-    const std::string s = plot::format_number(ring, scale.decimals);
+    const std::string s = format_number(ring, scale.decimals);
     const ImVec2 size = draw::text_size(theme, s);
     const ImVec2 at{c.x + 0.25f * em + 0.5f * size.x, c.y - r + 0.1f * em + 0.5f * size.y};
     draw::boxed_text(list, theme, at, s, theme.text_dim, theme.label_background);
@@ -370,7 +371,7 @@ void ellipse_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& b
   if (!in.title.empty()) {
     std::string title = in.title;
     if (labelled_ring > 0.0) {
-      title += " · ring " + plot::format_number(labelled_ring * in.ring_scale, rings.decimals) +
+      title += " · ring " + format_number(labelled_ring * in.ring_scale, rings.decimals) +
                (in.ring_unit.empty() ? "" : " " + in.ring_unit);
     }
     draw::text(list, theme, {t.box.centre().x, t.box.min.y - 0.2f * em}, title, theme.text_dim,
@@ -385,7 +386,7 @@ namespace {
 // κ = 1 + 10^level with the decimals that level needs
 std::string level_label(double level) {
   const int decimals = std::max(0, static_cast<int>(-std::floor(level + 1e-9)));
-  return plot::format_number(plot::level_to_kappa(level), decimals);
+  return format_number(plot::level_to_kappa(level), decimals);
 }
 
 }  // namespace

@@ -61,11 +61,11 @@ void build_deck(const Snapshot& s, const RobotLayout& layout, LitMesh& mesh) {
   // the front marker: a chevron along +x of {B}, sized by the deck's reach that way
   double reach = 0.0;
   for (const Eigen::Vector2d& p : outline_B) {
-    if (std::abs(p.y()) < 0.05 * s.params.geometry.radius && p.x() > 0) {
+    if (std::abs(p.y()) < 0.05 * s.params.geometry.base_radius && p.x() > 0) {
       reach = std::max(reach, p.x());
     }
   }
-  if (reach <= 0.0) reach = 0.5 * s.params.geometry.radius;
+  if (reach <= 0.0) reach = 0.5 * s.params.geometry.base_radius;
   const double z = layout.deck_top + 0.0008;
   const auto at = [&](double x, double y) {
     return on_floor(base_to_world_point(s.pose, {x * reach, y * reach}), z);

@@ -98,13 +98,13 @@ RobotLayout robot_layout(const RobotParams& params) {
     for (std::size_t j = i + 1; j < s.size(); ++j)
       nearest = std::min(nearest, (s[i] - s[j]).norm());
   }
-  l.well_radius = std::min({wanted, 0.45 * nearest - l.ring_width, 0.8 * g.radius});
+  l.well_radius = std::min({wanted, 0.45 * nearest - l.ring_width, 0.8 * g.base_radius});
   l.well_radius = std::max(l.well_radius, 0.5 * wanted);
   return l;
 }
 
 std::vector<Eigen::Vector2d> deck_outline(const RobotParams& params, const RobotLayout& layout) {
-  const double h = params.geometry.radius;
+  const double h = params.geometry.base_radius;
   const std::vector<Eigen::Vector2d> wells = steer_axes(params);
   // the polygon through the steer axes, padded about the centre (N = 2 has no area otherwise)
   std::vector<Eigen::Vector2d> points = wells;

@@ -14,6 +14,7 @@
 #include "ui/scene/backdrop.hpp"
 #include "ui/scene/camera.hpp"
 #include "ui/scene/scene_geometry.hpp"
+#include "ui/format.hpp"
 #include "ui/scene/scene_renderer.hpp"
 
 namespace omnicaster {
@@ -34,12 +35,6 @@ bool inside(const Eigen::Vector2d& p, int width, int height) {
 std::string metres(long k) {
   // a true minus sign, as the rest of the interface writes it
   return (k < 0 ? "\u2212" + std::to_string(-k) : std::to_string(k)) + " m";
-}
-
-std::string format(const char* pattern, double value) {
-  std::array<char, 64> text{};
-  std::snprintf(text.data(), text.size(), pattern, value);
-  return text.data();
 }
 
 // a label's box on screen
@@ -188,22 +183,22 @@ Box legend(ImDrawList* list, const Snapshot& s, int height) {
   rows.push_back({palette::kTrailOdometry, false, "odometry path"});
   const Ellipse& inertia = s.analysis.inertia(s.metric);
   const DrawnEllipse di = drawn_ellipse(inertia);
-  std::string inertia_text = std::string("inertia ellipse (") + to_string(s.metric) + ")";
-  inertia_text += di.valid ? format(": 0.6 m \u2259 %.3g 1/kg", inertia.semi_axes[0]) +
-                                 format(", \u03ba %.3g", inertia.condition)
+  std::string inertia_text = "inertia ellipse (" + std::string(kInertiaMetrics.name(s.metric)) + ")";
+  inertia_text += di.valid ? ": 0.6 m \u2259 " + format_value("%.3g", inertia.semi_axes[0]) +
+                                 " 1/kg, \u03ba " + format_value("%.3g", inertia.condition)
                            : ": degenerate";
   rows.push_back({palette::kInertia, true, inertia_text});
   const Ellipse& maneuver = s.analysis.maneuverability;
   const DrawnEllipse dm = drawn_ellipse(maneuver);
   std::string maneuver_text = "maneuverability";
-  maneuver_text += dm.valid ? format(": 0.6 m \u2259 %.3g m/s per rad/s", maneuver.semi_axes[0]) +
-                                  format(", \u03ba %.3g", maneuver.condition)
+  maneuver_text += dm.valid ? ": 0.6 m \u2259 " + format_value("%.3g", maneuver.semi_axes[0]) +
+                                  " m/s per rad/s, \u03ba " + format_value("%.3g", maneuver.condition)
                             : ": degenerate";
   rows.push_back({palette::kManeuverability, true, maneuver_text});
   rows.push_back({palette::kSteerArrow, false, "steer direction (along u)"});
   if (s.show_contact_forces) {
     rows.push_back({palette::kForce, false,
-                    format("contact force: 0.3 m \u2259 %.0f N", nominal_wheel_load(s.params))});
+                    "contact force: 0.3 m \u2259 " + format_value("%.0f", nominal_wheel_load(s.params)) + " N"});
   }
 
   ImFont* font = ImGui::GetFont();

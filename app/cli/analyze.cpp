@@ -1,0 +1,203 @@
+// omnicaster analyze: kinematics, dynamics and condition numbers of one configuration.
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/common.hpp"
+#include "core/units.hpp"
+#include "app/cli/commands.hpp"
+#include "app/files/input_error.hpp"
+#include "core/command_limits.hpp"
+#include "core/ellipses.hpp"
+#include "core/module_kinematics.hpp"
+#include "core/platform_dynamics.hpp"
+#include "core/platform_kinematics.hpp"
+#include "core/se2.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+struct AnalyzeOptions {
+  RobotOptions robot;
+  std::string steer_deg;
+  std::optional<double> heading_deg;
+  std::string twist = "0.3,0,0";
+  bool json = false;
+};
+
+// Everything `analyze` reports, computed once and printed as JSON or as a table.
+struct Analysis {
+  RobotParams params;
+  ModuleVector steer;
+  Twist twist;
+  InverseJacobian inverse_jacobian;
+  JointVector rates;
+  std::optional<ForwardJacobian> forward_jacobian;
+  TaskSpaceAnalysis task;
+  std::vector<std::string> warnings;
+};
+
+// A number for the readable table; round-off residue (|v| < 1e-12) prints as 0.
+std::string fixed(double v, int digits = 4) {
+  if (std::abs(v) < 1e-12) v = 0.0;
+  std::ostringstream os;
+  os << std::setprecision(digits) << v;
+  return os.str();
+}
+
+Analysis analyze(const AnalyzeOptions& o) {
+  Analysis a;
+  a.params = o.robot.load();
+  a.steer = parse_steer(o.steer_deg, o.heading_deg, a.params, 0.0);
+  const std::vector<double> t = parse_number_list(o.twist, "--twist");
+  if (t.size() != 3)
+    throw InputError("--twist", 0, "needs vx,vy,w (3 numbers), got " + std::to_string(t.size()));
+  a.twist = Twist(t[0], t[1], t[2]);
+  a.inverse_jacobian = augmented_inverse_jacobian(a.params, a.steer);
+  a.rates = a.inverse_jacobian * a.twist;
+  a.forward_jacobian = left_pseudo_inverse(a.inverse_jacobian);
+  a.task = analyze_task_space(a.params, a.steer);
+
+  if (!a.forward_jacobian) {
+    a.warnings.push_back("forward kinematics undefined: the contact points coincide (spread " +
+                         fixed(contact_point_spread(a.params, a.steer), 3) +
+                         " m), so a rotation about them moves no joint");
+  }
+  const Limits& l = a.params.limits;
+  for (int i = 0; i < a.params.geometry.count; ++i) {
+    const double drive = a.rates[drive_index(i)], steer = a.rates[steer_index(i)];
+    if (std::abs(drive) > l.drive_rate) {
+      a.warnings.push_back("module " + std::to_string(i) + " drive rate " + fixed(drive) +
+                           " rad/s exceeds limits.drive_rate " + fixed(l.drive_rate));
+    }
+    if (std::abs(steer) > l.steer_rate) {
+      a.warnings.push_back("module " + std::to_string(i) + " steer rate " + fixed(steer) +
+                           " rad/s exceeds limits.steer_rate " + fixed(l.steer_rate));
+    }
+  }
+  const double scale = saturate_twist(a.params, a.steer, a.twist).scale;
+  if (scale < 1.0) {
+    a.warnings.push_back("the twist is beyond the limits: the controller would scale it by " +
+                         fixed(scale));
+  }
+  return a;
+}
+
+nlohmann::json to_json(const Analysis& a) {
+  using nlohmann::json;
+  json modules = json::array();
+  for (int i = 0; i < a.params.geometry.count; ++i) {
+    const ModuleGeometry g = module_geometry(a.params, i);
+    const ModuleRates q = module_rates(g, a.steer[i], a.twist);
+    modules.push_back({{"beta", g.beta},
+                       {"steer", a.steer[i]},
+                       {"heading", wrap_angle(heading(g, a.steer[i]))},
+                       {"contact_point", json_vector(contact_point(g, a.steer[i]))},
+                       {"drive_rate", q.drive_rate},
+                       {"steer_rate", q.steer_rate},
+                       {"twist_rate", q.twist_rate}});
+  }
+  const PlatformInertias& in = a.task.inertias;
+  json out;
+  out["modules"] = modules;
+  out["inverse_jacobian"] = json_rows(a.inverse_jacobian);
+  out["forward_jacobian"] = a.forward_jacobian ? json_rows(*a.forward_jacobian) : json(nullptr);
+  out["forward_twist"] =
+      a.forward_jacobian ? json_vector(Twist(*a.forward_jacobian * a.rates)) : json(nullptr);
+  out["task_space_inertia"] = json_rows(in.task_space);
+  out["kinetic_energy"] = kinetic_energy(in.task_space, a.twist);
+  out["translational_inertia"] = {{"paper", json_rows(in.trans_paper)},
+                                  {"locked", json_rows(in.trans_locked)},
+                                  {"free", json_rows(in.trans_free)}};
+  out["rotational_inertia"] = {{"paper", in.rot_paper}, {"locked", in.rot_locked}};
+  out["condition_number"] = {{"inertia_paper", json_number(a.task.inertia_paper.condition)},
+                             {"inertia_locked", json_number(a.task.inertia_locked.condition)},
+                             {"inertia_free", json_number(a.task.inertia_free.condition)},
+                             {"maneuverability", json_number(a.task.maneuverability.condition)}};
+  out["maneuverability_axes"] = json_vector(a.task.maneuverability.semi_axes);
+  out["warnings"] = a.warnings;
+  return out;
+}
+
+void print_matrix(std::ostream& out, const std::string& title, const Eigen::MatrixXd& m) {
+  out << title << '\n';
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    out << "  ";
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << std::setw(12) << fixed(m(i, j), 5);
+    out << '\n';
+  }
+}
+
+void print_table(std::ostream& out, const Analysis& a) {
+  const Geometry& g = a.params.geometry;
+  out << a.params.name << ": N = " << g.count << ", h = " << g.base_radius
+      << " m, r = " << g.wheel_radius << " m, b = " << g.caster_offset << " m\n";
+  out << "twist (vx, vy, w) = (" << a.twist[0] << " m/s, " << a.twist[1] << " m/s, " << a.twist[2]
+      << " rad/s) in {B}\n\n";
+  out << "module   beta_deg  steer_deg  heading_deg   contact_x   contact_y  drive_rate  "
+         "steer_rate  twist_rate\n";
+  for (int i = 0; i < g.count; ++i) {
+    const ModuleGeometry mg = module_geometry(a.params, i);
+    const ModuleRates q = module_rates(mg, a.steer[i], a.twist);
+    const Eigen::Vector2d c = contact_point(mg, a.steer[i]);
+    out << std::setw(6) << i << std::setw(11) << fixed(rad_to_deg(mg.beta)) << std::setw(11)
+        << fixed(rad_to_deg(a.steer[i])) << std::setw(13)
+        << fixed(rad_to_deg(wrap_angle(heading(mg, a.steer[i])))) << std::setw(12) << fixed(c[0])
+        << std::setw(12) << fixed(c[1]) << std::setw(12) << fixed(q.drive_rate) << std::setw(12)
+        << fixed(q.steer_rate) << std::setw(12) << fixed(q.twist_rate) << '\n';
+  }
+  out << "  (rates in rad/s; contact points in m)\n\n";
+  if (a.forward_jacobian) {
+    const Twist fk = *a.forward_jacobian * a.rates;
+    out << "forward twist J_LPI q = (" << fixed(fk[0], 6) << ", " << fixed(fk[1], 6) << ", "
+        << fixed(fk[2], 6) << ")\n";
+  } else {
+    out << "forward twist: undefined\n";
+  }
+  const PlatformInertias& in = a.task.inertias;
+  print_matrix(out, "task-space inertia Λ_aug (kg, kg m, kg m²):", in.task_space);
+  out << "kinetic energy ½ ẋᵀ Λ_aug ẋ = " << fixed(kinetic_energy(in.task_space, a.twist), 6)
+      << " J\n";
+  print_matrix(out, "translational inertia, paper (Eq 19 summed, kg):", in.trans_paper);
+  print_matrix(out, "translational inertia, locked (rigid, yaw held, kg):", in.trans_locked);
+  print_matrix(out, "translational inertia, free (rigid, yaw free, kg):", in.trans_free);
+  out << "rotational inertia: paper " << fixed(in.rot_paper, 6) << " kg m², locked "
+      << fixed(in.rot_locked, 6) << " kg m²\n";
+  out << "condition numbers: inertia paper " << fixed(a.task.inertia_paper.condition, 6)
+      << ", locked " << fixed(a.task.inertia_locked.condition, 6) << ", free "
+      << fixed(a.task.inertia_free.condition, 6) << ", maneuverability "
+      << fixed(a.task.maneuverability.condition, 6) << '\n';
+  out << "maneuverability semi-axes (m/s per unit ‖q̇‖): "
+      << fixed(a.task.maneuverability.semi_axes[0], 6) << ", "
+      << fixed(a.task.maneuverability.semi_axes[1], 6) << '\n';
+  for (const std::string& w : a.warnings) out << "warning: " << w << '\n';
+}
+
+}  // namespace
+
+void add_analyze_command(CLI::App& app, std::ostream& out) {
+  auto options = std::make_shared<AnalyzeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "analyze", "kinematics, inertias and condition numbers of one configuration");
+  options->robot.add_to(*cmd);
+  auto* steer = cmd->add_option("--steer-deg", options->steer_deg,
+                                "steer angle φ_i of every module, degrees: a,b,...");
+  cmd->add_option("--heading-deg", options->heading_deg,
+                  "all wheels along the common heading ψ (degrees)")
+      ->excludes(steer);
+  cmd->add_option("--twist", options->twist, "twist vx,vy,w in {B} (m/s, m/s, rad/s)")
+      ->capture_default_str();
+  cmd->add_flag("--json", options->json, "print one JSON object");
+  cmd->callback([options, &out] {
+    const Analysis a = analyze(*options);
+    if (options->json) {
+      out << to_json(a).dump(2) << '\n';
+    } else {
+      print_table(out, a);
+    }
+  });
+}
+
+}  // namespace omnicaster

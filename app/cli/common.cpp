@@ -1,0 +1,145 @@
+#include "app/cli/common.hpp"
+
+#include <cstdio>
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "app/files/atomic_file.hpp"
+#include "app/files/input_error.hpp"
+#include "app/files/robot_file.hpp"
+#include "core/platform_kinematics.hpp"
+#include "core/units.hpp"
+
+namespace omnicaster {
+
+void RobotOptions::add_to(CLI::App& command) {
+  command.add_option("--robot", robot, "robot file, or a name in assets/robots/")
+      ->capture_default_str();
+  command.add_option("--set", overrides, "override a robot-file key: section.key=value")
+      ->take_all();
+}
+
+RobotParams RobotOptions::load() const {
+  return load_robot_file(resolve_robot_path(robot), overrides);
+}
+
+namespace {
+
+double parse_number(std::string_view text, const std::string& option, const std::string& whole) {
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    throw InputError(option, 0,
+                     "'" + std::string(text) + "' is not a finite number (in '" + whole + "')");
+  }
+  return value;
+}
+
+std::vector<std::string_view> split(std::string_view text, char separator) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == separator) {
+      parts.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  return parts;
+}
+
+}  // namespace
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  std::vector<double> values;
+  for (const std::string_view part : split(text, ','))
+    values.push_back(parse_number(part, option, text));
+  return values;
+}
+
+Range parse_range(const std::string& text, const std::string& option) {
+  const auto parts = split(text, ':');
+  if (parts.size() != 3) throw InputError(option, 0, "expected lo:hi:n, got '" + text + "'");
+  const double lo = parse_number(parts[0], option, text), hi = parse_number(parts[1], option, text);
+  const double n = parse_number(parts[2], option, text);
+  if (!(lo > 0 && hi >= lo)) throw InputError(option, 0, "needs 0 < lo <= hi, got '" + text + "'");
+  if (!(n >= 1 && n <= 10000 && n == std::floor(n))) {
+    throw InputError(option, 0, "n must be a whole number from 1 to 10000, got '" + text + "'");
+  }
+  return {lo, hi, static_cast<int>(n)};
+}
+
+Interval parse_interval(const std::string& text, const std::string& option) {
+  const auto parts = split(text, ':');
+  if (parts.size() != 2) throw InputError(option, 0, "expected lo:hi, got '" + text + "'");
+  const double lo = parse_number(parts[0], option, text), hi = parse_number(parts[1], option, text);
+  if (!(lo > 0 && hi >= lo)) throw InputError(option, 0, "needs 0 < lo <= hi, got '" + text + "'");
+  return {lo, hi};
+}
+
+ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> heading_deg,
+                         const RobotParams& params, double default_heading_deg) {
+  const int n = params.geometry.count;
+  if (steer_deg.empty()) {
+    return parallel_steer(params, deg_to_rad(heading_deg.value_or(default_heading_deg)));
+  }
+  const std::vector<double> deg = parse_number_list(steer_deg, "--steer-deg");
+  if (static_cast<int>(deg.size()) != n) {
+    throw InputError("--steer-deg", 0,
+                     "needs " + std::to_string(n) + " angles (one per module), got " +
+                         std::to_string(deg.size()));
+  }
+  ModuleVector steer(n);
+  for (int i = 0; i < n; ++i) steer[i] = deg_to_rad(deg[static_cast<std::size_t>(i)]);
+  return steer;
+}
+
+
+nlohmann::json json_number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::string Table::csv() const {
+  std::ostringstream os;
+  os.precision(17);
+  for (std::size_t j = 0; j < columns.size(); ++j) os << (j ? "," : "") << columns[j];
+  os << '\n';
+  for (const auto& row : rows) {
+    for (std::size_t j = 0; j < row.size(); ++j) os << (j ? "," : "") << row[j];
+    os << '\n';
+  }
+  return os.str();
+}
+
+nlohmann::json Table::json_columns() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t j = 0; j < columns.size(); ++j) {
+    nlohmann::json column = nlohmann::json::array();
+    for (const auto& row : rows) column.push_back(json_number(row[j]));
+    out[columns[j]] = column;
+  }
+  return out;
+}
+
+void write_output(const std::string& path, const std::string& content, std::ostream& out) {
+  if (path == "-") {
+    out << content;
+  } else {
+    write_file_atomically(path, content);
+  }
+}
+
+Size parse_size(const std::string& text, const std::string& option) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 64 ||
+      h < 64 || w > 7680 || h > 4320 || w % 2 || h % 2) {
+    throw InputError(
+        option, 0,
+        "expected WIDTHxHEIGHT, even numbers from 64x64 to 7680x4320, got '" + text + "'");
+  }
+  return {w, h};
+}
+
+}  // namespace omnicaster

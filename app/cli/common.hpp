@@ -1,0 +1,88 @@
+// What every command shares: the robot options, argument parsing with one-line errors, JSON and
+// CSV output written atomically.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/design_search.hpp"
+#include "core/name_table.hpp"
+#include "core/robot_params.hpp"
+#include "core/types.hpp"
+
+namespace omnicaster {
+
+// --robot FILE and --set K=V (repeatable), resolved and validated by load().
+struct RobotOptions {
+  std::string robot = "paper-4";
+  std::vector<std::string> overrides;
+
+  void add_to(CLI::App& command);
+  // @throws InputError for a missing or bad robot file or override.
+  RobotParams load() const;
+};
+
+// A frame size, "WIDTHxHEIGHT": even numbers from 64x64 to 7680x4320.
+struct Size {
+  int width = 1280;
+  int height = 720;
+};
+// @throws InputError naming `option`.
+Size parse_size(const std::string& text, const std::string& option = "--size");
+
+// "a,b,c" → numbers. @throws InputError naming `option` on a malformed list.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+// "lo:hi:n" (n ≥ 1, 0 < lo ≤ hi). @throws InputError naming `option`.
+Range parse_range(const std::string& text, const std::string& option);
+// "lo:hi" (0 < lo ≤ hi). @throws InputError naming `option`.
+Interval parse_interval(const std::string& text, const std::string& option);
+
+// The steer angles of --steer-deg a,b,... (one per module), else every wheel along
+// --heading-deg ψ, else along `default_heading_deg`. @throws InputError for a bad list.
+ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> heading_deg,
+                         const RobotParams& params, double default_heading_deg);
+
+// The names of an enum's table, for CLI11's IsMember check.
+template <typename Enum, std::size_t N>
+std::vector<std::string> names_of(const NameTable<Enum, N>& table) {
+  const auto names = table.names();
+  return {names.begin(), names.end()};
+}
+
+// JSON helpers: matrices as lists of rows; non-finite numbers as null.
+nlohmann::json json_number(double value);
+template <typename Derived>
+nlohmann::json json_rows(const Eigen::MatrixBase<Derived>& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(json_number(m(i, j)));
+    rows.push_back(row);
+  }
+  return rows;
+}
+template <typename Derived>
+nlohmann::json json_vector(const Eigen::MatrixBase<Derived>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(json_number(v[i]));
+  return out;
+}
+
+// A table of named numeric columns, written as CSV or as JSON arrays per column.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+
+  std::string csv() const;
+  nlohmann::json json_columns() const;
+};
+
+// Writes `content` to `path` atomically; "-" means standard output.
+void write_output(const std::string& path, const std::string& content, std::ostream& out);
+
+}  // namespace omnicaster

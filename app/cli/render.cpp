@@ -1,0 +1,267 @@
+// omnicaster render | screenshot | figure | demo: headless frames through OSMesa, PNG and MP4.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "app/files/atomic_file.hpp"
+#include "app/cli/common.hpp"
+#include "app/cli/commands.hpp"
+#include "app/frames/design_analyses.hpp"
+#include "app/frames/frame_writer.hpp"
+#include "app/frames/headless_renderer.hpp"
+#include "app/files/input_error.hpp"
+#include "app/files/robot_file.hpp"
+#include "app/frames/snapshot_recorder.hpp"
+#include "app/run/stop_signals.hpp"
+#include "core/platform_kinematics.hpp"
+#include "ui/panels/figures.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+PanelVisibility parse_panels(const std::string& text) {
+  PanelVisibility shown = PanelVisibility::none();
+  std::istringstream names(text == "none" ? "" : text);
+  for (std::string name; std::getline(names, name, ',');) {
+    const PanelName* panel = find_panel(name);
+    if (panel == nullptr) {
+      std::string known;
+      for (const PanelName& p : kPanels) known += std::string(p.name) + ", ";
+      throw InputError("--panels", 0, "unknown panel '" + name + "' (known: " + known + "or none)");
+    }
+    shown.*panel->shown = true;
+  }
+  return shown;
+}
+
+// The output directory, created if needed. @throws std::runtime_error (exit 1) if it cannot be.
+void prepare_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw std::runtime_error("cannot create the output directory " + dir.string() + ": " +
+                             (ec ? ec.message() : "not a directory"));
+  }
+}
+
+std::string frame_file(int k) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "frame_%05d.png", k);
+  return name;
+}
+
+struct RenderOptions {
+  std::string script;
+  std::vector<std::string> overrides;
+  std::string out;
+  std::string size = "1280x720";
+  int fps = 30;
+  std::string video;
+  std::string panels;
+  bool json = false;
+};
+
+struct RenderResult {
+  int frames = 0;
+  double wall_seconds = 0;
+};
+
+// Plays the script and writes every frame; screenshot events write their named PNG too.
+RenderResult render_script(const RenderOptions& o, std::ostream& out) {
+  const Size size = parse_size(o.size);
+  if (o.fps < 1 || o.fps > 240)
+    throw InputError("--fps", 0, "must be a whole number from 1 to 240");
+  std::optional<PanelVisibility> panels;
+  if (!o.panels.empty()) panels = parse_panels(o.panels);
+  const DemoScript script = load_demo_script(o.script);
+  if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
+  const fs::path dir = o.out;
+  prepare_dir(dir);
+
+  const auto start = std::chrono::steady_clock::now();
+  Simulation sim(script, o.overrides);
+  SnapshotRecorder recorder(compute_design_analyses(sim.params()));
+  ViewState view;
+  view.status_note = "headless (OSMesa)";
+  if (panels) view.panels = *panels;
+  HeadlessRenderer renderer(size.width, size.height);
+  FrameWriter writer(size.width, size.height, o.fps, o.video);
+
+  const int frames = static_cast<int>(std::floor(script.duration * o.fps + 1e-9)) + 1;
+  const StopSignals signals;
+  std::size_t next_event = 0;
+  for (int k = 0; k < frames; ++k) {
+    if (const int signal = signals.received()) {
+      writer.abandon();
+      throw Interrupted(signal, "at frame " + std::to_string(k) + " of " +
+                                    std::to_string(frames) + ": " +
+                                    std::to_string(writer.pngs_written()) + " PNGs kept in " +
+                                    dir.string() + (o.video.empty() ? "" : ", no video"));
+    }
+    const double t = static_cast<double>(k) / o.fps;
+    // physics at its own rate up to this frame's time
+    while (!sim.done() && (sim.steps() + 0.5) * sim.dt() <= t) {
+      const int rebuilds = sim.rebuilds();
+      sim.step();
+      if (sim.rebuilds() != rebuilds) recorder.restart(compute_design_analyses(sim.params()));
+      recorder.observe(sim.last());
+    }
+    if (sim.divergence()) {
+      writer.finish();
+      throw std::runtime_error(o.script +
+                               ": diverged at t = " + std::to_string(sim.divergence()->t) +
+                               " s: " + sim.divergence()->what);
+    }
+    // view events due by now (the simulation applies the motion ones itself)
+    std::vector<std::string> screenshots;
+    while (next_event < script.events.size() && script.events[next_event].t <= t + 1e-9) {
+      const ScriptEvent& e = script.events[next_event++];
+      apply_view_event(e, view);
+      if (panels && e.panels) view.panels = *panels;  // --panels wins over the script
+      if (e.screenshot) screenshots.push_back(*e.screenshot);
+    }
+    // the video plays at real time: report that, not the wall clock, so frames are reproducible
+    std::vector<unsigned char> rgb =
+        renderer.render(recorder.snapshot(sim, view, 1.0, o.fps), 1.0f / static_cast<float>(o.fps));
+    for (const std::string& name : screenshots) writer.add(rgb, dir / name);
+    writer.add(std::move(rgb), dir / frame_file(k));
+  }
+  writer.finish();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.json) {
+    const nlohmann::json summary = {
+        {"frames", frames},
+        {"wall_seconds", wall},
+        {"frames_per_second", frames / wall},
+        {"out_dir", dir.string()},
+        {"video", o.video.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.video)}};
+    out << summary.dump(2) << '\n';
+  } else {
+    out << "wrote " << frames << " frames to " << dir.string()
+        << (o.video.empty() ? "" : " and " + o.video) << " in " << wall << " s (" << frames / wall
+        << " frames/s)\n";
+  }
+  return {frames, wall};
+}
+
+void write_png(const fs::path& path, const std::vector<unsigned char>& rgb, Size size) {
+  FrameWriter writer(size.width, size.height, 1, {});
+  writer.add(rgb, path);
+  writer.finish();
+}
+
+struct StillOptions {
+  RobotOptions robot;
+  std::string steer_deg;
+  std::optional<double> heading_deg;
+  std::string out;
+  std::string size;
+  std::string panels;
+};
+
+}  // namespace
+
+void add_render_commands(CLI::App& app, std::ostream& out) {
+  // render
+  auto render = std::make_shared<RenderOptions>();
+  CLI::App* r =
+      app.add_subcommand("render", "play a demo script headless: PNG frames, optional MP4");
+  r->add_option("--script", render->script, "demo script (TOML)")->required();
+  r->add_option("--set", render->overrides, "override a robot-file key: section.key=value")
+      ->take_all();
+  r->add_option("--out", render->out, "output directory for frame_00000.png ...")->required();
+  r->add_option("--size", render->size, "frame size WIDTHxHEIGHT")->capture_default_str();
+  r->add_option("--fps", render->fps, "frames per second of sim time")->capture_default_str();
+  r->add_option("--video", render->video, "also encode an H.264 MP4 (needs ffmpeg)");
+  r->add_option("--panels", render->panels,
+                "panels to show: wheels,ellipses,polar,design,controller,timeseries,status");
+  r->add_flag("--json", render->json, "print a JSON summary");
+  r->callback([render, &out] { render_script(*render, out); });
+
+  // screenshot
+  auto still = std::make_shared<StillOptions>();
+  CLI::App* s =
+      app.add_subcommand("screenshot", "one frame of a robot standing still, panels included");
+  still->robot.add_to(*s);
+  auto* steer =
+      s->add_option("--steer-deg", still->steer_deg, "steer angle φ_i of every module, degrees");
+  s->add_option("--heading-deg", still->heading_deg, "all wheels along ψ (degrees)")
+      ->excludes(steer);
+  s->add_option("--out", still->out, "PNG file")->required();
+  s->add_option("--size", still->size, "frame size WIDTHxHEIGHT")->default_str("1280x720");
+  s->add_option("--panels", still->panels, "panels to show (as render)");
+  s->callback([still, &out] {
+    const Size size = parse_size(still->size.empty() ? "1280x720" : still->size);
+    const RobotParams params = still->robot.load();
+    ViewState view;
+    view.status_note = "headless (OSMesa)";
+    view.caption = params.name;
+    if (!still->panels.empty()) view.panels = parse_panels(still->panels);
+    const Snapshot snapshot =
+        still_snapshot(params, parse_steer(still->steer_deg, still->heading_deg, params, 30.0),
+                       compute_design_analyses(params), view);
+    HeadlessRenderer renderer(size.width, size.height);
+    renderer.render(snapshot, 1.0f / 30.0f);  // ImGui lays windows out on the first frame
+    write_png(still->out, renderer.render(snapshot, 1.0f / 30.0f), size);
+    out << "wrote " << still->out << '\n';
+  });
+
+  // figure
+  auto figure = std::make_shared<StillOptions>();
+  auto kind = std::make_shared<std::string>();
+  CLI::App* f = app.add_subcommand(
+      "figure", "a publication figure: fig4 (ellipses), fig5 (design map), fig6 (polar)");
+  f->add_option("kind", *kind, "fig4, fig5 or fig6")
+      ->required()
+      ->check(CLI::IsMember(names_of(kFigureKinds)));
+  figure->robot.add_to(*f);
+  auto* fsteer =
+      f->add_option("--steer-deg", figure->steer_deg, "steer angle φ_i of every module, degrees");
+  f->add_option("--heading-deg", figure->heading_deg, "all wheels along ψ (degrees)")
+      ->excludes(fsteer);
+  f->add_option("--out", figure->out, "PNG file")->required();
+  f->add_option("--size", figure->size, "image size WIDTHxHEIGHT")->default_str("1600x1200");
+  f->callback([figure, kind, &out] {
+    const Size size = parse_size(figure->size.empty() ? "1600x1200" : figure->size);
+    const RobotParams params = figure->robot.load();
+    const Snapshot snapshot =
+        still_snapshot(params, parse_steer(figure->steer_deg, figure->heading_deg, params, 30.0),
+                       compute_design_analyses(params), ViewState{});
+    const FigureKind k = *kFigureKinds.find(*kind);
+    HeadlessRenderer renderer(size.width, size.height);
+    renderer.render_figure(k, snapshot);
+    write_png(figure->out, renderer.render_figure(k, snapshot), size);
+    out << "wrote " << figure->out << '\n';
+  });
+
+  // demo
+  CLI::App* d = app.add_subcommand(
+      "demo", "render the 30 s tour to out/demo/: PNG frames, MP4, summary.json");
+  d->callback([&out] { run_demo(out); });
+}
+
+void run_demo(std::ostream& out) {
+  RenderOptions o;
+  o.script = (asset_dir() / "demos" / "tour.toml").string();
+  o.out = "out/demo";
+  o.video = "out/demo/tour.mp4";
+  prepare_dir(o.out);
+  const RenderResult r = render_script(o, out);
+  const nlohmann::json summary = {{"frames", r.frames},
+                                  {"wall_seconds", r.wall_seconds},
+                                  {"frames_per_second", r.frames / r.wall_seconds},
+                                  {"out_dir", o.out},
+                                  {"video", o.video}};
+  write_file_atomically(fs::path(o.out) / "summary.json", summary.dump(2) + "\n");
+  out << "demo: frames in out/demo/frame_*.png, video out/demo/tour.mp4, summary "
+         "out/demo/summary.json\n";
+}
+
+}  // namespace omnicaster

@@ -1,0 +1,139 @@
+// omnicaster simulate: play a demo script on the Bullet vehicle with the paper's controllers;
+// telemetry CSV and a JSON summary.
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <memory>
+
+#include "app/cli/common.hpp"
+#include "core/units.hpp"
+#include "app/cli/commands.hpp"
+#include "app/files/input_error.hpp"
+#include "app/run/run_statistics.hpp"
+#include "app/run/simulation.hpp"
+#include "app/run/stop_signals.hpp"
+#include "app/run/telemetry.hpp"
+#include "core/se2.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+struct Options {
+  std::string script;
+  std::vector<std::string> overrides;
+  std::string telemetry;
+  int telemetry_every = 1;
+  std::string perturb_drive;
+  std::string controller;
+  bool json = false;
+};
+
+std::optional<DriveFault> parse_fault(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  const std::vector<double> v = parse_number_list(text, "--perturb-drive");
+  if (v.size() != 2 || v[0] != std::floor(v[0])) {
+    throw InputError("--perturb-drive", 0,
+                     "expected MODULE,FACTOR (e.g. 0,1.05), got '" + text + "'");
+  }
+  return DriveFault{static_cast<int>(v[0]), v[1]};
+}
+
+void run(const Options& o, std::ostream& out) {
+  if (o.telemetry_every < 1)
+    throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
+  DemoScript script = load_demo_script(o.script);
+  if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
+  Simulation sim(script, o.overrides, parse_fault(o.perturb_drive));
+  const int n = sim.params().geometry.count;
+
+  Table telemetry{telemetry_columns(n), {}};
+  RunStatistics acc;
+  const StopSignals signals;
+  const auto start = std::chrono::steady_clock::now();
+  while (!sim.done() && signals.received() == 0) {
+    sim.step();
+    acc.add(sim.last(), sim.params().geometry.count);
+    if (!o.telemetry.empty() && sim.params().geometry.count != n) {
+      throw InputError(o.script, 0,
+                       "--telemetry needs one module count, and a `set` changes it mid-run");
+    }
+    if (!o.telemetry.empty() && sim.steps() % o.telemetry_every == 0) {
+      telemetry.rows.push_back(telemetry_row(sim.last(), n));
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // the telemetry written so far is kept and valid, also after a divergence
+  if (!o.telemetry.empty()) write_output(o.telemetry, telemetry.csv(), out);
+  if (const int signal = signals.received()) {
+    std::ostringstream where;
+    where << "at t = " << sim.time() << " s of " << script.duration << " s"
+          << (o.telemetry.empty() ? "" : ": the telemetry so far is in " + o.telemetry);
+    throw Interrupted(signal, where.str());
+  }
+  if (sim.divergence()) {
+    std::ostringstream msg;
+    msg << "diverged at t = " << sim.divergence()->t << " s: " << sim.divergence()->what;
+    throw std::runtime_error(o.script + ": " + msg.str());
+  }
+
+  const ControlStep& last = sim.last();
+  const Pose2 pose = last.state.pose, odom = last.odometry.pose;
+  const nlohmann::json summary = {
+      {"sim_seconds", last.t},
+      {"steps", acc.steps},
+      {"wall_seconds", wall},
+      {"real_time_factor", last.t / wall},
+      {"twist_rms_error", {{"linear", acc.linear_rms()}, {"angular", acc.angular_rms()}}},
+      {"final_pose", json_vector(pose)},
+      {"final_reference_pose", json_vector(last.reference.pose)},
+      {"final_odometry_pose", json_vector(odom)},
+      {"odometry_error",
+       {{"position", (pose - odom).head<2>().norm()},
+        {"heading", std::abs(wrap_angle(pose[2] - odom[2]))}}},
+      {"max_slip_speed", acc.max_slip},
+      {"max_steer_torque", acc.max_steer_torque},
+      {"max_drive_torque", acc.max_drive_torque},
+      {"odometry_residual_rms", acc.residual_rms()},
+      {"kinetic_energy_relative_error", acc.max_energy_error},
+      {"state_hash", state_hash(sim.vehicle().state_vector())},
+  };
+  if (o.json) {
+    out << summary.dump(2) << '\n';
+    return;
+  }
+  out << std::setprecision(4) << script.source << ": " << last.t << " s simulated in " << wall
+      << " s (" << last.t / wall << "x real time), " << acc.steps << " steps\n"
+      << "  twist RMS error: " << acc.linear_rms() * 1000 << " mm/s, " << acc.angular_rms() * 1000
+      << " mrad/s\n"
+      << "  final pose (" << pose[0] << ", " << pose[1] << ", " << rad_to_deg(pose[2])
+      << "°), reference (" << last.reference.pose[0] << ", " << last.reference.pose[1] << ", "
+      << rad_to_deg(last.reference.pose[2]) << "°)\n  odometry error "
+      << (pose - odom).head<2>().norm() * 1000 << " mm\n"
+      << "  state hash " << state_hash(sim.vehicle().state_vector()) << '\n';
+  if (!o.telemetry.empty()) out << "wrote " << o.telemetry << '\n';
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, std::ostream& out) {
+  auto options = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("simulate", "play a demo script on the Bullet vehicle");
+  cmd->add_option("--script", options->script, "demo script (TOML)")->required();
+  cmd->add_option("--set", options->overrides, "override a robot-file key: section.key=value")
+      ->take_all();
+  cmd->add_option("--telemetry", options->telemetry,
+                  "write telemetry CSV to FILE ('-' for standard output)");
+  cmd->add_option("--telemetry-every", options->telemetry_every,
+                  "one telemetry row every k control steps")
+      ->capture_default_str();
+  cmd->add_option("--perturb-drive", options->perturb_drive,
+                  "fault injection: scale module MODULE's drive command by FACTOR (MODULE,FACTOR)");
+  cmd->add_option("--controller", options->controller, "start in this mode instead of the script's")
+      ->check(CLI::IsMember(names_of(kControllerModes)));
+  cmd->add_flag("--json", options->json, "print the summary as JSON");
+  cmd->callback([options, &out] { run(*options, out); });
+}
+
+}  // namespace omnicaster

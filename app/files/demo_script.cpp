@@ -1,0 +1,653 @@
+#include "app/files/demo_script.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <numbers>
+#include <span>
+#include <stdexcept>
+#include <system_error>
+#include <tuple>
+#include <utility>
+
+#include <toml++/toml.h>
+
+#include "app/files/robot_file.hpp"
+#include "app/files/toml_helpers.hpp"
+#include "core/units.hpp"
+
+namespace omnicaster {
+namespace {
+
+using toml_helpers::contains;
+using toml_helpers::exact_text;
+using toml_helpers::float_text;
+using toml_helpers::in_quotes;
+using toml_helpers::is_bare_word;
+using toml_helpers::join;
+using toml_helpers::Locator;
+using toml_helpers::nearest;
+using toml_helpers::parse_document;
+using toml_helpers::printable;
+using toml_helpers::read_text_file;
+using toml_helpers::to_number;
+using toml_helpers::trim;
+using toml_helpers::type_name;
+
+// ---- the schema (documented in assets/demos/tour.toml)
+
+constexpr std::array<std::string_view, 5> kTopLevelKeys = {"robot", "duration", "physics_rate",
+                                                           "controller", "event"};
+constexpr std::array<std::string_view, 11> kEventKeys = {
+    "t",     "twist",  "frame",  "waypoint",   "controller", "set",
+    "reset", "camera", "panels", "screenshot", "caption"};
+// the event keys that do something (`t` says when, `frame` qualifies `twist`)
+constexpr std::array<std::string_view, 9> kActionKeys = {
+    "twist", "waypoint", "controller", "set", "reset", "camera", "panels", "screenshot", "caption"};
+constexpr std::int64_t kMinPhysicsRate = 100;    // [Hz]
+constexpr std::int64_t kMaxPhysicsRate = 10000;  // [Hz]
+constexpr std::size_t kMaxCaptionLength = 200;   // characters (UTF-8 code points)
+constexpr std::size_t kMaxFileNameLength = 255;  // bytes, the usual file-system limit
+
+// ---- message text
+
+// "'a' or 'b'", "'a', 'b' or 'c'".
+std::string quoted_alternatives(std::span<const std::string_view> names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += in_quotes(names[i]);
+  }
+  return out;
+}
+
+std::string did_you_mean_or(std::string_view word, std::span<const std::string_view> known,
+                            const std::string& otherwise) {
+  if (const auto near = nearest(word, known))
+    return " (did you mean '" + std::string(*near) + "'?)";
+  return otherwise;
+}
+
+std::string unknown_top_level_key_message(std::string_view key) {
+  const std::string message = "unknown key " + in_quotes(key);
+  std::string hint = " (known keys: " + join(kTopLevelKeys) + ")";
+  if (contains(kEventKeys, key)) hint = " (it belongs in an [[event]])";
+  return message + did_you_mean_or(key, kTopLevelKeys, hint);
+}
+
+std::string unknown_event_key_message(std::string_view key) {
+  const std::string message = "unknown key " + in_quotes(key) + " in [[event]]";
+  std::string hint = " (known keys: " + join(kEventKeys) + ")";
+  if (contains(kTopLevelKeys, key)) hint = " (top-level keys go before the first [[event]])";
+  return message + did_you_mean_or(key, kEventKeys, hint);
+}
+
+bool has_control_character(std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto u = static_cast<unsigned char>(text[i]);
+    if (u < 0x20 || u == 0x7f) return true;
+    // C1 controls U+0080..U+009F, in UTF-8 0xc2 0x80..0x9f
+    if (u == 0xc2 && i + 1 < text.size()) {
+      const auto next = static_cast<unsigned char>(text[i + 1]);
+      if (next >= 0x80 && next <= 0x9f) return true;
+    }
+  }
+  return false;
+}
+
+// UTF-8 code points (every byte that does not continue a sequence).
+std::size_t character_count(std::string_view text) {
+  return static_cast<std::size_t>(std::ranges::count_if(
+      text, [](char c) { return (static_cast<unsigned char>(c) & 0xc0) != 0x80; }));
+}
+
+// ---- TOML text, written exactly
+
+// A TOML basic string.
+std::string toml_string(std::string_view text) {
+  constexpr std::string_view kHex = "0123456789abcdef";
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (u < 0x20 || u == 0x7f) {
+          out += "\\u00";
+          out += kHex[u >> 4];
+          out += kHex[u & 0xf];
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+  return out;
+}
+
+// A `set` value as TOML text; none for what a robot file cannot hold (tables, dates, times).
+std::optional<std::string> value_text(const toml::node& node) {
+  if (const auto* i = node.as_integer()) return std::to_string(i->get());
+  if (const auto* f = node.as_floating_point()) return float_text(f->get());
+  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* s = node.as_string()) return toml_string(s->get());
+  if (const auto* list = node.as_array()) {
+    std::string out = "[";
+    for (const toml::node& element : *list) {
+      const std::optional<std::string> text = value_text(element);
+      if (!text) return std::nullopt;
+      out += (out.size() > 1 ? ", " : "") + *text;
+    }
+    return out + "]";
+  }
+  return std::nullopt;
+}
+
+// Degrees that convert back to exactly `radians` (a neighbour of the rounded quotient), where one
+// exists; else the rounded quotient.
+double degrees_for(double radians) {
+  const double guess = rad_to_deg(radians);
+  if (!std::isfinite(guess) || deg_to_rad(guess) == radians) return guess;
+  double up = guess;
+  double down = guess;
+  for (int step = 0; step < 2; ++step) {
+    up = std::nextafter(up, HUGE_VAL);
+    down = std::nextafter(down, -HUGE_VAL);
+    if (deg_to_rad(up) == radians) return up;
+    if (deg_to_rad(down) == radians) return down;
+  }
+  return guess;
+}
+
+// ---- reading values
+
+// The keys of `table` in the order of the file (toml++ keeps them sorted by name).
+struct Entry {
+  std::string_view key;
+  const toml::node* node;
+};
+std::vector<Entry> in_file_order(const toml::table& table) {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, Entry>> placed;
+  for (auto&& [key, node] : table) {
+    placed.emplace_back(key.source().begin.line, key.source().begin.column,
+                        Entry{key.str(), &node});
+  }
+  std::ranges::stable_sort(placed, [](const auto& a, const auto& b) {
+    return std::tie(std::get<0>(a), std::get<1>(a)) < std::tie(std::get<0>(b), std::get<1>(b));
+  });
+  std::vector<Entry> entries;
+  for (const auto& p : placed) entries.push_back(std::get<2>(p));
+  return entries;
+}
+
+const std::string& string_of(const toml::node& node, const std::string& key, const Locator& at) {
+  const auto* text = node.as_string();
+  if (text == nullptr) at.fail(&node, key + ": expected a string, got " + type_name(node));
+  return text->get();
+}
+
+// The string `node` as one of `known`; `what` names one ("mode", "camera").
+std::string_view choice_of(const toml::node& node, const std::string& key, std::string_view what,
+                           std::span<const std::string_view> known, const Locator& at) {
+  const std::string& name = string_of(node, key, at);
+  const auto it = std::ranges::find(known, name);
+  if (it != known.end()) return *it;
+  at.fail(&node,
+          key + ": unknown " + std::string(what) + " " + in_quotes(name) +
+              did_you_mean_or(name, known, " (expected " + quoted_alternatives(known) + ")"));
+}
+
+// The value of an enum that `table` names.
+template <typename Enum, std::size_t N>
+Enum choice_of(const toml::node& node, const std::string& key, std::string_view what,
+               const NameTable<Enum, N>& table, const Locator& at) {
+  const std::array<std::string_view, N> names = table.names();
+  return *table.find(choice_of(node, key, what, names, at));
+}
+
+// Three finite numbers; `names` lists them for messages ("vx, vy, w").
+Eigen::Vector3d triple_of(const toml::node& node, const std::string& key, std::string_view names,
+                          const Locator& at) {
+  const toml::array* list = node.as_array();
+  const std::string expected = "3 numbers (" + std::string(names) + ")";
+  if (list == nullptr) {
+    at.fail(&node, key + ": expected an array of " + expected + ", got " + type_name(node));
+  }
+  if (list->size() != 3) {
+    at.fail(&node, key + ": expected " + expected + ", got " + std::to_string(list->size()));
+  }
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    v[static_cast<Eigen::Index>(i)] =
+        to_number(*list->get(i), key + "[" + std::to_string(i) + "]", at);
+  }
+  return v;
+}
+
+// What is wrong with a screenshot file name, if anything. Scripts may come from someone else:
+// only a plain name inside the output folder is allowed.
+std::optional<std::string> screenshot_problem(const std::string& name) {
+  if (name.empty()) return "the file name is empty";
+  if (has_control_character(name)) return "must not contain control characters";
+  if (name.front() == '/' || std::filesystem::path(name).is_absolute()) {
+    return "must be a plain file name, not an absolute path";
+  }
+  if (name.find_first_of("/\\") != std::string::npos) {
+    return "must be a plain file name, without '/' or '\\'";
+  }
+  if (name.find("..") != std::string::npos) return "must not contain '..'";
+  if (!name.ends_with(".png")) return "must end in '.png'";
+  if (name == ".png") return "needs a name before '.png'";
+  if (name.size() > kMaxFileNameLength) {
+    return "must be at most " + std::to_string(kMaxFileNameLength) + " bytes long";
+  }
+  return std::nullopt;
+}
+
+// ---- the robot
+
+// The robot file named by the script exists and is a file (a device such as /dev/zero would
+// never finish reading); its own problems are load_robot_file()'s.
+void check_robot_exists(const std::string& robot, const std::filesystem::path& path,
+                        const toml::node& node, const Locator& at) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  const bool is_name = robot.find('/') == std::string::npos && !robot.ends_with(".toml");
+  if (std::filesystem::exists(status)) {
+    if (std::filesystem::is_regular_file(status)) return;
+    at.fail(&node, "robot: " + in_quotes(path.string()) + " is not a file");
+  }
+  if (!is_name) at.fail(&node, "robot: no robot file " + in_quotes(path.string()));
+  // a bare name: suggest one of the shipped robots
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path(), ec)) {
+    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
+  }
+  std::ranges::sort(names);
+  const std::vector<std::string_view> known(names.begin(), names.end());
+  at.fail(&node, "robot: unknown robot " + in_quotes(robot) +
+                     did_you_mean_or(robot, known, " (known robots: " + join(known) + ")"));
+}
+
+// ---- events
+
+// What the events read so far leave for the next one.
+struct EventContext {
+  EventContext(const Locator& locator, const DemoScript& demo)
+      : at(locator), script(demo), duration(demo.duration) {}
+
+  const Locator& at;
+  const DemoScript& script;  // its robot file's text checks every `set`
+  double duration;
+  std::optional<double> previous_t;
+  std::vector<std::string> overrides;           // every `set` so far, in order
+  std::map<std::string, int> screenshot_lines;  // name → line of the event writing it
+};
+
+double read_time(const toml::table& event, const EventContext& ctx) {
+  const toml::node* node = event.get("t");
+  if (node == nullptr) ctx.at.fail(&event, "missing required key 't' in [[event]]");
+  const double t = to_number(*node, "t", ctx.at);
+  if (t < 0) ctx.at.fail(node, "t: must be >= 0, got " + exact_text(t));
+  if (t > ctx.duration) {
+    ctx.at.fail(node, "t: " + exact_text(t) + " is past the end of the script (duration = " +
+                          exact_text(ctx.duration) + ")");
+  }
+  if (ctx.previous_t && t < *ctx.previous_t) {
+    ctx.at.fail(node, "t: " + exact_text(t) + " is before the previous event's t = " +
+                          exact_text(*ctx.previous_t) + " (events must be in time order)");
+  }
+  return t;
+}
+
+// One `set` entry: its dotted key and value node.
+struct SetEntry {
+  std::string key;
+  const toml::node* value;
+};
+
+// Inline tables nested in `set` ({ controller = { kv = 5 } }) name dotted keys.
+void flatten_set(const toml::table& table, const std::string& prefix, std::vector<SetEntry>& out) {
+  for (const Entry& e : in_file_order(table)) {
+    const std::string key = prefix.empty() ? std::string(e.key) : prefix + "." + std::string(e.key);
+    if (const toml::table* nested = e.node->as_table()) {
+      flatten_set(*nested, key, out);
+    } else {
+      out.push_back({key, e.node});
+    }
+  }
+}
+
+// The overrides "section.key=value" of a `set`, checked by loading the robot file with them.
+std::vector<std::string> read_set(const toml::node& node, EventContext& ctx) {
+  const Locator& at = ctx.at;
+  const toml::table* table = node.as_table();
+  if (table == nullptr) {
+    at.fail(&node,
+            "set: expected an inline table of \"section.key\" = value, got " + type_name(node));
+  }
+  std::vector<SetEntry> entries;
+  flatten_set(*table, "", entries);
+  if (entries.empty()) at.fail(&node, "set: expected at least one \"section.key\" = value");
+
+  std::vector<std::string> overrides;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const SetEntry& e = entries[i];
+    const bool plain = !e.key.empty() && std::ranges::none_of(e.key, [](char c) {
+      return c == '=' || static_cast<unsigned char>(c) <= ' ' || c == 0x7f;
+    });
+    if (!plain) at.fail(e.value, "set: " + in_quotes(e.key) + " is not a section.key name");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (entries[j].key == e.key) at.fail(e.value, "set: " + in_quotes(e.key) + " is given twice");
+    }
+    const std::optional<std::string> text = value_text(*e.value);
+    if (!text) {
+      at.fail(e.value, "set: " + e.key + ": expected a number, string, boolean or array, got " +
+                           type_name(*e.value));
+    }
+    overrides.push_back(e.key + "=" + *text);
+  }
+
+  // the robot file with every override so far must still load
+  std::vector<std::string> all = ctx.overrides;
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  try {
+    (void)script_robot(ctx.script, all);
+  } catch (const InputError& e) {
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      if (e.file() == "--set " + printable(overrides[i])) {
+        at.fail(entries[i].value, "set: " + e.message());
+      }
+    }
+    at.fail(&node, "set: the robot file no longer loads: " + std::string(e.what()));
+  }
+
+  ctx.overrides = std::move(all);
+  return overrides;
+}
+
+PanelVisibility read_panels(const toml::node& node, const Locator& at) {
+  const toml::array* list = node.as_array();
+  if (list == nullptr) {
+    at.fail(&node, "panels: expected an array of panel names, got " + type_name(node));
+  }
+  std::array<std::string_view, kPanels.size()> names{};
+  std::ranges::transform(kPanels, names.begin(), &PanelName::name);
+  PanelVisibility panels = PanelVisibility::none();
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& element = *list->get(i);
+    const std::string key = "panels[" + std::to_string(i) + "]";
+    const PanelName& panel = *find_panel(choice_of(element, key, "panel", names, at));
+    if (panels.*panel.shown) {
+      at.fail(&element, key + ": " + in_quotes(panel.name) + " is listed twice");
+    }
+    panels.*panel.shown = true;
+  }
+  return panels;
+}
+
+std::string read_screenshot(const toml::node& node, EventContext& ctx, int event_line) {
+  const std::string& name = string_of(node, "screenshot", ctx.at);
+  if (const auto problem = screenshot_problem(name)) {
+    ctx.at.fail(&node, "screenshot: " + *problem + ", got " + in_quotes(name));
+  }
+  const auto [it, inserted] = ctx.screenshot_lines.emplace(name, event_line);
+  if (!inserted) {
+    ctx.at.fail(&node, "screenshot: " + in_quotes(name) + " is written twice (also at line " +
+                           std::to_string(it->second) + ")");
+  }
+  return name;
+}
+
+std::string read_caption(const toml::node& node, const Locator& at) {
+  const std::string& caption = string_of(node, "caption", at);
+  if (has_control_character(caption)) {
+    at.fail(&node, "caption: must not contain control characters (one line of text)");
+  }
+  if (const std::size_t n = character_count(caption); n > kMaxCaptionLength) {
+    at.fail(&node, "caption: longer than " + std::to_string(kMaxCaptionLength) +
+                       " characters (got " + std::to_string(n) + ")");
+  }
+  return caption;
+}
+
+int line_of(const toml::node& node) {
+  return std::max(1, static_cast<int>(node.source().begin.line));
+}
+
+ScriptEvent read_event(const toml::table& table, EventContext& ctx) {
+  const Locator& at = ctx.at;
+  for (const Entry& e : in_file_order(table)) {
+    if (!contains(kEventKeys, e.key)) at.fail(e.node, unknown_event_key_message(e.key));
+  }
+  ScriptEvent event;
+  event.line = line_of(table);
+  event.t = read_time(table, ctx);
+
+  // motion: a twist (in either frame) or a waypoint
+  const toml::node* twist = table.get("twist");
+  const toml::node* waypoint = table.get("waypoint");
+  if (twist != nullptr) event.twist = triple_of(*twist, "twist", "vx, vy, w", at);
+  if (const toml::node* frame = table.get("frame")) {
+    if (twist == nullptr) at.fail(frame, "frame: only allowed together with 'twist'");
+    event.frame = choice_of(*frame, "frame", "frame", kTwistFrames, at);
+  }
+  if (waypoint != nullptr) {
+    const Eigen::Vector3d w = triple_of(*waypoint, "waypoint", "x, y, theta_deg", at);
+    event.waypoint = Pose2(w.x(), w.y(), deg_to_rad(w.z()));
+  }
+  if (twist != nullptr && waypoint != nullptr) {
+    const bool waypoint_later = line_of(*waypoint) >= line_of(*twist);
+    at.fail(waypoint_later ? waypoint : twist,
+            "twist and waypoint in one event: both command the motion, give each its own event");
+  }
+
+  // the rest
+  if (const toml::node* mode = table.get("controller")) {
+    event.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
+  }
+  if (const toml::node* set = table.get("set")) event.set = read_set(*set, ctx);
+  if (const toml::node* reset = table.get("reset")) {
+    const toml::value<bool>* value = reset->as_boolean();
+    if (value == nullptr) at.fail(reset, "reset: expected true, got " + type_name(*reset));
+    if (!value->get()) at.fail(reset, "reset: only 'true' means something (leave the key out)");
+    event.reset = true;
+  }
+  if (const toml::node* camera = table.get("camera")) {
+    event.camera = choice_of(*camera, "camera", "camera", kCameraModes, at);
+  }
+  if (const toml::node* panels = table.get("panels")) event.panels = read_panels(*panels, at);
+  if (const toml::node* shot = table.get("screenshot")) {
+    event.screenshot = read_screenshot(*shot, ctx, event.line);
+  }
+  if (const toml::node* caption = table.get("caption")) event.caption = read_caption(*caption, at);
+
+  if (std::ranges::none_of(kActionKeys,
+                           [&](std::string_view key) { return table.contains(key); })) {
+    at.fail(&table, "[[event]] without an action (give one of: " + join(kActionKeys) + ")");
+  }
+  return event;
+}
+
+std::vector<ScriptEvent> read_events(const toml::table& root, EventContext& ctx) {
+  const toml::node* node = root.get("event");
+  if (node == nullptr) return {};
+  const toml::array* list = node->as_array();
+  if (list == nullptr) {
+    ctx.at.fail(node, "event: expected an array of tables ([[event]]), got " + type_name(*node));
+  }
+  std::vector<ScriptEvent> events;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& element = *list->get(i);
+    const toml::table* table = element.as_table();
+    if (table == nullptr) {
+      ctx.at.fail(&element,
+                  "event[" + std::to_string(i) + "]: expected a table, got " + type_name(element));
+    }
+    events.push_back(read_event(*table, ctx));
+    ctx.previous_t = events.back().t;
+  }
+  return events;
+}
+
+// ---- the top level
+
+double read_duration(const toml::table& root, const Locator& at) {
+  const toml::node* node = root.get("duration");
+  if (node == nullptr) at.fail(nullptr, "missing required key 'duration'");
+  const double duration = to_number(*node, "duration", at);
+  if (!(duration > 0 && duration <= kMaxScriptDuration)) {
+    at.fail(node, "duration: must be > 0 and <= " + exact_text(kMaxScriptDuration) + " s, got " +
+                      exact_text(duration));
+  }
+  return duration;
+}
+
+int read_physics_rate(const toml::table& root, int fallback, const Locator& at) {
+  const toml::node* node = root.get("physics_rate");
+  if (node == nullptr) return fallback;
+  const auto* rate = node->as_integer();
+  if (rate == nullptr) {
+    at.fail(node, "physics_rate: expected an integer, got " + type_name(*node));
+  }
+  if (rate->get() < kMinPhysicsRate || rate->get() > kMaxPhysicsRate) {
+    at.fail(node, "physics_rate: must be between " + std::to_string(kMinPhysicsRate) + " and " +
+                      std::to_string(kMaxPhysicsRate) + " Hz, got " + std::to_string(rate->get()));
+  }
+  return static_cast<int>(rate->get());
+}
+
+// ---- writing
+
+std::string triple_text(double a, double b, double c) {
+  return "[" + float_text(a) + ", " + float_text(b) + ", " + float_text(c) + "]";
+}
+
+// "section.key=value" → `"section.key" = <canonical value>`.
+std::string set_entry_text(const std::string& entry) {
+  const std::size_t eq = entry.find('=');
+  if (eq == std::string::npos || trim(entry.substr(0, eq)).empty()) {
+    throw std::invalid_argument("format_demo_script: set entry " + in_quotes(entry) +
+                                " is not section.key=value");
+  }
+  const std::string key = trim(entry.substr(0, eq));
+  const std::string value = trim(entry.substr(eq + 1));
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    // a bare word (operational_space) is a string, as for --set
+    if (is_bare_word(value)) parsed = toml::table{{"v", value}};
+  }
+  const toml::node* node = parsed.get("v");
+  const std::optional<std::string> text =
+      node != nullptr && parsed.size() == 1 ? value_text(*node) : std::nullopt;
+  if (!text) {
+    throw std::invalid_argument("format_demo_script: set entry " + in_quotes(entry) +
+                                " has no single TOML value");
+  }
+  return toml_string(key) + " = " + *text;
+}
+
+}  // namespace
+
+DemoScript parse_demo_script(std::string_view text, const std::string& source_name,
+                             const std::filesystem::path& script_dir) {
+  const Locator at(source_name);
+  const toml::table root = parse_document(text, source_name);
+  for (const Entry& e : in_file_order(root)) {
+    if (!contains(kTopLevelKeys, e.key)) at.fail(e.node, unknown_top_level_key_message(e.key));
+  }
+
+  DemoScript script;
+  script.source = source_name;
+  // the robot, which must load
+  const toml::node* robot_node = root.get("robot");
+  if (robot_node == nullptr) at.fail(nullptr, "missing required key 'robot'");
+  const std::string& robot = string_of(*robot_node, "robot", at);
+  script.robot_path = resolve_robot_path(robot, script_dir);
+  script.duration = read_duration(root, at);
+  script.physics_rate = read_physics_rate(root, script.physics_rate, at);
+  const toml::node* mode = root.get("controller");
+  if (mode != nullptr) script.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
+  check_robot_exists(robot, script.robot_path, *robot_node, at);
+  script.robot_text = read_robot_text(script.robot_path);
+  const RobotParams params = script_robot(script, {});
+  if (mode == nullptr) script.controller = params.controller.mode;
+
+  EventContext ctx(at, script);
+  script.events = read_events(root, ctx);
+  return script;
+}
+
+RobotParams script_robot(const DemoScript& script, const std::vector<std::string>& overrides) {
+  return parse_robot_toml(script.robot_text, script.robot_path.string(), overrides);
+}
+
+DemoScript load_demo_script(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  return parse_demo_script(read_text_file(path, name, "demo script"), name, path.parent_path());
+}
+
+std::string format_demo_script(const DemoScript& script, const std::string& robot_field) {
+  std::string out;
+  out += "robot = " + toml_string(robot_field) + "\n";
+  out += "duration = " + float_text(script.duration) + "\n";
+  out += "physics_rate = " + std::to_string(script.physics_rate) + "\n";
+  out += "controller = " + toml_string(kControllerModes.name(script.controller)) + "\n";
+  for (const ScriptEvent& e : script.events) {
+    out += "\n[[event]]\nt = " + float_text(e.t) + "\n";
+    if (e.twist) {
+      out += "twist = " + triple_text(e.twist->x(), e.twist->y(), e.twist->z()) + "\n";
+      out += "frame = " + toml_string(kTwistFrames.name(e.frame)) + "\n";
+    }
+    if (e.waypoint) {
+      out += "waypoint = " +
+             triple_text(e.waypoint->x(), e.waypoint->y(), degrees_for(e.waypoint->z())) + "\n";
+    }
+    if (e.controller) out += "controller = " + toml_string(kControllerModes.name(*e.controller)) + "\n";
+    if (!e.set.empty()) {
+      std::string entries;
+      for (const std::string& s : e.set)
+        entries += (entries.empty() ? "" : ", ") + set_entry_text(s);
+      out += "set = { " + entries + " }\n";
+    }
+    if (e.reset) out += "reset = true\n";
+    if (e.camera) out += "camera = " + toml_string(kCameraModes.name(*e.camera)) + "\n";
+    if (e.panels) {
+      std::string names;
+      for (const PanelName& p : kPanels) {
+        if ((*e.panels).*p.shown) names += (names.empty() ? "" : ", ") + toml_string(p.name);
+      }
+      out += "panels = [" + names + "]\n";
+    }
+    if (e.screenshot) out += "screenshot = " + toml_string(*e.screenshot) + "\n";
+    if (e.caption) out += "caption = " + toml_string(*e.caption) + "\n";
+  }
+  return out;
+}
+
+}  // namespace omnicaster

@@ -1,0 +1,99 @@
+// Demo scripts (DESIGN §10): a robot, a duration and timed events (twist commands, waypoints,
+// controller switches, robot-file overrides, camera, panels, screenshots, captions), read from
+// TOML with one precise error for bad input, and written back in the same format for recording.
+// The format is documented in assets/demos/tour.toml, which uses every key.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/files/input_error.hpp"
+#include "core/name_table.hpp"
+#include "core/robot_params.hpp"
+#include "core/types.hpp"
+#include "ui/view_options.hpp"
+
+namespace omnicaster {
+
+// The frame a script's twist is given in: {B} (the default) or the world frame.
+enum class TwistFrame { base, world };
+inline constexpr NameTable<TwistFrame, 2> kTwistFrames{{{
+    {TwistFrame::base, "base"},
+    {TwistFrame::world, "world"},
+}}};
+
+// The longest script [s], and so the longest recorded session.
+inline constexpr double kMaxScriptDuration = 3600.0;
+
+// One [[event]]: what happens at time t. Motion (twist or waypoint) is held until the next motion
+// event; the other fields change only what they name.
+struct ScriptEvent {
+  double t = 0;                // [s], >= 0, <= the script's duration
+  int line = 0;                // line of the [[event]] header, for later error messages
+  std::optional<Twist> twist;  // (vx, vy, w) [m/s, m/s, rad/s], held until the next motion event
+  TwistFrame frame = TwistFrame::base;  // of `twist` (the world frame: vx, vy along world x, y)
+  std::optional<Pose2> waypoint;        // world (x, y) [m], θ [rad] (the file gives θ in degrees)
+  std::optional<ControllerMode> controller;
+  std::vector<std::string> set;  // robot-file overrides "section.key=value" (value as TOML text);
+                                 // after t = 0 a geometry or mass key rebuilds the vehicle in place
+  bool reset = false;            // the base put back at the origin, at rest
+  std::optional<CameraMode> camera;
+  std::optional<PanelVisibility> panels;  // exactly the panels shown (names: kPanels)
+  std::optional<std::string> screenshot;  // a plain file name ending in .png, in the output dir
+  std::optional<std::string> caption;     // one line, <= 200 characters; "" clears it
+};
+
+struct DemoScript {
+  std::string source;                // name used in errors (the path as given)
+  std::filesystem::path robot_path;  // resolve_robot_path(robot, <the script's directory>)
+  // The robot file's text as it was when the script was loaded: a run resolves every `set`
+  // from it, never from the file again, so editing the file cannot change a run or a replay.
+  std::string robot_text;
+  double duration = 0;               // [s], > 0, <= kMaxScriptDuration
+  int physics_rate = 1000;           // [Hz], 100..10000 (control runs every physics step)
+  ControllerMode controller = ControllerMode::kinematic;  // initial mode
+  std::vector<ScriptEvent> events;                        // in time order
+};
+
+// Parses the demo script `text`; `source_name` names it in errors, `script_dir` is the folder a
+// relative robot path is taken from. The robot file must exist and load (its own errors are
+// reported as they are, naming the robot file). Without a top-level `controller` the initial mode
+// is the robot file's controller.mode. Each event's `set` entries are checked by loading the
+// robot file with every override so far (after t = 0 a key outside [limits] and [controller]
+// rebuilds the vehicle where it stands: see Simulation). Set entries are kept in file order, each
+// value as canonical TOML text ("controller.kv=50.0").
+// @throws InputError "<source_name>:<line>: …" for the first problem found, at the line of the
+//   offending value (a missing key: of its event's header, or line 1 at the top level): TOML
+//   syntax, an unknown key (with the nearest known key), a wrong type, an array of the wrong
+//   size, NaN/inf, an event before the previous one or past `duration`, a missing required key,
+//   an event without any action, twist and waypoint together, `reset` other than true, `frame`
+//   without `twist`, a bad `set` key or value, an unknown camera or panel, a screenshot name that
+//   is not a plain
+//   "<name>.png" (absolute, '/', '\\' or "..", empty, control characters, or given twice), a
+//   caption longer than 200 characters or with control characters; or a robot that does not exist.
+[[nodiscard]] DemoScript parse_demo_script(std::string_view text, const std::string& source_name,
+                                           const std::filesystem::path& script_dir);
+
+// The script's robot with `overrides` ("section.key=value", applied in order), parsed from the
+// text kept in the script: no file is read.
+// @throws InputError as parse_robot_toml(), naming the robot file.
+[[nodiscard]] RobotParams script_robot(const DemoScript& script,
+                                       const std::vector<std::string>& overrides);
+
+// Reads and parses the demo script at `path` (named by path.string() in errors; a relative robot
+// path is taken from path's folder).
+// @throws InputError as parse_demo_script(), or naming the file when it cannot be read.
+[[nodiscard]] DemoScript load_demo_script(const std::filesystem::path& path);
+
+// The script as TOML text that parse_demo_script() reads back to the same DemoScript (every field
+// but `source`, `robot_path` and the events' `line`), with `robot_field` as its `robot` value.
+// Numbers are written exactly (the shortest text that reads back to the same double); a
+// waypoint's θ as the degrees that convert back to the same radians where such a value exists.
+// Used to record interactive sessions.
+// @throws std::invalid_argument for a `set` entry that is not "section.key=<TOML value>".
+std::string format_demo_script(const DemoScript& script, const std::string& robot_field);
+
+}  // namespace omnicaster

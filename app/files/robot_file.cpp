@@ -1,0 +1,415 @@
+#include "app/files/robot_file.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <utility>
+
+#include <toml++/toml.h>
+
+#include "app/files/toml_helpers.hpp"
+#include "core/units.hpp"
+
+#ifndef OMNICASTER_ASSET_DIR
+#error "OMNICASTER_ASSET_DIR must be defined as a string literal: the source tree's assets/ folder"
+#endif
+
+namespace omnicaster {
+namespace {
+
+using toml_helpers::contains;
+using toml_helpers::in_quotes;
+using toml_helpers::is_bare_word;
+using toml_helpers::join;
+using toml_helpers::Locator;
+using toml_helpers::nearest;
+using toml_helpers::parse_document;
+using toml_helpers::printable;
+using toml_helpers::read_text_file;
+using toml_helpers::to_number;
+using toml_helpers::trim;
+using toml_helpers::type_name;
+
+// ---- the schema: every table and key a robot file may contain (documented in assets/robots/)
+
+constexpr std::array<std::string_view, 4> kTableNames = {"geometry", "mass", "limits",
+                                                         "controller"};
+constexpr std::array<std::string_view, 5> kTopLevelKeys = {"name", "geometry", "mass", "limits",
+                                                           "controller"};
+constexpr std::array<std::string_view, 5> kGeometryKeys = {"count", "radius", "angles_deg",
+                                                           "wheel_radius", "caster_offset"};
+constexpr std::array<std::string_view, 8> kMassKeys = {"wheel",
+                                                       "module",
+                                                       "wheel_spin_inertia",
+                                                       "wheel_yaw_inertia",
+                                                       "module_radius",
+                                                       "module_yaw_inertia",
+                                                       "chassis",
+                                                       "chassis_yaw_inertia"};
+constexpr std::array<std::string_view, 9> kLimitsKeys = {
+    "steer_rate",          "drive_rate",           "steer_torque",
+    "drive_torque",        "linear_speed",         "angular_speed",
+    "linear_acceleration", "angular_acceleration", "command_timeout"};
+constexpr std::array<std::string_view, 4> kControllerKeys = {"mode", "kp", "kv", "pose_gain"};
+
+struct TableSchema {
+  std::string_view name;
+  std::span<const std::string_view> keys;
+};
+constexpr std::array<TableSchema, 4> kTables = {{{kTableNames[0], kGeometryKeys},
+                                                 {kTableNames[1], kMassKeys},
+                                                 {kTableNames[2], kLimitsKeys},
+                                                 {kTableNames[3], kControllerKeys}}};
+
+const TableSchema* find_schema(std::string_view table) {
+  const auto it = std::ranges::find(kTables, table, &TableSchema::name);
+  return it == kTables.end() ? nullptr : &*it;
+}
+
+// ---- suggestions for misspelt names
+
+// The table whose keys include `key`, for a key written in the wrong place.
+std::optional<std::string_view> table_owning(std::string_view key) {
+  for (const TableSchema& schema : kTables) {
+    if (contains(schema.keys, key)) return schema.name;
+  }
+  return std::nullopt;
+}
+
+std::string unknown_table_message(std::string_view table) {
+  if (const auto near = nearest(table, kTableNames)) {
+    return "unknown table [" + printable(table) + "] (did you mean [" + std::string(*near) + "]?)";
+  }
+  return "unknown table [" + printable(table) + "] (known tables: " + join(kTableNames) + ")";
+}
+
+// An unknown key in `schema`'s table, or at the top level when `schema` is null.
+std::string unknown_key_message(const TableSchema* schema, std::string_view key) {
+  const std::span<const std::string_view> known =
+      schema != nullptr ? schema->keys : std::span<const std::string_view>(kTopLevelKeys);
+  std::string message = "unknown key " + in_quotes(key);
+  if (schema != nullptr) message += " in [" + std::string(schema->name) + "]";
+  if (const auto near = nearest(key, known)) {
+    return message + " (did you mean '" + std::string(*near) + "'?)";
+  }
+  if (const auto owner = table_owning(key);
+      owner && (schema == nullptr || *owner != schema->name)) {
+    return message + " (it belongs in [" + std::string(*owner) + "])";
+  }
+  return message + " (known keys: " + join(known) + ")";
+}
+
+// ---- reading the document, table by table
+
+// One table of the document (possibly absent), read key by key.
+class TableReader {
+ public:
+  TableReader(const toml::table& root, std::string_view name, const Locator& at)
+      : name_(name), at_(at), node_(root.get(name)), table_(node_ ? node_->as_table() : nullptr) {
+    if (node_ != nullptr && table_ == nullptr) {
+      at_.fail(node_, name_ + ": expected a table, got " + type_name(*node_));
+    }
+  }
+
+  const Locator& at() const { return at_; }
+  std::string dotted(std::string_view key) const { return name_ + "." + std::string(key); }
+
+  const toml::node* find(std::string_view key) const {
+    return table_ != nullptr ? table_->get(key) : nullptr;
+  }
+
+  // A required key: its absence is reported at the table header (line 1 without a table).
+  const toml::node& require(std::string_view key) const {
+    if (table_ == nullptr) at_.fail(nullptr, "missing required table [" + name_ + "]");
+    const toml::node* node = table_->get(key);
+    if (node == nullptr) {
+      at_.fail(node_, "missing required key " + in_quotes(key) + " in [" + name_ + "]");
+    }
+    return *node;
+  }
+
+  double number(std::string_view key) const { return to_number(require(key), dotted(key), at_); }
+
+  double number(std::string_view key, double fallback) const {
+    return optional_number(key).value_or(fallback);
+  }
+
+  std::optional<double> optional_number(std::string_view key) const {
+    const toml::node* node = find(key);
+    if (node == nullptr) return std::nullopt;
+    return to_number(*node, dotted(key), at_);
+  }
+
+ private:
+  std::string name_;
+  const Locator& at_;
+  const toml::node* node_;    // the table itself, null when absent
+  const toml::table* table_;  // the same, as a table
+};
+
+std::string read_name(const toml::table& root, const Locator& at) {
+  const toml::node* node = root.get("name");
+  if (node == nullptr) at.fail(nullptr, "missing required key 'name'");
+  const auto* name = node->as_string();
+  if (name == nullptr) at.fail(node, "name: expected a string, got " + type_name(*node));
+  return name->get();
+}
+
+int read_count(const TableReader& geometry) {
+  const toml::node& node = geometry.require("count");
+  const auto* count = node.as_integer();
+  if (count == nullptr) {
+    geometry.at().fail(&node, "geometry.count: expected an integer, got " + type_name(node));
+  }
+  // the range itself is validate()'s; here only what does not even fit an int
+  const std::int64_t n = count->get();
+  if (n < std::numeric_limits<int>::min() || n > std::numeric_limits<int>::max()) {
+    geometry.at().fail(&node, "geometry.count: must be between " + std::to_string(kMinModules) +
+                                  " and " + std::to_string(kMaxModules) + " modules, got " +
+                                  std::to_string(n));
+  }
+  return static_cast<int>(n);
+}
+
+// β_i in radians from angles_deg, or polar symmetric from 0 when absent.
+std::array<double, kMaxModules> read_angles(const TableReader& geometry, int count) {
+  const toml::node* node = geometry.find("angles_deg");
+  // with a count out of range there is nothing to match (validate() reports the count)
+  if (node == nullptr || count < kMinModules || count > kMaxModules) {
+    return polar_symmetric_angles(count, 0.0);
+  }
+  const toml::array* list = node->as_array();
+  if (list == nullptr) {
+    geometry.at().fail(
+        node, "geometry.angles_deg: expected an array of numbers, got " + type_name(*node));
+  }
+  const auto n = static_cast<std::size_t>(count);
+  if (list->size() != n) {
+    geometry.at().fail(node, "geometry.angles_deg: expected " + std::to_string(n) +
+                                 " angles (one per module, geometry.count = " + std::to_string(n) +
+                                 "), got " + std::to_string(list->size()));
+  }
+  std::array<double, kMaxModules> beta{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string key = "geometry.angles_deg[" + std::to_string(i) + "]";
+    beta[i] = to_number(*list->get(i), key, geometry.at()) * kRadiansPerDegree;
+  }
+  return beta;
+}
+
+Geometry read_geometry(const TableReader& t) {
+  Geometry g;
+  g.count = read_count(t);
+  g.base_radius = t.number("radius");
+  g.beta = read_angles(t, g.count);
+  g.wheel_radius = t.number("wheel_radius");
+  g.caster_offset = t.number("caster_offset");
+  return g;
+}
+
+MassModel read_mass(const TableReader& t) {
+  MassModel m;
+  m.wheel = t.number("wheel");
+  m.module = t.number("module");
+  m.wheel_spin_inertia = t.optional_number("wheel_spin_inertia");
+  m.wheel_yaw_inertia = t.optional_number("wheel_yaw_inertia");
+  m.module_radius = t.optional_number("module_radius");
+  m.module_yaw_inertia = t.optional_number("module_yaw_inertia");
+  m.chassis = t.number("chassis", m.chassis);
+  m.chassis_yaw_inertia = t.number("chassis_yaw_inertia", m.chassis_yaw_inertia);
+  return m;
+}
+
+Limits read_limits(const TableReader& t) {
+  Limits l;
+  l.steer_rate = t.number("steer_rate", l.steer_rate);
+  l.drive_rate = t.number("drive_rate", l.drive_rate);
+  l.steer_torque = t.number("steer_torque", l.steer_torque);
+  l.drive_torque = t.number("drive_torque", l.drive_torque);
+  l.linear_speed = t.number("linear_speed", l.linear_speed);
+  l.angular_speed = t.number("angular_speed", l.angular_speed);
+  l.linear_acceleration = t.number("linear_acceleration", l.linear_acceleration);
+  l.angular_acceleration = t.number("angular_acceleration", l.angular_acceleration);
+  l.command_timeout = t.number("command_timeout", l.command_timeout);
+  return l;
+}
+
+ControllerMode read_mode(const TableReader& t, ControllerMode fallback) {
+  const toml::node* node = t.find("mode");
+  if (node == nullptr) return fallback;
+  const auto* mode = node->as_string();
+  if (mode == nullptr) {
+    t.at().fail(node, "controller.mode: expected a string, got " + type_name(*node));
+  }
+  if (const auto known = kControllerModes.find(mode->get())) return *known;
+  const std::string message = "controller.mode: unknown mode " + in_quotes(mode->get());
+  if (const auto near = nearest(mode->get(), kControllerModes.names())) {
+    t.at().fail(node, message + " (did you mean '" + std::string(*near) + "'?)");
+  }
+  t.at().fail(node, message + " (expected 'kinematic' or 'operational_space')");
+}
+
+ControllerGains read_controller(const TableReader& t) {
+  ControllerGains c;
+  c.mode = read_mode(t, c.mode);
+  c.kp = t.number("kp", c.kp);
+  c.kv = t.number("kv", c.kv);
+  c.pose_gain = t.number("pose_gain", c.pose_gain);
+  return c;
+}
+
+// Every table and key of the document is one the schema knows.
+void check_known_keys(const toml::table& root, const Locator& at) {
+  for (auto&& [key, node] : root) {
+    if (contains(kTopLevelKeys, key.str())) continue;
+    at.fail(&node, node.is_table() ? unknown_table_message(key.str())
+                                   : unknown_key_message(nullptr, key.str()));
+  }
+  for (const TableSchema& schema : kTables) {
+    const toml::table* table = root.get_as<toml::table>(schema.name);
+    if (table == nullptr) continue;  // absent, or not a table (reported by its reader)
+    for (auto&& [key, node] : *table) {
+      if (!contains(schema.keys, key.str()))
+        at.fail(&node, unknown_key_message(&schema, key.str()));
+    }
+  }
+}
+
+RobotParams to_params(const toml::table& root, const Locator& at) {
+  RobotParams params;
+  params.name = read_name(root, at);
+  params.geometry = read_geometry(TableReader(root, "geometry", at));
+  params.mass = read_mass(TableReader(root, "mass", at));
+  params.limits = read_limits(TableReader(root, "limits", at));
+  params.controller = read_controller(TableReader(root, "controller", at));
+  return params;
+}
+
+// The node a dotted key ("geometry.radius") names; else its table; else null.
+const toml::node* node_for_key(const toml::table& root, std::string_view key) {
+  const std::size_t dot = key.find('.');
+  if (dot == std::string_view::npos) return root.get(key);
+  const toml::node* table_node = root.get(key.substr(0, dot));
+  const toml::table* table = table_node != nullptr ? table_node->as_table() : nullptr;
+  const toml::node* node = table != nullptr ? table->get(key.substr(dot + 1)) : nullptr;
+  return node != nullptr ? node : table_node;
+}
+
+// The first problem validate() finds, at the line of the key it names.
+void check_params(const RobotParams& params, const toml::table& root, const Locator& at) {
+  const std::vector<ParamProblem> problems = validate(params);
+  if (problems.empty()) return;
+  const ParamProblem& first = problems.front();
+  at.fail(node_for_key(root, first.key), first.key + ": " + first.message);
+}
+
+// ---- --set overrides
+
+struct OverrideTarget {
+  std::string table;  // empty for the top-level `name`
+  std::string key;
+};
+
+// "section.key" (or "name") checked against the schema.
+OverrideTarget parse_override_key(const std::string& path, const std::string& label) {
+  if (path.empty()) throw InputError(label, 0, "expected section.key=value");
+  const std::size_t dot = path.find('.');
+  if (dot == std::string::npos) {
+    if (path == "name") return {"", path};
+    if (find_schema(path) != nullptr) {
+      throw InputError(label, 0, "[" + path + "] is a table: use --set " + path + ".<key>=value");
+    }
+    throw InputError(label, 0, unknown_key_message(nullptr, path));
+  }
+  OverrideTarget target{path.substr(0, dot), path.substr(dot + 1)};
+  const TableSchema* schema = find_schema(target.table);
+  if (schema == nullptr) throw InputError(label, 0, unknown_table_message(target.table));
+  if (!contains(schema->keys, target.key)) {
+    throw InputError(label, 0, unknown_key_message(schema, target.key));
+  }
+  return target;
+}
+
+// `key = value` parsed as TOML, so the value node carries `label` as its source. A bare word that
+// is not a TOML value (operational_space) is taken as a string.
+toml::table parse_override_value(const std::string& key, const std::string& value,
+                                 const std::string& label) {
+  toml::table parsed;
+  try {
+    parsed = toml::parse(key + " = " + value, label);
+  } catch (const toml::parse_error& e) {
+    if (is_bare_word(value)) return parse_override_value(key, "\"" + value + "\"", label);
+    throw InputError(label, 0,
+                     "invalid value " + in_quotes(value) + ": " + printable(e.description()));
+  }
+  if (parsed.size() != 1 || !parsed.contains(key)) {
+    throw InputError(label, 0, "expected a single TOML value after '='");
+  }
+  return parsed;
+}
+
+// The document's table `name`, created when absent.
+toml::table& table_for_override(toml::table& root, const std::string& name, const Locator& at) {
+  toml::node* node = root.get(name);
+  if (node == nullptr) node = &root.insert(name, toml::table{}).first->second;
+  toml::table* table = node->as_table();
+  if (table == nullptr) at.fail(node, name + ": expected a table, got " + type_name(*node));
+  return *table;
+}
+
+void apply_override(toml::table& root, const std::string& text, const Locator& at) {
+  const std::string label = "--set " + printable(text);
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos) throw InputError(label, 0, "expected section.key=value");
+  const OverrideTarget target = parse_override_key(trim(text.substr(0, eq)), label);
+  toml::table parsed = parse_override_value(target.key, trim(text.substr(eq + 1)), label);
+  toml::table& table = target.table.empty() ? root : table_for_override(root, target.table, at);
+  // moving (not copying) keeps the node's source, i.e. the label
+  table.insert_or_assign(target.key, std::move(*parsed.get(target.key)));
+}
+
+}  // namespace
+
+RobotParams parse_robot_toml(std::string_view text, const std::string& source_name,
+                             const std::vector<std::string>& overrides) {
+  const Locator at(source_name);
+  toml::table root = parse_document(text, source_name);
+  for (const std::string& override_text : overrides) apply_override(root, override_text, at);
+  check_known_keys(root, at);
+  RobotParams params = to_params(root, at);
+  check_params(params, root, at);
+  return params;
+}
+
+std::string read_robot_text(const std::filesystem::path& path) {
+  return read_text_file(path, path.string(), "robot file");
+}
+
+RobotParams load_robot_file(const std::filesystem::path& path,
+                            const std::vector<std::string>& overrides) {
+  return parse_robot_toml(read_robot_text(path), path.string(), overrides);
+}
+
+std::filesystem::path asset_dir() {
+  const char* env = std::getenv("OMNICASTER_ASSETS");
+  if (env != nullptr && *env != '\0') return env;
+  return OMNICASTER_ASSET_DIR;
+}
+
+std::filesystem::path resolve_robot_path(const std::string& name_or_path,
+                                         const std::filesystem::path& relative_to) {
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml");
+  if (!is_path) return asset_dir() / "robots" / (name_or_path + ".toml");
+  const std::filesystem::path path(name_or_path);
+  if (!relative_to.empty() && path.is_relative()) return relative_to / path;
+  return path;
+}
+
+}  // namespace omnicaster

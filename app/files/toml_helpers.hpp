@@ -1,0 +1,232 @@
+// Shared by the TOML input parsers (robot files, demo scripts): one-line message text, nearest-name
+// suggestions, error locations from toml++ nodes, numbers, and reading a whole file. Header-only
+// (inline) so that each parser's library needs no extra source file.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cerrno>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <span>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "app/files/input_error.hpp"
+#include "core/number_text.hpp"
+
+namespace omnicaster::toml_helpers {
+
+// ---- text helpers for messages (which must stay on one line)
+
+// `text` with control characters escaped as \xNN.
+inline std::string printable(std::string_view text) {
+  constexpr std::string_view kHex = "0123456789abcdef";
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else {
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+    }
+  }
+  return out;
+}
+
+inline std::string in_quotes(std::string_view text) {
+  // built by appending: g++ 12 warns falsely (-Wrestrict) on "'" + std::string&& at -O2
+  std::string out = "'";
+  out += printable(text);
+  out += '\'';
+  return out;
+}
+
+inline std::string join(std::span<const std::string_view> words) {
+  std::string out;
+  for (const std::string_view w : words) out += (out.empty() ? "" : ", ") + std::string(w);
+  return out;
+}
+
+// The shortest text that reads back to `v` ("20", "20.000001", "1e-05", "nan").
+inline std::string exact_text(double v) {
+  std::array<char, 64> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+  return std::string(buffer.data(), result.ptr);
+}
+
+// The same, always a TOML float ("20.0").
+inline std::string float_text(double v) {
+  std::string text = exact_text(v);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
+}
+
+inline bool contains(std::span<const std::string_view> words, std::string_view word) {
+  return std::ranges::find(words, word) != words.end();
+}
+
+// `text` without leading and trailing blanks and tabs.
+inline std::string trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+// Letters, digits, '_' and '-' only: what `--set` and `set` take as a string without quotes
+// (operational_space).
+inline bool is_bare_word(std::string_view text) {
+  return !text.empty() && std::ranges::all_of(text, [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+}
+
+// ---- suggestions for misspelt names
+
+// Optimal string alignment distance: insertions, deletions, substitutions, adjacent swaps.
+inline std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t w = b.size() + 1;
+  std::vector<std::size_t> d((a.size() + 1) * w);
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i * w] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      std::size_t best =
+          std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1, d[(i - 1) * w + j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        best = std::min(best, d[(i - 2) * w + j - 2] + 1);
+      }
+      d[i * w + j] = best;
+    }
+  }
+  return d.back();
+}
+
+// The known word closest to `word`, when it is close enough to be a typo of it.
+inline std::optional<std::string_view> nearest(std::string_view word,
+                                               std::span<const std::string_view> known) {
+  const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
+  std::optional<std::string_view> best;
+  std::size_t best_distance = allowed + 1;
+  for (const std::string_view candidate : known) {
+    const std::size_t length_gap =
+        std::max(word.size(), candidate.size()) - std::min(word.size(), candidate.size());
+    if (length_gap > allowed) continue;  // the distance is at least the length gap
+    const std::size_t distance = edit_distance(word, candidate);
+    if (distance < best_distance && distance < word.size()) {
+      best = candidate;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+// ---- where an error points
+
+// Turns the node an error is about into the error's file and line. Nodes parsed from an override
+// carry the override's label as their source path; all other nodes belong to the file.
+class Locator {
+ public:
+  explicit Locator(std::string_view file) : file_(file) {}
+
+  std::string_view file() const { return file_; }
+
+  // The node's line, or for a null node (or one the parser did not place) line 1 of the file.
+  [[noreturn]] void fail(const toml::node* node, const std::string& message) const {
+    if (node != nullptr) {
+      const toml::source_region& source = node->source();
+      if (source.path && *source.path != file_) throw InputError(*source.path, 0, message);
+      if (source.begin.line > 0) {
+        throw InputError(std::string(file_), static_cast<int>(source.begin.line), message);
+      }
+    }
+    throw InputError(std::string(file_), 1, message);
+  }
+
+ private:
+  std::string_view file_;
+};
+
+inline std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    case toml::node_type::none:
+      break;
+  }
+  return "nothing";
+}
+
+// A finite number (integer or float) from `node`, which is the value of the dotted `key`.
+inline double to_number(const toml::node& node, const std::string& key, const Locator& at) {
+  std::optional<double> value;
+  if (const auto* i = node.as_integer()) value = static_cast<double>(i->get());
+  if (const auto* f = node.as_floating_point()) value = f->get();
+  if (!value) at.fail(&node, key + ": expected a number, got " + type_name(node));
+  if (!std::isfinite(*value)) {
+    at.fail(&node, key + ": must be a finite number, got " + number_text(*value));
+  }
+  return *value;
+}
+
+// ---- documents and files
+
+// The TOML document `text`, its nodes sourced to `source_name`.
+// @throws InputError "TOML syntax error: …" at the line of the error.
+inline toml::table parse_document(std::string_view text, const std::string& source_name) {
+  try {
+    return toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    const int line = static_cast<int>(e.source().begin.line);
+    throw InputError(source_name, std::max(line, 1),
+                     "TOML syntax error: " + printable(e.description()));
+  }
+}
+
+// The whole file at `path`; `name` names it in errors, `what` says what it is ("robot file").
+// @throws InputError "cannot read the <what>: …" with line 0.
+inline std::string read_text_file(const std::filesystem::path& path, const std::string& name,
+                                  std::string_view what) {
+  const std::string prefix = "cannot read the " + std::string(what) + ": ";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(name, 0, prefix + "it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(name, 0, prefix + std::generic_category().message(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(name, 0, prefix + "read error");
+  return text.str();
+}
+
+}  // namespace omnicaster::toml_helpers

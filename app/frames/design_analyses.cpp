@@ -1,0 +1,34 @@
+#include "app/frames/design_analyses.hpp"
+#include "core/units.hpp"
+
+#include <array>
+#include <numbers>
+
+namespace omnicaster {
+
+std::shared_ptr<const DesignAnalyses> compute_design_analyses(const RobotParams& params) {
+  auto out = std::make_shared<DesignAnalyses>();
+  constexpr double degree = kRadiansPerDegree;
+
+  // Fig 6: the paper's three layouts, and this robot as it is
+  const std::array<int, 3> counts{3, 4, 5};
+  out->polar_reference = polar_sweep(params, counts, degree);
+  for (int k = 0; k < 360; ++k) {
+    out->polar_current.push_back(
+        {params.geometry.count, k * degree, parallel_condition_numbers(params, k * degree)});
+  }
+
+  // Fig 5 around the current wheel, and the design search's optimum inside the same box
+  const double r = params.geometry.wheel_radius;
+  out->wheel_radius_range = Range{0.4 * r, 2.5 * r, 48};
+  out->caster_offset_range = Range{0.05 * r, 2.0 * r, 48};
+  out->design_grid = design_grid(params, out->wheel_radius_range, out->caster_offset_range, 0.0);
+  out->optimum =
+      design_search(params, Interval{out->caster_offset_range.lo, out->caster_offset_range.hi},
+                    Interval{out->wheel_radius_range.lo, out->wheel_radius_range.hi},
+                    InertiaMetric::paper, 11, 2.0 * degree)
+          .best;
+  return out;
+}
+
+}  // namespace omnicaster

@@ -1,0 +1,119 @@
+// A scripted run: demo script → reference → controller (core) → Bullet vehicle (sim) → odometry
+// and telemetry, one control step per physics step (DESIGN §9). Steppable, so the renderer and
+// the interactive window can drive the same loop frame by frame.
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/files/demo_script.hpp"
+#include "core/odometry.hpp"
+#include "core/reference.hpp"
+#include "sim/vehicle.hpp"
+
+namespace omnicaster {
+
+// Fault injection for experiments: scale one module's drive-rate command (a wrong gear ratio).
+struct DriveFault {
+  int module = 0;
+  double factor = 1.0;
+};
+
+// Everything measured and commanded in one control step: a telemetry row.
+struct ControlStep {
+  double t = 0.0;
+  VehicleState state;
+  Reference reference;
+  OdometryEstimate odometry;
+  ControllerMode mode = ControllerMode::kinematic;
+  JointVector rate_command;            // velocity mode (zero in torque mode)
+  JointVector torque_command;          // torque mode: τ after saturation (zero in velocity mode)
+  double model_kinetic_energy = 0.0;   // ½ ẋᵀ Λ_aug ẋ at the measured state
+  double bullet_kinetic_energy = 0.0;  // from the Bullet bodies
+};
+
+// A divergence stops the run: when, and which quantity.
+struct Divergence {
+  double t;
+  std::string what;
+};
+
+class Simulation {
+ public:
+  // `script` as parse_demo_script returns it. A `set` after t = 0 that touches only [limits] and
+  // [controller] changes them in place; one that touches the design (geometry, masses) rebuilds
+  // the vehicle where it stands; a `reset` rebuilds it at the origin. A rebuilt vehicle starts
+  // at rest with its wheels at their initial steer angles, its odometry and reference at its
+  // pose, and the motion request carries on.
+  // @throws InputError for a bad robot file, override or mid-run `set`.
+  Simulation(const DemoScript& script, const std::vector<std::string>& overrides,
+             std::optional<DriveFault> fault = std::nullopt);
+
+  // Applies the events due, runs one control step and one physics step. No-op once done().
+  void step();
+  bool done() const { return divergence_.has_value() || step_index_ >= total_steps_; }
+
+  // Interactive use: the run no longer ends at the script's duration.
+  void run_open_ended() { total_steps_ = std::numeric_limits<long>::max(); }
+  // Adds an event at or after the current time and the last event; it applies at the step whose
+  // time is nearest its t. Its `set` is resolved now, from the script's robot text.
+  // @throws std::invalid_argument for an event in the past; InputError for a `set` that does
+  //   not load (check it first: DriveSession::edit_design does).
+  void append_event(const ScriptEvent& event);
+  // Drops the events not yet applied (taking over a replay).
+  void drop_pending_events();
+  double time() const { return static_cast<double>(step_index_) * dt_; }
+  // How many times the vehicle was rebuilt (a design `set` or a `reset`).
+  int rebuilds() const { return rebuilds_; }
+  const std::optional<Divergence>& divergence() const { return divergence_; }
+
+  const ControlStep& last() const { return last_; }
+  const RobotParams& params() const { return params_; }
+  const Vehicle& vehicle() const { return vehicle_; }
+  const DemoScript& script() const { return script_; }
+  double dt() const { return dt_; }
+  ControllerMode controller_mode() const { return mode_; }
+  long steps() const { return step_index_; }
+  long total_steps() const { return total_steps_; }
+
+ private:
+  // The robot after a mid-run `set`, resolved when the event is added, so that the run never
+  // reads a file (editing the robot file cannot change a run).
+  struct ResolvedSet {
+    RobotParams params;
+    bool changes_design;  // more than [limits] and [controller]: the vehicle is rebuilt
+  };
+  void resolve_set(const ScriptEvent& event);
+  void apply_events();
+  void rebuild(const Pose2& at);
+  // Advances the reference and commands the vehicle from the measured state.
+  ControlStep control(const VehicleState& measured);
+  void check_divergence();
+
+  DemoScript script_;
+  std::vector<std::string> cli_overrides_;
+  std::vector<std::string> overrides_;  // the command line's, then every `set` so far
+  std::vector<std::optional<ResolvedSet>> resolved_sets_;  // per event of script_
+  std::optional<DriveFault> fault_;
+  RobotParams params_;
+  double dt_;
+  long total_steps_;
+  Vehicle vehicle_;
+  std::size_t next_event_ = 0;
+  long step_index_ = 0;
+  MotionRequest request_;
+  ControllerMode mode_;
+  Reference reference_;
+  OdometryEstimate odometry_;
+  ControlStep last_;
+  std::vector<double> airborne_since_;  // per wheel: time it left the ground, or < 0
+  std::optional<Divergence> divergence_;
+  int rebuilds_ = 0;
+};
+
+// FNV-1a 64 over the bytes of every state double, as 16 hex digits.
+std::string state_hash(const std::vector<double>& state);
+
+}  // namespace omnicaster

@@ -1,0 +1,43 @@
+#include "app/run/telemetry.hpp"
+
+namespace omnicaster {
+
+std::vector<std::string> telemetry_columns(int modules) {
+  std::vector<std::string> c{"t",      "x",      "y",     "theta",  "vx",     "vy",        "w",
+                             "vx_ref", "vy_ref", "w_ref", "x_odom", "y_odom", "theta_odom"};
+  for (int i = 0; i < modules; ++i) {
+    for (const char* name :
+         {"steer_", "steer_rate_", "steer_rate_cmd_", "drive_rate_", "drive_rate_cmd_",
+          "steer_torque_", "drive_torque_", "normal_force_", "slip_"}) {
+      c.push_back(name + std::to_string(i));
+    }
+  }
+  c.push_back("odom_residual");
+  return c;
+}
+
+std::vector<double> telemetry_row(const ControlStep& s, int modules) {
+  const VehicleState& v = s.state;
+  std::vector<double> row{s.t,
+                          v.pose[0],
+                          v.pose[1],
+                          v.pose[2],
+                          v.twist[0],
+                          v.twist[1],
+                          v.twist[2],
+                          s.reference.twist[0],
+                          s.reference.twist[1],
+                          s.reference.twist[2],
+                          s.odometry.pose[0],
+                          s.odometry.pose[1],
+                          s.odometry.pose[2]};
+  for (int i = 0; i < modules; ++i) {
+    row.insert(row.end(), {v.steer[i], v.steer_rate[i], s.rate_command[steer_index(i)],
+                           v.drive_rate[i], s.rate_command[drive_index(i)], v.steer_torque[i],
+                           v.drive_torque[i], v.normal_force[i], v.slip_speed[i]});
+  }
+  row.push_back(s.odometry.residual_norm);
+  return row;
+}
+
+}  // namespace omnicaster
