@@ -4,6 +4,8 @@
 #                            window when a display exists, else the headless demo)
 #   ./run.sh test            build and run the whole test suite with ctest
 #   ./run.sh sanitize        build with AddressSanitizer + UBSan (build-asan/) and run the tests
+#   ./run.sh model           build the model alone (-DOMNICASTER_UI=OFF: core, sim, files, runs;
+#                            no ImGui, OSMesa, SDL2) in build-model/ and run its tests
 #   ./run.sh fuzz [SECONDS]  build the libFuzzer targets with clang and run each (default 60 s)
 #   ./run.sh bench           build and run the benchmarks (median of 5, JSON in out/bench.json)
 set -euo pipefail
@@ -52,6 +54,10 @@ case "${1:-}" in
   test)
     build build -DCMAKE_BUILD_TYPE=Release
     ctest --test-dir build -j "$jobs" --output-on-failure
+    ;;
+  model)
+    build build-model -DCMAKE_BUILD_TYPE=Release -DOMNICASTER_UI=OFF -DOMNICASTER_BENCHMARKS=OFF
+    ctest --test-dir build-model -j "$jobs" --output-on-failure
     ;;
   sanitize)
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DOMNICASTER_SANITIZE=ON -DOMNICASTER_BENCHMARKS=OFF

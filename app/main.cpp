@@ -1,5 +1,5 @@
 // omnicaster: the command line. Errors are one line on stderr, "omnicaster: <where>: <what>",
-// exit 2 for bad input and 1 for a runtime failure (DESIGN §10).
+// exit 2 for bad input and 1 for a runtime failure (app/README.md, Errors and outputs).
 #include <CLI/CLI.hpp>
 
 #include <csignal>

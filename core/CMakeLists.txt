@@ -1,4 +1,4 @@
-# core: the paper's mathematics. Eigen and the standard library only (DESIGN §9).
+# core: the paper's mathematics. Eigen and the standard library only (core/README.md).
 set(OMNICASTER_CORE_SOURCES
   robot_params.cpp
   module_kinematics.cpp

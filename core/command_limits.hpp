@@ -1,5 +1,6 @@
-// Direction-preserving saturation of a twist command (DESIGN §3, §6): one scale factor for the
-// whole command, so the base moves along the commanded direction and every joint stays in limits.
+// Direction-preserving saturation of a twist command (core/README.md, Kinematics): one scale factor
+// for the whole command, so the base moves along the commanded direction and every joint stays in
+// limits.
 #pragma once
 
 #include "core/types.hpp"

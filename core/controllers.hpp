@@ -1,4 +1,5 @@
-// The paper's two controllers as pure functions (DESIGN §6); the physics loop lives in sim/.
+// The paper's two controllers as pure functions (core/README.md, Controllers and odometry); the
+// physics loop lives in sim/.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,6 @@
-// The paper's stated aim (DESIGN §5): the caster offset b (and optionally wheel radius r) that
-// minimises the worst condition number of the inertia ellipse over all common headings ψ.
+// The paper's stated aim (core/README.md, Analyses): the caster offset b (and optionally wheel
+// radius r) that minimises the worst condition number of the inertia ellipse over all common
+// headings ψ.
 #pragma once
 
 #include <numbers>

@@ -1,4 +1,5 @@
-// Inertia and maneuverability ellipses and their condition numbers (DESIGN §5, Fig 4).
+// Inertia and maneuverability ellipses and their condition numbers (core/README.md, Analyses, Fig
+// 4).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,7 @@
-// Inertia of one caster module as a serial chain (Eq 15–17) with the mass model of DESIGN §4:
-// the wheel m1 at the wheel centre (above C_i) with spin inertia I_spin and yaw inertia I_yaw, and
-// the module's share m2 of the chassis rigid on the base at d2 (cos β, sin β) with yaw inertia I2.
+// Inertia of one caster module as a serial chain (Eq 15–17) with the mass model of core/README.md,
+// Mass model: the wheel m1 at the wheel centre (above C_i) with spin inertia I_spin and yaw inertia
+// I_yaw, and the module's share m2 of the chassis rigid on the base at d2 (cos β, sin β) with yaw
+// inertia I2.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,5 @@
-// Kinematics of one powered offset caster module, derived from the no-slip constraint (DESIGN §3)
+// Kinematics of one powered offset caster module, derived from the no-slip constraint
+// (core/README.md, Kinematics)
 //   v + w J2 S_i − b (w + φ̇_i) u⊥_i = r ρ̇_i u_i
 // All vectors are in the base frame {B}; joint order (σ̇, ρ̇, φ̇) for the 3×3 forms.
 #pragma once

@@ -1,5 +1,6 @@
-// Odometry (DESIGN §6): the twist from measured joint rates by least squares (Eq 14), integrated
-// exactly on SE(2), with the per-wheel residual that exposes slip or a bad encoder.
+// Odometry (core/README.md, Controllers and odometry): the twist from measured joint rates by least
+// squares (Eq 14), integrated exactly on SE(2), with the per-wheel residual that exposes slip or a
+// bad encoder.
 #pragma once
 
 #include "core/types.hpp"

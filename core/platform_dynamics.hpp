@@ -1,5 +1,6 @@
 // The platform's task-space inertia by the augmented object model (Eq 18) and the translational
-// and rotational inertias of DESIGN §4. All matrices act on twists in {B}: ½ ẋᵀ Λ ẋ is energy.
+// and rotational inertias of core/README.md, Mass model. All matrices act on twists in {B}: ½ ẋᵀ Λ
+// ẋ is energy.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,7 +15,8 @@ Eigen::Matrix3d task_space_inertia(const RobotParams& params, const ModuleVector
 // ½ ẋᵀ Λ_aug ẋ [J].
 double kinetic_energy(const Eigen::Matrix3d& task_space_inertia, const Twist& twist);
 
-// The three translational inertias (2×2, kg) and two rotational ones (kg m²) of DESIGN §4.
+// The three translational inertias (2×2, kg) and two rotational ones (kg m²) of core/README.md,
+// Mass model.
 struct PlatformInertias {
   Eigen::Matrix3d task_space;  // Λ_aug
   Eigen::Matrix2d trans_paper;  // Σ_i (J_v,i A_i⁻¹ J_v,iᵀ)⁻¹: Eq 19 summed, each module yaw-free

@@ -1,6 +1,7 @@
-// The reference the controllers track (DESIGN §6): a twist or a waypoint request, shaped by the
-// direction-preserving limits and integrated exactly on SE(2). Both controllers and the summary's
-// "final pose versus the integral of the reference twist" use the same reference.
+// The reference the controllers track (core/README.md, Controllers and odometry): a twist or a
+// waypoint request, shaped by the direction-preserving limits and integrated exactly on SE(2). Both
+// controllers and the summary's "final pose versus the integral of the reference twist" use the
+// same reference.
 #pragma once
 
 #include "core/types.hpp"
@@ -17,8 +18,8 @@ struct MotionRequest {
 };
 
 struct Reference {
-  Pose2 pose = Pose2::Zero();          // x_d, world frame
-  Twist twist = Twist::Zero();         // ẋ_d in {B}, within every limit
+  Pose2 pose = Pose2::Zero();                  // x_d, world frame
+  Twist twist = Twist::Zero();                 // ẋ_d in {B}, within every limit
   TwistRate acceleration = TwistRate::Zero();  // ẍ_d in {B}
 };
 

@@ -10,7 +10,8 @@ namespace omnicaster {
 ModuleInertia resolve_module_inertia(const RobotParams& params) {
   const MassModel& m = params.mass;
   const double r = params.geometry.wheel_radius;
-  // defaults of DESIGN §4: a disc wheel, chassis share at the steer axis, 0.1 m gyration radius
+  // defaults of core/README.md, Mass model: a disc wheel, chassis share at the steer axis, 0.1 m
+  // gyration radius
   return ModuleInertia{
       .wheel_mass = m.wheel,
       .module_mass = m.module,

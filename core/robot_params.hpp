@@ -1,6 +1,6 @@
-// Constant robot parameters: geometry, mass model, limits and controller gains (DESIGN §2, §4,
-// §10). Everything is SI inside (m, kg, rad, s). Parsing lives in app/robot_file; this header only
-// describes the robot and validates it.
+// Constant robot parameters: geometry, mass model, limits and controller gains (core/README.md;
+// the robot file format in README.md, Robot files). Everything is SI inside (m, kg, rad, s).
+// Parsing lives in app/robot_file; this header only describes the robot and validates it.
 #pragma once
 
 #include <array>
@@ -24,8 +24,9 @@ struct Geometry {
   double caster_offset = 0.02;             // b [m], steer axis to contact point (trailing)
 };
 
-// The mass model of DESIGN §4. Optional entries fall back to the documented defaults, which are
-// resolved by resolve_module_inertia() so that they follow r when a sweep changes it.
+// The mass model of core/README.md, Mass model. Optional entries fall back to the documented
+// defaults, which are resolved by resolve_module_inertia() so that they follow r when a sweep
+// changes it.
 struct MassModel {
   double wheel = 1.0;                        // m1 [kg], at the wheel centre
   double module = 50.0;                      // m2 [kg], module share of the chassis
@@ -71,7 +72,7 @@ struct RobotParams {
   ControllerGains controller;
 };
 
-// The per-module inertias with the defaults of DESIGN §4 filled in.
+// The per-module inertias with the defaults of core/README.md, Mass model filled in.
 struct ModuleInertia {
   double wheel_mass;          // m1
   double module_mass;         // m2
@@ -82,7 +83,7 @@ struct ModuleInertia {
 };
 ModuleInertia resolve_module_inertia(const RobotParams& params);
 
-// β_i = β_0 + 2πi/N for i < N (DESIGN §2).
+// β_i = β_0 + 2πi/N for i < N (core/README.md, Conventions).
 std::array<double, kMaxModules> polar_symmetric_angles(int count, double beta0);
 
 // The same robot with `count` modules in polar symmetry, starting at the current β_0.

@@ -1,5 +1,6 @@
-// Exact pose integration on SE(2) (DESIGN §3): a twist held constant for dt moves {B} along the
-// exponential map, so a constant twist traces an exact circular arc, not Euler's polygon.
+// Exact pose integration on SE(2) (core/README.md, Kinematics): a twist held constant for dt moves
+// {B} along the exponential map, so a constant twist traces an exact circular arc, not Euler's
+// polygon.
 #pragma once
 
 #include "core/types.hpp"

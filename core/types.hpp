@@ -9,7 +9,8 @@ namespace omnicaster {
 
 inline constexpr int kMaxJoints = 2 * kMaxModules;
 
-// Twist (vx, vy, w): velocity of the {B} origin and yaw rate, both in {B} (core/README.md, Conventions).
+// Twist (vx, vy, w): velocity of the {B} origin and yaw rate, both in {B} (core/README.md,
+// Conventions).
 using Twist = Eigen::Vector3d;
 // Rate of change of the twist's components (v̇x, v̇y, ẇ) in {B} [m/s², m/s², rad/s²]: the
 // operational-space acceleration ẍ.

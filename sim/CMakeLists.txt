@@ -1,4 +1,4 @@
-# sim: the Bullet vehicle (double precision, DESIGN §7). Links core and Bullet only.
+# sim: the Bullet vehicle (double precision, sim/README.md). Links core and Bullet only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 

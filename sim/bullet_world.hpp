@@ -1,4 +1,4 @@
-// Internal to sim/: the Bullet objects of one vehicle and who owns them (DESIGN §7).
+// Internal to sim/: the Bullet objects of one vehicle and who owns them (sim/README.md).
 // The world only refers to bodies, colliders and constraints; this struct owns every one of them
 // and takes them out of the world before anything is destroyed.
 #pragma once

@@ -1,4 +1,4 @@
-// Stepping, actuation and sensing of the Bullet vehicle (DESIGN §7).
+// Stepping, actuation and sensing of the Bullet vehicle (sim/README.md).
 #include "sim/vehicle.hpp"
 
 #include <algorithm>

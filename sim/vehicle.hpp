@@ -1,5 +1,5 @@
-// The physics of the base: a Bullet btMultiBody built from a RobotParams (DESIGN §7), stepped at a
-// fixed dt, with the sensors and actuators of a real base. Bullet stays behind this header.
+// The physics of the base: a Bullet btMultiBody built from a RobotParams (sim/README.md), stepped
+// at a fixed dt, with the sensors and actuators of a real base. Bullet stays behind this header.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Construction of the Bullet multibody from the robot parameters (DESIGN §2, §4, §7).
+// Construction of the Bullet multibody from the robot parameters (core/README.md; sim/README.md).
 //   base "chassis" ─┬─ "steer i": revolute about +z at S_i, joint angle = φ_i
 //                   │    └─ "wheel i": revolute about the axle u⊥_i, joint angle = ρ_i
 //                   └─ ... for every module

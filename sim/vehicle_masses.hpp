@@ -1,5 +1,6 @@
-// The §4 mass model turned into the rigid bodies of the physics model (DESIGN §4, §7).
-// No Bullet here: this is the bookkeeping that makes the analytic Λ_aug and the physics agree.
+// The mass model of core/README.md turned into the rigid bodies of the physics model
+// (core/README.md, Mass model; sim/README.md). No Bullet here: this is the bookkeeping that makes
+// the analytic Λ_aug and the physics agree.
 //
 // What the physics adds to the analytic model (all small, all documented here):
 // - a fork per module: mass kForkMassFraction · m1 at the steer axis S_i, tiny inertia (Bullet

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The interactive window end to end, under an Xvfb this test starts itself, driven by xdotool:
 # record a drive (W 1 s, Q 1 s, F12, Esc), check the recording and the screenshot, simulate the
-# recording, replay it in the window at 20 and 60 fps (same final pose as simulate), interrupt a
-# recording drive with SIGINT (the file is still written), and check
-# `drive` without a display. Usage: drive_under_xvfb.sh OMNICASTER_BINARY WORK_DIR
+# recording, replay it in the window at 20 and 60 fps (same final pose as simulate), press the
+# view and control keys during a replay, interrupt a recording drive with SIGINT (the file is
+# still written), and check `drive` without a display. Usage: drive_under_xvfb.sh OMNICASTER_BINARY WORK_DIR
 set -euo pipefail
 bin=$1
 work=$2
+demos=$(cd "$(dirname "$0")/../assets/demos" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
@@ -93,7 +94,30 @@ assert diff <= 1e-9
 PY
 done
 
-# 5. Ctrl+C while driving: the recording is written, nothing lost
+# 5. keys during a window replay: C (camera) and F12 (screenshot) leave the replay playing; Tab
+# (controller) and R (reset) take it over, then act; none of them ends the session
+"$bin" drive --replay "$demos/figure8.toml" --record replay_keys.toml --out shots2 \
+  >replay_keys.out 2>&1 &
+app=$!
+window=$(timeout 30 xdotool search --sync --name '^omnicaster$' | head -1) || fail "no window"
+xdotool windowfocus --sync "$window"
+sleep 3
+for key in c F12 Tab r; do
+  xdotool key $key
+  sleep 1
+  kill -0 $app 2>/dev/null || fail "the replay ended on key $key: $(cat replay_keys.out)"
+done
+xdotool key Escape
+wait $app || fail "the replay exited with $?: $(cat replay_keys.out)"
+grep -q 'camera = "fixed"' replay_keys.toml || fail "C in a replay was not recorded"
+grep -q 'screenshot = "shot-0001.png"' replay_keys.toml || fail "F12 in a replay was not recorded"
+[ -f shots2/shot-0001.png ] || fail "F12 in a replay wrote no screenshot"
+grep -q 'controller = "operational_space"' replay_keys.toml || fail "Tab did not switch"
+grep -q 'reset = true' replay_keys.toml || fail "R did not reset"
+"$bin" simulate --script replay_keys.toml --json >/dev/null || fail "the replay's recording does not load"
+echo "replay keys: C, F12, Tab, R kept the session; $(grep -c '^\[\[event\]\]' replay_keys.toml) events recorded"
+
+# 6. Ctrl+C while driving: the recording is written, nothing lost
 "$bin" drive --record interrupted.toml --out shots >interrupted.out 2>&1 &
 app=$!
 window=$(timeout 30 xdotool search --sync --name '^omnicaster$' | head -1) || fail "no window"
@@ -107,7 +131,7 @@ grep -q 'twist = \[0.0, -0.4, 0.0\]' interrupted.toml || fail "SIGINT lost the r
 "$bin" simulate --script interrupted.toml --json >/dev/null || fail "the interrupted recording does not load"
 echo "SIGINT: $(grep -c '^\[\[event\]\]' interrupted.toml) events recorded"
 
-# 6. no display: one line, exit 2
+# 7. no display: one line, exit 2
 set +e
 env -u DISPLAY -u WAYLAND_DISPLAY "$bin" drive >nodisplay.out 2>nodisplay.err
 code=$?

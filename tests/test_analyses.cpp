@@ -1,4 +1,5 @@
-// Ellipses, condition numbers, the Fig 5 / Fig 6 expectations and the design search (DESIGN §5).
+// Ellipses, condition numbers, the Fig 5 / Fig 6 expectations and the design search
+// (core/README.md, Analyses).
 #include <gtest/gtest.h>
 
 #include <algorithm>

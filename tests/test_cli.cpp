@@ -1,5 +1,5 @@
 // The omnicaster binary end to end: JSON keys, CSV columns, atomic outputs, exit codes and
-// one-line errors (DESIGN §10). Runs the built binary as a user would.
+// one-line errors (app/README.md, Errors and outputs). Runs the built binary as a user would.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -11,8 +11,17 @@
 #include <sstream>
 #include <string>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+
+#include <chrono>
 #include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+extern char** environ;
 
 namespace {
 
@@ -383,6 +392,133 @@ TEST_F(Cli, ScreenshotAndFigures) {
     EXPECT_TRUE(is_png(out)) << fig;
   }
   expect_input_error(run("figure fig7 --robot paper-4 --out " + (dir_ / "x.png").string()), "fig7");
+}
+
+// ---- SIGINT and SIGTERM stop a long run cleanly
+
+// The binary started in the background with its output in `dir`; signal() and wait() follow.
+class Child {
+ public:
+  Child(const std::vector<std::string>& args, const fs::path& dir) {
+    std::vector<std::string> argv{OMNICASTER_BIN};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<char*> c;
+    for (std::string& a : argv) c.push_back(a.data());
+    c.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, (dir / "child.out").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, (dir / "child.err").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    EXPECT_EQ(posix_spawn(&pid_, c[0], &actions, nullptr, c.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  void signal(int sig) const { ::kill(pid_, sig); }
+  // The exit code, or -1 if it was killed by a signal (which a clean stop never is).
+  int wait() const {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// Waits until `ready` holds (at most 60 s).
+template <typename F>
+bool eventually(F&& ready) {
+  for (int k = 0; k < 6000; ++k) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+int count_frames(const fs::path& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    n += e.path().filename().string().rfind("frame_", 0) == 0;
+  }
+  return n;
+}
+
+// A PNG written to its end: the signature, then the IEND chunk last.
+bool is_complete_png(const fs::path& p) {
+  const std::string data = slurp(p);
+  return data.rfind("\x89PNG\r\n\x1a\n", 0) == 0 && data.size() > 20 &&
+         data.compare(data.size() - 8, 4, "IEND") == 0;
+}
+
+TEST_F(Cli, SignalDuringRenderVideoStopsCleanly) {
+  const fs::path tour = fs::path(OMNICASTER_ASSETS_DIR) / "demos" / "tour.toml";
+  for (const int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGTERM");
+    const fs::path out = dir_ / ("render" + std::to_string(sig));
+    const Child child({"render", "--script", tour.string(), "--size", "320x240", "--out",
+                       out.string(), "--video", (out / "tour.mp4").string()},
+                      dir_);
+    ASSERT_TRUE(eventually([&] { return count_frames(out) >= 5; }));
+    child.signal(sig);
+    EXPECT_EQ(child.wait(), 128 + sig);
+    const std::string err = slurp(dir_ / "child.err");
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_NE(
+        err.find(sig == SIGINT ? "stopped by SIGINT at frame" : "stopped by SIGTERM at frame"),
+        std::string::npos)
+        << err;
+    // only whole frames are left: no partial video, no temporary PNG, no missing frame
+    int frames = 0, pngs = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string name = e.path().filename().string();
+      EXPECT_NE(name[0], '.') << name;
+      EXPECT_NE(name, "tour.mp4");
+      EXPECT_TRUE(is_complete_png(e.path())) << name;
+      frames += name.rfind("frame_", 0) == 0;
+      ++pngs;  // the frames and the script's screenshots
+    }
+    EXPECT_GE(frames, 5);
+    EXPECT_LT(frames, 901);
+    char last[32];
+    std::snprintf(last, sizeof last, "frame_%05d.png", frames - 1);
+    EXPECT_TRUE(fs::exists(out / last)) << "frames are kept from the first on, without gaps";
+    EXPECT_NE(err.find(std::to_string(pngs) + " PNGs kept"), std::string::npos) << err;
+  }
+}
+
+TEST_F(Cli, SignalDuringSimulateKeepsAValidTelemetry) {
+  // a long run, so that the signal arrives in the middle of it
+  const fs::path script = write("long.toml",
+                                "robot = \"paper-4\"\nduration = 600.0\n[[event]]\nt = 0.0\n"
+                                "twist = [0.0, 0.0, 0.5]\n");
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path csv = dir_ / ("telemetry" + std::to_string(sig) + ".csv");
+    const Child child({"simulate", "--script", script.string(), "--telemetry", csv.string(),
+                       "--telemetry-every", "100"},
+                      dir_);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    child.signal(sig);
+    EXPECT_EQ(child.wait(), 128 + sig);
+    const std::string err = slurp(dir_ / "child.err");
+    EXPECT_NE(err.find("the telemetry so far is in"), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    // a header and whole rows, each with every column
+    std::istringstream rows(slurp(csv));
+    std::string header, row;
+    ASSERT_TRUE(std::getline(rows, header));
+    const auto columns = std::count(header.begin(), header.end(), ',');
+    int n = 0;
+    while (std::getline(rows, row)) {
+      EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns);
+      ++n;
+    }
+    EXPECT_GT(n, 0);
+    EXPECT_LT(n, 6000);
+    for (const auto& e : fs::directory_iterator(dir_))
+      EXPECT_NE(e.path().filename().string()[0], '.');
+  }
 }
 
 }  // namespace

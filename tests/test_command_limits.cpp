@@ -1,4 +1,4 @@
-// Direction-preserving saturation and acceleration limits (DESIGN §3, §6).
+// Direction-preserving saturation and acceleration limits (core/README.md, Kinematics).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
 // Controllers as pure functions: power balance of the torque mapping, and closed-loop
-// convergence of the pose feedback on the exact SE(2) kinematics (DESIGN §6).
+// convergence of the pose feedback on the exact SE(2) kinematics (core/README.md, Controllers and
+// odometry).
 #include <gtest/gtest.h>
 
 #include <cmath>

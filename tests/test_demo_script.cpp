@@ -1,6 +1,6 @@
-// Demo scripts (DESIGN §10): the shipped demos, the round trip through format_demo_script, and
-// every bad input refused with its message and line. Each bad case is the valid kBase with one
-// thing changed.
+// Demo scripts (README.md, Demo scripts): the shipped demos, the round trip through
+// format_demo_script, and every bad input refused with its message and line. Each bad case is the
+// valid kBase with one thing changed.
 #include "app/files/demo_script.hpp"
 
 #include <gtest/gtest.h>
@@ -552,7 +552,8 @@ TEST(ShippedDemos, TourShowsEverything) {
       directions.insert({(v.x() > 0) - (v.x() < 0), (v.y() > 0) - (v.y() < 0)});
     }
   }
-  EXPECT_EQ(cameras, (std::set<CameraMode>{CameraMode::follow, CameraMode::fixed, CameraMode::top}));
+  EXPECT_EQ(cameras,
+            (std::set<CameraMode>{CameraMode::follow, CameraMode::fixed, CameraMode::top}));
   EXPECT_EQ(panels, (PanelVisibility{true, true, true, true, true, true, true}));
   EXPECT_EQ(screenshots, (std::vector<std::string>{"tour_start.png", "tour_end.png"}));
   EXPECT_GE(captions, 3);

@@ -3,11 +3,12 @@
 #include <SDL.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
-#include "app/session/drive_session.hpp"
-#include "app/platform/gamepads.hpp"
 #include "app/files/robot_file.hpp"
+#include "app/platform/gamepads.hpp"
+#include "app/session/drive_session.hpp"
 #include "app/session/teleop.hpp"
 #include "ui/panels/robot_editor.hpp"
 
@@ -257,6 +258,74 @@ TEST(Recording, ReplayTakenOverKeepsWhatWasPlayedAndDropsTheRest) {
   const Pose2 live = session.simulation().last().state.pose;
   EXPECT_LT(std::abs(live.y()), 0.01);  // the dropped sideways twist never ran
   EXPECT_LT((replayed_pose(session) - live).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
+}  // namespace omnicaster
+
+namespace omnicaster {
+namespace {
+
+// A replay of figure8 in a session, played for `seconds`.
+DriveSession figure8_replay(double seconds) {
+  DriveSession session(load_demo_script(asset_dir() / "demos" / "figure8.toml"), {});
+  step_for(session, seconds);
+  return session;
+}
+
+// The final pose of a session played to the script's end.
+Pose2 played_to_end(DriveSession& session) {
+  while (session.step()) {
+  }
+  return session.simulation().last().state.pose;
+}
+
+TEST(ReplayKeys, CameraAndScreenshotChangeOnlyTheViewAndAreRecorded) {
+  DriveSession plain = figure8_replay(5.0);
+  const Pose2 expected = played_to_end(plain);
+
+  DriveSession session = figure8_replay(5.0);
+  session.set_camera(CameraMode::top);         // C
+  session.record_screenshot("shot-0001.png");  // F12
+  EXPECT_TRUE(session.replaying());
+  EXPECT_EQ(session.view().camera.mode, CameraMode::top);
+  const DemoScript recorded = session.recording();
+  const auto camera = std::ranges::find_if(
+      recorded.events, [](const ScriptEvent& e) { return e.camera == CameraMode::top; });
+  ASSERT_NE(camera, recorded.events.end());
+  EXPECT_NEAR(camera->t, 5.0, 1e-9);
+  EXPECT_TRUE(std::ranges::any_of(
+      recorded.events, [](const ScriptEvent& e) { return e.screenshot == "shot-0001.png"; }));
+  // the events stay in time order, and the replay plays on to the same end
+  EXPECT_TRUE(std::ranges::is_sorted(recorded.events, {}, &ScriptEvent::t));
+  EXPECT_EQ(played_to_end(session), expected);
+  EXPECT_TRUE(std::ranges::is_sorted(session.recording().events, {}, &ScriptEvent::t));
+}
+
+TEST(ReplayKeys, ControllerSwitchAndResetTakeTheReplayOverThenAct) {
+  DriveSession tab = figure8_replay(5.0);
+  const ControllerMode before = tab.simulation().controller_mode();
+  tab.toggle_controller();  // Tab
+  EXPECT_FALSE(tab.replaying());
+  step_for(tab, 0.5);
+  EXPECT_NE(tab.simulation().controller_mode(), before);
+  EXPECT_LT((replayed_pose(tab) - tab.simulation().last().state.pose).cwiseAbs().maxCoeff(), 1e-9);
+
+  DriveSession reset = figure8_replay(5.0);
+  ASSERT_GT(reset.simulation().last().state.pose.head<2>().norm(), 0.1);
+  reset.reset_pose();  // R
+  EXPECT_FALSE(reset.replaying());
+  step_for(reset, 0.01);  // the base is back at the origin (and the last request carries on)
+  EXPECT_LT(reset.simulation().last().state.pose.head<2>().norm(), 0.005);
+  EXPECT_EQ(reset.simulation().rebuilds(), 1);
+}
+
+TEST(ReplayKeys, ADesignEditTakesTheReplayOver) {
+  DriveSession session = figure8_replay(2.0);
+  ASSERT_FALSE(session.edit_field({"geometry.caster_offset", 0.03}).has_value());
+  EXPECT_FALSE(session.replaying());
+  step_for(session, 0.2);
+  EXPECT_EQ(session.simulation().params().geometry.caster_offset, 0.03);
 }
 
 }  // namespace

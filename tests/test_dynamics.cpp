@@ -1,5 +1,6 @@
 // Dynamics against independent checks: kinetic energy summed body by body, closed forms for
-// parallel wheels, the literal inverse forms of Eq 17/19, and r-invariance (DESIGN §4).
+// parallel wheels, the literal inverse forms of Eq 17/19, and r-invariance (core/README.md, Mass
+// model).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,8 +76,8 @@ TEST(Dynamics, AugmentedInertiaIsPlatformKineticEnergy) {
 }
 
 TEST(Dynamics, JointSpaceInertiaClosedFormForModuleAtSteerAxis) {
-  // DESIGN §4 with d2 = h: A = [[I_yaw + m2 b² + I2, 0, −I2], [0, (m1+m2) r² + I_spin, 0], [−I2, 0,
-  // I2]]
+  // core/README.md, Mass model with d2 = h: A = [[I_yaw + m2 b² + I2, 0, −I2], [0, (m1+m2) r² +
+  // I_spin, 0], [−I2, 0, I2]]
   const RobotParams p = testing::paper_robot();
   const ModuleInertia m = resolve_module_inertia(p);
   const double r = 0.05, b = 0.02, I2 = m.module_yaw_inertia;
@@ -102,7 +103,8 @@ TEST(Dynamics, ParallelWheelsClosedForms) {
     p.geometry.caster_offset = random.uniform(0.005, 0.1);
     p.geometry.wheel_radius = random.uniform(0.02, 0.1);
     const ModuleInertia m = resolve_module_inertia(p);
-    const double r = p.geometry.wheel_radius, b = p.geometry.caster_offset, h = p.geometry.base_radius;
+    const double r = p.geometry.wheel_radius, b = p.geometry.caster_offset,
+                 h = p.geometry.base_radius;
     const int n = p.geometry.count;
     const double psi = random.uniform(-3, 3);
     const ModuleVector steer = parallel_steer(p, psi);

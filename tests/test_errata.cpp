@@ -1,6 +1,6 @@
-// The paper's errata (DESIGN §12), each demonstrated numerically: the printed form next to the
-// corrected one. Printed equations are typed here from the paper, in its own angles
-// β_p = π − β and φ_p = π − φ where that is what makes them right.
+// The paper's errata (README.md, The paper's errata), each demonstrated numerically: the printed
+// form next to the corrected one. Printed equations are typed here from the paper, in its own
+// angles β_p = π − β and φ_p = π − φ where that is what makes them right.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -181,7 +181,7 @@ TEST(Errata, E7_OneModuleDoesNotDetermineTheTwist) {
 
 TEST(Errata, E8_LeftPseudoInverseNeedsRankThreeNotJustRbNonzero) {
   RobotParams p = paper_robot(4);
-  p.geometry.caster_offset = p.geometry.base_radius;       // r b ≠ 0 ...
+  p.geometry.caster_offset = p.geometry.base_radius;  // r b ≠ 0 ...
   const ModuleVector inward = ModuleVector::Zero(4);  // ... but all contact points at the centre
   EXPECT_GT(p.geometry.wheel_radius * p.geometry.caster_offset, 0.0);
   EXPECT_FALSE(left_pseudo_inverse(augmented_inverse_jacobian(p, inward)).has_value());

@@ -22,6 +22,7 @@
 
 #include "app/files/atomic_file.hpp"
 #include "app/platform/osmesa_context.hpp"
+#include "ui/gl_objects.hpp"
 #include "ui/imgui_frame.hpp"
 #include "ui/png_encoder.hpp"
 
@@ -69,75 +70,41 @@ std::array<int, 2> to_pixel(float x_ndc, float y_ndc, int width, int height) {
           static_cast<int>((1.0f - y_ndc) * 0.5f * height)};
 }
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    std::array<char, 1024> log{};
-    glGetShaderInfoLog(shader, log.size(), nullptr, log.data());
-    throw std::runtime_error(std::string("shader: ") + log.data());
-  }
-  return shader;
-}
-
 // a flat-coloured triangle: one VAO, one VBO, a two-stage GL 3.3 core program
 class Triangle {
  public:
-  Triangle() {
-    const GLuint vs = compile(GL_VERTEX_SHADER,
-                              "#version 330 core\n"
-                              "layout(location = 0) in vec2 p;\n"
-                              "void main() { gl_Position = vec4(p, 0.0, 1.0); }\n");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER,
-                              "#version 330 core\n"
-                              "uniform vec3 colour;\n"
-                              "out vec4 frag;\n"
-                              "void main() { frag = vec4(colour, 1.0); }\n");
-    program_ = glCreateProgram();
-    glAttachShader(program_, vs);
-    glAttachShader(program_, fs);
-    glLinkProgram(program_);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-    if (!ok) throw std::runtime_error("triangle program does not link");
-    colour_ = glGetUniformLocation(program_, "colour");
-
-    glGenVertexArrays(1, &vao_);
-    glGenBuffers(1, &vbo_);
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  Triangle()
+      : program_("triangle",
+                 "#version 330 core\n"
+                 "layout(location = 0) in vec2 p;\n"
+                 "void main() { gl_Position = vec4(p, 0.0, 1.0); }\n",
+                 "#version 330 core\n"
+                 "uniform vec3 colour;\n"
+                 "out vec4 frag;\n"
+                 "void main() { frag = vec4(colour, 1.0); }\n"),
+        colour_(program_.uniform("colour")) {
+    glBindVertexArray(vao_.get());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
     glBufferData(GL_ARRAY_BUFFER, sizeof kTriangleNdc, kTriangleNdc.data(), GL_STATIC_DRAW);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
     glEnableVertexAttribArray(0);
     glBindVertexArray(0);
   }
-  ~Triangle() {
-    glDeleteBuffers(1, &vbo_);
-    glDeleteVertexArrays(1, &vao_);
-    glDeleteProgram(program_);
-  }
-  Triangle(const Triangle&) = delete;
-  Triangle& operator=(const Triangle&) = delete;
 
   void draw() const {
-    glUseProgram(program_);
+    glUseProgram(program_.get());
     glUniform3f(colour_, kTriangle[0], kTriangle[1], kTriangle[2]);
-    glBindVertexArray(vao_);
+    glBindVertexArray(vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glUseProgram(0);
   }
 
  private:
-  GLuint program_ = 0;
-  GLuint vao_ = 0;
-  GLuint vbo_ = 0;
-  GLint colour_ = -1;
+  GlProgram program_;
+  GLint colour_;
+  GlName vao_{GlName::Kind::vertex_array};
+  GlName vbo_{GlName::Kind::buffer};
 };
 
 // one frame in the loop's phases: clear, scene, panels, render

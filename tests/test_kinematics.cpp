@@ -1,5 +1,5 @@
 // Kinematics against independent checks: numeric differentiation of the no-slip constraint,
-// inverse identities, round trips and the least-squares residual (DESIGN §3).
+// inverse identities, round trips and the least-squares residual (core/README.md, Kinematics).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// The reference generator and odometry (DESIGN §6): limits respected, world-frame requests,
-// waypoints reached, and odometry exact for consistent rates.
+// The reference generator and odometry (core/README.md, Controllers and odometry): limits
+// respected, world-frame requests, waypoints reached, and odometry exact for consistent rates.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Robot files (DESIGN §10): the shipped files, --set overrides, and every bad input refused with
-// its message and line. Each bad case is the valid kBase with one thing changed.
+// Robot files (README.md, Robot files): the shipped files, --set overrides, and every bad input
+// refused with its message and line. Each bad case is the valid kBase with one thing changed.
 #include "app/files/robot_file.hpp"
 #include "input_checks_for_tests.hpp"
 
@@ -288,8 +288,9 @@ TEST(Overrides, ChangeAValue) {
   EXPECT_DOUBLE_EQ(parse(kBase, {"geometry.caster_offset=0.03"}).geometry.caster_offset, 0.03);
   EXPECT_DOUBLE_EQ(parse(kBase, {"mass.wheel = 2"}).mass.wheel, 2.0);
   EXPECT_EQ(parse(kBase, {"name=\"other\""}).name, "other");
-  EXPECT_DOUBLE_EQ(parse(kBase, {"geometry.radius=0.3", "geometry.radius=0.4"}).geometry.base_radius,
-                   0.4);  // the last one wins
+  EXPECT_DOUBLE_EQ(
+      parse(kBase, {"geometry.radius=0.3", "geometry.radius=0.4"}).geometry.base_radius,
+      0.4);  // the last one wins
 }
 
 TEST(Overrides, AddKeysAbsentFromTheFile) {

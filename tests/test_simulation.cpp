@@ -1,9 +1,12 @@
-// The scripted vehicle end to end (issue acceptance): tracking, odometry, every shipped demo,
-// determinism, and a perturbed wheel showing up in the odometry residual.
+// The scripted vehicle end to end: tracking, odometry, every shipped demo, determinism (with
+// pinned hashes), mid-run `set` events resolved at load, and a perturbed wheel showing up in the
+// odometry residual.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <regex>
 
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
@@ -103,6 +106,51 @@ TEST(Simulation, SameScriptSameStateHash) {
   script.duration = std::min(script.duration, 3.0);
   std::erase_if(script.events, [&](const ScriptEvent& e) { return e.t > script.duration; });
   EXPECT_EQ(run(script).hash, run(script).hash);
+}
+
+// Pinned: the final state hash of the figure-8 in both controller modes. A change that moves the
+// physics by one bit fails here. What the hash relies on: the fixed step, no threads in the
+// physics, Debian 12's Bullet 3.24 (double precision), g++ 12 on x86-64 with no floating-point
+// contraction (-ffp-contract=off, see CMakeLists.txt) and the same result at -O0 and -O2.
+// If a change is meant to move the physics, run
+//   omnicaster simulate --script assets/demos/figure8.toml [--controller operational_space] --json
+// and put its "state_hash" here, saying in the commit why the physics moved.
+TEST(Simulation, PinnedFigure8Hashes) {
+  DemoScript kinematic = demo("figure8");
+  kinematic.controller = ControllerMode::kinematic;
+  DemoScript osc = demo("figure8");
+  osc.controller = ControllerMode::operational_space;
+  EXPECT_EQ(run(kinematic).hash, "71974857b7642323")
+      << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
+  EXPECT_EQ(run(osc).hash, "7f89c63c0634aca6")
+      << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
+}
+
+// A robot file edited while a run plays (or after its script loaded) cannot change the run: every
+// `set` is resolved from the text read when the script loaded.
+TEST(Simulation, EditingTheRobotFileAfterLoadingChangesNothing) {
+  const fs::path dir = fs::temp_directory_path() / "omnicaster_edit_robot";
+  fs::create_directories(dir);
+  const fs::path robot = dir / "robot.toml";
+  fs::copy_file(fs::path(OMNICASTER_ASSET_DIR) / "robots" / "paper-4.toml", robot,
+                fs::copy_options::overwrite_existing);
+  const std::string script_text =
+      "robot = \"robot.toml\"\nduration = 2.0\n"
+      "[[event]]\nt = 0.0\ntwist = [0.3, 0.1, 0.2]\n"
+      "[[event]]\nt = 0.5\nset = { \"geometry.caster_offset\" = 0.03 }\n"
+      "[[event]]\nt = 1.0\nset = { \"limits.linear_speed\" = 0.5 }\n";
+  const std::string unedited = run(parse_demo_script(script_text, "edit.toml", dir)).hash;
+
+  const DemoScript loaded = parse_demo_script(script_text, "edit.toml", dir);
+  const std::string& text = loaded.robot_text;
+  const std::string heavier =
+      std::regex_replace(text, std::regex("module = 50.0"), "module = 80.0");
+  ASSERT_NE(heavier, text);
+  std::ofstream(robot) << heavier;
+  EXPECT_EQ(run(loaded).hash, unedited);
+  // the negative control: a script loaded after the edit does see it
+  EXPECT_NE(run(parse_demo_script(script_text, "edit.toml", dir)).hash, unedited);
+  fs::remove_all(dir);
 }
 
 TEST(Simulation, PerturbedWheelRaisesResidualAndTorque) {

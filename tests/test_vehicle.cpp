@@ -1,4 +1,4 @@
-// The Bullet vehicle (DESIGN §7) against the analytic model of core (§3, §4, §6).
+// The Bullet vehicle (sim/README.md) against the analytic model of core (core/README.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,7 +47,8 @@ void drive_kinematic(
   }
 }
 
-// §4 in rigid bodies: chassis = N m2 + chassis extra, parallel-axis yaw inertia, disc wheels
+// The mass model in rigid bodies: chassis = N m2 + chassis extra, parallel-axis yaw inertia, disc
+// wheels
 TEST(VehicleMasses, FollowTheSection4Model) {
   const RobotParams p = paper_robot();
   const ModuleInertia m = resolve_module_inertia(p);
@@ -199,7 +200,8 @@ TEST(Vehicle, TracksAFigureEight) {
   EXPECT_LT(drift, 5e-3);
 }
 
-// (3) kinetic energy summed body by body in Bullet = ½ ẋᵀ Λ_aug ẋ (§4), on a curved path
+// (3) kinetic energy summed body by body in Bullet = ½ ẋᵀ Λ_aug ẋ (core/README.md, Mass model), on
+// a curved path
 TEST(Vehicle, KineticEnergyMatchesTaskSpaceInertia) {
   for (const RobotParams& p : {paper_robot(), lopsided_robot()}) {
     Vehicle v(p);

@@ -1,5 +1,5 @@
 // PNG encoding in memory, with the settings measured fastest on this platform: no row filter and
-// libdeflate at level 1 (faster than DESIGN §8's zlib level 1 with SUB, and smaller), one IDAT
+// libdeflate at level 1 (faster than zlib level 1 with the SUB filter, and smaller), one IDAT
 // chunk, 8-bit RGB, no time or text chunks (same pixels → same bytes). Pure and thread-safe, so
 // frames can be encoded on a worker thread; write the bytes with write_file_atomically
 // (app/atomic_file.hpp).

@@ -1,5 +1,6 @@
 // What the front end draws: an immutable snapshot of one moment, built by app/ from the run and
-// the analyses. ui/ reads it and never calls physics; widgets return commands instead (DESIGN §9).
+// the analyses. ui/ reads it and never calls physics; widgets return commands instead
+// (ui/README.md).
 #pragma once
 
 #include <array>
@@ -18,7 +19,8 @@
 
 namespace omnicaster {
 
-// One wheel module as the sensors see it (DESIGN §2 angles; rates in rad/s, torques in N m).
+// One wheel module as the sensors see it (core/README.md, Conventions; rates in rad/s, torques in N
+// m).
 struct WheelSnapshot {
   double beta = 0;            // β_i, steer-axis angle in {B}
   double steer = 0;           // φ_i from the outward radial

@@ -27,7 +27,9 @@ struct PanelVisibility {
   bool timeseries = false;
   bool status = true;
 
-  static constexpr PanelVisibility none() { return {false, false, false, false, false, false, false}; }
+  static constexpr PanelVisibility none() {
+    return {false, false, false, false, false, false, false};
+  }
   bool operator==(const PanelVisibility&) const = default;
 };
 

@@ -4,9 +4,8 @@
 #include <memory>
 #include <sstream>
 
-#include "app/cli/common.hpp"
-#include "core/units.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "core/command_limits.hpp"
 #include "core/ellipses.hpp"
@@ -14,6 +13,7 @@
 #include "core/platform_dynamics.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/se2.hpp"
+#include "core/units.hpp"
 
 namespace omnicaster {
 

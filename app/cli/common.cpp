@@ -95,7 +95,6 @@ ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> hea
   return steer;
 }
 
-
 nlohmann::json json_number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }

@@ -1,13 +1,13 @@
 // omnicaster design: the caster offset (and wheel radius) minimising the worst condition number
-// over all headings (the paper's stated aim, DESIGN §5).
+// over all headings (the paper's stated aim, core/README.md, Analyses).
 #include <iomanip>
 #include <memory>
 
-#include "app/cli/common.hpp"
-#include "core/units.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "core/design_search.hpp"
+#include "core/units.hpp"
 
 namespace omnicaster {
 

@@ -6,14 +6,14 @@
 #include <memory>
 #include <sstream>
 
-#include "app/files/atomic_file.hpp"
-#include "app/cli/common.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
+#include "app/files/atomic_file.hpp"
+#include "app/files/input_error.hpp"
+#include "app/files/robot_file.hpp"
 #include "app/frames/design_analyses.hpp"
 #include "app/frames/frame_writer.hpp"
 #include "app/frames/headless_renderer.hpp"
-#include "app/files/input_error.hpp"
-#include "app/files/robot_file.hpp"
 #include "app/frames/snapshot_recorder.hpp"
 #include "app/run/stop_signals.hpp"
 #include "core/platform_kinematics.hpp"
@@ -99,10 +99,10 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   for (int k = 0; k < frames; ++k) {
     if (const int signal = signals.received()) {
       writer.abandon();
-      throw Interrupted(signal, "at frame " + std::to_string(k) + " of " +
-                                    std::to_string(frames) + ": " +
-                                    std::to_string(writer.pngs_written()) + " PNGs kept in " +
-                                    dir.string() + (o.video.empty() ? "" : ", no video"));
+      throw Interrupted(signal, "at frame " + std::to_string(k) + " of " + std::to_string(frames) +
+                                    ": " + std::to_string(writer.pngs_written()) +
+                                    " PNGs kept in " + dir.string() +
+                                    (o.video.empty() ? "" : ", no video"));
     }
     const double t = static_cast<double>(k) / o.fps;
     // physics at its own rate up to this frame's time

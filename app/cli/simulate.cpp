@@ -5,15 +5,15 @@
 #include <iomanip>
 #include <memory>
 
-#include "app/cli/common.hpp"
-#include "core/units.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
 #include "app/run/stop_signals.hpp"
 #include "app/run/telemetry.hpp"
 #include "core/se2.hpp"
+#include "core/units.hpp"
 
 namespace omnicaster {
 

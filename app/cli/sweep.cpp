@@ -3,11 +3,11 @@
 #include <iomanip>
 #include <memory>
 
-#include "app/cli/common.hpp"
-#include "core/units.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "core/sweeps.hpp"
+#include "core/units.hpp"
 
 namespace omnicaster {
 

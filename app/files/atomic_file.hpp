@@ -1,5 +1,5 @@
 // Output files appear whole or not at all: write a temporary file beside the target, flush it,
-// then rename it into place (DESIGN §10).
+// then rename it into place (app/README.md, Errors and outputs).
 #pragma once
 
 #include <filesystem>

@@ -22,20 +22,7 @@
 namespace omnicaster {
 namespace {
 
-using toml_helpers::contains;
-using toml_helpers::exact_text;
-using toml_helpers::float_text;
-using toml_helpers::in_quotes;
-using toml_helpers::is_bare_word;
-using toml_helpers::join;
-using toml_helpers::Locator;
-using toml_helpers::nearest;
-using toml_helpers::parse_document;
-using toml_helpers::printable;
-using toml_helpers::read_text_file;
-using toml_helpers::to_number;
-using toml_helpers::trim;
-using toml_helpers::type_name;
+using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema (documented in assets/demos/tour.toml)
 
@@ -592,7 +579,8 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
   script.duration = read_duration(root, at);
   script.physics_rate = read_physics_rate(root, script.physics_rate, at);
   const toml::node* mode = root.get("controller");
-  if (mode != nullptr) script.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
+  if (mode != nullptr)
+    script.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
   check_robot_exists(robot, script.robot_path, *robot_node, at);
   script.robot_text = read_robot_text(script.robot_path);
   const RobotParams params = script_robot(script, {});
@@ -628,7 +616,8 @@ std::string format_demo_script(const DemoScript& script, const std::string& robo
       out += "waypoint = " +
              triple_text(e.waypoint->x(), e.waypoint->y(), degrees_for(e.waypoint->z())) + "\n";
     }
-    if (e.controller) out += "controller = " + toml_string(kControllerModes.name(*e.controller)) + "\n";
+    if (e.controller)
+      out += "controller = " + toml_string(kControllerModes.name(*e.controller)) + "\n";
     if (!e.set.empty()) {
       std::string entries;
       for (const std::string& s : e.set)

@@ -1,7 +1,7 @@
-// Demo scripts (DESIGN §10): a robot, a duration and timed events (twist commands, waypoints,
-// controller switches, robot-file overrides, camera, panels, screenshots, captions), read from
-// TOML with one precise error for bad input, and written back in the same format for recording.
-// The format is documented in assets/demos/tour.toml, which uses every key.
+// Demo scripts (README.md, Demo scripts): a robot, a duration and timed events (twist commands,
+// waypoints, controller switches, robot-file overrides, camera, panels, screenshots, captions),
+// read from TOML with one precise error for bad input, and written back in the same format for
+// recording. The format is documented in assets/demos/tour.toml, which uses every key.
 #pragma once
 
 #include <filesystem>
@@ -52,8 +52,8 @@ struct DemoScript {
   // The robot file's text as it was when the script was loaded: a run resolves every `set`
   // from it, never from the file again, so editing the file cannot change a run or a replay.
   std::string robot_text;
-  double duration = 0;               // [s], > 0, <= kMaxScriptDuration
-  int physics_rate = 1000;           // [Hz], 100..10000 (control runs every physics step)
+  double duration = 0;      // [s], > 0, <= kMaxScriptDuration
+  int physics_rate = 1000;  // [Hz], 100..10000 (control runs every physics step)
   ControllerMode controller = ControllerMode::kinematic;  // initial mode
   std::vector<ScriptEvent> events;                        // in time order
 };

@@ -1,5 +1,5 @@
 // Bad user input (a robot file, a demo script, a --set override): where it is and what is wrong.
-// The CLI prints "omnicaster: " + what() and exits with code 2 (DESIGN §10).
+// The CLI prints "omnicaster: " + what() and exits with code 2 (app/README.md, Errors and outputs).
 #pragma once
 
 #include <stdexcept>

@@ -23,18 +23,7 @@
 namespace omnicaster {
 namespace {
 
-using toml_helpers::contains;
-using toml_helpers::in_quotes;
-using toml_helpers::is_bare_word;
-using toml_helpers::join;
-using toml_helpers::Locator;
-using toml_helpers::nearest;
-using toml_helpers::parse_document;
-using toml_helpers::printable;
-using toml_helpers::read_text_file;
-using toml_helpers::to_number;
-using toml_helpers::trim;
-using toml_helpers::type_name;
+using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema: every table and key a robot file may contain (documented in assets/robots/)
 

@@ -1,5 +1,6 @@
-// Robot files (DESIGN §10): TOML text → RobotParams, with `--set section.key=value` overrides and
-// one precise error for bad input. The keys are documented in the shipped assets/robots/*.toml.
+// Robot files (README.md, Robot files): TOML text → RobotParams, with `--set section.key=value`
+// overrides and one precise error for bad input. The keys are documented in the shipped
+// assets/robots/*.toml.
 #pragma once
 
 #include <filesystem>

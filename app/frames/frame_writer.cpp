@@ -29,10 +29,31 @@ constexpr std::size_t kMaxQueued = 4;  // frames waiting for the encoder
 // everywhere).
 std::vector<std::string> ffmpeg_arguments(const std::string& ffmpeg, int width, int height, int fps,
                                           const std::string& out) {
-  return {ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt",
-          "rgb24", "-s", std::to_string(width) + "x" + std::to_string(height), "-r",
-          std::to_string(fps), "-i", "-", "-an", "-c:v", "libx264", "-preset", "ultrafast", "-crf",
-          "18", "-pix_fmt", "yuv420p", out};
+  return {ffmpeg,
+          "-hide_banner",
+          "-loglevel",
+          "error",
+          "-y",
+          "-f",
+          "rawvideo",
+          "-pix_fmt",
+          "rgb24",
+          "-s",
+          std::to_string(width) + "x" + std::to_string(height),
+          "-r",
+          std::to_string(fps),
+          "-i",
+          "-",
+          "-an",
+          "-c:v",
+          "libx264",
+          "-preset",
+          "ultrafast",
+          "-crf",
+          "18",
+          "-pix_fmt",
+          "yuv420p",
+          out};
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Where rendered frames go: PNG files encoded and written atomically on a worker thread, and
-// optionally an H.264 video through an ffmpeg subprocess (DESIGN §8). Rendering stays on the
-// main thread; the queue is bounded so memory stays flat.
+// optionally an H.264 video through an ffmpeg subprocess (app/README.md, Platform facts). Rendering
+// stays on the main thread; the queue is bounded so memory stays flat.
 #pragma once
 
 #include <condition_variable>

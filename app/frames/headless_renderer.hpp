@@ -1,5 +1,6 @@
 // Headless frames: an OSMesa context, the 3D view and the ImGui panels drawn together, read back
-// as top-down RGB (DESIGN §8). The same drawing code serves the window (app/ owns the platform).
+// as top-down RGB (app/README.md, Platform facts). The same drawing code serves the window (app/
+// owns the platform).
 #pragma once
 
 #include <memory>

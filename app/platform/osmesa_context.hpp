@@ -1,5 +1,6 @@
 // Headless OpenGL: an OSMesa (llvmpipe) context rendering into a buffer we own, with glad loaded
-// through it (DESIGN §8). One binary serves headless and windowed modes; this is the headless one.
+// through it (app/README.md, Platform facts). One binary serves headless and windowed modes; this
+// is the headless one.
 #pragma once
 
 #include <string>

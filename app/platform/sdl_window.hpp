@@ -1,6 +1,6 @@
-// The interactive window (DESIGN §8): SDL2 with an OpenGL 3.3 core context and glad loaded
-// through SDL_GL_GetProcAddress, or, when that context cannot be had (a remote desktop, an old
-// driver) or software rendering is asked for, an OSMesa context whose frames SDL shows.
+// The interactive window (app/README.md, Platform facts): SDL2 with an OpenGL 3.3 core context and
+// glad loaded through SDL_GL_GetProcAddress, or, when that context cannot be had (a remote desktop,
+// an old driver) or software rendering is asked for, an OSMesa context whose frames SDL shows.
 #pragma once
 
 #include <memory>

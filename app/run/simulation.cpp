@@ -123,13 +123,16 @@ void Simulation::append_event(const ScriptEvent& event) {
   resolve_set(script_.events.back());
 }
 
-void Simulation::drop_pending_events() {
-  script_.events.resize(next_event_);
-  resolved_sets_.resize(next_event_);
+void Simulation::drop_events_after(double t) {
+  std::size_t keep = next_event_;
+  while (keep < script_.events.size() && script_.events[keep].t <= t) ++keep;
+  script_.events.resize(keep);
+  resolved_sets_.resize(keep);
   // the overrides of the dropped events go too: rebuild the list from what was kept
   overrides_ = initial_overrides(script_, cli_overrides_);
   for (const ScriptEvent& e : script_.events) {
-    if (!e.set.empty() && e.t > 0.0) overrides_.insert(overrides_.end(), e.set.begin(), e.set.end());
+    if (!e.set.empty() && e.t > 0.0)
+      overrides_.insert(overrides_.end(), e.set.begin(), e.set.end());
   }
 }
 

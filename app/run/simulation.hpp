@@ -1,6 +1,6 @@
 // A scripted run: demo script → reference → controller (core) → Bullet vehicle (sim) → odometry
-// and telemetry, one control step per physics step (DESIGN §9). Steppable, so the renderer and
-// the interactive window can drive the same loop frame by frame.
+// and telemetry, one control step per physics step (README.md, Layout). Steppable, so the renderer
+// and the interactive window can drive the same loop frame by frame.
 #pragma once
 
 #include <limits>
@@ -62,8 +62,9 @@ class Simulation {
   // @throws std::invalid_argument for an event in the past; InputError for a `set` that does
   //   not load (check it first: DriveSession::edit_design does).
   void append_event(const ScriptEvent& event);
-  // Drops the events not yet applied (taking over a replay).
-  void drop_pending_events();
+  // Drops the events after time t (taking over a replay at t = time()): those not yet applied
+  // whose t is later, so that a recording that keeps the events up to t replays the same run.
+  void drop_events_after(double t);
   double time() const { return static_cast<double>(step_index_) * dt_; }
   // How many times the vehicle was rebuilt (a design `set` or a `reset`).
   int rebuilds() const { return rebuilds_; }

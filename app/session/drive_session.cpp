@@ -2,14 +2,13 @@
 
 #include <algorithm>
 
-#include "app/frames/design_analyses.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/toml_helpers.hpp"
+#include "app/frames/design_analyses.hpp"
 
 namespace omnicaster {
 
 namespace {
-
 
 // A name from assets/robots stays a name; a path becomes absolute, so the recording can move.
 std::string recorded_robot(const std::string& robot) {
@@ -141,8 +140,10 @@ std::optional<std::string> DriveSession::edit_design(const std::vector<std::stri
 }
 
 std::optional<std::string> DriveSession::edit_field(const DesignEdit& edit) {
-  if (edit.key == "geometry.count") return edit_design(count_overrides(static_cast<int>(edit.value)));
-  return edit_design(std::vector<std::string>{edit.key + "=" + toml_helpers::float_text(edit.value)});
+  if (edit.key == "geometry.count")
+    return edit_design(count_overrides(static_cast<int>(edit.value)));
+  return edit_design(
+      std::vector<std::string>{edit.key + "=" + toml_helpers::float_text(edit.value)});
 }
 
 void DriveSession::record_screenshot(const std::string& file_name) {
@@ -179,9 +180,10 @@ bool DriveSession::step() {
 void DriveSession::take_over() {
   if (!replaying_) return;
   replaying_ = false;
-  sim_->drop_pending_events();
-  const double now = sim_->time();
-  std::erase_if(script_.events, [now](const ScriptEvent& e) { return e.t > now + 1e-12; });
+  // the same events go from the run and from the recording: those after now
+  const double now = sim_->time() + 1e-12;
+  sim_->drop_events_after(now);
+  std::erase_if(script_.events, [now](const ScriptEvent& e) { return e.t > now; });
   sim_->run_open_ended();
 }
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "app/files/demo_script.hpp"
-#include "app/run/simulation.hpp"
 #include "app/frames/snapshot_recorder.hpp"
+#include "app/run/simulation.hpp"
 #include "ui/panels/robot_editor.hpp"
 
 namespace omnicaster {

@@ -260,8 +260,8 @@ void poll_events(DriveLoop& d) {
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) d.loop.quit = true;
     if (e.type == SDL_KEYDOWN && !e.key.repeat && !io.WantCaptureKeyboard) handle_key(e.key, d);
     if (e.type == SDL_MOUSEBUTTONUP) d.loop.dragging_orbit = d.loop.dragging_pan = false;
-    const bool mouse = e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEWHEEL ||
-                       e.type == SDL_MOUSEMOTION;
+    const bool mouse =
+        e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEWHEEL || e.type == SDL_MOUSEMOTION;
     // a panel under the mouse takes it, unless a drag on the view is under way
     if (mouse && (!io.WantCaptureMouse || d.loop.dragging_orbit || d.loop.dragging_pan)) {
       handle_mouse(e, d);
@@ -298,7 +298,8 @@ void command_from_input(DriveLoop& d) {
   const bool pad_drives = pad.connected && pad.deadman;
   if (session.replaying() && (any_motion(keys) || pad_drives)) session.take_over();
   if (session.replaying()) return;
-  Twist twist = pad_drives ? gamepad_twist(pad, d.pad_config, limits) : keyboard_twist(keys, limits);
+  Twist twist =
+      pad_drives ? gamepad_twist(pad, d.pad_config, limits) : keyboard_twist(keys, limits);
   if (loop.stopped) twist = Twist::Zero();
   const double command_age = d.clock.frames > 0 ? d.clock.wall_dt : 0.0;
   twist = command_or_stop(twist, command_age, limits.command_timeout);
@@ -332,8 +333,7 @@ void step_physics(DriveLoop& d) {
     }
   }
   if (const auto& divergence = session.simulation().divergence()) {
-    d.info << "omnicaster: diverged at t = " << divergence->t << " s: " << divergence->what
-           << '\n';
+    d.info << "omnicaster: diverged at t = " << divergence->t << " s: " << divergence->what << '\n';
     loop.paused = true;
   }
   const bool replay_over = session.replaying() && session.simulation().done();
@@ -427,8 +427,8 @@ void save_outputs(DriveLoop& d) {
     const fs::path path = free_path(out_dir, "shot", ".png");
     std::vector<unsigned char> png;
     encode_png(d.window.read_rgb().data(), w, h, png);
-    write_file_atomically(
-        path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    write_file_atomically(path,
+                          std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     d.session->record_screenshot(path.filename().string());
     d.info << "screenshot " << path.string() << '\n';
   }
@@ -462,14 +462,13 @@ void print_summary(const DriveLoop& d, std::ostream& out) {
   const Pose2& pose = sim.last().state.pose;
   const double median_fps = d.clock.median_fps();
   if (d.options.json) {
-    const nlohmann::json summary = {
-        {"frames", d.clock.frames},
-        {"sim_time", sim.time()},
-        {"steps", sim.steps()},
-        {"final_pose", {pose.x(), pose.y(), pose.z()}},
-        {"frames_per_second_median", median_fps},
-        {"renderer", d.window.description()},
-        {"wall_seconds", seconds(Clock::now() - d.clock.started)}};
+    const nlohmann::json summary = {{"frames", d.clock.frames},
+                                    {"sim_time", sim.time()},
+                                    {"steps", sim.steps()},
+                                    {"final_pose", {pose.x(), pose.y(), pose.z()}},
+                                    {"frames_per_second_median", median_fps},
+                                    {"renderer", d.window.description()},
+                                    {"wall_seconds", seconds(Clock::now() - d.clock.started)}};
     out << summary.dump(2) << '\n';
   } else {
     out << "drove " << sim.time() << " s in " << d.clock.frames << " frames (" << median_fps

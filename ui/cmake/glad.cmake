@@ -1,5 +1,5 @@
 # glad: the OpenGL 3.3 core loader, generated at build time by python3-glad from the Khronos XML it
-# ships (DESIGN §8). Every GL call in ui/ and app/ goes through it; never link -lGL.
+# ships (ui/README.md). Every GL call in ui/ and app/ goes through it; never link -lGL.
 # include() this file from the top-level CMakeLists.txt: glad is C, and C is enabled there.
 #
 # Provides: omnicaster_glad (static, C; PUBLIC include dir with <glad/gl.h> and <KHR/khrplatform.h>).

@@ -1,6 +1,6 @@
 # Dear ImGui 1.86 from Debian (libimgui-dev) and its OpenGL3 renderer backend compiled against glad.
 # Debian's prebuilt imgui_impl_opengl3.o in libimgui.a loads GL through its own gl3w (dlopen of
-# libGL/GLX) and fails under OSMesa (DESIGN §8), so we compile the backend source Debian ships,
+# libGL/GLX) and fails under OSMesa (ui/README.md), so we compile the backend source Debian ships,
 # unmodified, with IMGUI_IMPL_OPENGL_LOADER_CUSTOM and glad's header forced in.
 # include() this file after ui/cmake/glad.cmake.
 #

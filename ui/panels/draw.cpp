@@ -338,8 +338,8 @@ plot::Box legend(ImDrawList* list, const Theme& theme, ImVec2 top_left,
 float axes_left_margin(const Theme& theme, const AxisSpec& y) {
   float widest = 0.0f;
   for (const double v : y.ticks.values) {
-    widest = std::max(widest,
-                      text_size(theme, format_number(v * y.label_scale, y.ticks.decimals)).x);
+    widest =
+        std::max(widest, text_size(theme, format_number(v * y.label_scale, y.ticks.decimals)).x);
   }
   return widest + 0.5f * theme.em() + (y.label.empty() ? 0.0f : 1.6f * theme.em());
 }

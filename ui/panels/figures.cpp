@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "core/units.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/widgets.hpp"
-#include "core/units.hpp"
 
 namespace omnicaster {
 
@@ -20,17 +20,17 @@ namespace {
 
 using draw::Align;
 
-
 // "N = 4, h = 325 mm, r = 50 mm, b = 20 mm, m1 = 1 kg, m2 = 50 kg"
 std::string robot_line(const RobotParams& p, bool with_wheel) {
   const Geometry& g = p.geometry;
-  std::string s =
-      "N = " + std::to_string(g.count) + ", h = " + format_value("%.0f", g.base_radius * 1000) + " mm";
+  std::string s = "N = " + std::to_string(g.count) +
+                  ", h = " + format_value("%.0f", g.base_radius * 1000) + " mm";
   if (with_wheel) {
     s += ", r = " + format_value("%.0f", g.wheel_radius * 1000) +
          " mm, b = " + format_value("%.1f", g.caster_offset * 1000) + " mm";
   }
-  s += ", m1 = " + format_value("%.3g", p.mass.wheel) + " kg, m2 = " + format_value("%.3g", p.mass.module) + " kg";
+  s += ", m1 = " + format_value("%.3g", p.mass.wheel) +
+       " kg, m2 = " + format_value("%.3g", p.mass.module) + " kg";
   return s;
 }
 
@@ -118,7 +118,8 @@ void fig4(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
            format_value("%.1f", 1000.0 * a.maneuverability.semi_axes[1]) + " mm/s per rad/s",
        theme.text_dim);
   y += 0.8f * em;
-  line("drawn: inertia ÷ " + format_value("%.3f", 1000.0 * inertia_major) + " mm/s² per N,", theme.text_dim);
+  line("drawn: inertia ÷ " + format_value("%.3f", 1000.0 * inertia_major) + " mm/s² per N,",
+       theme.text_dim);
   line("maneuverability ÷ " + format_value("%.1f", 1000.0 * a.maneuverability.semi_axes[0]) +
            " mm/s per rad/s",
        theme.text_dim);
@@ -162,13 +163,14 @@ void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
 void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, const Snapshot& s) {
   const DesignAnalyses& d = *s.design;
   const Geometry& g = s.params.geometry;
-  const plot::Box area = titles(list, theme, frame,
-                                "Condition number κ of the inertia ellipse (" +
-                                    metric_name(s.metric) + ") versus common heading ψ",
-                                "modules in polar symmetry, h = " + format_value("%.0f", g.base_radius * 1000) +
-                                    " mm, r = " + format_value("%.0f", g.wheel_radius * 1000) +
-                                    " mm, b = " + format_value("%.1f", g.caster_offset * 1000) +
-                                    " mm; radial axis κ, offset: inner circle κ = 1");
+  const plot::Box area =
+      titles(list, theme, frame,
+             "Condition number κ of the inertia ellipse (" + metric_name(s.metric) +
+                 ") versus common heading ψ",
+             "modules in polar symmetry, h = " + format_value("%.0f", g.base_radius * 1000) +
+                 " mm, r = " + format_value("%.0f", g.wheel_radius * 1000) +
+                 " mm, b = " + format_value("%.1f", g.caster_offset * 1000) +
+                 " mm; radial axis κ, offset: inner circle κ = 1");
   const widgets::PolarPlotInput in{d.polar_reference,
                                    d.polar_current,
                                    {plot::Quantity::inertia, s.metric},

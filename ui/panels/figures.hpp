@@ -1,4 +1,4 @@
-// Publication figures (issue 4): the panels' widgets alone in one full-frame window, on white,
+// Publication figures: the panels' widgets alone in one full-frame window, on white,
 // with a title, axis labels and a legend — Fig 4 (ellipses), Fig 5 (design map), Fig 6 (polar).
 #pragma once
 

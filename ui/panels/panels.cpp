@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "core/units.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/widgets.hpp"
-#include "core/units.hpp"
 
 namespace omnicaster {
 
@@ -24,7 +24,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 using draw::Align;
-
 
 plot::Box box_of(ImVec2 min, ImVec2 size) {
   return {min, {min.x + size.x, min.y + size.y}};
@@ -184,7 +183,9 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
   ImGui::TextUnformatted("inertia metric:");
   for (const InertiaMetric m : {InertiaMetric::paper, InertiaMetric::locked, InertiaMetric::free}) {
     ImGui::SameLine();
-    if (ImGui::RadioButton(std::string(kInertiaMetrics.name(m)).c_str(), s.metric == m) && s.metric != m) commands.metric = m;
+    if (ImGui::RadioButton(std::string(kInertiaMetrics.name(m)).c_str(), s.metric == m) &&
+        s.metric != m)
+      commands.metric = m;
   }
   const Ellipse& inertia = s.analysis.inertia(s.metric);
   const Ellipse& maneuver = s.analysis.maneuverability;
@@ -230,7 +231,8 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
       }
     };
     const auto axes = [](const Ellipse& e, const char* format) {
-      return format_value(format, 1000.0 * e.semi_axes[0]) + ", " + format_value(format, 1000.0 * e.semi_axes[1]);
+      return format_value(format, 1000.0 * e.semi_axes[0]) + ", " +
+             format_value(format, 1000.0 * e.semi_axes[1]);
     };
     row("κ", plot::format_kappa(inertia.condition), plot::format_kappa(maneuver.condition));
     row("semi-axes", axes(inertia, "%.3f"), axes(maneuver, "%.1f"));
@@ -357,7 +359,8 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
         "κ at the current heading over wheel radius r and caster offset b;\n"
         "the optimum minimises the worst κ over all headings (paper Λv)");
   }
-  ImGui::Text("optimum r %s, b %s mm, κ ≤ %s", format_value("%.1f", o.wheel_radius * 1000.0).c_str(),
+  ImGui::Text("optimum r %s, b %s mm, κ ≤ %s",
+              format_value("%.1f", o.wheel_radius * 1000.0).c_str(),
               format_value("%.1f", o.caster_offset * 1000.0).c_str(),
               plot::format_kappa(o.worst_condition).c_str());
 }
@@ -415,7 +418,8 @@ void controller_panel(const Snapshot& s) {
   const double drift = std::hypot(s.odometry_pose[0] - s.pose[0], s.odometry_pose[1] - s.pose[1]);
   ImGui::Text("pose error %s mm, %s°", format_value("%.1f", pos_err * 1000.0).c_str(),
               format_value("%.2f", rad_to_deg(yaw_err)).c_str());
-  ImGui::Text("odometry drift %s mm, residual %s rad/s", format_value("%.1f", drift * 1000.0).c_str(),
+  ImGui::Text("odometry drift %s mm, residual %s rad/s",
+              format_value("%.1f", drift * 1000.0).c_str(),
               format_value("%.4f", s.odometry_residual).c_str());
 }
 

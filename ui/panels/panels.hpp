@@ -1,4 +1,4 @@
-// The ImGui panels over the 3D view (DESIGN §8, §9): one window per panel, each drawing the
+// The ImGui panels over the 3D view (ui/README.md): one window per panel, each drawing the
 // snapshot it is given and returning what the user asked for as commands; the caller owns every
 // piece of state (PanelState), so the same inputs draw the same frame.
 #pragma once

@@ -1,4 +1,4 @@
-// The plots' geometry, apart from drawing (DESIGN §8): data → screen points in a plot box. Pure
+// The plots' geometry, apart from drawing (ui/README.md): data → screen points in a plot box. Pure
 // functions of their arguments (no ImGui context, no GL), so the tests check what is plotted
 // against the analysis numbers. Screen coordinates are ImGui's: pixels, x right, y down.
 #pragma once

@@ -23,13 +23,13 @@ constexpr std::array<Field, 6> kFields = {{
 
 std::array<double, 6> values_of(const RobotParams& p) {
   return {p.geometry.base_radius, p.geometry.wheel_radius, p.geometry.caster_offset,
-          p.mass.wheel,      p.mass.module,           p.mass.chassis};
+          p.mass.wheel,           p.mass.module,           p.mass.chassis};
 }
 
 }  // namespace
 
 std::optional<DesignEdit> draw_robot_editor(const Snapshot& s, RobotEditorState& state,
-                                           const std::string& refusal, float x, float y) {
+                                            const std::string& refusal, float x, float y) {
   // refill the fields when the robot changed (an edit applied, a replay's set)
   const std::array<double, 6> now = values_of(s.params);
   if (now != state.shown || s.params.geometry.count != state.shown_count) {

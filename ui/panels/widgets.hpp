@@ -79,10 +79,10 @@ struct DesignMapInput {
   std::optional<DesignCandidate> optimum;  // marked with a star
   std::string optimum_label;               // legend text of the star
   std::string current_label;               // legend text of the current design
-  bool disc_threshold = false;             // draw b = r/√6 (DESIGN §5, disc wheels)
-  bool contour_threes = true;              // contours at 3 × 10^k too
-  bool smooth = true;                      // shade between nodes (else one flat cell each)
-  std::string colour_label;                // beside the colour bar
+  bool disc_threshold = false;  // draw b = r/√6 (core/README.md, Analyses, disc wheels)
+  bool contour_threes = true;   // contours at 3 × 10^k too
+  bool smooth = true;           // shade between nodes (else one flat cell each)
+  std::string colour_label;     // beside the colour bar
   bool compact = false;         // panel: short axis labels, decade contours, a bar only if wide
   double low_quantile = 0.005;  // of the colour scale (see plot::colour_scale)
 };

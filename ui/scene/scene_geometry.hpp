@@ -36,8 +36,8 @@ RobotLayout robot_layout(const RobotParams& params);
 // so each wheel shows from above. Star-shaped about the base centre.
 std::vector<Eigen::Vector2d> deck_outline(const RobotParams& params, const RobotLayout& layout);
 
-// How far from the base centre the floor ellipses' major semi-axes are drawn [m] (DESIGN §5
-// ellipses are in 1/kg and m/s per rad/s; the view scales each to this length).
+// How far from the base centre the floor ellipses' major semi-axes are drawn [m] (core/README.md,
+// Analyses ellipses are in 1/kg and m/s per rad/s; the view scales each to this length).
 inline constexpr double kEllipseDrawnMajor = 0.6;
 // The drawn length of a contact-force arrow carrying the static load m g / N [m].
 inline constexpr double kForceArrowNominal = 0.3;

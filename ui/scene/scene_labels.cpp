@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "core/module_kinematics.hpp"
+#include "ui/format.hpp"
 #include "ui/scene/backdrop.hpp"
 #include "ui/scene/camera.hpp"
 #include "ui/scene/scene_geometry.hpp"
-#include "ui/format.hpp"
 #include "ui/scene/scene_renderer.hpp"
 
 namespace omnicaster {
@@ -183,7 +183,8 @@ Box legend(ImDrawList* list, const Snapshot& s, int height) {
   rows.push_back({palette::kTrailOdometry, false, "odometry path"});
   const Ellipse& inertia = s.analysis.inertia(s.metric);
   const DrawnEllipse di = drawn_ellipse(inertia);
-  std::string inertia_text = "inertia ellipse (" + std::string(kInertiaMetrics.name(s.metric)) + ")";
+  std::string inertia_text =
+      "inertia ellipse (" + std::string(kInertiaMetrics.name(s.metric)) + ")";
   inertia_text += di.valid ? ": 0.6 m \u2259 " + format_value("%.3g", inertia.semi_axes[0]) +
                                  " 1/kg, \u03ba " + format_value("%.3g", inertia.condition)
                            : ": degenerate";
@@ -191,14 +192,16 @@ Box legend(ImDrawList* list, const Snapshot& s, int height) {
   const Ellipse& maneuver = s.analysis.maneuverability;
   const DrawnEllipse dm = drawn_ellipse(maneuver);
   std::string maneuver_text = "maneuverability";
-  maneuver_text += dm.valid ? ": 0.6 m \u2259 " + format_value("%.3g", maneuver.semi_axes[0]) +
-                                  " m/s per rad/s, \u03ba " + format_value("%.3g", maneuver.condition)
-                            : ": degenerate";
+  maneuver_text += dm.valid
+                       ? ": 0.6 m \u2259 " + format_value("%.3g", maneuver.semi_axes[0]) +
+                             " m/s per rad/s, \u03ba " + format_value("%.3g", maneuver.condition)
+                       : ": degenerate";
   rows.push_back({palette::kManeuverability, true, maneuver_text});
   rows.push_back({palette::kSteerArrow, false, "steer direction (along u)"});
   if (s.show_contact_forces) {
     rows.push_back({palette::kForce, false,
-                    "contact force: 0.3 m \u2259 " + format_value("%.0f", nominal_wheel_load(s.params)) + " N"});
+                    "contact force: 0.3 m \u2259 " +
+                        format_value("%.0f", nominal_wheel_load(s.params)) + " N"});
   }
 
   ImFont* font = ImGui::GetFont();
