@@ -29,6 +29,13 @@ plot::Box box_of(ImVec2 min, ImVec2 size) {
   return {min, {min.x + size.x, min.y + size.y}};
 }
 
+// What is left of the window for a plot, keeping one line of text below it.
+plot::Box plot_box_above_a_line() {
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  return box_of(ImGui::GetCursorScreenPos(), {avail.x, std::max(avail.y - line, 4.0f * line)});
+}
+
 // Right-aligned text in the current table cell (or item width).
 void text_right(const std::string& s, bool dim = false) {
   const float w = ImGui::CalcTextSize(s.c_str()).x;
@@ -262,11 +269,7 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
   // the legend names the marker, the line below gives ψ: the plot stays the same as ψ changes
   in.heading_label = "heading now";
 
-  const float line = ImGui::GetTextLineHeightWithSpacing();
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const ImVec2 size{avail.x, std::max(avail.y - line, 4.0f * line)};
-  const plot::Box box = box_of(origin, size);
+  const plot::Box box = plot_box_above_a_line();
   ImDrawList* list = ImGui::GetWindowDrawList();
   if (layers) {
     // all but the heading from the picture of the data; the heading over it
@@ -284,7 +287,7 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
   } else {
     widgets::polar_plot(list, theme, box, in, widgets::LegendAt::bottom);
   }
-  ImGui::Dummy(size);
+  ImGui::Dummy({box.width(), box.height()});
 
   // ψ and κ now, and the current robot's range over ψ
   double lo = INFINITY;
@@ -334,11 +337,7 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
       .smooth = true,
       .colour_label = "κ",
       .compact = true};
-  const float line = ImGui::GetTextLineHeightWithSpacing();
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const ImVec2 size{avail.x, std::max(avail.y - line, 4.0f * line)};
-  const plot::Box box = box_of(origin, size);
+  const plot::Box box = plot_box_above_a_line();
   ImDrawList* list = ImGui::GetWindowDrawList();
   const auto plot = [&](ImDrawList* l) {
     widgets::design_map_plot(l, theme, box, in, widgets::LegendAt::bottom);
@@ -353,7 +352,7 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
   } else {
     plot(list);
   }
-  ImGui::Dummy(size);
+  ImGui::Dummy({box.width(), box.height()});
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip(
         "κ at the current heading over wheel radius r and caster offset b;\n"
