@@ -13,6 +13,10 @@ set(OMNICASTER_CORE_SOURCES
   controllers.cpp
   odometry.cpp
   reference.cpp
+  mass_distribution.cpp
+  suspension.cpp
+  wheel_loads.cpp
+  world.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)

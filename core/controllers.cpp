@@ -1,5 +1,8 @@
 #include "core/controllers.hpp"
 
+#include <cmath>
+
+#include "core/mass_distribution.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/se2.hpp"
 
@@ -21,6 +24,29 @@ Wrench operational_space_force(const Eigen::Matrix3d& task_space_inertia,
                                double kp, double kv) {
   return task_space_inertia *
          (desired_acceleration + kv * (desired_twist - estimated_twist) + kp * pose_error);
+}
+
+Wrench gravity_compensation(double mass, const Eigen::Vector2d& center_of_mass, double roll,
+                            double pitch) {
+  // gravity in {B}: Rᵀ (0, 0, −g) with R = Rz(θ) Ry(pitch) Rx(roll)
+  const Eigen::Vector2d g_plane(kGravity * std::sin(pitch),
+                                -kGravity * std::cos(pitch) * std::sin(roll));
+  const Eigen::Vector2d force = -mass * g_plane;
+  const double moment = center_of_mass.x() * force.y() - center_of_mass.y() * force.x();
+  return {force.x(), force.y(), moment};
+}
+
+JointVector rolling_resistance_compensation(const RobotParams& params, const ModuleVector& steer,
+                                            const ModuleVector& loads, const Twist& reference_twist,
+                                            double coefficient) {
+  const JointVector rates = inverse_kinematics(params, steer, reference_twist);
+  JointVector torques = JointVector::Zero(rates.size());
+  const double r = params.geometry.wheel_radius;
+  for (int i = 0; i < params.geometry.count; ++i) {
+    torques[drive_index(i)] =
+        coefficient * loads[i] * r * std::tanh(rates[drive_index(i)] / kResistanceRate);
+  }
+  return torques;
 }
 
 JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Wrench& force) {

@@ -24,6 +24,21 @@ Wrench operational_space_force(const Eigen::Matrix3d& task_space_inertia,
                                const Twist& estimated_twist, const Eigen::Vector3d& pose_error,
                                double kp, double kv);
 
+// The wrench that holds the base against gravity on a slope (core/README.md, Controllers and
+// odometry): the in-plane part of the weight m g, seen in {B} from the chassis's roll and pitch
+// (Z-Y-X angles after the yaw), negated, with its moment about the {B} origin from the centre of
+// mass at (x_G, y_G). Zero on level ground.
+Wrench gravity_compensation(double mass, const Eigen::Vector2d& center_of_mass, double roll,
+                            double pitch);
+
+// Feedforward against rolling resistance: per wheel a drive torque c_rr N_i r in the direction
+// the reference rolls it (ρ̇_ref from the reference twist, smoothed through zero over
+// kResistanceRate), the other joints 0; `loads` are the wheels' normal forces N_i [N].
+inline constexpr double kResistanceRate = 0.5;  // [rad/s]
+JointVector rolling_resistance_compensation(const RobotParams& params, const ModuleVector& steer,
+                                            const ModuleVector& loads, const Twist& reference_twist,
+                                            double coefficient);
+
 // Minimum-norm joint torques producing F: τ = J_LPIᵀ F, so that (J_aug⁻¹)ᵀ τ = F and τᵀq̇ = Fᵀẋ.
 JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Wrench& force);
 

@@ -7,8 +7,15 @@ namespace omnicaster {
 
 namespace {
 
+// The chassis extra: a mass m at p = chassis_offset moves at v + w J2 p, so ½ ẋᵀ Λ_c ẋ is its
+// kinetic energy with Λ_c = m [[I, J2 p], [(J2 p)ᵀ, |p|²]] plus its own yaw inertia.
 Eigen::Matrix3d chassis_inertia(const MassModel& mass) {
-  return Eigen::Vector3d(mass.chassis, mass.chassis, mass.chassis_yaw_inertia).asDiagonal();
+  const Eigen::Vector3d jacobian_x(1.0, 0.0, -mass.chassis_offset[1]);
+  const Eigen::Vector3d jacobian_y(0.0, 1.0, mass.chassis_offset[0]);
+  Eigen::Matrix3d out =
+      mass.chassis * (jacobian_x * jacobian_x.transpose() + jacobian_y * jacobian_y.transpose());
+  out(2, 2) += mass.chassis_yaw_inertia;
+  return out;
 }
 
 }  // namespace

@@ -69,6 +69,9 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
   if (m.module_yaw_inertia) non_negative(*m.module_yaw_inertia, "mass.module_yaw_inertia");
   non_negative(m.chassis, "mass.chassis");
   non_negative(m.chassis_yaw_inertia, "mass.chassis_yaw_inertia");
+  need(std::isfinite(m.chassis_offset[0]) && std::isfinite(m.chassis_offset[1]),
+       "mass.chassis_offset", "must be two finite numbers");
+  if (m.com_height) positive(*m.com_height, "mass.com_height");
   need(!(m.wheel == 0.0 && m.module == 0.0), "mass.module",
        "wheel and module masses are both zero: the base would have no inertia");
 
@@ -83,10 +86,16 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
   positive(l.angular_acceleration, "limits.angular_acceleration");
   positive(l.command_timeout, "limits.command_timeout");
 
+  const Suspension& s = params.suspension;
+  if (s.stiffness) positive(*s.stiffness, "suspension.stiffness");
+  if (s.damping) non_negative(*s.damping, "suspension.damping");
+  positive(s.travel, "suspension.travel");
+
   const ControllerGains& c = params.controller;
   non_negative(c.kp, "controller.kp");
   non_negative(c.kv, "controller.kv");
   non_negative(c.pose_gain, "controller.pose_gain");
+  non_negative(c.rolling_resistance, "controller.rolling_resistance");
 
   // overlapping wheels: each wheel sweeps a disc of radius b + r about its steer axis
   if (problems.empty()) {

@@ -34,8 +34,23 @@ struct MassModel {
   std::optional<double> wheel_yaw_inertia;   // I_yaw [kg m²], default m1 r²/4
   std::optional<double> module_radius;       // d2 [m], default h
   std::optional<double> module_yaw_inertia;  // I2 [kg m²], default m2 (0.1 m)²
-  double chassis = 0.0;                      // extra rigid mass at the base centre [kg]
-  double chassis_yaw_inertia = 0.0;          // its yaw inertia [kg m²]
+  double chassis = 0.0;                      // extra rigid mass [kg], at chassis_offset
+  double chassis_yaw_inertia = 0.0;          // its yaw inertia about its own centre [kg m²]
+  std::array<double, 2> chassis_offset{};    // p_BChassis: where it sits, (x, y) in {B} [m]
+  std::optional<double> com_height;  // height of the sprung mass's centre above the ground at
+                                     // rest [m], default r (the wheel centres' height)
+};
+
+// The spring and damper each module hangs from (core/README.md, Mass model): a vertical prismatic
+// joint at the steer axis, above the steer joint. The chassis and the module shares m2 are
+// sprung, the fork and the wheel unsprung. Optional entries fall back to defaults resolved by
+// resolve_suspension(). Disabled: the rigid model, modules fixed to the chassis.
+struct Suspension {
+  bool enabled = true;
+  std::optional<double> stiffness;  // k [N/m], every module; default the sprung weight over N
+                                    // divided by kDefaultSag (about a 1 cm sag)
+  std::optional<double> damping;    // c [N s/m]; default damping ratio 0.7 on that load
+  double travel = 0.03;             // [m], a hard stop at ± travel about the rest position
 };
 
 // Actuator and command limits. Every limit is a magnitude (> 0).
@@ -62,6 +77,9 @@ struct ControllerGains {
   double kp = 16.0;        // operational-space position gain [1/s²]
   double kv = 8.0;         // operational-space velocity gain [1/s]
   double pose_gain = 2.0;  // kinematic controller's pose feedback on waypoints [1/s]
+  // the rolling resistance c_rr the operational-space controller compensates (feedforward on the
+  // drive torques, c_rr N r per wheel with N the static wheel loads); 0: none
+  double rolling_resistance = 0.01;
 };
 
 struct RobotParams {
@@ -70,6 +88,7 @@ struct RobotParams {
   MassModel mass;
   Limits limits;
   ControllerGains controller;
+  Suspension suspension;
 };
 
 // The per-module inertias with the defaults of core/README.md, Mass model filled in.

@@ -2,6 +2,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
-add_library(omnicaster_sim STATIC vehicle_masses.cpp vehicle_builder.cpp vehicle.cpp)
+add_library(omnicaster_sim STATIC vehicle_masses.cpp joint_constraint.cpp suspension_constraint.cpp
+            world_builder.cpp
+            vehicle_builder.cpp vehicle.cpp)
 target_include_directories(omnicaster_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(omnicaster_sim PUBLIC omnicaster_core PRIVATE PkgConfig::BULLET omnicaster_warnings)

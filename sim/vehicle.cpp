@@ -5,16 +5,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/controllers.hpp"
 #include "core/se2.hpp"
 #include "sim/bullet_world.hpp"
 
 namespace omnicaster {
 
-using sim_detail::joint_link;
-using sim_detail::steer_link;
-using sim_detail::wheel_link;
-
 namespace {
+
+constexpr double kSettleSeconds = 0.3;  // on the suspension, every joint held, before t = 0
+// under velocity control the rolling resistance reaches 76% of c_rr N r at kResistanceRate (as
+// the controller's compensation, core/controllers.hpp), so that it changes sign smoothly
 
 Eigen::Vector3d eig(const btVector3& v) {
   return {v.x(), v.y(), v.z()};
@@ -36,6 +37,45 @@ LinkVelocities link_velocities(const btMultiBody& body) {
   v.vel.resize(body.getNumLinks() + 1);
   body.compTreeLinkVelocities(&v.omega[0], &v.vel[0]);
   return v;
+}
+
+// What the wheel–floor manifolds of the last step carried, per wheel.
+struct WheelContacts {
+  ModuleVector normal;    // Σ normal impulse / dt [N]
+  ModuleVectors3 force;   // Σ friction impulse / dt on the wheel, world [N]
+  ModuleVectors3 point;   // the contact point carrying the most load, world [m]
+  ModuleVector friction;  // μ at that point
+};
+
+WheelContacts read_contacts(const sim_detail::BulletWorld& w, int n, double dt) {
+  WheelContacts c{ModuleVector::Zero(n), ModuleVectors3::Zero(3, n), ModuleVectors3::Zero(3, n),
+                  ModuleVector::Zero(n)};
+  ModuleVector largest = ModuleVector::Constant(n, -1.0);
+  const btCollisionDispatcher& dispatcher = *w.dispatcher;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(m);
+    // the wheel is body0 or body1; Bullet's impulses act on body0
+    const bool wheel_first = manifold.getBody0()->getUserIndex() >= 0;
+    const btCollisionObject* wheel = wheel_first ? manifold.getBody0() : manifold.getBody1();
+    const int i = wheel->getUserIndex();
+    if (i < 0 || i >= n) continue;
+    const double sign = wheel_first ? 1.0 : -1.0;
+    for (int k = 0; k < manifold.getNumContacts(); ++k) {
+      const btManifoldPoint& point = manifold.getContactPoint(k);
+      const double normal = point.getAppliedImpulse() / dt;
+      c.normal[i] += normal;
+      c.force.col(i) += sign *
+                        (eig(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
+                         eig(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2) /
+                        dt;
+      if (normal > largest[i]) {
+        largest[i] = normal;
+        c.point.col(i) = eig(point.getPositionWorldOnB());
+        c.friction[i] = point.m_combinedFriction;
+      }
+    }
+  }
+  return c;
 }
 
 }  // namespace
@@ -60,23 +100,39 @@ JointVector applied_joint_torques(const VehicleState& state) {
   return tau;
 }
 
-Vehicle::Vehicle(const RobotParams& params, const Pose2& start, double dt)
+Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& start, double dt)
     : params_(params), dt_(dt) {
   if (const auto problems = validate(params); !problems.empty()) {
     throw std::invalid_argument("Vehicle: " + problems.front().key + " " +
                                 problems.front().message);
   }
+  if (const auto problems = validate(world); !problems.empty()) {
+    throw std::invalid_argument("Vehicle: world " + problems.front().key + " " +
+                                problems.front().message);
+  }
   if (!(std::isfinite(dt) && dt > 0.0)) throw std::invalid_argument("Vehicle: dt must be > 0");
   if (!start.allFinite()) throw std::invalid_argument("Vehicle: start pose is not finite");
   masses_ = vehicle_masses(params_);
-  world_ = sim_detail::build_world(params_, masses_, start);
+  world_ = sim_detail::build_world(params_, masses_, world, start, dt_);
+  last_normal_ = ModuleVector::Zero(params_.geometry.count);
   // motors hold every joint still until the first command
   command_joint_rates(JointVector::Zero(2 * params_.geometry.count));
+  settle();
 }
 
 Vehicle::~Vehicle() = default;
 Vehicle::Vehicle(Vehicle&&) noexcept = default;
 Vehicle& Vehicle::operator=(Vehicle&&) noexcept = default;
+
+const World& Vehicle::world() const {
+  return world_->world;
+}
+
+void Vehicle::settle() {
+  const long long steps = std::llround(kSettleSeconds / dt_);
+  for (long long k = 0; k < steps; ++k) step();
+  steps_ = 0;
+}
 
 void Vehicle::command_joint_rates(const JointVector& rates) {
   const int joints = 2 * params_.geometry.count;
@@ -84,9 +140,8 @@ void Vehicle::command_joint_rates(const JointVector& rates) {
   mode_ = ActuationMode::velocity;
   command_ = rates;
   for (int j = 0; j < joints; ++j) {
-    btMultiBodyJointMotor& motor = *world_->motors[static_cast<std::size_t>(j)];
-    motor.setVelocityTarget(rates[j]);
-    motor.setMaxAppliedImpulse(torque_limit(params_.limits, j) * dt_);
+    world_->motors[static_cast<std::size_t>(j)]->set_target(rates[j],
+                                                            torque_limit(params_.limits, j) * dt_);
   }
 }
 
@@ -101,37 +156,61 @@ void Vehicle::command_joint_torques(const JointVector& torques) {
     const double limit = torque_limit(params_.limits, j);
     // a non-finite command applies nothing rather than poisoning the state
     applied_torque_[j] = std::isfinite(torques[j]) ? std::clamp(torques[j], -limit, limit) : 0.0;
-    world_->motors[static_cast<std::size_t>(j)]->setMaxAppliedImpulse(0.0);  // motor off
+    world_->motors[static_cast<std::size_t>(j)]->set_target(0.0, 0.0);  // motor off
   }
 }
 
 void Vehicle::step() {
+  sim_detail::BulletWorld& w = *world_;
   // the step clears joint torques: apply them again every time
   if (mode_ == ActuationMode::torque) {
     for (int j = 0; j < applied_torque_.size(); ++j) {
-      world_->body->addJointTorque(joint_link(j), applied_torque_[j]);
+      w.body->addJointTorque(w.layout.joint(j), applied_torque_[j]);
     }
   }
-  world_->world->stepSimulation(dt_, 0);  // exactly one fixed step of dt
+  // rolling resistance, c_rr N r against each wheel's spin (N from the last step). Under torque
+  // control it is Coulomb friction on the drive joint, solved implicitly by the idle drive motor
+  // (a target of 0 with the resistance as its bound); under velocity control the motor holds the
+  // rate, so the resistance is a torque it works against, smoothed through zero speed.
+  const double resistance = w.world.ground.rolling_resistance * params_.geometry.wheel_radius;
+  for (int i = 0; i < params_.geometry.count; ++i) {
+    const double torque = resistance * last_normal_[i];
+    if (mode_ == ActuationMode::torque) {
+      w.motors[static_cast<std::size_t>(drive_index(i))]->set_target(0.0, torque * dt_);
+    } else {
+      const double rate = w.body->getJointVel(w.layout.wheel(i));
+      w.body->addJointTorque(w.layout.wheel(i), -torque * std::tanh(rate / kResistanceRate));
+    }
+  }
+  w.dynamics->stepSimulation(dt_, 0);  // exactly one fixed step of dt
   ++steps_;
+  last_normal_ = read_contacts(w, params_.geometry.count, dt_).normal;
 }
 
 VehicleState Vehicle::state() const {
-  const btMultiBody& body = *world_->body;
+  const sim_detail::BulletWorld& w = *world_;
+  const btMultiBody& body = *w.body;
+  const sim_detail::LinkLayout& layout = w.layout;
   const int n = params_.geometry.count;
   VehicleState s;
   s.time = time();
 
-  // base: {B} origin and planar twist from the chassis centre of mass
+  // base: {B} origin (beside the chassis's centre of mass, at its height), its planar twist in
+  // the chassis's own frame, and the IMU's angles
   const btTransform base = body.getBaseWorldTransform();
   const btMatrix3x3& R = base.getBasis();
   const double theta = std::atan2(R[1][0], R[0][0]);
+  s.pitch = std::asin(std::clamp(-R[2][0], -1.0, 1.0));
+  s.roll = std::atan2(R[2][1], R[2][2]);
   const btVector3 p_ComB = R * btVector3(-masses_.base_com.x(), -masses_.base_com.y(), 0.0);
   const btVector3 origin = base.getOrigin() + p_ComB;
   const btVector3 omega = body.getBaseOmega();
   const btVector3 v_origin = body.getBaseVel() + omega.cross(p_ComB);
+  const btVector3 v_B = R.transpose() * v_origin;
+  const btVector3 omega_B = R.transpose() * omega;
   s.pose = Pose2(origin.x(), origin.y(), theta);
-  s.twist = world_to_base(Twist(v_origin.x(), v_origin.y(), omega.z()), theta);
+  s.twist = Twist(v_B.x(), v_B.y(), omega_B.z());
+  s.height = base.getOrigin().z();
 
   // joints
   s.steer.resize(n);
@@ -140,58 +219,64 @@ VehicleState Vehicle::state() const {
   s.drive_rate.resize(n);
   s.steer_torque.resize(n);
   s.drive_torque.resize(n);
+  s.suspension = ModuleVector::Zero(n);
   for (int i = 0; i < n; ++i) {
-    s.steer[i] = wrap_angle(body.getJointPos(steer_link(i)));
-    s.steer_rate[i] = body.getJointVel(steer_link(i));
-    s.drive[i] = body.getJointPos(wheel_link(i));
-    s.drive_rate[i] = body.getJointVel(wheel_link(i));
+    s.steer[i] = wrap_angle(body.getJointPos(layout.steer(i)));
+    s.steer_rate[i] = body.getJointVel(layout.steer(i));
+    s.drive[i] = body.getJointPos(layout.wheel(i));
+    s.drive_rate[i] = body.getJointVel(layout.wheel(i));
+    if (layout.suspension) s.suspension[i] = body.getJointPos(layout.strut(i));
     if (mode_ == ActuationMode::velocity) {
       // what the motor applied during the last step
       s.drive_torque[i] =
-          world_->motors[static_cast<std::size_t>(drive_index(i))]->getAppliedImpulse(0) / dt_;
+          w.motors[static_cast<std::size_t>(drive_index(i))]->applied_impulse() / dt_;
       s.steer_torque[i] =
-          world_->motors[static_cast<std::size_t>(steer_index(i))]->getAppliedImpulse(0) / dt_;
+          w.motors[static_cast<std::size_t>(steer_index(i))]->applied_impulse() / dt_;
     } else {
       s.drive_torque[i] = applied_torque_[drive_index(i)];
       s.steer_torque[i] = applied_torque_[steer_index(i)];
     }
   }
 
-  // slip: velocity of the wheel's material point at the bottom, (0, 0, −r) from its centre
-  const LinkVelocities v = link_velocities(body);
-  s.slip_speed.resize(n);
+  // contacts: the wheel–floor manifolds of the last step
+  const WheelContacts contacts = read_contacts(w, n, dt_);
+  s.normal_force = contacts.normal;
+  s.contact_friction = contacts.friction;
+  s.friction.resize(2, n);
+  s.friction_force.resize(n);
+  s.grip_use.resize(n);
   for (int i = 0; i < n; ++i) {
-    const int k = wheel_link(i);
-    const btVector3 w_wheel = body.localDirToWorld(k, v.omega[k + 1]);
-    const btVector3 v_wheel = body.localDirToWorld(k, v.vel[k + 1]);
-    const btVector3 v_bottom =
-        v_wheel + w_wheel.cross(btVector3(0, 0, -params_.geometry.wheel_radius));
-    s.slip_speed[i] = std::hypot(v_bottom.x(), v_bottom.y());
+    const btVector3 f_B =
+        R.transpose() * btVector3(contacts.force(0, i), contacts.force(1, i), contacts.force(2, i));
+    s.friction.col(i) = Eigen::Vector2d(f_B.x(), f_B.y());
+    s.friction_force[i] = contacts.force.col(i).norm();
+    const double cone = contacts.friction[i] * contacts.normal[i];
+    s.grip_use[i] = cone > 0.0 ? s.friction_force[i] / cone : 0.0;
+    s.in_contact[static_cast<std::size_t>(i)] = s.normal_force[i] > 0.0;
   }
 
-  // contacts: the wheel–ground manifolds of the last step
-  s.normal_force = ModuleVector::Zero(n);
-  s.friction_force = ModuleVector::Zero(n);
-  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxModules> friction =
-      Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxModules>::Zero(3, n);
-  const btCollisionDispatcher& dispatcher = *world_->dispatcher;
-  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
-    const btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(m);
-    const btCollisionObject* wheel = manifold.getBody0();
-    if (wheel == world_->ground.get()) wheel = manifold.getBody1();
-    const int i = wheel->getUserIndex();
-    if (i < 0 || i >= n) continue;
-    for (int c = 0; c < manifold.getNumContacts(); ++c) {
-      const btManifoldPoint& point = manifold.getContactPoint(c);
-      s.normal_force[i] += point.getAppliedImpulse() / dt_;
-      friction.col(i) += (eig(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
-                          eig(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2) /
-                         dt_;
-    }
-  }
+  // slip: the velocity of the wheel's material point where it touches (its lowest point when
+  // airborne), along the floor
+  const LinkVelocities v = link_velocities(body);
+  s.slip_speed.resize(n);
+  s.wheel_centre.resize(3, n);
+  const double r = params_.geometry.wheel_radius;
   for (int i = 0; i < n; ++i) {
-    s.friction_force[i] = friction.col(i).norm();
-    s.in_contact[static_cast<std::size_t>(i)] = s.normal_force[i] > 0.0;
+    const int k = layout.wheel(i);
+    const btVector3 centre =
+        w.wheel_colliders[static_cast<std::size_t>(i)]->getWorldTransform().getOrigin();
+    s.wheel_centre.col(i) = eig(centre);
+    const btVector3 w_wheel = body.localDirToWorld(k, v.omega[k + 1]);
+    const btVector3 v_wheel = body.localDirToWorld(k, v.vel[k + 1]);
+    btVector3 arm(0, 0, -r);
+    if (s.in_contact[static_cast<std::size_t>(i)]) {
+      arm = btVector3(contacts.point(0, i), contacts.point(1, i), contacts.point(2, i)) - centre;
+    }
+    btVector3 v_point = v_wheel + w_wheel.cross(arm);
+    // its tangential part: remove the component along the contact normal (−arm)
+    const btVector3 normal = -arm.normalized();
+    v_point -= normal * v_point.dot(normal);
+    s.slip_speed[i] = v_point.length();
   }
   return s;
 }

@@ -1,5 +1,6 @@
-// The physics of the base: a Bullet btMultiBody built from a RobotParams (sim/README.md), stepped
-// at a fixed dt, with the sensors and actuators of a real base. Bullet stays behind this header.
+// The physics of the base: a Bullet btMultiBody built from a RobotParams (sim/README.md), on its
+// suspension, in a World (floor friction, rolling resistance, obstacles), stepped at a fixed dt,
+// with the sensors and actuators of a real base. Bullet stays behind this header.
 #pragma once
 
 #include <array>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "core/world.hpp"
 #include "sim/vehicle_masses.hpp"
 
 namespace omnicaster {
@@ -19,20 +21,34 @@ struct BulletWorld;
 // Torque mode: motors off, the commanded torques are applied before every step.
 enum class ActuationMode { velocity, torque };
 
+// Per-module vectors in the plane and in space.
+using ModuleVectors2 = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxModules>;
+using ModuleVectors3 = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxModules>;
+
 // What the sensors read after a step. Per-module entries are indexed by module i = 0…N−1.
 struct VehicleState {
   double time = 0.0;            // [s]
-  Pose2 pose = Pose2::Zero();   // ground truth (x, y, θ) of {B} in the world frame
-  Twist twist = Twist::Zero();  // ground truth (vx, vy, w) of {B}, in {B}
-  ModuleVector steer;           // φ_i [rad] from the outward radial, wrapped to (−π, π]
-  ModuleVector steer_rate;      // φ̇_i [rad/s]
-  ModuleVector drive;           // ρ_i [rad], not wrapped
-  ModuleVector drive_rate;      // ρ̇_i [rad/s]
-  ModuleVector steer_torque;    // τ_φ,i applied by the actuator [N m]
-  ModuleVector drive_torque;    // τ_ρ,i applied by the actuator [N m]
-  ModuleVector normal_force;    // ground contact normal force [N]
-  ModuleVector friction_force;  // magnitude of the contact's two lateral friction forces [N]
-  ModuleVector slip_speed;      // horizontal speed of the wheel's lowest material point [m/s]
+  Pose2 pose = Pose2::Zero();   // ground truth (x, y, θ) of {B} in the world frame (θ: yaw)
+  Twist twist = Twist::Zero();  // ground truth (vx, vy, w) of {B}, in {B} (the chassis's frame)
+  // the IMU: the sprung mass's centre height above the floor [m], roll and pitch of the chassis
+  // (Z-Y-X angles after the yaw θ) [rad]
+  double height = 0.0;
+  double roll = 0.0;
+  double pitch = 0.0;
+  ModuleVector steer;             // φ_i [rad] from the outward radial, wrapped to (−π, π]
+  ModuleVector steer_rate;        // φ̇_i [rad/s]
+  ModuleVector drive;             // ρ_i [rad], not wrapped
+  ModuleVector drive_rate;        // ρ̇_i [rad/s]
+  ModuleVector steer_torque;      // τ_φ,i applied by the actuator [N m]
+  ModuleVector drive_torque;      // τ_ρ,i applied by the actuator [N m]
+  ModuleVector normal_force;      // ground contact normal force [N]
+  ModuleVectors2 friction;        // the ground's friction force on the wheel, (x, y) in {B} [N]
+  ModuleVector friction_force;    // its magnitude [N]
+  ModuleVector contact_friction;  // μ where the wheel touches (the world's friction there)
+  ModuleVector grip_use;          // |friction| / (μ N): 1 is the friction cone's edge; 0 airborne
+  ModuleVector slip_speed;        // horizontal speed of the wheel's lowest material point [m/s]
+  ModuleVector suspension;        // the spring's compression from its free length [m] (0 rigid)
+  ModuleVectors3 wheel_centre;    // world [m]
   std::array<bool, kMaxModules> in_contact{};  // the wheel bears load on the ground
 };
 
@@ -42,9 +58,12 @@ JointVector applied_joint_torques(const VehicleState& state);
 
 class Vehicle {
  public:
-  // The base at rest at `start` (x, y, θ of {B}), all steer angles φ_i = 0, wheels on the ground.
-  // @throws std::invalid_argument for parameters that validate() refuses or dt ≤ 0.
-  explicit Vehicle(const RobotParams& params, const Pose2& start = Pose2::Zero(), double dt = 1e-3);
+  // The base at rest at `start` (x, y, θ of {B}) in `world`, all steer angles φ_i = 0, wheels on
+  // the floor, settled on its suspension (0.3 s of physics with every joint held, before t = 0).
+  // @throws std::invalid_argument for parameters that validate() refuses, a world that
+  //   validate(World) refuses, or dt ≤ 0.
+  Vehicle(const RobotParams& params, const World& world = World{},
+          const Pose2& start = Pose2::Zero(), double dt = 1e-3);
   ~Vehicle();
   Vehicle(Vehicle&&) noexcept;
   Vehicle& operator=(Vehicle&&) noexcept;
@@ -58,22 +77,25 @@ class Vehicle {
   void step();
 
   VehicleState state() const;
-  // Σ over chassis, forks and wheels of ½ m v² + ½ ωᵀ I ω, from the Bullet state [J].
+  // Σ over chassis, struts, forks and wheels of ½ m v² + ½ ωᵀ I ω, from the Bullet state [J].
   double kinetic_energy() const;
   // Every state double: base position (3), orientation quaternion (4), base linear and angular
-  // velocity (3 + 3, world frame), joint positions (2N) and joint velocities (2N), Bullet order.
+  // velocity (3 + 3, world frame), joint positions and joint velocities, Bullet order.
   std::vector<double> state_vector() const;
 
   double time() const { return static_cast<double>(steps_) * dt_; }  // steps × dt, no drift
   long long steps() const { return steps_; }
   double dt() const { return dt_; }
   const RobotParams& params() const { return params_; }
+  const World& world() const;
   const VehicleMasses& masses() const { return masses_; }
   ActuationMode mode() const { return mode_; }
   // The last command: joint rates in velocity mode, torques (before clamping) in torque mode.
   const JointVector& joint_command() const { return command_; }
 
  private:
+  void settle();
+
   RobotParams params_;
   VehicleMasses masses_;
   double dt_;
@@ -81,6 +103,7 @@ class Vehicle {
   ActuationMode mode_ = ActuationMode::velocity;
   JointVector command_;
   JointVector applied_torque_;  // torque mode: the clamped torques applied every step
+  ModuleVector last_normal_;    // the normal forces of the last step, for the rolling resistance
   std::unique_ptr<sim_detail::BulletWorld> world_;
 };
 

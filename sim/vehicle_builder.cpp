@@ -1,61 +1,73 @@
-// Construction of the Bullet multibody from the robot parameters (core/README.md; sim/README.md).
-//   base "chassis" ─┬─ "steer i": revolute about +z at S_i, joint angle = φ_i
-//                   │    └─ "wheel i": revolute about the axle u⊥_i, joint angle = ρ_i
+// Construction of the Bullet multibody from the robot parameters (sim/README.md).
+//   base "chassis" ─┬─ "suspension i": prismatic along the chassis z at S_i, q = compression
+//                   │    └─ "steer i": revolute about +z, joint angle = φ_i
+//                   │         └─ "wheel i": revolute about the axle u⊥_i, joint angle = ρ_i
 //                   └─ ... for every module
-// Only the wheels collide, and only with the ground. The forks have no collider; the chassis has
-// one that touches nothing (see add_chassis_collider).
+// Without the suspension the fork hangs from the chassis directly. Only the wheels collide, and
+// only with the floor and the obstacles. Forks and struts have no collider; the chassis has one
+// that touches nothing (see add_chassis_collider).
 #include <cmath>
 
 #include "core/module_kinematics.hpp"
+#include "core/suspension.hpp"
 #include "sim/bullet_world.hpp"
+#include "sim/world_builder.hpp"
 
 namespace omnicaster::sim_detail {
 
 namespace {
 
-constexpr double kGravity = 9.81;        // [m/s²]
-constexpr double kGroundFriction = 1.0;  // combined with the wheel's by product: 0.9
-constexpr double kWheelFriction = 0.9;
 constexpr double kMaxCoordinateVelocity = 1000.0;  // [rad/s]; Bullet's default 100 clamps silently
-// PGS iterations: what limits tracking while the casters steer. Measured, paper base, 20 s
-// figure-8 in velocity mode: 10 (Bullet's default) → 1.2 mm/s RMS twist error, 30 → 0.34 mm/s,
-// 100 → 0.06 mm/s; steps/s fall as 32k, 22k, 8.6k.
-constexpr int kSolverIterations = 30;
-constexpr int kWheelGroup = btBroadphaseProxy::DefaultFilter;
-constexpr int kGroundGroup = btBroadphaseProxy::StaticFilter;
+// The PGS solver: at most kSolverIterations per step, stopping early once the sum of squared
+// impulse changes over an iteration is below (kSolverForceTolerance · dt)². Measured on the paper
+// base's 20 s figure-8 in velocity mode, with the suspension: a fixed 30 iterations gave 0.69 mm/s
+// RMS twist error in 1.16 s of CPU; 50 with this early exit give 0.57 mm/s in 0.87 s, since most
+// steps of a smooth run converge in a few iterations from the last step's impulses
+// (articulated warm starting). Without the early exit, 10 iterations (Bullet's default) gave
+// 1.9 mm/s.
+constexpr int kSolverIterations = 50;
+constexpr double kSolverForceTolerance = 15.0;  // [N]
 
 btVector3 bt(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
 
-void add_ground(BulletWorld& w) {
-  w.ground_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
-  w.ground = std::make_unique<btCollisionObject>();
-  w.ground->setCollisionShape(w.ground_shape.get());
-  w.ground->setFriction(kGroundFriction);
-  w.ground->setRollingFriction(0.0);
-  w.ground->setSpinningFriction(0.0);
-  w.world->addCollisionObject(w.ground.get(), kGroundGroup, kWheelGroup);
-}
-
-// chassis base, then per module the fork and the wheel
+// chassis base, then per module the strut (with the suspension), the fork and the wheel
 void add_links(BulletWorld& w, const RobotParams& params, const VehicleMasses& masses) {
   const int n = params.geometry.count;
   const double b = params.geometry.caster_offset;
-  w.body = std::make_unique<btMultiBody>(2 * n, masses.base_mass, bt(masses.base_inertia),
-                                         /*fixedBase=*/false, /*canSleep=*/false);
+  const double r = params.geometry.wheel_radius;
+  const LinkLayout& layout = w.layout;
+  const SuspensionSpring spring = resolve_suspension(params);
+  w.body = std::make_unique<btMultiBody>(layout.per_module() * n, masses.base_mass,
+                                         bt(masses.base_inertia), /*fixedBase=*/false,
+                                         /*canSleep=*/false);
   for (int i = 0; i < n; ++i) {
     const ModuleGeometry g = module_geometry(params, i);
-    const Eigen::Vector2d p_ComS = steer_axis(g) - masses.base_com;  // steer axis from the base COM
+    // the steer axis from the chassis's centre of mass; at rest the wheel centre is at height r
+    const Eigen::Vector2d p_ComS = steer_axis(g) - masses.base_com.head<2>();
+    const double down = r - masses.base_com.z();  // to the wheel centres' height at rest
+    int fork_parent = -1;
+    btVector3 fork_pivot(p_ComS.x(), p_ComS.y(), down);
+    if (layout.suspension) {
+      // the strut slides along the chassis z; q = 0 is the spring's free length, and the nominal
+      // sag q = s0 puts the wheel centre at height r
+      w.body->setupPrismatic(layout.strut(i), masses.strut_mass, bt(masses.strut_inertia), -1,
+                             btQuaternion::getIdentity(), btVector3(0, 0, 1),
+                             btVector3(p_ComS.x(), p_ComS.y(), down - spring.sag),
+                             btVector3(0, 0, 0), true);
+      fork_parent = layout.strut(i);
+      fork_pivot = btVector3(0, 0, 0);
+    }
     // fork frame at φ = 0: x along the outward radial (= u), z up; so the joint angle is φ
-    w.body->setupRevolute(steer_link(i), masses.fork_mass, bt(masses.fork_inertia), -1,
-                          btQuaternion(btVector3(0, 0, 1), -g.beta), btVector3(0, 0, 1),
-                          btVector3(p_ComS.x(), p_ComS.y(), 0.0), btVector3(0, 0, 0), true);
+    w.body->setupRevolute(layout.steer(i), masses.fork_mass, bt(masses.fork_inertia), fork_parent,
+                          btQuaternion(btVector3(0, 0, 1), -g.beta), btVector3(0, 0, 1), fork_pivot,
+                          btVector3(0, 0, 0), true);
     // wheel frame = fork frame at ρ = 0; spin about +u⊥ rolls the centre along +u at r ρ̇.
     // the centre trails the steer axis by the caster_offset b: S_i − b u
-    w.body->setupRevolute(wheel_link(i), masses.wheel_mass, bt(masses.wheel_inertia), steer_link(i),
-                          btQuaternion::getIdentity(), btVector3(0, 1, 0), btVector3(-b, 0, 0),
-                          btVector3(0, 0, 0), true);
+    w.body->setupRevolute(layout.wheel(i), masses.wheel_mass, bt(masses.wheel_inertia),
+                          layout.steer(i), btQuaternion::getIdentity(), btVector3(0, 1, 0),
+                          btVector3(-b, 0, 0), btVector3(0, 0, 0), true);
   }
   w.body->finalizeMultiDof();
   w.body->setLinearDamping(0.0);
@@ -63,6 +75,9 @@ void add_links(BulletWorld& w, const RobotParams& params, const VehicleMasses& m
   w.body->setMaxCoordinateVelocity(kMaxCoordinateVelocity);
   w.body->setCanSleep(false);
   w.body->setHasSelfCollision(false);
+  if (layout.suspension) {
+    for (int i = 0; i < n; ++i) w.body->setJointPos(layout.strut(i), spring.sag);
+  }
 }
 
 // a sphere of radius r per wheel: one contact point, free contact twist
@@ -70,14 +85,14 @@ void add_wheel_colliders(BulletWorld& w, const RobotParams& params) {
   const int n = params.geometry.count;
   w.wheel_shape = std::make_unique<btSphereShape>(params.geometry.wheel_radius);
   for (int i = 0; i < n; ++i) {
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(w.body.get(), wheel_link(i));
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(w.body.get(), w.layout.wheel(i));
     collider->setCollisionShape(w.wheel_shape.get());
-    collider->setFriction(kWheelFriction);
+    collider->setFriction(1.0);  // the contact's μ is set per point from the world
     collider->setRollingFriction(0.0);
     collider->setSpinningFriction(0.0);
     collider->setUserIndex(i);
     collider->setActivationState(DISABLE_DEACTIVATION);
-    w.body->getLink(wheel_link(i)).m_collider = collider.get();
+    w.body->getLink(w.layout.wheel(i)).m_collider = collider.get();
     w.wheel_colliders.push_back(std::move(collider));
   }
   // world transforms before the colliders enter the broadphase
@@ -86,15 +101,14 @@ void add_wheel_colliders(BulletWorld& w, const RobotParams& params) {
   w.body->forwardKinematics(world_to_local, local_origin);
   w.body->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
   for (auto& collider : w.wheel_colliders) {
-    w.world->addCollisionObject(collider.get(), kWheelGroup, kGroundGroup);
+    w.dynamics->addCollisionObject(collider.get(), kWheelGroup, kFloorGroup);
   }
 }
 
-// Bullet 3.24 puts a joint motor into the island of the collider of the link it drives or of that
-// link's parent; a motor between two collider-less bodies is never solved (silently). The steer
-// motors join fork and chassis, so the chassis gets a collider in no collision group: a thin
-// plate over the steer axes, for bookkeeping (its mass and inertia are set explicitly, not from
-// it).
+// Bullet 3.24 solves a constraint only in the island of a collider on its bodies; the joint rows
+// take the multibody's first collider's island. So the chassis gets a collider in no collision
+// group: a thin plate over the steer axes, for bookkeeping (its mass and inertia are set
+// explicitly, not from it).
 void add_chassis_collider(BulletWorld& w, const RobotParams& params) {
   const double h = params.geometry.base_radius;
   w.chassis_shape =
@@ -104,60 +118,78 @@ void add_chassis_collider(BulletWorld& w, const RobotParams& params) {
   w.chassis_collider->setWorldTransform(w.body->getBaseWorldTransform());
   w.chassis_collider->setActivationState(DISABLE_DEACTIVATION);
   w.body->setBaseCollider(w.chassis_collider.get());
-  w.world->addCollisionObject(w.chassis_collider.get(), 0, 0);
+  w.dynamics->addCollisionObject(w.chassis_collider.get(), 0, 0);
 }
 
-// one motor per joint, off until a mode switches it on
-void add_motors(BulletWorld& w, int module_count) {
-  for (int j = 0; j < 2 * module_count; ++j) {
-    auto motor = std::make_unique<btMultiBodyJointMotor>(w.body.get(), joint_link(j), 0.0, 0.0);
-    motor->finalizeMultiDof();  // allocates the rows: getAppliedImpulse() is valid before a step
-    w.world->addMultiBodyConstraint(motor.get());
+// one motor per joint, off until a mode switches it on; per module the suspension
+void add_constraints(BulletWorld& w, const RobotParams& params) {
+  const int n = params.geometry.count;
+  for (int j = 0; j < 2 * n; ++j) {
+    auto motor = std::make_unique<JointMotor>(w.body.get(), w.layout.joint(j));
+    motor->finalizeMultiDof();  // allocates the rows: applied_impulse() is valid before a step
+    w.dynamics->addMultiBodyConstraint(motor.get());
     w.motors.push_back(std::move(motor));
+  }
+  if (!w.layout.suspension) return;
+  const SuspensionSpring spring = resolve_suspension(params);
+  for (int i = 0; i < n; ++i) {
+    auto s = std::make_unique<SuspensionConstraint>(
+        w.body.get(), w.layout.strut(i), spring.stiffness, spring.damping,
+        spring.sag - spring.travel, spring.sag + spring.travel);
+    s->finalizeMultiDof();
+    w.dynamics->addMultiBodyConstraint(s.get());
+    w.springs.push_back(std::move(s));
   }
 }
 
 }  // namespace
 
 BulletWorld::~BulletWorld() {
-  if (!world) return;
-  for (auto& motor : motors) world->removeMultiBodyConstraint(motor.get());
-  for (auto& collider : wheel_colliders) world->removeCollisionObject(collider.get());
-  if (chassis_collider) world->removeCollisionObject(chassis_collider.get());
-  if (body) world->removeMultiBody(body.get());
-  if (ground) world->removeCollisionObject(ground.get());
+  if (!dynamics) return;
+  for (auto& s : springs) dynamics->removeMultiBodyConstraint(s.get());
+  for (auto& motor : motors) dynamics->removeMultiBodyConstraint(motor.get());
+  for (auto& collider : wheel_colliders) dynamics->removeCollisionObject(collider.get());
+  if (chassis_collider) dynamics->removeCollisionObject(chassis_collider.get());
+  if (body) dynamics->removeMultiBody(body.get());
+  for (auto& o : obstacles) dynamics->removeCollisionObject(o.get());
+  if (ground) dynamics->removeCollisionObject(ground.get());
 }
 
 std::unique_ptr<BulletWorld> build_world(const RobotParams& params, const VehicleMasses& masses,
-                                         const Pose2& start) {
+                                         const World& world, const Pose2& start, double dt) {
   auto w = std::make_unique<BulletWorld>();
+  w->world = world;
+  w->layout.suspension = params.suspension.enabled;
   w->configuration = std::make_unique<btDefaultCollisionConfiguration>();
-  w->dispatcher = std::make_unique<btCollisionDispatcher>(w->configuration.get());
+  w->dispatcher = std::make_unique<FrictionDispatcher>(w->configuration.get(), &w->world);
   w->broadphase = std::make_unique<btDbvtBroadphase>();
   w->solver = std::make_unique<btMultiBodyConstraintSolver>();
-  w->world = std::make_unique<btMultiBodyDynamicsWorld>(w->dispatcher.get(), w->broadphase.get(),
-                                                        w->solver.get(), w->configuration.get());
-  w->world->setGravity(btVector3(0, 0, -kGravity));
-  w->world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
-  w->world->getSolverInfo().m_numIterations = kSolverIterations;
+  w->dynamics = std::make_unique<btMultiBodyDynamicsWorld>(w->dispatcher.get(), w->broadphase.get(),
+                                                           w->solver.get(), w->configuration.get());
+  w->dynamics->setGravity(btVector3(0, 0, -kGravity));
+  w->dynamics->getSolverInfo().m_solverMode |=
+      SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_USE_ARTICULATED_WARMSTARTING;
+  w->dynamics->getSolverInfo().m_numIterations = kSolverIterations;
+  w->dynamics->getSolverInfo().m_leastSquaresResidualThreshold =
+      std::pow(kSolverForceTolerance * dt, 2);
 
-  add_ground(*w);
+  add_floor(*w);
   add_links(*w, params, masses);
-  // chassis centre of mass at wheel-centre height r: the wheels just touch the ground
+  // the chassis's centre of mass at its height at rest, above the start pose
   const double theta = start[2];
-  const Eigen::Vector2d& c = masses.base_com;
+  const Eigen::Vector2d c = masses.base_com.head<2>();
   const Eigen::Vector2d com =
       start.head<2>() + Eigen::Vector2d(std::cos(theta) * c.x() - std::sin(theta) * c.y(),
                                         std::sin(theta) * c.x() + std::cos(theta) * c.y());
   btTransform base;
   base.setIdentity();
-  base.setOrigin(btVector3(com.x(), com.y(), params.geometry.wheel_radius));
+  base.setOrigin(btVector3(com.x(), com.y(), masses.base_com.z()));
   base.setRotation(btQuaternion(btVector3(0, 0, 1), theta));
   w->body->setBaseWorldTransform(base);
-  w->world->addMultiBody(w->body.get());
+  w->dynamics->addMultiBody(w->body.get());
   add_wheel_colliders(*w, params);
   add_chassis_collider(*w, params);
-  add_motors(*w, params.geometry.count);
+  add_constraints(*w, params);
   return w;
 }
 

@@ -21,13 +21,14 @@ endfunction()
 # ---- the model: core, sim, files and runs (no front end)
 omnicaster_test(test_core
   SOURCES test_kinematics.cpp test_dynamics.cpp test_analyses.cpp test_errata.cpp
-          test_command_limits.cpp test_controllers.cpp test_reference.cpp
+          test_command_limits.cpp test_controllers.cpp test_reference.cpp test_statics.cpp
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
 omnicaster_test(test_vehicle SOURCES test_vehicle.cpp LIBS omnicaster_sim)
 omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_files)
 omnicaster_test(test_demo_script SOURCES test_demo_script.cpp LIBS omnicaster_files)
 omnicaster_test(test_simulation SOURCES test_simulation.cpp LIBS omnicaster_run)
+omnicaster_test(test_physics SOURCES test_physics.cpp LIBS omnicaster_run)
 
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)

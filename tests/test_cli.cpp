@@ -266,7 +266,13 @@ TEST_F(Cli, SimulateTelemetryColumns) {
       expected += "," + std::string(c) + std::to_string(i);
     }
   }
-  EXPECT_EQ(header, expected + ",odom_residual");
+  expected += ",odom_residual,z,roll,pitch";
+  for (int i = 0; i < 4; ++i) {
+    for (const char* c : {"fx_", "fy_", "grip_use_", "suspension_"}) {
+      expected += "," + std::string(c) + std::to_string(i);
+    }
+  }
+  EXPECT_EQ(header, expected);
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_GT(rows, 10);

@@ -334,8 +334,9 @@ TEST(ShippedDemos, AllLoad) {
     // a header comment says what the demo shows
     EXPECT_TRUE(file_text(path).starts_with("# " + path.stem().string() + ": "));
   }
-  EXPECT_EQ(names, (std::set<std::string>{"figure8", "lateral", "osc-vs-kinematic", "small-offset",
-                                          "spin", "square", "tour", "waypoints"}));
+  EXPECT_EQ(names, (std::set<std::string>{"figure8", "lateral", "osc-vs-kinematic", "ramp",
+                                          "small-offset", "spin", "square", "threshold", "tour",
+                                          "waypoints", "wet-floor"}));
 }
 
 // Every twist within the robot's limits, and the motion ends with a zero twist.
@@ -662,7 +663,7 @@ TEST(BadScript, UnknownKeyWithSuggestion) {
 
 TEST(BadScript, UnknownKeyWithoutANearOne) {
   EXPECT_TRUE(Refuses(with("physics_rate = 500", "colour = 3"), 3,
-                      "unknown key 'colour' (known keys: robot, duration, physics_rate, "
+                      "unknown key 'colour' (known keys: robot, world, duration, physics_rate, "
                       "controller, event)"));
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "speed = 3"), 12,
                       "unknown key 'speed' in [[event]] (known keys: t, twist, frame, waypoint, "

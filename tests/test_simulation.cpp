@@ -33,7 +33,7 @@ Outcome run(const DemoScript& script, std::optional<DriveFault> fault = std::nul
   Outcome out;
   while (!sim.done()) {
     sim.step();
-    out.stats.add(sim.last(), sim.params().geometry.count);
+    out.stats.add(sim.last(), sim.params().geometry.count, sim.dt());
   }
   out.last = sim.last();
   out.divergence = sim.divergence();
@@ -66,9 +66,13 @@ TEST(Simulation, EveryShippedDemoRunsCleanAndEndsOnItsReference) {
   for (const auto& entry : fs::directory_iterator(fs::path(OMNICASTER_ASSET_DIR) / "demos")) {
     if (entry.path().extension() != ".toml") continue;
     SCOPED_TRACE(entry.path().filename().string());
-    const Outcome o = run(load_demo_script(entry.path()));
+    const DemoScript script = load_demo_script(entry.path());
+    const Outcome o = run(script);
     ASSERT_FALSE(o.divergence) << o.divergence->what;
-    // the final pose matches the SE(2) integral of the (limited) reference twist
+    // on a level floor with grip the final pose matches the SE(2) integral of the (limited)
+    // reference twist; a ramp, a threshold or a wet tile move the base off its plane reference
+    // by design (test_physics covers them)
+    if (!script.world.world.obstacles.empty()) continue;
     EXPECT_LT((o.last.state.pose - o.last.reference.pose).head<2>().norm(), 0.01);
     EXPECT_LT(std::abs(wrap_angle(o.last.state.pose[2] - o.last.reference.pose[2])), 0.0175);  // 1°
   }
@@ -120,9 +124,9 @@ TEST(Simulation, PinnedFigure8Hashes) {
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "71974857b7642323")
+  EXPECT_EQ(run(kinematic).hash, "23dc4a4ef11c798b")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "7f89c63c0634aca6")
+  EXPECT_EQ(run(osc).hash, "b16ce337d89e86f8")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
 }
 

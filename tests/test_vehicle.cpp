@@ -54,13 +54,15 @@ TEST(VehicleMasses, FollowTheSection4Model) {
   const ModuleInertia m = resolve_module_inertia(p);
   const VehicleMasses masses = vehicle_masses(p);
   EXPECT_DOUBLE_EQ(masses.base_mass, 4 * 50.0);
-  EXPECT_TRUE(masses.base_com.isZero(1e-15));  // polar symmetry
+  EXPECT_TRUE(masses.base_com.head<2>().isZero(1e-15));            // polar symmetry
+  EXPECT_DOUBLE_EQ(masses.base_com.z(), p.geometry.wheel_radius);  // the default com_height
   const double yaw = 4 * (m.module_yaw_inertia + 50.0 * 0.325 * 0.325);
   EXPECT_NEAR(masses.base_inertia.z(), yaw, 1e-12);
   EXPECT_EQ(masses.wheel_inertia,
             Eigen::Vector3d(m.wheel_yaw_inertia, m.wheel_spin_inertia, m.wheel_yaw_inertia));
   EXPECT_DOUBLE_EQ(masses.fork_mass, kForkMassFraction * 1.0);
-  EXPECT_DOUBLE_EQ(masses.total_mass, 200.0 + 4 * (1.0 + masses.fork_mass));
+  EXPECT_DOUBLE_EQ(masses.strut_mass, kStrutMassFraction * 1.0);
+  EXPECT_DOUBLE_EQ(masses.total_mass, 200.0 + 4 * (1.0 + masses.fork_mass + masses.strut_mass));
 
   // off-centre chassis: yaw inertia about the centre of mass, by the parallel axis theorem
   const RobotParams q = lopsided_robot();
@@ -75,20 +77,22 @@ TEST(VehicleMasses, FollowTheSection4Model) {
     about_origin += mq.module_yaw_inertia + mq.module_mass * mq.module_radius * mq.module_radius;
   }
   EXPECT_DOUBLE_EQ(lop.base_mass, 3 * 50.0 + 10.0);
-  EXPECT_TRUE(lop.base_com.isApprox(first_moment / lop.base_mass, 1e-14));
-  EXPECT_GT(lop.base_com.norm(), 0.01);
-  EXPECT_NEAR(lop.base_inertia.z(), about_origin - lop.base_mass * lop.base_com.squaredNorm(),
-              1e-12);
+  EXPECT_TRUE(lop.base_com.head<2>().isApprox(first_moment / lop.base_mass, 1e-14));
+  EXPECT_GT(lop.base_com.head<2>().norm(), 0.01);
+  EXPECT_NEAR(lop.base_inertia.z(),
+              about_origin - lop.base_mass * lop.base_com.head<2>().squaredNorm(), 1e-12);
 }
 
 TEST(Vehicle, StartsAtTheStartPoseWithZeroSteer) {
   for (const RobotParams& p : {paper_robot(), lopsided_robot()}) {
     const Pose2 start(1.0, -2.0, 0.7);
-    const Vehicle v(p, start);
+    const Vehicle v(p, World{}, start);
     const VehicleState s = v.state();
-    EXPECT_TRUE(s.pose.isApprox(start, 1e-12));
-    EXPECT_TRUE(s.steer.isZero(1e-12));
-    EXPECT_DOUBLE_EQ(v.kinetic_energy(), 0.0);
+    // settled on its suspension at t = 0: within 0.1 mm of the start, all but still
+    EXPECT_EQ(v.time(), 0.0);
+    EXPECT_LT((s.pose - start).cwiseAbs().maxCoeff(), 1e-4);
+    EXPECT_LT(s.steer.cwiseAbs().maxCoeff(), 1e-4);
+    EXPECT_LT(v.kinetic_energy(), 1e-6);
     EXPECT_EQ(v.mode(), ActuationMode::velocity);
   }
 }
@@ -109,7 +113,7 @@ TEST(Vehicle, RefusesInvalidParameters) {
   RobotParams p = paper_robot();
   p.geometry.caster_offset = 0.0;
   EXPECT_THROW(Vehicle{p}, std::invalid_argument);
-  EXPECT_THROW(Vehicle(paper_robot(), Pose2::Zero(), 0.0), std::invalid_argument);
+  EXPECT_THROW(Vehicle(paper_robot(), World{}, Pose2::Zero(), 0.0), std::invalid_argument);
 }
 
 // (1) at rest the wheels carry the whole weight and the base stays put
@@ -222,14 +226,14 @@ TEST(Vehicle, IsDeterministic) {
   const RobotParams p = paper_robot();
   auto twist = [](double t) { return Twist(0.3 * std::cos(t), 0.2 * std::sin(2 * t), 0.3); };
   auto run = [&] {
-    Vehicle v(p, Pose2(0.5, 0.2, 0.1));
+    Vehicle v(p, World{}, Pose2(0.5, 0.2, 0.1));
     drive_kinematic(v, twist, 2.0);
     return v.state_vector();
   };
   const std::vector<double> first = run();
   EXPECT_EQ(first, run());
 
-  Vehicle a(p, Pose2(0.5, 0.2, 0.1)), b(p, Pose2(0.5, 0.2, 0.1));
+  Vehicle a(p, World{}, Pose2(0.5, 0.2, 0.1)), b(p, World{}, Pose2(0.5, 0.2, 0.1));
   for (int k = 0; k < 2000; ++k) {
     for (Vehicle* v : {&a, &b}) {
       v->command_joint_rates(kinematic_joint_rates(p, v->state().steer, twist(v->time())));
@@ -238,7 +242,7 @@ TEST(Vehicle, IsDeterministic) {
   }
   EXPECT_EQ(a.state_vector(), first);
   EXPECT_EQ(b.state_vector(), first);
-  EXPECT_EQ(first.size(), 13u + 4u * p.geometry.count);
+  EXPECT_EQ(first.size(), 13u + 2u * 3u * p.geometry.count);  // 3 links per module
 }
 
 // (5) torque mode: τ = J_LPIᵀ Λ_aug ẍ_d from rest accelerates the base along ẍ_d

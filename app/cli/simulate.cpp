@@ -26,6 +26,7 @@ struct Options {
   int telemetry_every = 1;
   std::string perturb_drive;
   std::string controller;
+  std::string world;
   bool json = false;
 };
 
@@ -44,6 +45,7 @@ void run(const Options& o, std::ostream& out) {
     throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
   DemoScript script = load_demo_script(o.script);
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
+  if (!o.world.empty()) use_world(script, o.world);
   Simulation sim(script, o.overrides, parse_fault(o.perturb_drive));
   const int n = sim.params().geometry.count;
 
@@ -53,7 +55,7 @@ void run(const Options& o, std::ostream& out) {
   const auto start = std::chrono::steady_clock::now();
   while (!sim.done() && signals.received() == 0) {
     sim.step();
-    acc.add(sim.last(), sim.params().geometry.count);
+    acc.add(sim.last(), sim.params().geometry.count, sim.dt());
     if (!o.telemetry.empty() && sim.params().geometry.count != n) {
       throw InputError(o.script, 0,
                        "--telemetry needs one module count, and a `set` changes it mid-run");
@@ -97,6 +99,10 @@ void run(const Options& o, std::ostream& out) {
       {"max_drive_torque", acc.max_drive_torque},
       {"odometry_residual_rms", acc.residual_rms()},
       {"kinetic_energy_relative_error", acc.max_energy_error},
+      {"min_normal_force", json_number(acc.min_normal_force)},
+      {"max_normal_force", acc.max_normal_force},
+      {"max_grip_use", acc.max_grip_use},
+      {"wheel_lift_seconds", acc.wheel_lift_seconds},
       {"state_hash", state_hash(sim.vehicle().state_vector())},
   };
   if (o.json) {
@@ -132,6 +138,8 @@ void add_simulate_command(CLI::App& app, std::ostream& out) {
                   "fault injection: scale module MODULE's drive command by FACTOR (MODULE,FACTOR)");
   cmd->add_option("--controller", options->controller, "start in this mode instead of the script's")
       ->check(CLI::IsMember(names_of(kControllerModes)));
+  cmd->add_option("--world", options->world,
+                  "the world instead of the script's: a name in assets/worlds/ or a path");
   cmd->add_flag("--json", options->json, "print the summary as JSON");
   cmd->callback([options, &out] { run(*options, out); });
 }

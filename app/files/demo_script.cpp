@@ -26,8 +26,8 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema (documented in assets/demos/tour.toml)
 
-constexpr std::array<std::string_view, 5> kTopLevelKeys = {"robot", "duration", "physics_rate",
-                                                           "controller", "event"};
+constexpr std::array<std::string_view, 6> kTopLevelKeys = {"robot",        "world",      "duration",
+                                                           "physics_rate", "controller", "event"};
 constexpr std::array<std::string_view, 11> kEventKeys = {
     "t",     "twist",  "frame",  "waypoint",   "controller", "set",
     "reset", "camera", "panels", "screenshot", "caption"};
@@ -585,6 +585,18 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
   script.robot_text = read_robot_text(script.robot_path);
   const RobotParams params = script_robot(script, {});
   if (mode == nullptr) script.controller = params.controller.mode;
+  // the world, which must load and leave the start pose clear
+  const toml::node* world_node = root.get("world");
+  if (world_node != nullptr) script.world_name = string_of(*world_node, "world", at);
+  script.world = load_world(script.world_name, script_dir, source_name,
+                            world_node ? line_of(*world_node) : 0, "world");
+  if (script.world_name.find('/') != std::string::npos || script.world_name.ends_with(".toml")) {
+    // a path: kept absolute, so that a recording of this run names the same file from anywhere
+    script.world_name = std::filesystem::absolute(resolve_world_path(script.world_name, script_dir))
+                            .lexically_normal()
+                            .string();
+  }
+  check_start_clear(script.world, params);
 
   EventContext ctx(at, script);
   script.events = read_events(root, ctx);
@@ -595,6 +607,15 @@ RobotParams script_robot(const DemoScript& script, const std::vector<std::string
   return parse_robot_toml(script.robot_text, script.robot_path.string(), overrides);
 }
 
+void use_world(DemoScript& script, const std::string& name_or_path) {
+  script.world = load_world(name_or_path, {}, "--world", 0, "--world");
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml");
+  script.world_name =
+      is_path ? std::filesystem::absolute(name_or_path).lexically_normal().string() : name_or_path;
+  check_start_clear(script.world, script_robot(script, {}));
+}
+
 DemoScript load_demo_script(const std::filesystem::path& path) {
   const std::string name = path.string();
   return parse_demo_script(read_text_file(path, name, "demo script"), name, path.parent_path());
@@ -603,6 +624,7 @@ DemoScript load_demo_script(const std::filesystem::path& path) {
 std::string format_demo_script(const DemoScript& script, const std::string& robot_field) {
   std::string out;
   out += "robot = " + toml_string(robot_field) + "\n";
+  if (script.world_name != "flat") out += "world = " + toml_string(script.world_name) + "\n";
   out += "duration = " + float_text(script.duration) + "\n";
   out += "physics_rate = " + std::to_string(script.physics_rate) + "\n";
   out += "controller = " + toml_string(kControllerModes.name(script.controller)) + "\n";

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/files/input_error.hpp"
+#include "app/files/world_file.hpp"
 #include "core/name_table.hpp"
 #include "core/robot_params.hpp"
 #include "core/types.hpp"
@@ -52,6 +53,10 @@ struct DemoScript {
   // The robot file's text as it was when the script was loaded: a run resolves every `set`
   // from it, never from the file again, so editing the file cannot change a run or a replay.
   std::string robot_text;
+  // The world, as the script names it ("flat", a name in assets/worlds/, or a path) and as read
+  // when the script loaded.
+  std::string world_name = "flat";
+  WorldFile world;
   double duration = 0;      // [s], > 0, <= kMaxScriptDuration
   int physics_rate = 1000;  // [Hz], 100..10000 (control runs every physics step)
   ControllerMode controller = ControllerMode::kinematic;  // initial mode
@@ -82,6 +87,11 @@ struct DemoScript {
 // @throws InputError as parse_robot_toml(), naming the robot file.
 [[nodiscard]] RobotParams script_robot(const DemoScript& script,
                                        const std::vector<std::string>& overrides);
+
+// Puts the script in the world `name_or_path` (the command line's --world), checked as the
+// script's own `world` key is.
+// @throws InputError as load_world() and check_start_clear().
+void use_world(DemoScript& script, const std::string& name_or_path);
 
 // Reads and parses the demo script at `path` (named by path.string() in errors; a relative robot
 // path is taken from path's folder).

@@ -27,34 +27,40 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema: every table and key a robot file may contain (documented in assets/robots/)
 
-constexpr std::array<std::string_view, 4> kTableNames = {"geometry", "mass", "limits",
-                                                         "controller"};
-constexpr std::array<std::string_view, 5> kTopLevelKeys = {"name", "geometry", "mass", "limits",
-                                                           "controller"};
+constexpr std::array<std::string_view, 5> kTableNames = {"geometry", "mass", "limits", "controller",
+                                                         "suspension"};
+constexpr std::array<std::string_view, 6> kTopLevelKeys = {"name",   "geometry",   "mass",
+                                                           "limits", "controller", "suspension"};
 constexpr std::array<std::string_view, 5> kGeometryKeys = {"count", "radius", "angles_deg",
                                                            "wheel_radius", "caster_offset"};
-constexpr std::array<std::string_view, 8> kMassKeys = {"wheel",
-                                                       "module",
-                                                       "wheel_spin_inertia",
-                                                       "wheel_yaw_inertia",
-                                                       "module_radius",
-                                                       "module_yaw_inertia",
-                                                       "chassis",
-                                                       "chassis_yaw_inertia"};
+constexpr std::array<std::string_view, 10> kMassKeys = {"wheel",
+                                                        "module",
+                                                        "wheel_spin_inertia",
+                                                        "wheel_yaw_inertia",
+                                                        "module_radius",
+                                                        "module_yaw_inertia",
+                                                        "chassis",
+                                                        "chassis_yaw_inertia",
+                                                        "chassis_offset",
+                                                        "com_height"};
 constexpr std::array<std::string_view, 9> kLimitsKeys = {
     "steer_rate",          "drive_rate",           "steer_torque",
     "drive_torque",        "linear_speed",         "angular_speed",
     "linear_acceleration", "angular_acceleration", "command_timeout"};
-constexpr std::array<std::string_view, 4> kControllerKeys = {"mode", "kp", "kv", "pose_gain"};
+constexpr std::array<std::string_view, 5> kControllerKeys = {"mode", "kp", "kv", "pose_gain",
+                                                             "rolling_resistance"};
+constexpr std::array<std::string_view, 4> kSuspensionKeys = {"enabled", "stiffness", "damping",
+                                                             "travel"};
 
 struct TableSchema {
   std::string_view name;
   std::span<const std::string_view> keys;
 };
-constexpr std::array<TableSchema, 4> kTables = {{{kTableNames[0], kGeometryKeys},
+constexpr std::array<TableSchema, 5> kTables = {{{kTableNames[0], kGeometryKeys},
                                                  {kTableNames[1], kMassKeys},
                                                  {kTableNames[2], kLimitsKeys},
-                                                 {kTableNames[3], kControllerKeys}}};
+                                                 {kTableNames[3], kControllerKeys},
+                                                 {kTableNames[4], kSuspensionKeys}}};
 
 const TableSchema* find_schema(std::string_view table) {
   const auto it = std::ranges::find(kTables, table, &TableSchema::name);
@@ -135,6 +141,34 @@ class TableReader {
     return to_number(*node, dotted(key), at_);
   }
 
+  bool boolean(std::string_view key, bool fallback) const {
+    const toml::node* node = find(key);
+    if (node == nullptr) return fallback;
+    const auto* value = node->as_boolean();
+    if (value == nullptr)
+      at_.fail(node, dotted(key) + ": expected true or false, got " + type_name(*node));
+    return value->get();
+  }
+
+  // `size` numbers in an array, or `fallback` when the key is absent.
+  template <std::size_t size>
+  std::array<double, size> numbers(std::string_view key,
+                                   const std::array<double, size>& fallback) const {
+    const toml::node* node = find(key);
+    if (node == nullptr) return fallback;
+    const toml::array* list = node->as_array();
+    if (list == nullptr || list->size() != size) {
+      at_.fail(node, dotted(key) + ": expected an array of " + std::to_string(size) +
+                         " numbers, got " +
+                         (list ? std::to_string(list->size()) + " entries" : type_name(*node)));
+    }
+    std::array<double, size> out{};
+    for (std::size_t i = 0; i < size; ++i) {
+      out[i] = to_number(*list->get(i), dotted(key) + "[" + std::to_string(i) + "]", at_);
+    }
+    return out;
+  }
+
  private:
   std::string name_;
   const Locator& at_;
@@ -212,6 +246,8 @@ MassModel read_mass(const TableReader& t) {
   m.module_yaw_inertia = t.optional_number("module_yaw_inertia");
   m.chassis = t.number("chassis", m.chassis);
   m.chassis_yaw_inertia = t.number("chassis_yaw_inertia", m.chassis_yaw_inertia);
+  m.chassis_offset = t.numbers("chassis_offset", m.chassis_offset);
+  m.com_height = t.optional_number("com_height");
   return m;
 }
 
@@ -250,6 +286,7 @@ ControllerGains read_controller(const TableReader& t) {
   c.kp = t.number("kp", c.kp);
   c.kv = t.number("kv", c.kv);
   c.pose_gain = t.number("pose_gain", c.pose_gain);
+  c.rolling_resistance = t.number("rolling_resistance", c.rolling_resistance);
   return c;
 }
 
@@ -270,6 +307,15 @@ void check_known_keys(const toml::table& root, const Locator& at) {
   }
 }
 
+Suspension read_suspension(const TableReader& t) {
+  Suspension s;
+  s.enabled = t.boolean("enabled", s.enabled);
+  s.stiffness = t.optional_number("stiffness");
+  s.damping = t.optional_number("damping");
+  s.travel = t.number("travel", s.travel);
+  return s;
+}
+
 RobotParams to_params(const toml::table& root, const Locator& at) {
   RobotParams params;
   params.name = read_name(root, at);
@@ -277,6 +323,7 @@ RobotParams to_params(const toml::table& root, const Locator& at) {
   params.mass = read_mass(TableReader(root, "mass", at));
   params.limits = read_limits(TableReader(root, "limits", at));
   params.controller = read_controller(TableReader(root, "controller", at));
+  params.suspension = read_suspension(TableReader(root, "suspension", at));
   return params;
 }
 

@@ -10,9 +10,11 @@
 #include "app/files/input_error.hpp"
 #include "core/command_limits.hpp"
 #include "core/controllers.hpp"
+#include "core/mass_distribution.hpp"
 #include "core/platform_dynamics.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/se2.hpp"
+#include "core/wheel_loads.hpp"
 
 namespace omnicaster {
 
@@ -49,7 +51,7 @@ Simulation::Simulation(const DemoScript& script, const std::vector<std::string>&
       params_(script_robot(script, overrides_)),
       dt_(1.0 / script.physics_rate),
       total_steps_(std::lround(script.duration * script.physics_rate)),
-      vehicle_(params_, Pose2::Zero(), dt_),
+      vehicle_(params_, script_.world.world, Pose2::Zero(), dt_),
       mode_(script.controller),
       airborne_since_(static_cast<std::size_t>(params_.geometry.count), -1.0) {
   if (fault_ && (fault_->module < 0 || fault_->module >= params_.geometry.count)) {
@@ -97,7 +99,7 @@ void Simulation::apply_events() {
 }
 
 void Simulation::rebuild(const Pose2& at) {
-  vehicle_ = Vehicle(params_, at, dt_);
+  vehicle_ = Vehicle(params_, script_.world.world, at, dt_);
   const int n = params_.geometry.count;
   airborne_since_.assign(static_cast<std::size_t>(n), -1.0);
   odometry_ = OdometryEstimate{};
@@ -154,13 +156,20 @@ ControlStep Simulation::control(const VehicleState& s) {
   } else {
     // operational space: F = Λ_aug (ẍ_d + K_v (ẋ_d − ẋ̂) + K_p (x_d − x̂)), τ = J_LPIᵀ F
     const Eigen::Matrix3d lambda = task_space_inertia(params_, s.steer);
+    // plus the weight's in-plane part on a slope, from the IMU's roll and pitch
+    const MassDistribution mass = mass_distribution(params_, s.steer);
     const Wrench force =
         operational_space_force(lambda, reference_.acceleration, reference_.twist, odometry_.twist,
                                 pose_error_in_base(odometry_.pose, reference_.pose),
-                                params_.controller.kp, params_.controller.kv);
+                                params_.controller.kp, params_.controller.kv) +
+        gravity_compensation(mass.total_mass, mass.center_of_mass.head<2>(), s.roll, s.pitch);
     const auto lpi = left_pseudo_inverse(augmented_inverse_jacobian(params_, s.steer));
     if (!lpi) throw std::runtime_error("operational space: forward kinematics undefined");
-    out.torque_command = saturate_torques(params_.limits, joint_torques(*lpi, force));
+    // and the drive torques that the rolling resistance takes, on the static wheel loads
+    const JointVector rolling =
+        rolling_resistance_compensation(params_, s.steer, wheel_loads(params_, s.steer),
+                                        reference_.twist, params_.controller.rolling_resistance);
+    out.torque_command = saturate_torques(params_.limits, joint_torques(*lpi, force) + rolling);
     if (fault_) out.torque_command[drive_index(fault_->module)] *= fault_->factor;
     vehicle_.command_joint_torques(out.torque_command);
   }

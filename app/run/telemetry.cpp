@@ -13,6 +13,13 @@ std::vector<std::string> telemetry_columns(int modules) {
     }
   }
   c.push_back("odom_residual");
+  // appended with the sprung, friction-limited vehicle: the IMU, then per wheel the contact
+  c.insert(c.end(), {"z", "roll", "pitch"});
+  for (int i = 0; i < modules; ++i) {
+    for (const char* name : {"fx_", "fy_", "grip_use_", "suspension_"}) {
+      c.push_back(name + std::to_string(i));
+    }
+  }
   return c;
 }
 
@@ -37,6 +44,10 @@ std::vector<double> telemetry_row(const ControlStep& s, int modules) {
                            v.drive_torque[i], v.normal_force[i], v.slip_speed[i]});
   }
   row.push_back(s.odometry.residual_norm);
+  row.insert(row.end(), {v.height, v.roll, v.pitch});
+  for (int i = 0; i < modules; ++i) {
+    row.insert(row.end(), {v.friction(0, i), v.friction(1, i), v.grip_use[i], v.suspension[i]});
+  }
   return row;
 }
 

@@ -1,0 +1,68 @@
+#include "sim/joint_constraint.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace omnicaster::sim_detail {
+
+JointConstraint::JointConstraint(btMultiBody* body, int link, int rows)
+    // no second body: the rows act on body A's joint coordinate alone
+    : btMultiBodyConstraint(body, nullptr, link, -1, rows, false,
+                            MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+  m_maxAppliedImpulse = 0;
+}
+
+void JointConstraint::finalizeMultiDof() {
+  allocateJacobiansMultiDof();
+  const int offset = 6 + m_bodyA->getLink(m_linkA).m_dofOffset;
+  for (int row = 0; row < getNumRows(); ++row) jacobianA(row)[offset] = 1;
+  m_numDofsFinalized = m_jacSizeBoth;
+}
+
+int JointConstraint::getIslandIdA() const {
+  if (const btMultiBodyLinkCollider* c = m_bodyA->getBaseCollider()) return c->getIslandTag();
+  for (int k = 0; k < m_bodyA->getNumLinks(); ++k) {
+    if (const btMultiBodyLinkCollider* c = m_bodyA->getLink(k).m_collider) return c->getIslandTag();
+  }
+  return -1;
+}
+
+btMultiBodySolverConstraint& JointConstraint::add_row(int row, double sign, double target,
+                                                      double lower, double upper,
+                                                      btMultiBodyConstraintArray& rows,
+                                                      btMultiBodyJacobianData& data,
+                                                      const btContactSolverInfo& info) {
+  if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+  const int offset = 6 + m_bodyA->getLink(m_linkA).m_dofOffset;
+  jacobianA(row)[offset] = sign;
+  btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+  // no second body: the solver takes the fixed body's place (as Bullet's own one-body rows do)
+  c.m_solverBodyIdA = data.m_fixedBodyId;
+  c.m_solverBodyIdB = data.m_fixedBodyId;
+  const btVector3 none(0, 0, 0);
+  fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, none, none, none, none, 0.0, info,
+                          lower, upper, false, 1.0, false, target);
+  c.m_orgConstraint = this;
+  c.m_orgDofIndex = row;
+  // the joint's axis in the world, for Bullet's bookkeeping of constraint forces
+  const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
+  const btQuaternion rotation = link.m_cachedWorldTransform.getRotation();
+  c.m_contactNormal1.setZero();
+  c.m_relpos1CrossNormal.setZero();
+  if (link.m_jointType == btMultibodyLink::ePrismatic) {
+    c.m_contactNormal1 = sign * quatRotate(rotation, link.m_axes[0].m_bottomVec);
+  } else {
+    c.m_relpos1CrossNormal = sign * quatRotate(rotation, link.m_axes[0].m_topVec);
+  }
+  c.m_contactNormal2 = -c.m_contactNormal1;
+  c.m_relpos2CrossNormal = -c.m_relpos1CrossNormal;
+  return c;
+}
+
+void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows,
+                                      btMultiBodyJacobianData& data,
+                                      const btContactSolverInfo& info) {
+  if (m_maxAppliedImpulse == 0) return;
+  add_row(0, 1.0, target_, -m_maxAppliedImpulse, m_maxAppliedImpulse, rows, data, info);
+}
+
+}  // namespace omnicaster::sim_detail

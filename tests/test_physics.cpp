@@ -1,0 +1,339 @@
+// The sprung, friction-limited vehicle against statics computed here, independently of the code
+// under test: the loads at rest, their transfer under acceleration and on a ramp, grip lost on a
+// wet floor and kept on a dry one, a threshold crossed, and the rolling resistance in the drive
+// torques.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "app/files/robot_file.hpp"
+#include "app/run/run_statistics.hpp"
+#include "app/run/simulation.hpp"
+#include "core/module_kinematics.hpp"
+#include "core/units.hpp"
+#include "core/wheel_loads.hpp"
+#include "sim/vehicle.hpp"
+
+namespace omnicaster {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kG = 9.81;
+
+RobotParams robot(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  return load_robot_file(fs::path(OMNICASTER_ASSET_DIR) / "robots" / (name + ".toml"), overrides);
+}
+
+// An asymmetric base: unequal β_i, a chassis mass off centre, a high centre of mass.
+RobotParams asymmetric() {
+  return robot("paper-4", {"geometry.angles_deg=[0, 80, 170, 260]", "mass.chassis=40",
+                           "mass.chassis_offset=[0.1, -0.05]", "mass.com_height=0.3"});
+}
+
+// ---- statics of a rigid chassis on equal springs, written out here from the robot's numbers
+
+struct Masses {
+  double total = 0;        // [kg]
+  double unsprung = 0;     // per module [kg]
+  Eigen::Vector3d centre;  // whole vehicle, (x, y) in {B}, z above the floor
+};
+
+Masses masses_of(const RobotParams& p, const ModuleVector& steer) {
+  const double m1 = p.mass.wheel, m2 = p.mass.module, r = p.geometry.wheel_radius;
+  const double small = 0.02 * m1;  // fork and strut, 1% of m1 each, on the steer axis
+  Masses out;
+  out.unsprung = m1 + small;
+  Eigen::Vector3d moment =
+      p.mass.chassis * Eigen::Vector3d(p.mass.chassis_offset[0], p.mass.chassis_offset[1],
+                                       p.mass.com_height.value_or(r));
+  out.total = p.mass.chassis;
+  for (int i = 0; i < p.geometry.count; ++i) {
+    const double beta = p.geometry.beta[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d S =
+        p.geometry.base_radius * Eigen::Vector2d(std::cos(beta), std::sin(beta));
+    const double psi = beta + steer[i];
+    const Eigen::Vector2d C =
+        S - p.geometry.caster_offset * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+    moment += m2 * Eigen::Vector3d(S.x(), S.y(), p.mass.com_height.value_or(r));
+    moment += m1 * Eigen::Vector3d(C.x(), C.y(), r) + small * Eigen::Vector3d(S.x(), S.y(), r);
+    out.total += m2 + out.unsprung;
+  }
+  out.centre = moment / out.total;
+  return out;
+}
+
+// The loads that balance the vehicle under effective gravity g_eff (in {B}, gravity minus the
+// acceleration) with spring compressions on one plane over the contact points: the least-norm
+// plane that satisfies the three balance equations, by a QR solve of the balance for N directly.
+Eigen::VectorXd statics(const RobotParams& p, const ModuleVector& steer,
+                        const Eigen::Vector3d& g_eff) {
+  const int n = p.geometry.count;
+  const Masses m = masses_of(p, steer);
+  Eigen::MatrixXd rows(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double psi = p.geometry.beta[static_cast<std::size_t>(i)] + steer[i];
+    const double beta = p.geometry.beta[static_cast<std::size_t>(i)];
+    rows.row(i) << 1.0,
+        p.geometry.base_radius * std::cos(beta) - p.geometry.caster_offset * std::cos(psi),
+        p.geometry.base_radius * std::sin(beta) - p.geometry.caster_offset * std::sin(psi);
+  }
+  const double gn = -g_eff.z();
+  const Eigen::Vector3d balance(m.total * gn,
+                                m.total * (m.centre.x() * gn + m.centre.z() * g_eff.x()),
+                                m.total * (m.centre.y() * gn + m.centre.z() * g_eff.y()));
+  // N = m_u g_n 1 + rows θ, with rowsᵀ N = balance
+  const Eigen::VectorXd base = Eigen::VectorXd::Constant(n, m.unsprung * gn);
+  const Eigen::Vector3d theta =
+      (rows.transpose() * rows).inverse() * (balance - rows.transpose() * base);
+  return base + rows * theta;
+}
+
+Eigen::Vector2d contact(const RobotParams& p, int i, double steer) {
+  return contact_point(module_geometry(p, i), steer);
+}
+
+// ---- 1. loads at rest
+
+TEST(Loads, AtRestEveryWheelCarriesWhatStaticsPredicts) {
+  for (const RobotParams& p : {robot("paper-4"), robot("xr4000"), asymmetric()}) {
+    SCOPED_TRACE(p.name + (p.mass.chassis_offset[0] != 0 ? " (asymmetric)" : ""));
+    Vehicle v(p);
+    for (int k = 0; k < 1000; ++k) v.step();
+    const VehicleState s = v.state();
+    const Eigen::VectorXd expected = statics(p, s.steer, Eigen::Vector3d(0, 0, -kG));
+    const ModuleVector core = wheel_loads(p, s.steer);
+    for (int i = 0; i < p.geometry.count; ++i) {
+      EXPECT_NEAR(s.normal_force[i] / expected[i], 1.0, 0.02) << "wheel " << i;
+      EXPECT_NEAR(core[i] / expected[i], 1.0, 1e-3) << "core's wheel_loads, wheel " << i;
+    }
+  }
+}
+
+TEST(Loads, TheRigidModelSplitsThemArbitrarily) {
+  // the first release's model, for comparison: four rigid contacts are indeterminate
+  RobotParams p = robot("paper-4", {"suspension.enabled=false"});
+  Vehicle v(p);
+  for (int k = 0; k < 1000; ++k) v.step();
+  const VehicleState s = v.state();
+  EXPECT_GT(s.normal_force.maxCoeff() - s.normal_force.minCoeff(), 200.0);
+  EXPECT_NEAR(s.normal_force.sum(), v.masses().total_mass * kG, 1e-6 * s.normal_force.sum());
+}
+
+// ---- runs of scripts
+
+struct Sample {
+  double t;
+  VehicleState state;
+  Reference reference;
+};
+
+// Plays `script_text` (a demo script; a relative robot or world is taken from assets/demos) and
+// hands every step to `each`; the run's statistics come back.
+RunStatistics play(const std::string& script_text, ControllerMode mode,
+                   const std::function<void(const Sample&)>& each = {},
+                   const std::string& world = {}) {
+  DemoScript script =
+      parse_demo_script(script_text, "test.toml", fs::path(OMNICASTER_ASSET_DIR) / "demos");
+  script.controller = mode;
+  if (!world.empty()) use_world(script, world);
+  Simulation sim(script, {});
+  RunStatistics stats;
+  while (!sim.done()) {
+    sim.step();
+    stats.add(sim.last(), sim.params().geometry.count, sim.dt());
+    if (each) each({sim.last().t, sim.last().state, sim.last().reference});
+  }
+  EXPECT_FALSE(sim.divergence().has_value()) << sim.divergence()->what;
+  return stats;
+}
+
+std::string shipped(const std::string& name) {
+  std::ifstream in(fs::path(OMNICASTER_ASSET_DIR) / "demos" / (name + ".toml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// ---- 2. load transfer under a steady acceleration
+
+class LoadTransfer : public ::testing::TestWithParam<int> {};  // 0: along x, 1: along y
+
+TEST_P(LoadTransfer, ShiftsTheMomentByMassAccelerationAndHeight) {
+  const int axis = GetParam();
+  const RobotParams p = robot("paper-4", {"mass.com_height=0.4"});
+  // creep along the axis so that the casters trail, then accelerate at the 0.5 m/s² limit
+  const std::string twist_slow = axis == 0 ? "[0.05, 0.0, 0.0]" : "[0.0, 0.05, 0.0]";
+  const std::string twist_fast = axis == 0 ? "[1.0, 0.0, 0.0]" : "[0.0, 1.0, 0.0]";
+  const std::string script =
+      "robot = \"paper-4\"\nduration = 3.8\n[[event]]\nt = 0.0\n"
+      "set = { \"mass.com_height\" = 0.4, \"limits.linear_acceleration\" = 0.5 }\ntwist = " +
+      twist_slow + "\n[[event]]\nt = 2.0\ntwist = " + twist_fast + "\n";
+  double rest_moment = 0, moment = 0;
+  int rest_n = 0;
+  std::vector<Sample> window;
+  play(script, ControllerMode::kinematic, [&](const Sample& s) {
+    double first = 0;
+    for (int i = 0; i < 4; ++i)
+      first += s.state.normal_force[i] * contact(p, i, s.state.steer[i])[axis];
+    if (s.t > 1.5 && s.t <= 2.0) {
+      rest_moment += first;
+      ++rest_n;
+    }
+    if (s.t > 2.6 && s.t <= 3.6) {
+      moment += first;
+      window.push_back(s);
+    }
+  });
+  // the acceleration the base really had, from its measured speed over the window
+  const double acceleration = (window.back().state.twist[axis] - window.front().state.twist[axis]) /
+                              (window.back().t - window.front().t);
+  EXPECT_NEAR(acceleration, 0.5, 0.1);
+  const Masses m = masses_of(p, ModuleVector::Zero(4));
+  const double expected_shift = -m.total * acceleration * m.centre.z();
+  const double shift = moment / static_cast<double>(window.size()) - rest_moment / rest_n;
+  EXPECT_NEAR(shift / expected_shift, 1.0, 0.10)
+      << "shift " << shift << " N m, expected " << expected_shift;
+  Eigen::VectorXd measured = Eigen::VectorXd::Zero(4), predicted = Eigen::VectorXd::Zero(4);
+  const Eigen::Vector3d g_eff(axis == 0 ? -acceleration : 0.0, axis == 1 ? -acceleration : 0.0,
+                              -kG);
+  for (const Sample& s : window) {
+    predicted += statics(p, s.state.steer, g_eff);
+    for (int i = 0; i < 4; ++i) measured[i] += s.state.normal_force[i];
+  }
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(measured[i] / predicted[i], 1.0, 0.10) << "wheel " << i;
+  RecordProperty("moment_shift_ratio", std::to_string(shift / expected_shift));
+}
+
+INSTANTIATE_TEST_SUITE_P(Vehicle, LoadTransfer, ::testing::Values(0, 1));
+
+// ---- 3. the ramp, both controllers
+
+class Ramp : public ::testing::TestWithParam<ControllerMode> {};
+
+TEST_P(Ramp, CarriesTheWeightAndKeepsTheReferenceOnBothSlopes) {
+  const RobotParams p = robot("paper-4", {"mass.com_height=0.3"});
+  const double alpha = std::atan2(0.26246, 3.0);
+  struct Slope {
+    double from, to;  // the contact points' x range of the slope, world
+    double entered = -1;
+    double error_sq = 0;
+    int n = 0;
+    double load_ratio_worst = 0, sum_ratio_worst = 0;
+    int downhill_heavier = 0;
+  };
+  std::array<Slope, 2> slopes{{{1.0, 4.0}, {5.0, 8.0}}};
+  play(shipped("ramp"), GetParam(), [&](const Sample& s) {
+    for (Slope& slope : slopes) {
+      bool all_on = true;
+      for (int i = 0; i < 4; ++i) {
+        const double x = s.state.wheel_centre(0, i);
+        all_on = all_on && x > slope.from + 0.05 && x < slope.to - 0.05;
+      }
+      if (!all_on) continue;
+      if (slope.entered < 0) slope.entered = s.t;
+      if (s.t < slope.entered + 1.0) continue;
+      const Twist e = s.state.twist - s.reference.twist;
+      slope.error_sq += e.head<2>().squaredNorm();
+      ++slope.n;
+      // gravity in {B} from the chassis's own attitude
+      const Eigen::Vector3d g_B(kG * std::sin(s.state.pitch),
+                                -kG * std::cos(s.state.pitch) * std::sin(s.state.roll),
+                                -kG * std::cos(s.state.pitch) * std::cos(s.state.roll));
+      const Eigen::VectorXd predicted = statics(p, s.state.steer, g_B);
+      const double total = s.state.normal_force.sum();
+      const Masses m = masses_of(p, s.state.steer);
+      slope.sum_ratio_worst =
+          std::max(slope.sum_ratio_worst, std::abs(total / (m.total * kG * std::cos(alpha)) - 1));
+      for (int i = 0; i < 4; ++i) {
+        slope.load_ratio_worst =
+            std::max(slope.load_ratio_worst, std::abs(s.state.normal_force[i] / predicted[i] - 1));
+      }
+      // the downhill (rear on the way up, front on the way down) wheels carry more
+      const int downhill = slope.from < 4.5 ? 2 : 0, uphill = 2 - downhill;
+      slope.downhill_heavier += s.state.normal_force[downhill] > s.state.normal_force[uphill];
+    }
+  });
+  for (const Slope& slope : slopes) {
+    SCOPED_TRACE(slope.from < 4.5 ? "up" : "down");
+    ASSERT_GT(slope.n, 3000) << "on the slope for " << slope.n << " steps";
+    EXPECT_LE(std::sqrt(slope.error_sq / slope.n), 0.005);
+    EXPECT_LE(slope.sum_ratio_worst, 0.02);
+    EXPECT_LE(slope.load_ratio_worst, 0.05);
+    EXPECT_EQ(slope.downhill_heavier, slope.n);
+    RecordProperty(slope.from < 4.5 ? "rms_up_mm_s" : "rms_down_mm_s",
+                   std::to_string(1000 * std::sqrt(slope.error_sq / slope.n)));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Vehicle, Ramp,
+                         ::testing::Values(ControllerMode::kinematic,
+                                           ControllerMode::operational_space));
+
+// ---- 4. grip: the wet tile slips, a dry floor does not
+
+TEST(Grip, TheWetTileSlipsAndTheDryFloorHolds) {
+  double slip_on_patch = 0;
+  const RunStatistics wet =
+      play(shipped("wet-floor"), ControllerMode::kinematic, [&](const Sample& s) {
+        for (int i = 0; i < 4; ++i) {
+          const Eigen::Vector2d c = s.state.wheel_centre.col(i).head<2>();
+          const bool on_patch = std::abs(c.x() - 1.5) < 1.0 && std::abs(c.y()) < 1.0;
+          if (on_patch) slip_on_patch = std::max(slip_on_patch, s.state.slip_speed[i]);
+        }
+      });
+  EXPECT_GE(wet.max_grip_use, 0.999);
+  EXPECT_GT(slip_on_patch, 0.1);
+  EXPECT_GT(wet.linear_rms(), 0.01);  // the lost grip shows in the tracking
+  const RunStatistics dry = play(shipped("wet-floor"), ControllerMode::kinematic, {}, "flat");
+  EXPECT_LT(dry.max_grip_use, 0.7);
+  EXPECT_LT(dry.linear_rms(), 0.005);
+  EXPECT_LT(dry.max_slip, 0.1);
+  RecordProperty("wet_slip_m_s", std::to_string(slip_on_patch));
+  RecordProperty("dry_grip_use", std::to_string(dry.max_grip_use));
+}
+
+// ---- 5. the threshold, forwards and sideways
+
+TEST(Threshold, IsCrossedInBothModesWithoutDivergence) {
+  for (const ControllerMode mode : {ControllerMode::kinematic, ControllerMode::operational_space}) {
+    SCOPED_TRACE(std::string(kControllerModes.name(mode)));
+    double max_height = 0, max_y = 0, max_x = 0;
+    const RunStatistics stats = play(shipped("threshold"), mode, [&](const Sample& s) {
+      max_height = std::max(max_height, s.state.wheel_centre.row(2).maxCoeff());
+      max_x = std::max(max_x, s.state.pose.x());
+      max_y = std::max(max_y, s.state.pose.y());
+    });
+    EXPECT_NEAR(max_height, 0.05 + 0.02, 0.005);  // wheels rode up the 2 cm edge
+    EXPECT_GT(max_x, 1.8);                        // past the first threshold
+    EXPECT_GT(max_y, 1.8);                        // and the second
+    EXPECT_GT(stats.max_normal_force, 600.0);     // the climbing wheel is loaded
+    EXPECT_GE(stats.wheel_lift_seconds, 0.0);
+    RecordProperty(std::string(kControllerModes.name(mode)) + "_wheel_lift_s",
+                   std::to_string(stats.wheel_lift_seconds));
+  }
+}
+
+// ---- 7. rolling resistance in the drive torques
+
+TEST(RollingResistance, AtConstantSpeedTheDriveTorquesCarryIt) {
+  const RobotParams p = robot("paper-4");
+  Eigen::VectorXd torque = Eigen::VectorXd::Zero(4), expected = Eigen::VectorXd::Zero(4);
+  play("robot = \"paper-4\"\nduration = 6.0\n[[event]]\nt = 0.0\ntwist = [0.3, 0.0, 0.0]\n",
+       ControllerMode::kinematic, [&](const Sample& s) {
+         if (s.t < 3.0) return;  // the casters trail and the speed is steady
+         for (int i = 0; i < 4; ++i) {
+           torque[i] += s.state.drive_torque[i];
+           expected[i] += 0.01 * s.state.normal_force[i] * p.geometry.wheel_radius;
+         }
+       });
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(torque[i] / expected[i], 1.0, 0.10) << "wheel " << i;
+}
+
+}  // namespace
+}  // namespace omnicaster
