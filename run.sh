@@ -70,11 +70,11 @@ case "${1:-}" in
     seconds=${2:-60}
     cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DOMNICASTER_SANITIZE=ON -DOMNICASTER_FUZZ=ON -DOMNICASTER_BENCHMARKS=OFF >/dev/null
-    cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file fuzz_demo_script
+    cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file fuzz_demo_script fuzz_world_file
     # new inputs go to a scratch corpus (the first directory); the shipped files only seed it
     corpus=$(mktemp -d)
     trap 'rm -rf "$corpus"' EXIT
-    for target in robot_file:robots demo_script:demos; do
+    for target in robot_file:robots demo_script:demos world_file:worlds; do
       name=${target%%:*} seeds=assets/${target##*:}
       mkdir -p "$corpus/$name"
       build-fuzz/tests/fuzz_$name -max_total_time="$seconds" -print_final_stats=1 \

@@ -27,6 +27,7 @@ omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_c
 omnicaster_test(test_vehicle SOURCES test_vehicle.cpp LIBS omnicaster_sim)
 omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_files)
 omnicaster_test(test_demo_script SOURCES test_demo_script.cpp LIBS omnicaster_files)
+omnicaster_test(test_world_file SOURCES test_world_file.cpp LIBS omnicaster_files)
 omnicaster_test(test_simulation SOURCES test_simulation.cpp LIBS omnicaster_run)
 omnicaster_test(test_physics SOURCES test_physics.cpp LIBS omnicaster_run)
 
@@ -37,7 +38,7 @@ if(OMNICASTER_BENCHMARKS)
 endif()
 
 if(OMNICASTER_FUZZ)
-  foreach(f fuzz_robot_file fuzz_demo_script)
+  foreach(f fuzz_robot_file fuzz_demo_script fuzz_world_file)
     add_executable(${f} ${f}.cpp)
     target_compile_options(${f} PRIVATE -fsanitize=fuzzer)
     target_link_options(${f} PRIVATE -fsanitize=fuzzer)

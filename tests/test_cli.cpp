@@ -102,7 +102,8 @@ TEST_F(Cli, AnalyzeJsonHasExactlyTheDocumentedKeys) {
   EXPECT_EQ(keys, (std::set<std::string>{"modules", "inverse_jacobian", "forward_jacobian",
                                          "forward_twist", "task_space_inertia", "kinetic_energy",
                                          "translational_inertia", "rotational_inertia",
-                                         "condition_number", "maneuverability_axes", "warnings"}));
+                                         "condition_number", "maneuverability_axes",
+                                         "center_of_mass", "wheel_loads", "warnings"}));
   ASSERT_EQ(j["modules"].size(), 4u);
   for (const auto& m : j["modules"]) {
     for (const char* k :
@@ -132,6 +133,20 @@ TEST_F(Cli, AnalyzeJsonHasExactlyTheDocumentedKeys) {
     EXPECT_EQ(j["translational_inertia"][k].size(), 2u);
   EXPECT_GE(j["condition_number"]["inertia_paper"].get<double>(), 1.0);
   EXPECT_GE(j["maneuverability_axes"][0].get<double>(), j["maneuverability_axes"][1].get<double>());
+  // the loads carry the whole weight, and balance its moment about the contact points
+  ASSERT_EQ(j["wheel_loads"].size(), 4u);
+  ASSERT_EQ(j["center_of_mass"].size(), 3u);
+  double weight = 0, moment_x = 0, moment_y = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double n = j["wheel_loads"][i].get<double>();
+    weight += n;
+    moment_x += n * j["modules"][i]["contact_point"][0].get<double>();
+    moment_y += n * j["modules"][i]["contact_point"][1].get<double>();
+  }
+  const double mass = 4 * 50.0 + 4 * 1.02;  // paper-4: m2, m1 and the fork and strut
+  EXPECT_NEAR(weight, mass * 9.81, 1e-6);
+  EXPECT_NEAR(moment_x / weight, j["center_of_mass"][0].get<double>(), 1e-9);
+  EXPECT_NEAR(moment_y / weight, j["center_of_mass"][1].get<double>(), 1e-9);
   EXPECT_TRUE(j["warnings"].empty());
 }
 

@@ -381,7 +381,7 @@ TEST_F(SceneTest, RollingAndForcesShow) {
   EXPECT_EQ(count_force(still), 0);
   s.show_contact_forces = true;
   const std::vector<unsigned char> forces = render(gl, scene, s);
-  EXPECT_GT(count_force(forces), 300);
+  EXPECT_GT(count_force(forces), 200);  // four arrows of ~70 px each, partly behind the deck
   write_png("scene_test_follow_forces.png", forces, kWidth, kHeight);
 }
 

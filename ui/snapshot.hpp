@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "core/robot_params.hpp"
 #include "core/sweeps.hpp"
 #include "core/types.hpp"
+#include "core/world.hpp"
 #include "ui/view_options.hpp"
 
 namespace omnicaster {
@@ -33,7 +35,12 @@ struct WheelSnapshot {
   double drive_torque = 0;    // applied
   double normal_force = 0;    // [N]
   double friction_force = 0;  // [N], magnitude of the lateral contact force
-  double slip = 0;            // [m/s]
+  Eigen::Vector2d friction = Eigen::Vector2d::Zero();  // the friction force, (x, y) in {B} [N]
+  double grip_use = 0;                                 // |friction| / (μ N): 1 is sliding
+  double slip = 0;                                     // [m/s]
+  double suspension = 0;  // the spring's compression [m] (0 for the rigid model)
+  // the wheel's centre in the world [m]; NaN: on the floor below the kinematic wheel position
+  Eigen::Vector3d centre = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   bool in_contact = true;
 };
 
@@ -79,8 +86,16 @@ struct Snapshot {
   std::string caption;
   std::string status_note;  // e.g. "headless (OSMesa)", "recording"
 
+  // the world the base drives in (never null; flat by default)
+  std::shared_ptr<const World> world = std::make_shared<const World>();
+
   // the base
-  Pose2 pose = Pose2::Zero();             // ground truth, world
+  Pose2 pose = Pose2::Zero();  // ground truth, world
+  // the chassis on its suspension: the sprung mass's centre height [m] (NaN: at rest, the robot
+  // file's com_height), and the chassis's roll and pitch [rad]
+  double height = std::numeric_limits<double>::quiet_NaN();
+  double roll = 0;
+  double pitch = 0;
   Twist twist = Twist::Zero();            // ground truth, {B}
   Pose2 reference_pose = Pose2::Zero();   // world
   Twist reference_twist = Twist::Zero();  // {B}
@@ -103,7 +118,7 @@ struct Snapshot {
 
   CameraView camera;
   PanelVisibility panels;
-  bool show_contact_forces = true;
+  bool show_contact_forces = true;  // the force arrows and the grip rings
 };
 
 }  // namespace omnicaster

@@ -9,11 +9,13 @@
 #include "app/files/input_error.hpp"
 #include "core/command_limits.hpp"
 #include "core/ellipses.hpp"
+#include "core/mass_distribution.hpp"
 #include "core/module_kinematics.hpp"
 #include "core/platform_dynamics.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/se2.hpp"
 #include "core/units.hpp"
+#include "core/wheel_loads.hpp"
 
 namespace omnicaster {
 
@@ -36,6 +38,8 @@ struct Analysis {
   JointVector rates;
   std::optional<ForwardJacobian> forward_jacobian;
   TaskSpaceAnalysis task;
+  Eigen::Vector3d center_of_mass;  // (x, y) in {B}, z above the ground
+  ModuleVector wheel_loads;        // static, flat ground, the sprung model [N]
   std::vector<std::string> warnings;
 };
 
@@ -59,6 +63,8 @@ Analysis analyze(const AnalyzeOptions& o) {
   a.rates = a.inverse_jacobian * a.twist;
   a.forward_jacobian = left_pseudo_inverse(a.inverse_jacobian);
   a.task = analyze_task_space(a.params, a.steer);
+  a.center_of_mass = mass_distribution(a.params, a.steer).center_of_mass;
+  a.wheel_loads = wheel_loads(a.params, a.steer);
 
   if (!a.forward_jacobian) {
     a.warnings.push_back("forward kinematics undefined: the contact points coincide (spread " +
@@ -117,6 +123,8 @@ nlohmann::json to_json(const Analysis& a) {
                              {"inertia_free", json_number(a.task.inertia_free.condition)},
                              {"maneuverability", json_number(a.task.maneuverability.condition)}};
   out["maneuverability_axes"] = json_vector(a.task.maneuverability.semi_axes);
+  out["center_of_mass"] = json_vector(a.center_of_mass);
+  out["wheel_loads"] = json_vector(a.wheel_loads);
   out["warnings"] = a.warnings;
   return out;
 }
@@ -172,6 +180,11 @@ void print_table(std::ostream& out, const Analysis& a) {
   out << "maneuverability semi-axes (m/s per unit ‖q̇‖): "
       << fixed(a.task.maneuverability.semi_axes[0], 6) << ", "
       << fixed(a.task.maneuverability.semi_axes[1], 6) << '\n';
+  out << "centre of mass (x, y in {B}, height): (" << fixed(a.center_of_mass.x(), 5) << ", "
+      << fixed(a.center_of_mass.y(), 5) << ", " << fixed(a.center_of_mass.z(), 5) << ") m\n";
+  out << "wheel loads at rest, flat ground (N):";
+  for (int i = 0; i < g.count; ++i) out << ' ' << fixed(a.wheel_loads[i], 5);
+  out << '\n';
   for (const std::string& w : a.warnings) out << "warning: " << w << '\n';
 }
 

@@ -64,6 +64,7 @@ struct RenderOptions {
   int fps = 30;
   std::string video;
   std::string panels;
+  std::string world;
   bool json = false;
 };
 
@@ -79,14 +80,16 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     throw InputError("--fps", 0, "must be a whole number from 1 to 240");
   std::optional<PanelVisibility> panels;
   if (!o.panels.empty()) panels = parse_panels(o.panels);
-  const DemoScript script = load_demo_script(o.script);
+  DemoScript script = load_demo_script(o.script);
+  if (!o.world.empty()) use_world(script, o.world);
   if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
   const fs::path dir = o.out;
   prepare_dir(dir);
 
   const auto start = std::chrono::steady_clock::now();
   Simulation sim(script, o.overrides);
-  SnapshotRecorder recorder(compute_design_analyses(sim.params()));
+  SnapshotRecorder recorder(compute_design_analyses(sim.params()),
+                            std::make_shared<const World>(script.world.world));
   ViewState view;
   view.status_note = "headless (OSMesa)";
   if (panels) view.panels = *panels;
@@ -182,6 +185,8 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   r->add_option("--video", render->video, "also encode an H.264 MP4 (needs ffmpeg)");
   r->add_option("--panels", render->panels,
                 "panels to show: wheels,ellipses,polar,design,controller,timeseries,status");
+  r->add_option("--world", render->world,
+                "the world instead of the script's: a name in assets/worlds/ or a path");
   r->add_flag("--json", render->json, "print a JSON summary");
   r->callback([render, &out] { render_script(*render, out); });
 

@@ -1,5 +1,7 @@
 #include "app/frames/snapshot_recorder.hpp"
 
+#include "core/wheel_loads.hpp"
+
 #include <cmath>
 
 #include "core/ellipses.hpp"
@@ -53,13 +55,12 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
   s.design = std::move(design);
   s.caption = view.caption;
   s.status_note = view.status_note;
-  const int n = params.geometry.count;
-  const double weight = 9.81 * (n * (params.mass.wheel + params.mass.module) + params.mass.chassis);
-  for (int i = 0; i < n; ++i) {
+  const ModuleVector loads = wheel_loads(params, steer);  // at rest on flat ground
+  for (int i = 0; i < params.geometry.count; ++i) {
     WheelSnapshot w;
     w.beta = params.geometry.beta[static_cast<std::size_t>(i)];
     w.steer = steer[i];
-    w.normal_force = weight / n;
+    w.normal_force = loads[i];
     s.wheels.push_back(w);
   }
   s.analysis = analyze_task_space(params, steer);
@@ -75,8 +76,8 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
 }
 
 SnapshotRecorder::SnapshotRecorder(std::shared_ptr<const DesignAnalyses> design,
-                                   double series_window)
-    : design_(std::move(design)), series_window_(series_window) {}
+                                   std::shared_ptr<const World> world, double series_window)
+    : design_(std::move(design)), world_(std::move(world)), series_window_(series_window) {}
 
 void SnapshotRecorder::restart(std::shared_ptr<const DesignAnalyses> design) {
   design_ = std::move(design);
@@ -128,7 +129,11 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
   s.frame_rate = frame_rate;
   s.caption = view.caption;
   s.status_note = view.status_note;
+  s.world = world_;
   s.pose = step.state.pose;
+  s.height = step.state.height;
+  s.roll = step.state.roll;
+  s.pitch = step.state.pitch;
   s.twist = step.state.twist;
   s.reference_pose = step.reference.pose;
   s.reference_twist = step.reference.twist;
@@ -151,6 +156,10 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
     w.drive_torque = v.drive_torque[i];
     w.normal_force = v.normal_force[i];
     w.friction_force = v.friction_force[i];
+    w.friction = v.friction.col(i);
+    w.grip_use = v.grip_use[i];
+    w.suspension = v.suspension[i];
+    w.centre = v.wheel_centre.col(i);
     w.slip = v.slip_speed[i];
     w.in_contact = v.in_contact[static_cast<std::size_t>(i)];
     s.wheels.push_back(w);

@@ -30,8 +30,10 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
 
 class SnapshotRecorder {
  public:
-  // `design` holds the robot's design analyses (compute_design_analyses).
+  // `design` holds the robot's design analyses (compute_design_analyses); `world` the world the
+  // run drives in.
   explicit SnapshotRecorder(std::shared_ptr<const DesignAnalyses> design,
+                            std::shared_ptr<const World> world = std::make_shared<const World>(),
                             double series_window = 10.0);
 
   // Call after every simulation step: samples trails every 20 ms and series every 10 ms.
@@ -46,6 +48,7 @@ class SnapshotRecorder {
 
  private:
   std::shared_ptr<const DesignAnalyses> design_;
+  std::shared_ptr<const World> world_;
   double series_window_;
   double next_trail_ = 0.0;
   double next_sample_ = 0.0;

@@ -28,7 +28,7 @@ void put_overrides_first(DemoScript& script, const std::vector<std::string>& ove
 }  // namespace
 
 DriveSession::DriveSession(const std::string& robot, const std::vector<std::string>& overrides,
-                           int physics_rate)
+                           const std::string& world, int physics_rate)
     : robot_field_(recorded_robot(robot)), cli_overrides_(overrides) {
   script_.source = "(drive)";
   script_.robot_path = resolve_robot_path(robot);
@@ -36,10 +36,11 @@ DriveSession::DriveSession(const std::string& robot, const std::vector<std::stri
   script_.duration = kMaxScriptDuration;
   script_.physics_rate = physics_rate;
   script_.controller = script_robot(script_, overrides).controller.mode;
+  use_world(script_, world);
   put_overrides_first(script_, overrides);
   sim_ = std::make_unique<Simulation>(script_, std::vector<std::string>{});
   sim_->run_open_ended();
-  recorder_ = std::make_unique<SnapshotRecorder>(nullptr);
+  recorder_ = new_recorder();
   ++builds_;
 }
 
@@ -50,11 +51,16 @@ DriveSession::DriveSession(const DemoScript& script, const std::vector<std::stri
       replaying_(true) {
   put_overrides_first(script_, overrides);
   sim_ = std::make_unique<Simulation>(script_, std::vector<std::string>{});
-  recorder_ = std::make_unique<SnapshotRecorder>(nullptr);
+  recorder_ = new_recorder();
   ++builds_;
   while (next_view_event_ < script_.events.size() && script_.events[next_view_event_].t <= 0.0) {
     apply_view_event(script_.events[next_view_event_++], view_);
   }
+}
+
+std::unique_ptr<SnapshotRecorder> DriveSession::new_recorder() const {
+  return std::make_unique<SnapshotRecorder>(nullptr,
+                                            std::make_shared<const World>(script_.world.world));
 }
 
 void DriveSession::add_event(ScriptEvent event) {
@@ -64,7 +70,7 @@ void DriveSession::add_event(ScriptEvent event) {
     // nothing has run yet: build the run again, so t = 0 overrides apply as a script's would
     sim_ = std::make_unique<Simulation>(script_, std::vector<std::string>{});
     if (!replaying_) sim_->run_open_ended();
-    recorder_ = std::make_unique<SnapshotRecorder>(nullptr);
+    recorder_ = new_recorder();
     ++builds_;
   } else {
     sim_->append_event(event);

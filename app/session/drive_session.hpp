@@ -22,11 +22,11 @@ namespace omnicaster {
 
 class DriveSession {
  public:
-  // Driving `robot` (a name in assets/robots or a path) with command-line overrides; `robot`
-  // is also what a recording names.
+  // Driving `robot` (a name in assets/robots or a path) with command-line overrides in `world`
+  // (a name in assets/worlds or a path); both are what a recording names.
   // @throws InputError for a bad robot file or override.
   DriveSession(const std::string& robot, const std::vector<std::string>& overrides,
-               int physics_rate = 1000);
+               const std::string& world = "flat", int physics_rate = 1000);
   // Replaying `script`: its events play until take_over() or its end.
   // @throws InputError as Simulation.
   DriveSession(const DemoScript& script, const std::vector<std::string>& overrides);
@@ -72,6 +72,7 @@ class DriveSession {
 
  private:
   // an event that changes the run: to the recording and to the simulation
+  std::unique_ptr<SnapshotRecorder> new_recorder() const;
   void add_event(ScriptEvent event);
   // an event that changes only the view: to the recording, in time order, never to the run
   void add_view_event(ScriptEvent event);

@@ -104,8 +104,12 @@ struct FrameClock {
 };
 
 std::unique_ptr<DriveSession> open_session(const DriveWindowOptions& o) {
-  if (o.replay.empty()) return std::make_unique<DriveSession>(o.robot, o.overrides);
-  return std::make_unique<DriveSession>(load_demo_script(o.replay), o.overrides);
+  if (o.replay.empty()) {
+    return std::make_unique<DriveSession>(o.robot, o.overrides, o.world.empty() ? "flat" : o.world);
+  }
+  DemoScript script = load_demo_script(o.replay);
+  if (!o.world.empty()) use_world(script, o.world);
+  return std::make_unique<DriveSession>(script, o.overrides);
 }
 
 // Everything the window's loop owns; built in this order, torn down in reverse (the signal

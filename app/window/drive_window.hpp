@@ -12,6 +12,8 @@ namespace omnicaster {
 struct DriveWindowOptions {
   std::string robot = "paper-4";       // a name in assets/robots/ or a path
   std::vector<std::string> overrides;  // robot-file overrides, section.key=value
+  std::string world;                   // a name in assets/worlds/ or a path; empty: flat or the
+                                       // replay's own
   std::string record;                  // record the session from its start to this file
   std::string replay;                  // play this demo script; input takes it over
   std::string out = "out/drive";       // F12 screenshots and Ctrl+R recordings

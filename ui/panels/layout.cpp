@@ -43,7 +43,7 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   const float bottom_y = avail_h - bottom_h;
   float x = 0.0f;
   if (visible.wheels) {
-    const float natural = 37.5f * em;
+    const float natural = 43.5f * em;
     const float wheels_w =
         std::round(visible.design ? std::clamp(strip_w - 19.0f * em, 0.45f * strip_w, natural)
                                   : std::min(natural, strip_w));

@@ -115,7 +115,7 @@ ImU32 module_colour(const draw::Theme& theme, int module) {
 void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
   const float em = ImGui::GetFontSize();
   const bool torque_mode = s.mode == ControllerMode::operational_space;
-  constexpr int kColumns = 9;
+  constexpr int kColumns = 11;
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit |
                                 ImGuiTableFlags_ScrollY;
@@ -129,8 +129,10 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
                                    "τ steer\n[N m]",
                                    "τ drive\n[N m]",
                                    "normal\n[N]",
-                                   "slip\n[mm/s]"};
-  const float widths[kColumns] = {3.3f, 2.9f, 3.3f, 4.6f, 4.6f, 3.2f, 3.2f, 3.3f, 3.1f};
+                                   "slip\n[mm/s]",
+                                   "grip\n[%]",
+                                   "spring\n[mm]"};
+  const float widths[kColumns] = {3.3f, 2.9f, 3.3f, 4.6f, 4.6f, 3.2f, 3.2f, 3.3f, 3.1f, 2.8f, 3.1f};
   ImGui::TableSetupScrollFreeze(0, 1);
   for (int c = 0; c < kColumns; ++c) {
     ImGui::TableSetupColumn(headers[c], ImGuiTableColumnFlags_WidthFixed, widths[c] * em);
@@ -179,6 +181,14 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
     cell(format_value("%.2f", w.drive_torque));
     cell(w.in_contact ? format_value("%.0f", w.normal_force) : "air", !w.in_contact);
     cell(format_value("%.1f", w.slip * 1000.0));
+    // grip use |f|/(μN), red once the wheel slides; the spring's compression
+    ImGui::TableNextColumn();
+    ImGui::SetCursorPosY(y0 + 0.5f * (row_h - line) - 2.0f);
+    const bool sliding = w.in_contact && w.grip_use >= 0.98;
+    if (sliding) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(240, 90, 90, 255));
+    text_right(w.in_contact ? format_value("%.0f", 100.0 * w.grip_use) : "—", !w.in_contact);
+    if (sliding) ImGui::PopStyleColor();
+    cell(format_value("%.1f", w.suspension * 1000.0));
   }
   ImGui::EndTable();
 }

@@ -7,6 +7,7 @@ add_library(omnicaster_ui_scene STATIC
   scene_geometry.cpp
   robot_geometry.cpp
   floor_geometry.cpp
+  world_geometry.cpp
   scene_renderer.cpp
   scene_labels.cpp)
 target_link_libraries(omnicaster_ui_scene PUBLIC omnicaster_ui PRIVATE omnicaster_warnings)

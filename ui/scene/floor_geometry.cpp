@@ -1,6 +1,6 @@
 // What lies on the floor, a few millimetres above z = 0: soft blob shadows, the trails (ground
 // truth under odometry), the inertia and maneuverability ellipses about the base centre
-// (oriented with the base: they live in {B}), the steer arrows.
+// (oriented with the base: they live in {B}), the steer arrows and grip rings (at the contacts).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -28,7 +28,12 @@ constexpr double kTrailTruthZ = 0.0012;
 constexpr double kTrailOdometryZ = 0.0016;
 constexpr double kEllipseFillZ = 0.0020;
 constexpr double kEllipseLineZ = 0.0024;
-constexpr double kSteerArrowZ = 0.0030;
+constexpr double kSteerArrowZ = 0.0030;  // and the grip rings (above the contact)
+
+// the grip rings about each contact, beyond the tyre's footprint [m]
+constexpr double kGripRingInner = 0.010;
+constexpr double kGripRingOuter = 0.022;
+constexpr int kGripRingSegments = 40;
 
 // a band between two closed loops of the same length, alpha from inner to outer
 void band(FlatMesh& mesh, const std::vector<Eigen::Vector2d>& inner,
@@ -128,17 +133,58 @@ void build_ellipse(const Snapshot& s, const Ellipse& ellipse, palette::Rgb colou
   }
 }
 
-// along u_i, from just ahead of the tyre's footprint
-void build_steer_arrows(const Snapshot& s, FlatMesh& mesh) {
+// along u_i, from just ahead of the tyre's footprint, level at the contact's height
+void build_steer_arrows(const Snapshot& s, const BodyPoses& poses, FlatMesh& mesh) {
   const double r = s.params.geometry.wheel_radius;
   for (int i = 0; i < s.params.geometry.count; ++i) {
     const ModuleGeometry g = module_geometry(s.params, i);
-    const double steer = snapshot_steer(s, i);
-    const double psi = heading(g, steer) + s.pose.z();
+    const double psi = heading(g, snapshot_steer(s, i)) + s.pose.z();
     const Eigen::Vector2d u(std::cos(psi), std::sin(psi));
-    const Eigen::Vector2d p_C = base_to_world_point(s.pose, contact_point(g, steer));
-    const Eigen::Vector2d from = p_C + (r + 0.012) * u;
-    mesh.floor_arrow(from, from + 0.16 * u, kSteerArrowZ, 0.014, 0.05, palette::kSteerArrow, 0.95f);
+    const Eigen::Vector3d p_C = poses.contact(s, i);
+    const Eigen::Vector2d from = p_C.head<2>() + (r + kGripRingOuter + 0.008) * u;
+    mesh.floor_arrow(from, from + 0.16 * u, p_C.z() + kSteerArrowZ, 0.014, 0.05,
+                     palette::kSteerArrow, 0.95f);
+  }
+}
+
+// green inside the friction cone, amber from 0.5 to 0.8, red as the wheel slides (1)
+palette::Rgb grip_colour(double grip_use) {
+  const auto mix = [](palette::Rgb a, palette::Rgb b, double t) {
+    const auto f = static_cast<float>(std::clamp(t, 0.0, 1.0));
+    return palette::Rgb{a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
+  };
+  if (grip_use < 0.8) return mix(palette::kGripLow, palette::kGripHigh, (grip_use - 0.5) / 0.3);
+  return mix(palette::kGripHigh, palette::kGripLost, (grip_use - 0.8) / 0.2);
+}
+
+// about each contact a faint ring, filled clockwise from the front of the wheel by its grip use
+void build_grip_rings(const Snapshot& s, const BodyPoses& poses, FlatMesh& mesh) {
+  const double r = s.params.geometry.wheel_radius;
+  const int count = std::min(s.params.geometry.count, static_cast<int>(s.wheels.size()));
+  for (int i = 0; i < count; ++i) {
+    const WheelSnapshot& w = s.wheels[static_cast<std::size_t>(i)];
+    if (!std::isfinite(w.grip_use)) continue;
+    const ModuleGeometry g = module_geometry(s.params, i);
+    const double psi = heading(g, snapshot_steer(s, i)) + s.pose.z();
+    const Eigen::Vector3d p_C = poses.contact(s, i);
+    const double z = p_C.z() + kSteerArrowZ;
+    const double use = std::clamp(w.grip_use, 0.0, 1.0);
+    const palette::Rgb colour = grip_colour(w.grip_use);
+    const auto at = [&](double angle, double radius) {
+      return Eigen::Vector3d(p_C.x() + radius * std::cos(angle), p_C.y() + radius * std::sin(angle),
+                             z);
+    };
+    const double inner = r + kGripRingInner, outer = r + kGripRingOuter;
+    for (int k = 0; k < kGripRingSegments; ++k) {
+      const double t0 = static_cast<double>(k) / kGripRingSegments;
+      const double t1 = static_cast<double>(k + 1) / kGripRingSegments;
+      const bool filled = t1 <= use + 1e-9;
+      const float alpha = filled ? 0.9f : 0.18f;
+      const palette::Rgb c = filled ? colour : palette::kShadow;
+      const double a0 = psi - kTwoPi * t0, a1 = psi - kTwoPi * t1;
+      mesh.triangle(at(a0, inner), at(a1, inner), at(a1, outer), c, alpha, alpha, alpha);
+      mesh.triangle(at(a0, inner), at(a1, outer), at(a0, outer), c, alpha, alpha, alpha);
+    }
   }
 }
 
@@ -151,7 +197,9 @@ void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeome
                 geometry.floor_overlays, geometry.floor_lines);
   build_ellipse(snapshot, snapshot.analysis.maneuverability, palette::kManeuverability,
                 geometry.floor_overlays, geometry.floor_lines);
-  build_steer_arrows(snapshot, geometry.robot_floor);
+  const BodyPoses poses(snapshot);
+  build_steer_arrows(snapshot, poses, geometry.robot_floor);
+  if (snapshot.show_contact_forces) build_grip_rings(snapshot, poses, geometry.robot_floor);
 }
 
 }  // namespace omnicaster

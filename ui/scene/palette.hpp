@@ -37,5 +37,15 @@ inline constexpr Rgb kInertia = {0.150f, 0.600f, 0.330f};          // inertia el
 inline constexpr Rgb kManeuverability = {0.470f, 0.330f, 0.820f};  // maneuverability, violet
 inline constexpr Rgb kForce = {0.850f, 0.120f, 0.180f};            // contact forces, crimson
 inline constexpr Rgb kShadow = {0.0f, 0.0f, 0.0f};
+inline constexpr Rgb kGripLow = {0.180f, 0.620f, 0.330f};   // grip use well inside the cone
+inline constexpr Rgb kGripHigh = {0.950f, 0.620f, 0.080f};  // near its edge (0.8)
+inline constexpr Rgb kGripLost = {0.860f, 0.100f, 0.150f};  // sliding (1)
+
+// the world's obstacles
+inline constexpr Rgb kObstacle = {0.640f, 0.600f, 0.540f};       // stone: sides
+inline constexpr Rgb kObstacleTop = {0.740f, 0.700f, 0.640f};    // its level walking surfaces
+inline constexpr Rgb kObstacleSlope = {0.680f, 0.640f, 0.580f};  // a ramp's slopes
+inline constexpr Rgb kBump = {0.250f, 0.250f, 0.270f};           // a cable protector, rubber
+inline constexpr Rgb kWetPatch = {0.200f, 0.450f, 0.850f};       // a patch of other friction
 
 }  // namespace omnicaster::palette

@@ -1,9 +1,13 @@
 #include "ui/scene/scene_geometry.hpp"
 
+#include "core/mass_distribution.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+#include <Eigen/Geometry>
 
 #include "core/module_kinematics.hpp"
 
@@ -12,7 +16,6 @@ namespace omnicaster {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kGravity = 9.81;
 constexpr int kOutlineSamples = 192;  // uniform angles of the deck outline, plus its corners
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -179,6 +182,40 @@ double snapshot_drive(const Snapshot& snapshot, int module) {
   return snapshot.wheels[i].drive;
 }
 
+BodyPoses::BodyPoses(const Snapshot& s) {
+  const double r = s.params.geometry.wheel_radius;
+  rest_height_ = s.params.mass.com_height.value_or(r);
+  const double height = std::isfinite(s.height) ? s.height : rest_height_;
+  const double roll = std::isfinite(s.roll) ? s.roll : 0.0;
+  const double pitch = std::isfinite(s.pitch) ? s.pitch : 0.0;
+  rotation_ = (Eigen::AngleAxisd(s.pose.z(), Eigen::Vector3d::UnitZ()) *
+               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                  .toRotationMatrix();
+  origin_ = Eigen::Vector3d(s.pose.x(), s.pose.y(), height);
+  for (const WheelSnapshot& w : s.wheels) centres_.push_back(w.centre);
+}
+
+Eigen::Vector3d BodyPoses::chassis(const Eigen::Vector3d& p_rest) const {
+  return origin_ + rotation_ * (p_rest - Eigen::Vector3d(0.0, 0.0, rest_height_));
+}
+
+Eigen::Vector3d BodyPoses::unsprung(int module, const Eigen::Vector3d& p_rest,
+                                    const Eigen::Vector3d& centre_rest) const {
+  const auto k = static_cast<std::size_t>(module);
+  const bool known = k < centres_.size() && centres_[k].allFinite();
+  const Eigen::Vector3d centre = known ? centres_[k] : chassis(centre_rest);
+  return centre + rotation_ * (p_rest - centre_rest);
+}
+
+Eigen::Vector3d BodyPoses::contact(const Snapshot& s, int module) const {
+  const ModuleGeometry g = module_geometry(s.params, module);
+  const double r = g.wheel_radius;
+  const Eigen::Vector2d c = contact_point(g, snapshot_steer(s, module));
+  const Eigen::Vector3d centre_rest(c.x(), c.y(), r);
+  return unsprung(module, centre_rest, centre_rest) - r * direction(Eigen::Vector3d::UnitZ());
+}
+
 Eigen::Vector2d base_to_world_point(const Pose2& pose, const Eigen::Vector2d& p_B) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   return {pose.x() + c * p_B.x() - s * p_B.y(), pose.y() + s * p_B.x() + c * p_B.y()};
@@ -187,6 +224,7 @@ Eigen::Vector2d base_to_world_point(const Pose2& pose, const Eigen::Vector2d& p_
 void build_scene_geometry(const Snapshot& snapshot, SceneGeometry& geometry) {
   geometry.clear();
   const RobotLayout layout = robot_layout(snapshot.params);
+  if (snapshot.world) build_world(*snapshot.world, geometry.world_solids, geometry.floor_overlays);
   build_floor(snapshot, layout, geometry);
   build_robot(snapshot, layout, geometry.solids);
 }

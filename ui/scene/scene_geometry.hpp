@@ -57,20 +57,22 @@ DrawnEllipse drawn_ellipse(const Ellipse& ellipse);
 
 // The triangles of one frame, in drawing order. Reused between frames (clear() keeps the storage).
 struct SceneGeometry {
-  FlatMesh floor_overlays;  // soft shadows, then the ellipses' shaded bands
+  FlatMesh floor_overlays;  // patches, soft shadows, then the ellipses' shaded bands
   LineMesh floor_lines;     // trails (truth under odometry), then the ellipses' rims and axes
-  FlatMesh robot_floor;     // the steer arrows, anti-aliased with the robot
+  LitMesh world_solids;     // the obstacles, with depth, after the floor
+  FlatMesh robot_floor;     // the steer arrows and grip rings, anti-aliased with the robot
   LitMesh solids;           // the robot and the contact-force arrows
 
   void clear() {
     floor_overlays.clear();
     floor_lines.clear();
+    world_solids.clear();
     robot_floor.clear();
     solids.clear();
   }
   std::size_t triangle_count() const {
     return floor_overlays.triangle_count() + floor_lines.triangle_count() +
-           robot_floor.triangle_count() + solids.triangle_count();
+           world_solids.triangle_count() + robot_floor.triangle_count() + solids.triangle_count();
   }
 };
 
@@ -78,9 +80,36 @@ struct SceneGeometry {
 // are drawn at φ = 0, ρ = 0); skips non-finite trail points, wheels and ellipses.
 void build_scene_geometry(const Snapshot& snapshot, SceneGeometry& geometry);
 
-// the parts, for build_scene_geometry: the robot's solids; everything flat
+// the parts, for build_scene_geometry: the world's obstacles and patches; the robot's solids;
+// everything flat
+void build_world(const World& world, LitMesh& solids, FlatMesh& floor);
 void build_robot(const Snapshot& snapshot, const RobotLayout& layout, LitMesh& solids);
 void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeometry& geometry);
+
+// Where the snapshot's bodies are in the world: the chassis on its suspension (at its height, yaw,
+// pitch and roll) and each module's unsprung part (fork and wheel) about its wheel's centre,
+// tilted with the chassis. Points are given as they are at rest on a level floor: (x, y) in {B},
+// z above the floor.
+class BodyPoses {
+ public:
+  explicit BodyPoses(const Snapshot& snapshot);
+
+  // a point of the chassis
+  Eigen::Vector3d chassis(const Eigen::Vector3d& p_rest) const;
+  // a direction fixed in the chassis
+  Eigen::Vector3d direction(const Eigen::Vector3d& d_B) const { return rotation_ * d_B; }
+  // a point of module i's unsprung part, whose wheel centre at rest is `centre_rest`
+  Eigen::Vector3d unsprung(int module, const Eigen::Vector3d& p_rest,
+                           const Eigen::Vector3d& centre_rest) const;
+  // where module i's wheel touches: r below its centre along the chassis's z
+  Eigen::Vector3d contact(const Snapshot& snapshot, int module) const;
+
+ private:
+  Eigen::Matrix3d rotation_;  // the chassis's attitude in the world
+  Eigen::Vector3d origin_;    // the world point of {B}'s origin at the sprung centre's height
+  double rest_height_;        // that height at rest [m]
+  std::vector<Eigen::Vector3d> centres_;  // each wheel's centre, world (NaN: not known)
+};
 
 // Module i's steer angle and drive angle as the snapshot has them (0 where missing or not finite).
 double snapshot_steer(const Snapshot& snapshot, int module);

@@ -1,6 +1,7 @@
 // One frame of the 3D view: build the triangles on the CPU; clear to the floor's colour and draw
-// the floor's layers in painter's order without depth (sky band, grid, shadows and bands, trails
-// and rims, fog); then the robot — steer arrows, then the lit solids with depth — anti-aliased:
+// the floor's layers in painter's order without depth (sky band, grid, patches, shadows and bands,
+// trails and rims, fog) and the world's obstacles lit with depth; then the robot — steer arrows and
+// grip rings, then the lit solids with depth — anti-aliased:
 // its screen rectangle supersampled 2×2 and averaged over the floor, or the whole frame
 // multisampled and resolved into framebuffer 0.
 #include "ui/scene/scene_renderer.hpp"
@@ -303,16 +304,22 @@ struct SceneRenderer::Gl {
     glEnable(GL_DEPTH_CLAMP);  // the fog's outer rings lie beyond the far plane
     draw_flat(backdrop.fog.vertices(), camera.view_proj);
     glDisable(GL_DEPTH_CLAMP);
+    glDisable(GL_BLEND);
+    draw_lit(geometry.world_solids.vertices(), camera);  // the obstacles stand on the floor
   }
 
-  // the robot: its steer arrows on the floor (blended), then its solids with depth
+  // the robot: its steer arrows and grip rings (blended), then its solids with depth
   void draw_robot(const CameraMatrices& camera) {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     draw_flat(geometry.robot_floor.vertices(), camera.view_proj);
     glDisable(GL_BLEND);
-    const std::vector<LitVertex>& solids = geometry.solids.vertices();
+    draw_lit(geometry.solids.vertices(), camera);
+  }
+
+  // lit solids with depth, back faces culled if asked
+  void draw_lit(const std::vector<LitVertex>& solids, const CameraMatrices& camera) {
     if (solids.empty()) return;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
