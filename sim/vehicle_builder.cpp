@@ -11,6 +11,7 @@
 #include "core/module_kinematics.hpp"
 #include "core/suspension.hpp"
 #include "sim/bullet_world.hpp"
+#include "sim/friction_warm_start.hpp"
 #include "sim/world_builder.hpp"
 
 namespace omnicaster::sim_detail {
@@ -19,12 +20,12 @@ namespace {
 
 constexpr double kMaxCoordinateVelocity = 1000.0;  // [rad/s]; Bullet's default 100 clamps silently
 // The PGS solver: at most kSolverIterations per step, stopping early once the sum of squared
-// impulse changes over an iteration is below (kSolverForceTolerance · dt)². Measured on the paper
-// base's 20 s figure-8 in velocity mode, with the suspension: a fixed 30 iterations gave 0.69 mm/s
-// RMS twist error in 1.16 s of CPU; 50 with this early exit give 0.57 mm/s in 0.87 s, since most
-// steps of a smooth run converge in a few iterations from the last step's impulses
-// (articulated warm starting). Without the early exit, 10 iterations (Bullet's default) gave
-// 1.9 mm/s.
+// impulse changes over an iteration is below (kSolverForceTolerance · dt)². Most steps of a smooth
+// run converge in a few iterations from the last step's impulses: Bullet's articulated warm
+// starting for the normal contacts, FrictionWarmStartSolver's for their friction. Measured on the
+// paper base's 20 s figure-8 in velocity mode, with the suspension: 7.8 iterations a step on
+// average (11.1 without the friction's warm start, 31 on a smooth figure-8 that turns all the
+// time), 0.32 mm/s RMS twist error. A fixed 10 iterations (Bullet's default) gave 1.9 mm/s.
 constexpr int kSolverIterations = 50;
 constexpr double kSolverForceTolerance = 15.0;  // [N]
 
@@ -163,7 +164,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotParams& params, const Vehicl
   w->configuration = std::make_unique<btDefaultCollisionConfiguration>();
   w->dispatcher = std::make_unique<FrictionDispatcher>(w->configuration.get(), &w->world);
   w->broadphase = std::make_unique<btDbvtBroadphase>();
-  w->solver = std::make_unique<btMultiBodyConstraintSolver>();
+  w->solver = std::make_unique<FrictionWarmStartSolver>();
   w->dynamics = std::make_unique<btMultiBodyDynamicsWorld>(w->dispatcher.get(), w->broadphase.get(),
                                                            w->solver.get(), w->configuration.get());
   w->dynamics->setGravity(btVector3(0, 0, -kGravity));

@@ -1,5 +1,6 @@
 // Speed of the physics (Google Benchmark): one 1 kHz control step of the Bullet vehicle with the
-// resolved-rate controller in the loop, N casters. items_per_second = steps per second.
+// resolved-rate controller in the loop, N casters, sprung (the default) and rigid (the first
+// release's model). items_per_second = steps per second: 1000 of them are one simulated second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -11,8 +12,9 @@
 namespace omnicaster {
 namespace {
 
-void BM_VehicleControlStep(benchmark::State& state) {
-  const RobotParams p = with_module_count(testing::paper_robot(), static_cast<int>(state.range(0)));
+void drive_figure_8(benchmark::State& state, bool sprung) {
+  RobotParams p = with_module_count(testing::paper_robot(), static_cast<int>(state.range(0)));
+  p.suspension.enabled = sprung;
   Vehicle v(p);
   for (auto _ : state) {
     const double t = v.time();
@@ -22,7 +24,16 @@ void BM_VehicleControlStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_VehicleControlStep(benchmark::State& state) {
+  drive_figure_8(state, true);
+}
 BENCHMARK(BM_VehicleControlStep)->Arg(3)->Arg(4)->Arg(8);
+
+void BM_VehicleControlStepRigid(benchmark::State& state) {
+  drive_figure_8(state, false);
+}
+BENCHMARK(BM_VehicleControlStepRigid)->Arg(4);
 
 }  // namespace
 }  // namespace omnicaster

@@ -108,10 +108,15 @@ TEST(Loads, AtRestEveryWheelCarriesWhatStaticsPredicts) {
     const VehicleState s = v.state();
     const Eigen::VectorXd expected = statics(p, s.steer, Eigen::Vector3d(0, 0, -kG));
     const ModuleVector core = wheel_loads(p, s.steer);
+    double worst = 0;
     for (int i = 0; i < p.geometry.count; ++i) {
       EXPECT_NEAR(s.normal_force[i] / expected[i], 1.0, 0.02) << "wheel " << i;
       EXPECT_NEAR(core[i] / expected[i], 1.0, 1e-3) << "core's wheel_loads, wheel " << i;
+      worst = std::max(worst, std::abs(s.normal_force[i] / expected[i] - 1.0));
     }
+    RecordProperty(
+        p.name + (p.mass.chassis_offset[0] != 0 ? "_asymmetric" : "") + "_worst_load_error",
+        std::to_string(worst));
   }
 }
 
@@ -206,8 +211,13 @@ TEST_P(LoadTransfer, ShiftsTheMomentByMassAccelerationAndHeight) {
     predicted += statics(p, s.state.steer, g_eff);
     for (int i = 0; i < 4; ++i) measured[i] += s.state.normal_force[i];
   }
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(measured[i] / predicted[i], 1.0, 0.10) << "wheel " << i;
+  double worst = 0;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(measured[i] / predicted[i], 1.0, 0.10) << "wheel " << i;
+    worst = std::max(worst, std::abs(measured[i] / predicted[i] - 1.0));
+  }
   RecordProperty("moment_shift_ratio", std::to_string(shift / expected_shift));
+  RecordProperty("worst_load_error", std::to_string(worst));
 }
 
 INSTANTIATE_TEST_SUITE_P(Vehicle, LoadTransfer, ::testing::Values(0, 1));
@@ -266,8 +276,11 @@ TEST_P(Ramp, CarriesTheWeightAndKeepsTheReferenceOnBothSlopes) {
     EXPECT_LE(slope.sum_ratio_worst, 0.02);
     EXPECT_LE(slope.load_ratio_worst, 0.05);
     EXPECT_EQ(slope.downhill_heavier, slope.n);
-    RecordProperty(slope.from < 4.5 ? "rms_up_mm_s" : "rms_down_mm_s",
+    const std::string way = slope.from < 4.5 ? "up" : "down";
+    RecordProperty("rms_" + way + "_mm_s",
                    std::to_string(1000 * std::sqrt(slope.error_sq / slope.n)));
+    RecordProperty("sum_error_" + way, std::to_string(slope.sum_ratio_worst));
+    RecordProperty("worst_load_error_" + way, std::to_string(slope.load_ratio_worst));
   }
 }
 
@@ -313,9 +326,13 @@ TEST(Threshold, IsCrossedInBothModesWithoutDivergence) {
     EXPECT_GT(max_x, 1.8);                        // past the first threshold
     EXPECT_GT(max_y, 1.8);                        // and the second
     EXPECT_GT(stats.max_normal_force, 600.0);     // the climbing wheel is loaded
-    EXPECT_GE(stats.wheel_lift_seconds, 0.0);
-    RecordProperty(std::string(kControllerModes.name(mode)) + "_wheel_lift_s",
-                   std::to_string(stats.wheel_lift_seconds));
+    // a wheel leaves the floor as its neighbour climbs the edge, briefly
+    EXPECT_GT(stats.wheel_lift_seconds, 0.0);
+    EXPECT_LT(stats.wheel_lift_seconds, 0.5);
+    const std::string name(kControllerModes.name(mode));
+    RecordProperty(name + "_wheel_lift_s", std::to_string(stats.wheel_lift_seconds));
+    RecordProperty(name + "_normal_force_range_N", std::to_string(stats.min_normal_force) + " .. " +
+                                                       std::to_string(stats.max_normal_force));
   }
 }
 
@@ -332,7 +349,10 @@ TEST(RollingResistance, AtConstantSpeedTheDriveTorquesCarryIt) {
            expected[i] += 0.01 * s.state.normal_force[i] * p.geometry.wheel_radius;
          }
        });
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(torque[i] / expected[i], 1.0, 0.10) << "wheel " << i;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(torque[i] / expected[i], 1.0, 0.10) << "wheel " << i;
+    RecordProperty("torque_ratio_" + std::to_string(i), std::to_string(torque[i] / expected[i]));
+  }
 }
 
 }  // namespace

@@ -124,9 +124,9 @@ TEST(Simulation, PinnedFigure8Hashes) {
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "23dc4a4ef11c798b")
+  EXPECT_EQ(run(kinematic).hash, "466a703271f72089")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "b16ce337d89e86f8")
+  EXPECT_EQ(run(osc).hash, "b68b60748647859c")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
 }
 
