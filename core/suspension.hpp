@@ -1,4 +1,4 @@
-// The suspension's numbers with their defaults resolved (core/README.md, Mass model): one spring
+// The suspension's numbers with their defaults resolved (core/README.md, Suspension and wheel loads): one spring
 // and damper per module, tuned on the sprung weight each module carries on average.
 #pragma once
 

@@ -251,6 +251,12 @@ TEST(ShippedRobots, DocumentEveryKey) {
                                          "module_yaw_inertia",
                                          "chassis",
                                          "chassis_yaw_inertia",
+                                         "chassis_offset",
+                                         "com_height",
+                                         "enabled",
+                                         "stiffness",
+                                         "damping",
+                                         "travel",
                                          "steer_rate",
                                          "drive_rate",
                                          "steer_torque",
@@ -263,7 +269,8 @@ TEST(ShippedRobots, DocumentEveryKey) {
                                          "mode",
                                          "kp",
                                          "kv",
-                                         "pose_gain"};
+                                         "pose_gain",
+                                         "rolling_resistance"};
   for (const auto& entry : std::filesystem::directory_iterator(asset_dir() / "robots")) {
     if (entry.path().extension() != ".toml") continue;
     const std::vector<std::string> lines = lines_of(entry.path());

@@ -127,8 +127,8 @@ TEST(BadWorld, MissingKeysSyntaxAndNames) {
   EXPECT_TRUE(refuses([] { return load_world("wett-floor", {}, "s.toml", 3, "world"); }, "s.toml",
                       3, "world: unknown world 'wett-floor' (did you mean 'wet-floor'?)",
                       Match::exact));
-  EXPECT_TRUE(refuses([] { return load_world("nowhere/x.toml", {}, "--world", 0, "--world"); },
-                      "--world", 0, "--world: no world file 'nowhere/x.toml'", Match::exact));
+  EXPECT_TRUE(refuses([] { return load_world("nowhere/x.toml", {}, "--world", 0, ""); }, "--world",
+                      0, "no world file 'nowhere/x.toml'", Match::exact));
 }
 
 // ---- in scripts

@@ -117,6 +117,9 @@ void run(const Options& o, std::ostream& out) {
       << "°), reference (" << last.reference.pose[0] << ", " << last.reference.pose[1] << ", "
       << rad_to_deg(last.reference.pose[2]) << "°)\n  odometry error "
       << (pose - odom).head<2>().norm() * 1000 << " mm\n"
+      << "  wheel loads " << acc.min_normal_force << " to " << acc.max_normal_force
+      << " N, grip use up to " << acc.max_grip_use << ", slip up to " << acc.max_slip * 1000
+      << " mm/s, longest wheel lift " << acc.wheel_lift_seconds << " s\n"
       << "  state hash " << state_hash(sim.vehicle().state_vector()) << '\n';
   if (!o.telemetry.empty()) out << "wrote " << o.telemetry << '\n';
 }

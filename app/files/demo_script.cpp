@@ -608,7 +608,7 @@ RobotParams script_robot(const DemoScript& script, const std::vector<std::string
 }
 
 void use_world(DemoScript& script, const std::string& name_or_path) {
-  script.world = load_world(name_or_path, {}, "--world", 0, "--world");
+  script.world = load_world(name_or_path, {}, "--world", 0, "");
   const bool is_path =
       name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml");
   script.world_name =

@@ -232,9 +232,10 @@ WorldFile load_world(const std::string& name_or_path, const std::filesystem::pat
   if (!std::filesystem::is_regular_file(path, ec)) {
     const bool is_name =
         name_or_path.find('/') == std::string::npos && !name_or_path.ends_with(".toml");
+    const std::string prefix = field.empty() ? "" : field + ": ";
     if (!is_name) {
       throw InputError(field_source, field_line,
-                       field + ": no world file " + in_quotes(path.string()));
+                       prefix + "no world file " + in_quotes(path.string()));
     }
     std::vector<std::string> names;
     for (const auto& entry : std::filesystem::directory_iterator(path.parent_path(), ec)) {
@@ -242,7 +243,7 @@ WorldFile load_world(const std::string& name_or_path, const std::filesystem::pat
     }
     std::ranges::sort(names);
     const std::vector<std::string_view> known(names.begin(), names.end());
-    std::string message = field + ": unknown world " + in_quotes(name_or_path);
+    std::string message = prefix + "unknown world " + in_quotes(name_or_path);
     if (const auto near = nearest(name_or_path, known)) {
       message += " (did you mean '" + std::string(*near) + "'?)";
     } else {

@@ -35,7 +35,8 @@ std::filesystem::path resolve_world_path(const std::string& name_or_path,
                                          const std::filesystem::path& relative_to = {});
 
 // Reads and parses the world named `name_or_path` (see resolve_world_path); `field` names where
-// the name was given ("world", "--world") in errors about the name itself.
+// the name was given ("world"; empty when `field_source` already says, as "--world" does) in
+// errors about the name itself.
 // @throws InputError as parse_world_toml(); for a world that does not exist, naming the known
 //   worlds (a bare name) or the missing file.
 [[nodiscard]] WorldFile load_world(const std::string& name_or_path,
