@@ -130,6 +130,45 @@ TEST(Loads, TheRigidModelSplitsThemArbitrarily) {
   EXPECT_NEAR(s.normal_force.sum(), v.masses().total_mass * kG, 1e-6 * s.normal_force.sum());
 }
 
+// ---- the spring is implicit: stable at every physics rate a script allows (100 to 10 000 Hz)
+
+TEST(Suspension, IsStableAtEveryAllowedPhysicsRateAndExactFromOneKilohertz) {
+  // the default spring, and one so stiff and undamped that an explicit force would blow up at
+  // 100 Hz (ω h ≈ 10 on the unsprung 1.02 kg, where explicit Euler needs ω h < 2)
+  for (const std::string stiffness : {"", "1e6"}) {
+    std::vector<std::string> overrides;
+    if (!stiffness.empty())
+      overrides = {"suspension.stiffness=" + stiffness, "suspension.damping=0"};
+    const RobotParams p = robot("paper-4", overrides);
+    const double sag = 50.0 * kG / (stiffness.empty() ? 50.0 * kG / 0.01 : 1e6);
+    for (const int rate : {100, 1000, 10000}) {
+      SCOPED_TRACE("stiffness " + (stiffness.empty() ? std::string("default") : stiffness) + ", " +
+                   std::to_string(rate) + " Hz");
+      Vehicle v(p, World{}, Pose2::Zero(), 1.0 / rate);
+      double worst_speed = 0;
+      for (int k = 0; k < 2 * rate; ++k) {  // 2 s
+        v.step();
+        worst_speed = std::max(worst_speed, v.state().twist.head<2>().norm());
+      }
+      const VehicleState s = v.state();
+      // stable: nothing grows, every spring inside its travel, the base stays where it stands
+      ASSERT_TRUE(s.suspension.allFinite() && s.normal_force.allFinite());
+      EXPECT_LT(s.suspension.cwiseAbs().maxCoeff(), sag + 0.03);
+      EXPECT_LT(worst_speed, 0.05);
+      EXPECT_NEAR(s.normal_force.sum(), 4 * 51.02 * kG,
+                  (rate < 1000 ? 0.05 : 0.02) * 4 * 51.02 * kG);
+      // from 1 kHz (every shipped demo's rate) at rest at the sag, each wheel carrying its share;
+      // at 100 Hz the solver's early exit leaves the springs' split and sag inexact (sim/README.md)
+      if (rate < 1000) continue;
+      EXPECT_LT(s.twist.norm(), 1e-3);
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_NEAR(s.suspension[i], sag, 0.05 * sag) << "wheel " << i;
+        EXPECT_NEAR(s.normal_force[i], 51.02 * kG, 0.02 * 51.02 * kG) << "wheel " << i;
+      }
+    }
+  }
+}
+
 // ---- runs of scripts
 
 struct Sample {
