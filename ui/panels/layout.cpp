@@ -43,9 +43,9 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   const float bottom_y = avail_h - bottom_h;
   float x = 0.0f;
   if (visible.wheels) {
-    const float natural = 43.5f * em;
+    const float natural = 42.0f * em;  // the table's columns and cell padding
     const float wheels_w =
-        std::round(visible.design ? std::clamp(strip_w - 19.0f * em, 0.45f * strip_w, natural)
+        std::round(visible.design ? std::clamp(strip_w - 15.0f * em, 0.45f * strip_w, natural)
                                   : std::min(natural, strip_w));
     out.wheels = {0, bottom_y, wheels_w, bottom_h};
     x = wheels_w;

@@ -115,24 +115,17 @@ ImU32 module_colour(const draw::Theme& theme, int module) {
 void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
   const float em = ImGui::GetFontSize();
   const bool torque_mode = s.mode == ControllerMode::operational_space;
-  constexpr int kColumns = 11;
+  constexpr int kColumns = 10;  // β is the module's label's, constant: not a column
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit |
                                 ImGuiTableFlags_ScrollY;
   if (!ImGui::BeginTable("wheels", kColumns, flags, ImGui::GetContentRegionAvail())) return;
   // rates: the command (dim) above the measurement
-  const char* headers[kColumns] = {"module",
-                                   "β [°]",
-                                   "φ [°]",
-                                   "φ̇ [rad/s]\ncmd, meas",
-                                   "ρ̇ [rad/s]\ncmd, meas",
-                                   "τ steer\n[N m]",
-                                   "τ drive\n[N m]",
-                                   "normal\n[N]",
-                                   "slip\n[mm/s]",
-                                   "grip\n[%]",
-                                   "spring\n[mm]"};
-  const float widths[kColumns] = {3.3f, 2.9f, 3.3f, 4.6f, 4.6f, 3.2f, 3.2f, 3.3f, 3.1f, 2.8f, 3.1f};
+  const char* headers[kColumns] = {
+      "module",         "φ [°]",          "φ̇ [rad/s]\ncmd, meas", "ρ̇ [rad/s]\ncmd, meas",
+      "τ steer\n[N m]", "τ drive\n[N m]", "normal\n[N]",          "slip\n[mm/s]",
+      "grip\n[%]",      "spring\n[mm]"};
+  const float widths[kColumns] = {3.3f, 3.3f, 4.6f, 4.6f, 3.0f, 3.0f, 3.1f, 3.1f, 2.8f, 3.1f};
   ImGui::TableSetupScrollFreeze(0, 1);
   for (int c = 0; c < kColumns; ++c) {
     ImGui::TableSetupColumn(headers[c], ImGuiTableColumnFlags_WidthFixed, widths[c] * em);
@@ -173,7 +166,6 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
     widgets::wheel_dial(ImGui::GetWindowDrawList(), theme, dial, 0.5f * d, w, s.params.limits,
                         colour);
     ImGui::Dummy({1.1f * em + d, d});
-    cell(format_value("%.1f", rad_to_deg(w.beta)));
     cell(format_value("%.1f", rad_to_deg(std::remainder(w.steer, 2 * kPi))));
     pair(w.steer_rate_cmd, w.steer_rate);
     pair(w.drive_rate_cmd, w.drive_rate);
