@@ -262,18 +262,13 @@ void check_robot_exists(const std::string& robot, const std::filesystem::path& p
                         const toml::node& node, const Locator& at) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  const bool is_name = robot.find('/') == std::string::npos && !robot.ends_with(".toml");
   if (std::filesystem::exists(status)) {
     if (std::filesystem::is_regular_file(status)) return;
     at.fail(&node, "robot: " + in_quotes(path.string()) + " is not a file");
   }
-  if (!is_name) at.fail(&node, "robot: no robot file " + in_quotes(path.string()));
+  if (!is_asset_name(robot)) at.fail(&node, "robot: no robot file " + in_quotes(path.string()));
   // a bare name: suggest one of the shipped robots
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path(), ec)) {
-    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-  }
-  std::ranges::sort(names);
+  const std::vector<std::string> names = asset_names(path.parent_path());
   const std::vector<std::string_view> known(names.begin(), names.end());
   at.fail(&node, "robot: unknown robot " + in_quotes(robot) +
                      did_you_mean_or(robot, known, " (known robots: " + join(known) + ")"));

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -15,10 +14,6 @@
 
 #include "app/files/toml_helpers.hpp"
 #include "core/units.hpp"
-
-#ifndef OMNICASTER_ASSET_DIR
-#error "OMNICASTER_ASSET_DIR must be defined as a string literal: the source tree's assets/ folder"
-#endif
 
 namespace omnicaster {
 namespace {
@@ -432,20 +427,9 @@ RobotParams load_robot_file(const std::filesystem::path& path,
   return parse_robot_toml(read_robot_text(path), path.string(), overrides);
 }
 
-std::filesystem::path asset_dir() {
-  const char* env = std::getenv("OMNICASTER_ASSETS");
-  if (env != nullptr && *env != '\0') return env;
-  return OMNICASTER_ASSET_DIR;
-}
-
 std::filesystem::path resolve_robot_path(const std::string& name_or_path,
                                          const std::filesystem::path& relative_to) {
-  const bool is_path =
-      name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml");
-  if (!is_path) return asset_dir() / "robots" / (name_or_path + ".toml");
-  const std::filesystem::path path(name_or_path);
-  if (!relative_to.empty() && path.is_relative()) return relative_to / path;
-  return path;
+  return resolve_asset_path("robots", name_or_path, relative_to);
 }
 
 }  // namespace omnicaster

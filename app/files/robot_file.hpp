@@ -3,6 +3,8 @@
 // assets/robots/*.toml.
 #pragma once
 
+#include "app/files/asset_path.hpp"
+
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -35,13 +37,8 @@ namespace omnicaster {
 [[nodiscard]] RobotParams load_robot_file(const std::filesystem::path& path,
                                           const std::vector<std::string>& overrides = {});
 
-// The asset folder: $OMNICASTER_ASSETS when set and non-empty, else the build's source-tree
-// assets/ (the compile-time OMNICASTER_ASSET_DIR).
-std::filesystem::path asset_dir();
-
-// A bare robot name ("paper-4") means asset_dir()/robots/paper-4.toml. Anything containing '/' or
-// ending in ".toml" is a path, taken relative to `relative_to` when that is given and the path is
-// relative. Does not check that the file exists.
+// A bare robot name ("paper-4") means asset_dir()/robots/paper-4.toml; a path is taken relative
+// to `relative_to` (resolve_asset_path). Does not check that the file exists.
 std::filesystem::path resolve_robot_path(const std::string& name_or_path,
                                          const std::filesystem::path& relative_to = {});
 

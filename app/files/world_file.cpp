@@ -217,12 +217,7 @@ WorldFile parse_world_toml(std::string_view text, const std::string& source_name
 
 std::filesystem::path resolve_world_path(const std::string& name_or_path,
                                          const std::filesystem::path& relative_to) {
-  const bool is_path =
-      name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml");
-  if (!is_path) return asset_dir() / "worlds" / (name_or_path + ".toml");
-  const std::filesystem::path path(name_or_path);
-  if (!relative_to.empty() && path.is_relative()) return relative_to / path;
-  return path;
+  return resolve_asset_path("worlds", name_or_path, relative_to);
 }
 
 WorldFile load_world(const std::string& name_or_path, const std::filesystem::path& relative_to,
@@ -230,18 +225,12 @@ WorldFile load_world(const std::string& name_or_path, const std::filesystem::pat
   const std::filesystem::path path = resolve_world_path(name_or_path, relative_to);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    const bool is_name =
-        name_or_path.find('/') == std::string::npos && !name_or_path.ends_with(".toml");
     const std::string prefix = field.empty() ? "" : field + ": ";
-    if (!is_name) {
+    if (!is_asset_name(name_or_path)) {
       throw InputError(field_source, field_line,
                        prefix + "no world file " + in_quotes(path.string()));
     }
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(path.parent_path(), ec)) {
-      if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-    }
-    std::ranges::sort(names);
+    const std::vector<std::string> names = asset_names(path.parent_path());
     const std::vector<std::string_view> known(names.begin(), names.end());
     std::string message = prefix + "unknown world " + in_quotes(name_or_path);
     if (const auto near = nearest(name_or_path, known)) {
