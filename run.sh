@@ -62,7 +62,7 @@ case "${1:-}" in
   sanitize)
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DOMNICASTER_SANITIZE=ON -DOMNICASTER_BENCHMARKS=OFF
     # Mesa leaks a little at exit: suppressed by name in tests/lsan.supp
-    LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
+    LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build-asan -j "$jobs" --output-on-failure
     ;;

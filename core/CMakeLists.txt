@@ -17,6 +17,8 @@ set(OMNICASTER_CORE_SOURCES
   suspension.cpp
   wheel_loads.cpp
   world.cpp
+  internal_forces.cpp
+  fault_isolation.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)

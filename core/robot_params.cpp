@@ -1,5 +1,6 @@
 #include "core/robot_params.hpp"
 
+#include "core/internal_forces.hpp"
 #include "core/number_text.hpp"
 
 #include <cmath>
@@ -96,6 +97,38 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
   non_negative(c.kv, "controller.kv");
   non_negative(c.pose_gain, "controller.pose_gain");
   non_negative(c.rolling_resistance, "controller.rolling_resistance");
+  non_negative(c.internal_damping, "controller.internal_damping");
+  const int members = 2 * g.count - 3;
+  if (!c.truss_tensions.empty() && static_cast<int>(c.truss_tensions.size()) != members) {
+    problems.push_back({"controller.truss_tensions", "expected " + std::to_string(members) +
+                                                         " tensions (2N − 3, one per member "
+                                                         "of the truss), got " +
+                                                         std::to_string(c.truss_tensions.size())});
+  }
+  for (std::size_t k = 0; k < c.truss_tensions.size(); ++k) {
+    if (!std::isfinite(c.truss_tensions[k])) {
+      problems.push_back(
+          {"controller.truss_tensions", "entry " + std::to_string(k) + " is not a finite number"});
+    }
+  }
+  // the damping: at most half the explicit-step bound at the default physics rate (a script at
+  // another rate is checked again when it runs)
+  if (problems.empty() && c.internal_damping > 0) {
+    const double limit = 0.5 * internal_damping_bound(params, kDefaultPhysicsStep);
+    if (c.internal_damping > limit) {
+      problems.push_back({"controller.internal_damping",
+                          "must be at most " + number_text(limit) +
+                              " N s/m for this robot: half the explicit-step bound 2/(dt λ) at the "
+                              "1 kHz physics rate (λ = " +
+                              number_text(max_internal_damping_rate(params)) +
+                              " 1/kg, core/README.md, Internal forces), got " +
+                              number_text(c.internal_damping)});
+    }
+  }
+  if (params.sensors.steer_counts < 0)
+    problems.push_back({"sensors.steer_counts", "must be >= 0 (0: an ideal encoder)"});
+  if (params.sensors.drive_counts < 0)
+    problems.push_back({"sensors.drive_counts", "must be >= 0 (0: an ideal encoder)"});
 
   // overlapping wheels: each wheel sweeps a disc of radius b + r about its steer axis
   if (problems.empty()) {

@@ -72,6 +72,16 @@ inline constexpr NameTable<ControllerMode, 2> kControllerModes{{{
     {ControllerMode::operational_space, "operational_space"},
 }}};
 
+// How the operational-space controller shares a wrench among the 2N joints (core/README.md,
+// Internal forces): with no internal force between the wheels (the least Σ|f_i|², the default),
+// or with the least ‖τ‖ (the first release's τ = J_LPIᵀF, which pushes the wheels against each
+// other whenever the casters are not steered for the push).
+enum class TorqueDistribution { zero_internal, min_torque };
+inline constexpr NameTable<TorqueDistribution, 2> kTorqueDistributions{{{
+    {TorqueDistribution::zero_internal, "zero_internal"},
+    {TorqueDistribution::min_torque, "min_torque"},
+}}};
+
 struct ControllerGains {
   ControllerMode mode = ControllerMode::kinematic;
   double kp = 16.0;        // operational-space position gain [1/s²]
@@ -80,6 +90,19 @@ struct ControllerGains {
   // the rolling resistance c_rr the operational-space controller compensates (feedforward on the
   // drive torques, c_rr N r per wheel with N the static wheel loads); 0: none
   double rolling_resistance = 0.01;
+  TorqueDistribution torque_distribution = TorqueDistribution::zero_internal;
+  // K_E [N s/m]: the internal (slip) velocity damping t_d = −K_E ε̇ on top of truss_tensions
+  double internal_damping = 0.0;
+  // t_d [N]: the commanded truss tensions, one per member of the fan truss (2N − 3), or empty
+  // for none
+  std::vector<double> truss_tensions;
+};
+
+// The encoders: counts per revolution of the steer and drive joints (0: ideal). The controller
+// and the odometry read angles quantised to a count and rates from the change of the count.
+struct Sensors {
+  int steer_counts = 0;
+  int drive_counts = 0;
 };
 
 struct RobotParams {
@@ -89,6 +112,7 @@ struct RobotParams {
   Limits limits;
   ControllerGains controller;
   Suspension suspension;
+  Sensors sensors;
 };
 
 // The per-module inertias with the defaults of core/README.md, Mass model filled in.
@@ -107,6 +131,9 @@ std::array<double, kMaxModules> polar_symmetric_angles(int count, double beta0);
 
 // The same robot with `count` modules in polar symmetry, starting at the current β_0.
 RobotParams with_module_count(const RobotParams& params, int count);
+
+// The physics step of a script that does not set its rate [s] (1 kHz).
+inline constexpr double kDefaultPhysicsStep = 1e-3;
 
 // One problem found by validate(): the dotted key it concerns ("geometry.caster_offset") and what
 // is wrong with it, phrased for a user.

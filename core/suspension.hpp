@@ -1,5 +1,6 @@
-// The suspension's numbers with their defaults resolved (core/README.md, Suspension and wheel loads): one spring
-// and damper per module, tuned on the sprung weight each module carries on average.
+// The suspension's numbers with their defaults resolved (core/README.md, Suspension and wheel
+// loads): one spring and damper per module, tuned on the sprung weight each module carries on
+// average.
 #pragma once
 
 #include "core/robot_params.hpp"

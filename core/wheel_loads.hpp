@@ -1,6 +1,6 @@
-// The normal force on each wheel, from the statics of the sprung model (core/README.md, Suspension and wheel
-// loads): equal springs under a rigid chassis, so that the loads are determinate where four rigid
-// contacts under a rigid plate are not.
+// The normal force on each wheel, from the statics of the sprung model (core/README.md, Suspension
+// and wheel loads): equal springs under a rigid chassis, so that the loads are determinate where
+// four rigid contacts under a rigid plate are not.
 #pragma once
 
 #include <Eigen/Core>

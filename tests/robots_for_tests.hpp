@@ -29,6 +29,21 @@ inline RobotParams paper_robot(int count = 4) {
   return p;
 }
 
+// The shipped xr4000.toml, written out (a Nomad XR4000-like base: 160 kg, the modules at 45°).
+inline RobotParams xr4000_robot() {
+  RobotParams p = paper_robot(4);
+  p.name = "xr4000";
+  p.geometry.base_radius = 0.2159;
+  p.geometry.wheel_radius = 0.055;
+  p.geometry.caster_offset = 0.020;
+  p.geometry.beta = polar_symmetric_angles(4, kPi / 4);
+  p.mass.wheel = 2.5;
+  p.mass.module = 25.0;
+  p.mass.chassis = 50.0;
+  p.mass.chassis_yaw_inertia = 2.25;
+  return p;
+}
+
 // Random but valid-looking robots and states, reproducible by seed.
 class RandomRobots {
  public:

@@ -519,7 +519,8 @@ TEST_F(Cli, SignalDuringSimulateKeepsAValidTelemetry) {
     const Child child({"simulate", "--script", script.string(), "--telemetry", csv.string(),
                        "--telemetry-every", "100"},
                       dir_);
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    // long enough for the first rows even in the sanitizer build (start-up, 0.3 s of settling)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2000));
     child.signal(sig);
     EXPECT_EQ(child.wait(), 128 + sig);
     const std::string err = slurp(dir_ / "child.err");

@@ -126,6 +126,15 @@ testing::AssertionResult SameEvent(const ScriptEvent& a, const ScriptEvent& b) {
   if (a.panels != b.panels) return testing::AssertionFailure() << "panels at " << a.t;
   if (a.screenshot != b.screenshot) return testing::AssertionFailure() << "screenshot at " << a.t;
   if (a.caption != b.caption) return testing::AssertionFailure() << "caption at " << a.t;
+  const auto same_drive = [](const std::optional<DriveFault>& x, const std::optional<DriveFault>& y) {
+    return x.has_value() == y.has_value() && (!x || (x->module == y->module && x->factor == y->factor));
+  };
+  const auto same_steer = [](const std::optional<SteerFault>& x, const std::optional<SteerFault>& y) {
+    return x.has_value() == y.has_value() &&
+           (!x || (x->module == y->module && std::abs(x->offset - y->offset) < 1e-15));
+  };
+  if (!same_drive(a.drive_fault, b.drive_fault) || !same_steer(a.steer_fault, b.steer_fault))
+    return testing::AssertionFailure() << "fault at " << a.t;
   return testing::AssertionSuccess();
 }
 
@@ -667,7 +676,7 @@ TEST(BadScript, UnknownKeyWithoutANearOne) {
                       "controller, event)"));
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "speed = 3"), 12,
                       "unknown key 'speed' in [[event]] (known keys: t, twist, frame, waypoint, "
-                      "controller, set, reset, camera, panels, screenshot, caption)"));
+                      "controller, set, reset, camera, panels, screenshot, caption, fault)"));
   // keys in the wrong place: a top-level key after [[event]] belongs to the event
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "duration = 30.0"), 12,
                       "unknown key 'duration' in [[event]] (top-level keys go before the first "
@@ -677,11 +686,11 @@ TEST(BadScript, UnknownKeyWithoutANearOne) {
   // the first unknown key in the file is reported, not the first by name
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "zz = 1\naa = 2"), 12,
                       "unknown key 'zz' in [[event]] (known keys: t, twist, frame, waypoint, "
-                      "controller, set, reset, camera, panels, screenshot, caption)"));
+                      "controller, set, reset, camera, panels, screenshot, caption, fault)"));
   // control characters in a key are escaped, so the error stays one line
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "\"a\\nb\" = 3"), 12,
                       "unknown key 'a\\x0ab' in [[event]] (known keys: t, twist, frame, "
-                      "waypoint, controller, set, reset, camera, panels, screenshot, caption)"));
+                      "waypoint, controller, set, reset, camera, panels, screenshot, caption, fault)"));
 }
 
 TEST(BadScript, EventsThatAreNotTables) {
@@ -812,10 +821,10 @@ TEST(BadScript, EventActions) {
   EXPECT_TRUE(Refuses(replaced(with("waypoint = [1.0, 0.5, 90.0]\n", ""), "camera = \"top\"\n", ""),
                       9,
                       "[[event]] without an action (give one of: twist, waypoint, controller, "
-                      "set, reset, camera, panels, screenshot, caption)"));
+                      "set, reset, camera, panels, screenshot, caption, fault)"));
   EXPECT_TRUE(Refuses(with_event(""), 20,
                       "[[event]] without an action (give one of: twist, waypoint, controller, "
-                      "set, reset, camera, panels, screenshot, caption)"));
+                      "set, reset, camera, panels, screenshot, caption, fault)"));
   // one motion command per event, reported at the second
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "twist = [0, 0, 0]"), 12,
                       "twist and waypoint in one event: both command the motion, give each its "

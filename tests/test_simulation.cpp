@@ -28,8 +28,8 @@ struct Outcome {
   std::string hash;
 };
 
-Outcome run(const DemoScript& script, std::optional<DriveFault> fault = std::nullopt) {
-  Simulation sim(script, {}, fault);
+Outcome run(const DemoScript& script, const Faults& faults = {}) {
+  Simulation sim(script, {}, faults);
   Outcome out;
   while (!sim.done()) {
     sim.step();
@@ -126,7 +126,7 @@ TEST(Simulation, PinnedFigure8Hashes) {
   osc.controller = ControllerMode::operational_space;
   EXPECT_EQ(run(kinematic).hash, "466a703271f72089")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "b68b60748647859c")
+  EXPECT_EQ(run(osc).hash, "a33bceb9f1090ddb")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
 }
 
@@ -159,7 +159,7 @@ TEST(Simulation, EditingTheRobotFileAfterLoadingChangesNothing) {
 
 TEST(Simulation, PerturbedWheelRaisesResidualAndTorque) {
   const Outcome clean = run(demo("figure8"));
-  const Outcome faulty = run(demo("figure8"), DriveFault{0, 1.05});
+  const Outcome faulty = run(demo("figure8"), Faults{DriveFault{0, 1.05}, std::nullopt});
   ASSERT_FALSE(faulty.divergence);
   EXPECT_GT(faulty.stats.residual_rms(), 5 * clean.stats.residual_rms());
   EXPECT_GT(faulty.stats.max_drive_torque, clean.stats.max_drive_torque);

@@ -46,7 +46,7 @@ void run(const Options& o, std::ostream& out) {
   DemoScript script = load_demo_script(o.script);
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
   if (!o.world.empty()) use_world(script, o.world);
-  Simulation sim(script, o.overrides, parse_fault(o.perturb_drive));
+  Simulation sim(script, o.overrides, Faults{parse_fault(o.perturb_drive), std::nullopt});
   const int n = sim.params().geometry.count;
 
   Table telemetry{telemetry_columns(n), {}};

@@ -28,12 +28,14 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 constexpr std::array<std::string_view, 6> kTopLevelKeys = {"robot",        "world",      "duration",
                                                            "physics_rate", "controller", "event"};
-constexpr std::array<std::string_view, 11> kEventKeys = {
+constexpr std::array<std::string_view, 12> kEventKeys = {
     "t",     "twist",  "frame",  "waypoint",   "controller", "set",
-    "reset", "camera", "panels", "screenshot", "caption"};
+    "reset", "camera", "panels", "screenshot", "caption",    "fault"};
 // the event keys that do something (`t` says when, `frame` qualifies `twist`)
-constexpr std::array<std::string_view, 9> kActionKeys = {
-    "twist", "waypoint", "controller", "set", "reset", "camera", "panels", "screenshot", "caption"};
+constexpr std::array<std::string_view, 10> kActionKeys = {
+    "twist",  "waypoint", "controller", "set",     "reset",
+    "camera", "panels",   "screenshot", "caption", "fault"};
+constexpr std::array<std::string_view, 2> kFaultKeys = {"drive", "steer"};
 constexpr std::int64_t kMinPhysicsRate = 100;    // [Hz]
 constexpr std::int64_t kMaxPhysicsRate = 10000;  // [Hz]
 constexpr std::size_t kMaxCaptionLength = 200;   // characters (UTF-8 code points)
@@ -42,22 +44,6 @@ constexpr std::size_t kMaxFileNameLength = 255;  // bytes, the usual file-system
 // ---- message text
 
 // "'a' or 'b'", "'a', 'b' or 'c'".
-std::string quoted_alternatives(std::span<const std::string_view> names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
-    out += in_quotes(names[i]);
-  }
-  return out;
-}
-
-std::string did_you_mean_or(std::string_view word, std::span<const std::string_view> known,
-                            const std::string& otherwise) {
-  if (const auto near = nearest(word, known))
-    return " (did you mean '" + std::string(*near) + "'?)";
-  return otherwise;
-}
-
 std::string unknown_top_level_key_message(std::string_view key) {
   const std::string message = "unknown key " + in_quotes(key);
   std::string hint = " (known keys: " + join(kTopLevelKeys) + ")";
@@ -188,31 +174,6 @@ std::vector<Entry> in_file_order(const toml::table& table) {
   std::vector<Entry> entries;
   for (const auto& p : placed) entries.push_back(std::get<2>(p));
   return entries;
-}
-
-const std::string& string_of(const toml::node& node, const std::string& key, const Locator& at) {
-  const auto* text = node.as_string();
-  if (text == nullptr) at.fail(&node, key + ": expected a string, got " + type_name(node));
-  return text->get();
-}
-
-// The string `node` as one of `known`; `what` names one ("mode", "camera").
-std::string_view choice_of(const toml::node& node, const std::string& key, std::string_view what,
-                           std::span<const std::string_view> known, const Locator& at) {
-  const std::string& name = string_of(node, key, at);
-  const auto it = std::ranges::find(known, name);
-  if (it != known.end()) return *it;
-  at.fail(&node,
-          key + ": unknown " + std::string(what) + " " + in_quotes(name) +
-              did_you_mean_or(name, known, " (expected " + quoted_alternatives(known) + ")"));
-}
-
-// The value of an enum that `table` names.
-template <typename Enum, std::size_t N>
-Enum choice_of(const toml::node& node, const std::string& key, std::string_view what,
-               const NameTable<Enum, N>& table, const Locator& at) {
-  const std::array<std::string_view, N> names = table.names();
-  return *table.find(choice_of(node, key, what, names, at));
 }
 
 // Three finite numbers; `names` lists them for messages ("vx, vy, w").
@@ -420,6 +381,45 @@ int line_of(const toml::node& node) {
   return std::max(1, static_cast<int>(node.source().begin.line));
 }
 
+// `fault = { drive = [MODULE, FACTOR], steer = [MODULE, DEG] }`; the module must exist (the
+// robot's count is checked when the run starts, since a `set` may change it).
+void read_fault(const toml::node& node, ScriptEvent& event, const Locator& at) {
+  const toml::table* table = node.as_table();
+  if (table == nullptr) {
+    at.fail(&node,
+            "fault: expected a table { drive = [MODULE, FACTOR], steer = [MODULE, DEG] }, "
+            "got " +
+                type_name(node));
+  }
+  if (table->empty())
+    at.fail(&node, "fault: give drive = [MODULE, FACTOR] or steer = [MODULE, DEG]");
+  for (auto&& [key, value] : *table) {
+    if (!contains(kFaultKeys, key.str())) {
+      at.fail(&value, "fault: unknown key " + in_quotes(key.str()) +
+                          did_you_mean_or(key.str(), kFaultKeys, " (expected 'drive' or 'steer')"));
+    }
+    const std::string name = "fault." + std::string(key.str());
+    const toml::array* pair = value.as_array();
+    if (pair == nullptr || pair->size() != 2) {
+      at.fail(&value, name + ": expected [MODULE, " + (key.str() == "drive" ? "FACTOR" : "DEG") +
+                          "], got " +
+                          (pair ? std::to_string(pair->size()) + " entries" : type_name(value)));
+    }
+    const toml::value<std::int64_t>* module = pair->get(0)->as_integer();
+    if (module == nullptr || module->get() < 0 || module->get() >= kMaxModules) {
+      at.fail(pair->get(0),
+              name + "[0]: expected a module index from 0 to " + std::to_string(kMaxModules - 1));
+    }
+    const double amount = to_number(*pair->get(1), name + "[1]", at);
+    const int k = static_cast<int>(module->get());
+    if (key.str() == "drive") {
+      event.drive_fault = DriveFault{k, amount};
+    } else {
+      event.steer_fault = SteerFault{k, deg_to_rad(amount)};
+    }
+  }
+}
+
 ScriptEvent read_event(const toml::table& table, EventContext& ctx) {
   const Locator& at = ctx.at;
   for (const Entry& e : in_file_order(table)) {
@@ -466,6 +466,7 @@ ScriptEvent read_event(const toml::table& table, EventContext& ctx) {
     event.screenshot = read_screenshot(*shot, ctx, event.line);
   }
   if (const toml::node* caption = table.get("caption")) event.caption = read_caption(*caption, at);
+  if (const toml::node* fault = table.get("fault")) read_fault(*fault, event, at);
 
   if (std::ranges::none_of(kActionKeys,
                            [&](std::string_view key) { return table.contains(key); })) {
@@ -652,6 +653,19 @@ std::string format_demo_script(const DemoScript& script, const std::string& robo
     }
     if (e.screenshot) out += "screenshot = " + toml_string(*e.screenshot) + "\n";
     if (e.caption) out += "caption = " + toml_string(*e.caption) + "\n";
+    if (e.drive_fault || e.steer_fault) {
+      std::string entries;
+      if (e.drive_fault) {
+        entries += "drive = [" + std::to_string(e.drive_fault->module) + ", " +
+                   float_text(e.drive_fault->factor) + "]";
+      }
+      if (e.steer_fault) {
+        entries += std::string(entries.empty() ? "" : ", ") + "steer = [" +
+                   std::to_string(e.steer_fault->module) + ", " +
+                   float_text(degrees_for(e.steer_fault->offset)) + "]";
+      }
+      out += "fault = { " + entries + " }\n";
+    }
   }
   return out;
 }

@@ -31,6 +31,23 @@ inline constexpr double kMaxScriptDuration = 3600.0;
 
 // One [[event]]: what happens at time t. Motion (twist or waypoint) is held until the next motion
 // event; the other fields change only what they name.
+// Fault injection for experiments (a script's `fault` event, or simulate's --perturb-drive and
+// --perturb-steer from t = 0). A drive fault scales one module's drive command (a wrong gear
+// ratio); a steer fault offsets the steer angle that the controller and the odometry read for one
+// module (a miscalibrated encoder). Module indices count from 0.
+struct DriveFault {
+  int module = 0;
+  double factor = 1.0;
+};
+struct SteerFault {
+  int module = 0;
+  double offset = 0.0;  // [rad] (scripts and the command line give degrees)
+};
+struct Faults {
+  std::optional<DriveFault> drive;
+  std::optional<SteerFault> steer;
+};
+
 struct ScriptEvent {
   double t = 0;                // [s], >= 0, <= the script's duration
   int line = 0;                // line of the [[event]] header, for later error messages
@@ -45,6 +62,10 @@ struct ScriptEvent {
   std::optional<PanelVisibility> panels;  // exactly the panels shown (names: kPanels)
   std::optional<std::string> screenshot;  // a plain file name ending in .png, in the output dir
   std::optional<std::string> caption;     // one line, <= 200 characters; "" clears it
+  // `fault = { drive = [MODULE, FACTOR], steer = [MODULE, DEG] }`: from t on (a factor of 1 or
+  // an offset of 0 clears that fault)
+  std::optional<DriveFault> drive_fault;
+  std::optional<SteerFault> steer_fault;
 };
 
 struct DemoScript {

@@ -22,10 +22,10 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema: every table and key a robot file may contain (documented in assets/robots/)
 
-constexpr std::array<std::string_view, 5> kTableNames = {"geometry", "mass", "limits", "controller",
-                                                         "suspension"};
-constexpr std::array<std::string_view, 6> kTopLevelKeys = {"name",   "geometry",   "mass",
-                                                           "limits", "controller", "suspension"};
+constexpr std::array<std::string_view, 6> kTableNames = {"geometry",   "mass",       "limits",
+                                                         "controller", "suspension", "sensors"};
+constexpr std::array<std::string_view, 7> kTopLevelKeys = {
+    "name", "geometry", "mass", "limits", "controller", "suspension", "sensors"};
 constexpr std::array<std::string_view, 5> kGeometryKeys = {"count", "radius", "angles_deg",
                                                            "wheel_radius", "caster_offset"};
 constexpr std::array<std::string_view, 10> kMassKeys = {"wheel",
@@ -42,20 +42,28 @@ constexpr std::array<std::string_view, 9> kLimitsKeys = {
     "steer_rate",          "drive_rate",           "steer_torque",
     "drive_torque",        "linear_speed",         "angular_speed",
     "linear_acceleration", "angular_acceleration", "command_timeout"};
-constexpr std::array<std::string_view, 5> kControllerKeys = {"mode", "kp", "kv", "pose_gain",
-                                                             "rolling_resistance"};
+constexpr std::array<std::string_view, 8> kControllerKeys = {"mode",
+                                                             "kp",
+                                                             "kv",
+                                                             "pose_gain",
+                                                             "rolling_resistance",
+                                                             "torque_distribution",
+                                                             "internal_damping",
+                                                             "truss_tensions"};
 constexpr std::array<std::string_view, 4> kSuspensionKeys = {"enabled", "stiffness", "damping",
                                                              "travel"};
+constexpr std::array<std::string_view, 2> kSensorsKeys = {"steer_counts", "drive_counts"};
 
 struct TableSchema {
   std::string_view name;
   std::span<const std::string_view> keys;
 };
-constexpr std::array<TableSchema, 5> kTables = {{{kTableNames[0], kGeometryKeys},
+constexpr std::array<TableSchema, 6> kTables = {{{kTableNames[0], kGeometryKeys},
                                                  {kTableNames[1], kMassKeys},
                                                  {kTableNames[2], kLimitsKeys},
                                                  {kTableNames[3], kControllerKeys},
-                                                 {kTableNames[4], kSuspensionKeys}}};
+                                                 {kTableNames[4], kSuspensionKeys},
+                                                 {kTableNames[5], kSensorsKeys}}};
 
 const TableSchema* find_schema(std::string_view table) {
   const auto it = std::ranges::find(kTables, table, &TableSchema::name);
@@ -143,6 +151,41 @@ class TableReader {
     if (value == nullptr)
       at_.fail(node, dotted(key) + ": expected true or false, got " + type_name(*node));
     return value->get();
+  }
+
+  // A whole number, or `fallback` when the key is absent.
+  int whole_number(std::string_view key, int fallback) const {
+    const toml::node* node = find(key);
+    if (node == nullptr) return fallback;
+    const auto* value = node->as_integer();
+    if (value == nullptr || value->get() < 0 || value->get() > (1 << 30)) {
+      at_.fail(node, dotted(key) + ": expected a whole number from 0 to 2^30, got " +
+                         (value ? std::to_string(value->get()) : type_name(*node)));
+    }
+    return static_cast<int>(value->get());
+  }
+
+  // One of the names of `table`, or `fallback` when the key is absent.
+  template <typename Enum, std::size_t N>
+  Enum choice(std::string_view key, std::string_view what, const NameTable<Enum, N>& table,
+              Enum fallback) const {
+    const toml::node* node = find(key);
+    return node == nullptr ? fallback : choice_of(*node, dotted(key), what, table, at_);
+  }
+
+  // Any number of finite numbers in an array (empty when the key is absent).
+  std::vector<double> number_list(std::string_view key) const {
+    const toml::node* node = find(key);
+    if (node == nullptr) return {};
+    const toml::array* list = node->as_array();
+    if (list == nullptr) {
+      at_.fail(node, dotted(key) + ": expected an array of numbers, got " + type_name(*node));
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      out.push_back(to_number(*list->get(i), dotted(key) + "[" + std::to_string(i) + "]", at_));
+    }
+    return out;
   }
 
   // `size` numbers in an array, or `fallback` when the key is absent.
@@ -282,6 +325,10 @@ ControllerGains read_controller(const TableReader& t) {
   c.kv = t.number("kv", c.kv);
   c.pose_gain = t.number("pose_gain", c.pose_gain);
   c.rolling_resistance = t.number("rolling_resistance", c.rolling_resistance);
+  c.torque_distribution = t.choice("torque_distribution", "torque distribution",
+                                   kTorqueDistributions, c.torque_distribution);
+  c.internal_damping = t.number("internal_damping", c.internal_damping);
+  c.truss_tensions = t.number_list("truss_tensions");
   return c;
 }
 
@@ -311,6 +358,13 @@ Suspension read_suspension(const TableReader& t) {
   return s;
 }
 
+Sensors read_sensors(const TableReader& t) {
+  Sensors s;
+  s.steer_counts = t.whole_number("steer_counts", s.steer_counts);
+  s.drive_counts = t.whole_number("drive_counts", s.drive_counts);
+  return s;
+}
+
 RobotParams to_params(const toml::table& root, const Locator& at) {
   RobotParams params;
   params.name = read_name(root, at);
@@ -319,6 +373,7 @@ RobotParams to_params(const toml::table& root, const Locator& at) {
   params.limits = read_limits(TableReader(root, "limits", at));
   params.controller = read_controller(TableReader(root, "controller", at));
   params.suspension = read_suspension(TableReader(root, "suspension", at));
+  params.sensors = read_sensors(TableReader(root, "sensors", at));
   return params;
 }
 

@@ -22,6 +22,7 @@
 #include <toml++/toml.h>
 
 #include "app/files/input_error.hpp"
+#include "core/name_table.hpp"
 #include "core/number_text.hpp"
 
 namespace omnicaster::toml_helpers {
@@ -137,6 +138,24 @@ inline std::optional<std::string_view> nearest(std::string_view word,
 
 // ---- where an error points
 
+// "'a', 'b' or 'c'".
+inline std::string quoted_alternatives(std::span<const std::string_view> names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += in_quotes(names[i]);
+  }
+  return out;
+}
+
+// " (did you mean 'x'?)" when a known word is near `word`, else `otherwise`.
+inline std::string did_you_mean_or(std::string_view word, std::span<const std::string_view> known,
+                                   const std::string& otherwise) {
+  if (const auto near = nearest(word, known))
+    return " (did you mean '" + std::string(*near) + "'?)";
+  return otherwise;
+}
+
 // Turns the node an error is about into the error's file and line. Nodes parsed from an override
 // carry the override's label as their source path; all other nodes belong to the file.
 class Locator {
@@ -200,6 +219,34 @@ inline double to_number(const toml::node& node, const std::string& key, const Lo
 }
 
 // ---- documents and files
+
+// The string `node`, or an error naming `key`.
+inline const std::string& string_of(const toml::node& node, const std::string& key,
+                                    const Locator& at) {
+  const auto* text = node.as_string();
+  if (text == nullptr) at.fail(&node, key + ": expected a string, got " + type_name(node));
+  return text->get();
+}
+
+// The string `node` as one of `known`; `what` names one ("mode", "camera").
+inline std::string_view choice_of(const toml::node& node, const std::string& key,
+                                  std::string_view what, std::span<const std::string_view> known,
+                                  const Locator& at) {
+  const std::string& name = string_of(node, key, at);
+  const auto it = std::ranges::find(known, name);
+  if (it != known.end()) return *it;
+  at.fail(&node,
+          key + ": unknown " + std::string(what) + " " + in_quotes(name) +
+              did_you_mean_or(name, known, " (expected " + quoted_alternatives(known) + ")"));
+}
+
+// The value of an enum that `table` names.
+template <typename Enum, std::size_t N>
+Enum choice_of(const toml::node& node, const std::string& key, std::string_view what,
+               const NameTable<Enum, N>& table, const Locator& at) {
+  const std::array<std::string_view, N> names = table.names();
+  return *table.find(choice_of(node, key, what, names, at));
+}
 
 // The TOML document `text`, its nodes sourced to `source_name`.
 // @throws InputError "TOML syntax error: …" at the line of the error.

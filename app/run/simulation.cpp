@@ -10,7 +10,9 @@
 #include "app/files/input_error.hpp"
 #include "core/command_limits.hpp"
 #include "core/controllers.hpp"
+#include "core/fault_isolation.hpp"
 #include "core/mass_distribution.hpp"
+#include "core/number_text.hpp"
 #include "core/platform_dynamics.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/se2.hpp"
@@ -36,32 +38,94 @@ std::vector<std::string> initial_overrides(const DemoScript& script,
 bool changes_design(const std::vector<std::string>& set) {
   return std::ranges::any_of(set, [](const std::string& entry) {
     const std::string table = entry.substr(0, entry.find('.'));
-    return table != "limits" && table != "controller";
+    return table != "limits" && table != "controller" && table != "sensors";
   });
+}
+
+// The time over which the fault isolation averages the residuals [s].
+constexpr double kIsolationWindow = 1.0;
+
+// The controller's torques for wrench F: the zero-internal law τ = Bᵀ(W⁺F + E t_d) or the least
+// torque J_LPIᵀF with Bᵀ E t_d added; t_d is the commanded tensions less the internal-velocity
+// damping K_E ε̇ of the joints as read.
+JointVector distributed_torques(const RobotParams& params, const ModuleVector& steer,
+                                const ContactForceMaps& maps, const Wrench& force,
+                                const JointVector& rates) {
+  const ControllerGains& c = params.controller;
+  const int members = maps.truss.count;
+  TensionVector tensions = TensionVector::Zero(members);
+  if (static_cast<int>(c.truss_tensions.size()) == members) {
+    for (int k = 0; k < members; ++k) tensions[k] = c.truss_tensions[static_cast<std::size_t>(k)];
+  }
+  if (c.internal_damping > 0) tensions -= c.internal_damping * elongation_rates(maps, rates);
+  if (c.torque_distribution == TorqueDistribution::zero_internal) {
+    return distribute_torques(maps, force, tensions);
+  }
+  const auto lpi = left_pseudo_inverse(augmented_inverse_jacobian(params, steer));
+  if (!lpi) throw std::runtime_error("operational space: forward kinematics undefined");
+  JointVector torques = joint_torques(*lpi, force);
+  if (!tensions.isZero(0.0)) torques += distribute_torques(maps, Wrench::Zero(), tensions);
+  return torques;
 }
 
 }  // namespace
 
 Simulation::Simulation(const DemoScript& script, const std::vector<std::string>& overrides,
-                       std::optional<DriveFault> fault)
+                       const Faults& faults)
     : script_(script),
       cli_overrides_(overrides),
       overrides_(initial_overrides(script, overrides)),
-      fault_(fault),
+      faults_(faults),
       params_(script_robot(script, overrides_)),
       dt_(1.0 / script.physics_rate),
       total_steps_(std::lround(script.duration * script.physics_rate)),
       vehicle_(params_, script_.world.world, Pose2::Zero(), dt_),
       mode_(script.controller),
+      encoders_(params_.sensors, params_.geometry.count),
+      isolation_mean_square_(ModuleVector::Zero(params_.geometry.count)),
       airborne_since_(static_cast<std::size_t>(params_.geometry.count), -1.0) {
-  if (fault_ && (fault_->module < 0 || fault_->module >= params_.geometry.count)) {
-    throw InputError("--perturb-drive", 0,
-                     "module " + std::to_string(fault_->module) + " does not exist");
+  const int n = params_.geometry.count;
+  const auto check = [n](std::optional<int> module, const char* option) {
+    if (module && (*module < 0 || *module >= n)) {
+      throw InputError(option, 0,
+                       "module " + std::to_string(*module) + " does not exist (the robot has " +
+                           std::to_string(n) + ", numbered from 0)");
+    }
+  };
+  check(faults_.drive ? std::optional(faults_.drive->module) : std::nullopt, "--perturb-drive");
+  check(faults_.steer ? std::optional(faults_.steer->module) : std::nullopt, "--perturb-steer");
+  for (const ScriptEvent& e : script_.events) check_faults(e);
+  // the internal damping at this script's physics rate (the robot file checked it at 1 kHz)
+  const double damping_limit = 0.5 * internal_damping_bound(params_, dt_);
+  if (params_.controller.internal_damping > damping_limit) {
+    throw InputError(script_.source, 0,
+                     "controller.internal_damping: must be at most " + number_text(damping_limit) +
+                         " N s/m at this script's physics_rate of " +
+                         std::to_string(script_.physics_rate) +
+                         " Hz (half the explicit-step bound), got " +
+                         number_text(params_.controller.internal_damping));
   }
   last_.state = vehicle_.state();
+  last_.reading = encoders_.read(last_.state, faults_.steer, dt_);
   odometry_.module_residual = ModuleVector::Zero(params_.geometry.count);
   last_.odometry = odometry_;
   for (const ScriptEvent& e : script_.events) resolve_set(e);
+}
+
+void Simulation::check_faults(const ScriptEvent& e) const {
+  const int n = params_.geometry.count;
+  for (const std::optional<int> module :
+       {e.drive_fault ? std::optional(e.drive_fault->module) : std::nullopt,
+        e.steer_fault ? std::optional(e.steer_fault->module) : std::nullopt}) {
+    if (module && *module >= n) {
+      throw InputError(
+          script_.source, e.line,
+          std::string(e.drive_fault && e.drive_fault->module == *module ? "fault.drive"
+                                                                        : "fault.steer") +
+              ": module " + std::to_string(*module) + " does not exist (the robot has " +
+              std::to_string(n) + ", numbered from 0)");
+    }
+  }
 }
 
 void Simulation::resolve_set(const ScriptEvent& e) {
@@ -83,6 +147,8 @@ void Simulation::apply_events() {
                   Pose2::Zero()};
     if (e.waypoint) request_ = {MotionRequest::Kind::waypoint, Twist::Zero(), false, *e.waypoint};
     if (e.controller) mode_ = *e.controller;  // bumpless: the reference carries on unchanged
+    if (e.drive_fault) faults_.drive = e.drive_fault;
+    if (e.steer_fault) faults_.steer = e.steer_fault;
     // a mid-run `set`, resolved when the run was built (no file is read here)
     if (set && set->changes_design) {
       params_ = set->params;
@@ -107,7 +173,11 @@ void Simulation::rebuild(const Pose2& at) {
   odometry_.module_residual = ModuleVector::Zero(n);
   reference_ = Reference{};
   reference_.pose = at;
+  encoders_ = Encoders(params_.sensors, n);
+  isolation_mean_square_ = ModuleVector::Zero(n);
+  residual_mean_square_ = 0.0;
   last_.state = vehicle_.state();
+  last_.reading = encoders_.read(last_.state, faults_.steer, dt_);
   last_.odometry = odometry_;
   last_.reference = reference_;
   last_.rate_command = JointVector::Zero(2 * n);
@@ -121,6 +191,7 @@ void Simulation::append_event(const ScriptEvent& event) {
     throw std::invalid_argument("Simulation::append_event: an event at t = " +
                                 std::to_string(event.t) + " s is in the past");
   }
+  check_faults(event);
   script_.events.push_back(event);
   resolve_set(script_.events.back());
 }
@@ -138,40 +209,46 @@ void Simulation::drop_events_after(double t) {
   }
 }
 
-ControlStep Simulation::control(const VehicleState& s) {
+ControlStep Simulation::control(const VehicleState& s, const JointReading& reading) {
   const int n = params_.geometry.count;
-  reference_ = advance_reference(params_, s.steer, reference_, request_, dt_);
+  const ModuleVector& steer = reading.steer;
+  reference_ = advance_reference(params_, steer, reference_, request_, dt_);
 
   ControlStep out;
   out.mode = mode_;
   out.rate_command = JointVector::Zero(2 * n);
   out.torque_command = JointVector::Zero(2 * n);
+  const std::optional<DriveFault>& drive_fault = faults_.drive;
   if (mode_ == ControllerMode::kinematic) {
     // resolved rate with pose feedback on odometry: q̇ = J_aug⁻¹(φ) (ẋ_d + k (x_d − x̂)) (Eq 11)
     const Twist command = pose_feedback_twist(odometry_.pose, reference_.pose, reference_.twist,
                                               params_.controller.pose_gain);
-    out.rate_command = kinematic_joint_rates(params_, s.steer, command);
-    if (fault_) out.rate_command[drive_index(fault_->module)] *= fault_->factor;
+    out.rate_command = kinematic_joint_rates(params_, steer, command);
+    if (drive_fault) out.rate_command[drive_index(drive_fault->module)] *= drive_fault->factor;
     vehicle_.command_joint_rates(out.rate_command);
   } else {
-    // operational space: F = Λ_aug (ẍ_d + K_v (ẋ_d − ẋ̂) + K_p (x_d − x̂)), τ = J_LPIᵀ F
-    const Eigen::Matrix3d lambda = task_space_inertia(params_, s.steer);
+    // operational space: F = Λ_aug (ẍ_d + K_v (ẋ_d − ẋ̂) + K_p (x_d − x̂)), shared among the
+    // joints by the torque distribution (core/README.md, Internal forces)
+    const Eigen::Matrix3d lambda = task_space_inertia(params_, steer);
     // plus the weight's in-plane part on a slope, from the IMU's roll and pitch
-    const MassDistribution mass = mass_distribution(params_, s.steer);
+    const MassDistribution mass = mass_distribution(params_, steer);
     const Wrench force =
         operational_space_force(lambda, reference_.acceleration, reference_.twist, odometry_.twist,
                                 pose_error_in_base(odometry_.pose, reference_.pose),
                                 params_.controller.kp, params_.controller.kv) +
         gravity_compensation(mass.total_mass, mass.center_of_mass.head<2>(), s.roll, s.pitch);
-    const auto lpi = left_pseudo_inverse(augmented_inverse_jacobian(params_, s.steer));
-    if (!lpi) throw std::runtime_error("operational space: forward kinematics undefined");
+    const auto maps = contact_force_maps(params_, steer);
+    if (!maps) throw std::runtime_error("operational space: forward kinematics undefined");
+    const JointVector distributed =
+        distributed_torques(params_, steer, *maps, force, reading.rates);
     // and the drive torques that the rolling resistance takes, on the static wheel loads
     const JointVector rolling =
-        rolling_resistance_compensation(params_, s.steer, wheel_loads(params_, s.steer),
+        rolling_resistance_compensation(params_, steer, wheel_loads(params_, steer),
                                         reference_.twist, params_.controller.rolling_resistance);
-    out.torque_command = saturate_torques(params_.limits, joint_torques(*lpi, force) + rolling);
-    if (fault_) out.torque_command[drive_index(fault_->module)] *= fault_->factor;
+    out.torque_command = saturate_torques(params_.limits, distributed + rolling);
+    if (drive_fault) out.torque_command[drive_index(drive_fault->module)] *= drive_fault->factor;
     vehicle_.command_joint_torques(out.torque_command);
+    out.command_tensions = torque_tensions(*maps, out.torque_command);
   }
   out.reference = reference_;
   return out;
@@ -179,23 +256,50 @@ ControlStep Simulation::control(const VehicleState& s) {
 
 void Simulation::step() {
   if (done()) return;
-  // events due, control from the last measurement, one physics step
+  // events due, control from the last reading, one physics step
   apply_events();
-  ControlStep next = control(last_.state);
+  ControlStep next = control(last_.state, last_.reading);
   vehicle_.step();
   ++step_index_;
 
   // sense, estimate
   next.t = step_index_ * dt_;
   next.state = vehicle_.state();
-  odometry_ =
-      update_odometry(params_, odometry_, next.state.steer, measured_joint_rates(next.state), dt_);
+  next.reading = encoders_.read(next.state, faults_.steer, dt_);
+  odometry_ = update_odometry(params_, odometry_, next.reading.steer, next.reading.rates, dt_);
   next.odometry = odometry_;
   next.model_kinetic_energy =
       kinetic_energy(task_space_inertia(params_, next.state.steer), next.state.twist);
   next.bullet_kinetic_energy = vehicle_.kinetic_energy();
+  assess(next);
   last_ = std::move(next);
   check_divergence();
+}
+
+void Simulation::assess(ControlStep& step) {
+  const int n = params_.geometry.count;
+  // the measured contact forces over the truss of the true contact points
+  if (const auto maps = contact_force_maps(params_, step.state.steer)) {
+    ContactForces f(2 * n);
+    for (int i = 0; i < n; ++i) f.segment<2>(2 * i) = step.state.friction.col(i);
+    step.tensions = truss_tensions(*maps, f);
+    step.internal_force = internal_force_norm(*maps, f);
+  }
+  // the members' elongation rates as the joints read them (slip, or a steering error)
+  if (const auto maps = contact_force_maps(params_, step.reading.steer)) {
+    step.elongation_rates = elongation_rates(*maps, step.reading.rates);
+  }
+  // which module disagrees with the others
+  const auto residuals = leave_one_out_residuals(
+      augmented_inverse_jacobian(params_, step.reading.steer), step.reading.rates);
+  if (!residuals) return;
+  step.isolation_residuals = *residuals;
+  const double weight = std::min(1.0, dt_ / kIsolationWindow);
+  isolation_mean_square_ += weight * (residuals->cwiseAbs2() - isolation_mean_square_);
+  residual_mean_square_ +=
+      weight * (step.odometry.residual_norm * step.odometry.residual_norm - residual_mean_square_);
+  step.suspect =
+      suspect_module(isolation_mean_square_.cwiseSqrt(), std::sqrt(residual_mean_square_));
 }
 
 void Simulation::check_divergence() {

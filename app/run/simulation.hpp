@@ -9,17 +9,13 @@
 #include <vector>
 
 #include "app/files/demo_script.hpp"
+#include "app/run/encoders.hpp"
+#include "core/internal_forces.hpp"
 #include "core/odometry.hpp"
 #include "core/reference.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {
-
-// Fault injection for experiments: scale one module's drive-rate command (a wrong gear ratio).
-struct DriveFault {
-  int module = 0;
-  double factor = 1.0;
-};
 
 // Everything measured and commanded in one control step: a telemetry row.
 struct ControlStep {
@@ -32,6 +28,18 @@ struct ControlStep {
   JointVector torque_command;          // torque mode: τ after saturation (zero in velocity mode)
   double model_kinetic_energy = 0.0;   // ½ ẋᵀ Λ_aug ẋ at the measured state
   double bullet_kinetic_energy = 0.0;  // from the Bullet bodies
+  JointReading reading;                // what the controller and the odometry read
+
+  // the wheels against each other (core/README.md, Internal forces), over the fan truss; empty
+  // where the contact-force maps are
+  TensionVector tensions;          // from the measured contact forces, Ē f [N]
+  TensionVector command_tensions;  // of the commanded torques, T τ (torque mode; else empty)
+  TensionVector elongation_rates;  // Eᵀ B q̇ from the joints as read [m/s]
+  double internal_force = 0.0;     // |f − W⁺W f| of the measured contact forces [N]
+  // which wheel is at fault: each module's leave-one-out residual [rad/s] this step (N ≥ 3),
+  // and the suspect from their mean squares over the last second or so
+  ModuleVector isolation_residuals;
+  std::optional<int> suspect;
 };
 
 // A divergence stops the run: when, and which quantity.
@@ -48,8 +56,10 @@ class Simulation {
   // at rest with its wheels at their initial steer angles, its odometry and reference at its
   // pose, and the motion request carries on.
   // @throws InputError for a bad robot file, override or mid-run `set`.
+  // `faults` act from t = 0 (the command line's); a script's `fault` events change them later.
+  // @throws InputError for a fault on a module the robot does not have.
   Simulation(const DemoScript& script, const std::vector<std::string>& overrides,
-             std::optional<DriveFault> fault = std::nullopt);
+             const Faults& faults = {});
 
   // Applies the events due, runs one control step and one physics step. No-op once done().
   void step();
@@ -89,15 +99,18 @@ class Simulation {
   void resolve_set(const ScriptEvent& event);
   void apply_events();
   void rebuild(const Pose2& at);
-  // Advances the reference and commands the vehicle from the measured state.
-  ControlStep control(const VehicleState& measured);
+  // Advances the reference and commands the vehicle from the joints as read.
+  ControlStep control(const VehicleState& measured, const JointReading& reading);
+  // The internal forces and the fault isolation of the step just taken.
+  void assess(ControlStep& step);
+  void check_faults(const ScriptEvent& event) const;
   void check_divergence();
 
   DemoScript script_;
   std::vector<std::string> cli_overrides_;
   std::vector<std::string> overrides_;  // the command line's, then every `set` so far
   std::vector<std::optional<ResolvedSet>> resolved_sets_;  // per event of script_
-  std::optional<DriveFault> fault_;
+  Faults faults_;
   RobotParams params_;
   double dt_;
   long total_steps_;
@@ -109,6 +122,9 @@ class Simulation {
   Reference reference_;
   OdometryEstimate odometry_;
   ControlStep last_;
+  Encoders encoders_;
+  ModuleVector isolation_mean_square_;  // per module, an exponential average over ~1 s
+  double residual_mean_square_ = 0.0;   // of the all-module residual, alike
   std::vector<double> airborne_since_;  // per wheel: time it left the ground, or < 0
   std::optional<Divergence> divergence_;
   int rebuilds_ = 0;
