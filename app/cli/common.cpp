@@ -129,6 +129,35 @@ void write_output(const std::string& path, const std::string& content, std::ostr
   }
 }
 
+void FaultOptions::add_to(CLI::App& command) {
+  command.add_option("--perturb-drive", perturb_drive,
+                     "fault injection: scale module MODULE's drive command by FACTOR (MODULE,FACTOR)");
+  command.add_option("--perturb-steer", perturb_steer,
+                     "fault injection: offset the steer angle that the controller and the odometry "
+                     "read for module MODULE by DEG degrees (MODULE,DEG)");
+}
+
+Faults FaultOptions::parse() const {
+  // "MODULE,AMOUNT", the module a whole number >= 0
+  const auto pair = [](const std::string& text, const char* option, const char* example) {
+    const std::vector<double> v = parse_number_list(text, option);
+    if (v.size() != 2 || v[0] != std::floor(v[0]) || v[0] < 0 || v[0] > kMaxModules) {
+      throw InputError(option, 0, std::string("expected MODULE,") + example + ", got '" + text + "'");
+    }
+    return std::pair<int, double>(static_cast<int>(v[0]), v[1]);
+  };
+  Faults faults;
+  if (!perturb_drive.empty()) {
+    const auto [module, factor] = pair(perturb_drive, "--perturb-drive", "FACTOR (e.g. 0,1.05)");
+    faults.drive = DriveFault{module, factor};
+  }
+  if (!perturb_steer.empty()) {
+    const auto [module, degrees] = pair(perturb_steer, "--perturb-steer", "DEG (e.g. 0,2)");
+    faults.steer = SteerFault{module, deg_to_rad(degrees)};
+  }
+  return faults;
+}
+
 Size parse_size(const std::string& text, const std::string& option) {
   int w = 0, h = 0;
   char x = 0, extra = 0;

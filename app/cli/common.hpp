@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/files/demo_script.hpp"
 #include "core/design_search.hpp"
 #include "core/name_table.hpp"
 #include "core/robot_params.hpp"
@@ -25,6 +26,17 @@ struct RobotOptions {
   void add_to(CLI::App& command);
   // @throws InputError for a missing or bad robot file or override.
   RobotParams load() const;
+};
+
+// --perturb-drive MODULE,FACTOR and --perturb-steer MODULE,DEG: faults from t = 0.
+struct FaultOptions {
+  std::string perturb_drive;
+  std::string perturb_steer;
+
+  void add_to(CLI::App& command);
+  // @throws InputError naming the option for a malformed pair (the module's existence is
+  //   checked against the robot by Simulation).
+  Faults parse() const;
 };
 
 // A frame size, "WIDTHxHEIGHT": even numbers from 64x64 to 7680x4320.

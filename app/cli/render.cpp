@@ -65,6 +65,7 @@ struct RenderOptions {
   std::string video;
   std::string panels;
   std::string world;
+  FaultOptions faults;
   bool json = false;
 };
 
@@ -87,7 +88,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   prepare_dir(dir);
 
   const auto start = std::chrono::steady_clock::now();
-  Simulation sim(script, o.overrides);
+  Simulation sim(script, o.overrides, o.faults.parse());
   SnapshotRecorder recorder(compute_design_analyses(sim.params()),
                             std::make_shared<const World>(script.world.world));
   ViewState view;
@@ -185,6 +186,7 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   r->add_option("--video", render->video, "also encode an H.264 MP4 (needs ffmpeg)");
   r->add_option("--panels", render->panels,
                 "panels to show: wheels,ellipses,polar,design,controller,timeseries,status");
+  render->faults.add_to(*r);
   r->add_option("--world", render->world,
                 "the world instead of the script's: a name in assets/worlds/ or a path");
   r->add_flag("--json", render->json, "print a JSON summary");

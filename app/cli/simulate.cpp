@@ -24,21 +24,11 @@ struct Options {
   std::vector<std::string> overrides;
   std::string telemetry;
   int telemetry_every = 1;
-  std::string perturb_drive;
+  FaultOptions faults;
   std::string controller;
   std::string world;
   bool json = false;
 };
-
-std::optional<DriveFault> parse_fault(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  const std::vector<double> v = parse_number_list(text, "--perturb-drive");
-  if (v.size() != 2 || v[0] != std::floor(v[0])) {
-    throw InputError("--perturb-drive", 0,
-                     "expected MODULE,FACTOR (e.g. 0,1.05), got '" + text + "'");
-  }
-  return DriveFault{static_cast<int>(v[0]), v[1]};
-}
 
 void run(const Options& o, std::ostream& out) {
   if (o.telemetry_every < 1)
@@ -46,7 +36,7 @@ void run(const Options& o, std::ostream& out) {
   DemoScript script = load_demo_script(o.script);
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
   if (!o.world.empty()) use_world(script, o.world);
-  Simulation sim(script, o.overrides, Faults{parse_fault(o.perturb_drive), std::nullopt});
+  Simulation sim(script, o.overrides, o.faults.parse());
   const int n = sim.params().geometry.count;
 
   Table telemetry{telemetry_columns(n), {}};
@@ -137,8 +127,7 @@ void add_simulate_command(CLI::App& app, std::ostream& out) {
   cmd->add_option("--telemetry-every", options->telemetry_every,
                   "one telemetry row every k control steps")
       ->capture_default_str();
-  cmd->add_option("--perturb-drive", options->perturb_drive,
-                  "fault injection: scale module MODULE's drive command by FACTOR (MODULE,FACTOR)");
+  options->faults.add_to(*cmd);
   cmd->add_option("--controller", options->controller, "start in this mode instead of the script's")
       ->check(CLI::IsMember(names_of(kControllerModes)));
   cmd->add_option("--world", options->world,
