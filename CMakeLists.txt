@@ -20,7 +20,10 @@ option(OMNICASTER_BENCHMARKS "Build the Google Benchmark target omnicaster_bench
 option(OMNICASTER_UI "Build the front end, the platform and the omnicaster program" ON)
 
 if(OMNICASTER_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1: AddressSanitizer's advice for tolerable speed (the physics tests run ~3x faster than at
+  # -O0), with the frame pointers kept for its stack traces
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

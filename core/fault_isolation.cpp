@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/check.hpp"
 
@@ -34,9 +35,17 @@ std::optional<ModuleVector> leave_one_out_residuals(const InverseJacobian& inver
   return residuals;
 }
 
-std::optional<int> suspect_module(const ModuleVector& leave_one_out_rms, double full_rms) {
+std::optional<ModuleVector> leave_one_out_internal_forces(const ContactForceMaps& maps,
+                                                          const ContactForces& forces) {
+  // the same least squares: f against the range of Wᵀ, whose residual is f's internal part
+  // (I − W⁺W) f, of all modules but k
+  return leave_one_out_residuals(maps.W.transpose(), forces);
+}
+
+std::optional<int> suspect_module(const ModuleVector& leave_one_out_rms, double full_rms,
+                                  double floor) {
   const int n = static_cast<int>(leave_one_out_rms.size());
-  if (n < 3 || !(full_rms > kIsolationFloor) || !leave_one_out_rms.allFinite()) return std::nullopt;
+  if (n < 3 || !(full_rms > floor) || !leave_one_out_rms.allFinite()) return std::nullopt;
   int best = 0;
   for (int k = 1; k < n; ++k) {
     if (leave_one_out_rms[k] < leave_one_out_rms[best]) best = k;
@@ -47,6 +56,29 @@ std::optional<int> suspect_module(const ModuleVector& leave_one_out_rms, double 
     }
   }
   return best;
+}
+
+namespace {
+
+// How far the suspect stands out: its removal's RMS over the next-lowest (smaller is clearer).
+double margin(const ModuleVector& leave_one_out_rms, int suspect) {
+  double next = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < leave_one_out_rms.size(); ++k) {
+    if (k != suspect) next = std::min(next, leave_one_out_rms[k]);
+  }
+  return leave_one_out_rms[suspect] / next;
+}
+
+}  // namespace
+
+std::optional<int> suspect_module(const IsolationEvidence& e) {
+  // a drive fault shows in the rates; a steering fault under rate servos in the forces (each
+  // joint follows its command); the slip that a fight causes can single out a healthy wheel in
+  // one of them for a while, so where the two disagree the clearer one is believed
+  const auto by_rates = suspect_module(e.rate_rms, e.rate_full_rms, kRateIsolationFloor);
+  const auto by_forces = suspect_module(e.force_rms, e.force_full_rms, kForceIsolationFloor);
+  if (!by_rates || !by_forces || by_rates == by_forces) return by_rates ? by_rates : by_forces;
+  return margin(e.rate_rms, *by_rates) <= margin(e.force_rms, *by_forces) ? by_rates : by_forces;
 }
 
 }  // namespace omnicaster

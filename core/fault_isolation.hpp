@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "core/internal_forces.hpp"
 #include "core/types.hpp"
 
 namespace omnicaster {
@@ -15,12 +16,33 @@ namespace omnicaster {
 std::optional<ModuleVector> leave_one_out_residuals(const InverseJacobian& inverse_jacobian,
                                                     const JointVector& joint_rates);
 
-// The suspect, from each module's leave-one-out residual RMS over a stretch of the run and the
-// all-module residual RMS: the module whose removal brings the rest below kIsolationRatio of
-// every other removal, when the all-module residual is above kIsolationFloor (below it nothing
-// is wrong enough to name). Empty when no module stands out.
-inline constexpr double kIsolationFloor = 0.02;  // [rad/s]
-inline constexpr double kIsolationRatio = 0.35;
-std::optional<int> suspect_module(const ModuleVector& leave_one_out_rms, double full_rms);
+// The same test on efforts: for each module k, the internal part of the other modules' contact
+// forces [N] (those that the joint torques imply, f_i = B_i⁻ᵀ τ_i). A wheel that rolls where the
+// others do not, under stiff rate servos, shows no kinematic disagreement (each joint follows its
+// command) but makes the others push against it; without it, the rest do not fight. Empty where
+// the maps are or for N < 3.
+std::optional<ModuleVector> leave_one_out_internal_forces(const ContactForceMaps& maps,
+                                                          const ContactForces& forces);
+
+// The evidence over a stretch of the run: each module's leave-one-out RMS and the all-module
+// RMS, of the rates [rad/s] and of the internal forces [N].
+struct IsolationEvidence {
+  ModuleVector rate_rms;
+  double rate_full_rms = 0.0;
+  ModuleVector force_rms;
+  double force_full_rms = 0.0;
+};
+
+// The suspect: the module whose removal brings the rest below kIsolationRatio of every other
+// removal, when the all-module figure is above `floor` (below it nothing is wrong enough to
+// name). Empty when no module stands out. For the evidence, the rates and the forces are asked
+// each; where both name a module and they differ, the one whose suspect stands out more (the
+// lower ratio to the next removal) is believed.
+inline constexpr double kRateIsolationFloor = 0.04;    // [rad/s]
+inline constexpr double kForceIsolationFloor = 150.0;  // [N]
+inline constexpr double kIsolationRatio = 0.5;
+std::optional<int> suspect_module(const ModuleVector& leave_one_out_rms, double full_rms,
+                                  double floor);
+std::optional<int> suspect_module(const IsolationEvidence& evidence);
 
 }  // namespace omnicaster

@@ -22,7 +22,7 @@ endfunction()
 omnicaster_test(test_core
   SOURCES test_kinematics.cpp test_dynamics.cpp test_analyses.cpp test_errata.cpp
           test_command_limits.cpp test_controllers.cpp test_reference.cpp test_statics.cpp
-          test_internal_forces.cpp
+          test_internal_forces.cpp test_fault_isolation.cpp
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
 omnicaster_test(test_vehicle SOURCES test_vehicle.cpp LIBS omnicaster_sim)
@@ -31,6 +31,7 @@ omnicaster_test(test_demo_script SOURCES test_demo_script.cpp LIBS omnicaster_fi
 omnicaster_test(test_world_file SOURCES test_world_file.cpp LIBS omnicaster_files)
 omnicaster_test(test_simulation SOURCES test_simulation.cpp LIBS omnicaster_run)
 omnicaster_test(test_physics SOURCES test_physics.cpp LIBS omnicaster_run)
+omnicaster_test(test_faults SOURCES test_faults.cpp LIBS omnicaster_run)
 
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)

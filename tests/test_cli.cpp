@@ -287,6 +287,13 @@ TEST_F(Cli, SimulateTelemetryColumns) {
       expected += "," + std::string(c) + std::to_string(i);
     }
   }
+  for (const char* c : {"tension_", "elongation_rate_"}) {
+    for (int k = 0; k < 5; ++k) expected += "," + std::string(c) + std::to_string(k);
+  }
+  for (const char* c : {"rate_residual_", "force_residual_"}) {
+    for (int i = 0; i < 4; ++i) expected += "," + std::string(c) + std::to_string(i);
+  }
+  expected += ",internal_force,suspect";
   EXPECT_EQ(header, expected);
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;

@@ -30,6 +30,38 @@ struct Options {
   bool json = false;
 };
 
+// the whole run's leave-one-out residuals and their suspect; N < 3 cannot isolate
+nlohmann::json fault_isolation_json(const RunStatistics& acc, int modules) {
+  const auto rms = acc.isolation_rms();
+  const auto suspect = acc.suspect();
+  const auto list = [](const ModuleVector& v) { return std::vector<double>(v.begin(), v.end()); };
+  nlohmann::json out = {{"suspect", suspect ? nlohmann::json(*suspect) : nlohmann::json(nullptr)}};
+  if (rms) {
+    out["residuals"] = {{"rates", list(rms->rate_rms)},
+                        {"rates_all_modules", rms->rate_full_rms},
+                        {"internal_forces", list(rms->force_rms)},
+                        {"internal_force_all_modules", rms->force_full_rms}};
+  } else {
+    out["residuals"] = nullptr;
+  }
+  if (modules < 3) out["note"] = "isolation needs three modules or more";
+  return out;
+}
+
+// one line on who is at fault, for the terminal
+std::string fault_isolation_text(const RunStatistics& acc, int modules) {
+  const auto rms = acc.isolation_rms();
+  if (modules < 3 || !rms) return "fault isolation needs three modules or more";
+  const auto suspect = acc.suspect();
+  std::ostringstream os;
+  os << std::setprecision(3) << "leave-one-out RMS, rates";
+  for (const double r : rms->rate_rms) os << ' ' << r * 1000;
+  os << " mrad/s, internal forces";
+  for (const double f : rms->force_rms) os << ' ' << f;
+  os << " N: " << (suspect ? "suspect module " + std::to_string(*suspect) : "no suspect");
+  return os.str();
+}
+
 void run(const Options& o, std::ostream& out) {
   if (o.telemetry_every < 1)
     throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
@@ -93,6 +125,11 @@ void run(const Options& o, std::ostream& out) {
       {"max_normal_force", acc.max_normal_force},
       {"max_grip_use", acc.max_grip_use},
       {"wheel_lift_seconds", acc.wheel_lift_seconds},
+      {"internal_force_rms", acc.internal_force_rms()},
+      {"internal_force_max", acc.max_internal_force},
+      {"torque_squared_integral", acc.torque_squared_integral},
+      {"absolute_power_integral", acc.absolute_power_integral},
+      {"fault_isolation", fault_isolation_json(acc, n)},
       {"state_hash", state_hash(sim.vehicle().state_vector())},
   };
   if (o.json) {
@@ -110,6 +147,10 @@ void run(const Options& o, std::ostream& out) {
       << "  wheel loads " << acc.min_normal_force << " to " << acc.max_normal_force
       << " N, grip use up to " << acc.max_grip_use << ", slip up to " << acc.max_slip * 1000
       << " mm/s, longest wheel lift " << acc.wheel_lift_seconds << " s\n"
+      << "  internal force RMS " << acc.internal_force_rms() << " N, max " << acc.max_internal_force
+      << " N; ∫Στ² dt " << acc.torque_squared_integral << " N²m²s, ∫Σ|τq̇| dt "
+      << acc.absolute_power_integral << " J\n"
+      << "  " << fault_isolation_text(acc, n) << '\n'
       << "  state hash " << state_hash(sim.vehicle().state_vector()) << '\n';
   if (!o.telemetry.empty()) out << "wrote " << o.telemetry << '\n';
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/fault_isolation.hpp"
+
 namespace omnicaster {
 
 void RunStatistics::add(const ControlStep& s, int modules, double dt) {
@@ -21,6 +23,22 @@ void RunStatistics::add(const ControlStep& s, int modules, double dt) {
     double& off = airborne[static_cast<std::size_t>(i)];
     off = s.state.in_contact[static_cast<std::size_t>(i)] ? 0.0 : off + dt;
     wheel_lift_seconds = std::max(wheel_lift_seconds, off);
+    for (const auto& [torque, rate] : {std::pair{s.state.steer_torque[i], s.state.steer_rate[i]},
+                                       std::pair{s.state.drive_torque[i], s.state.drive_rate[i]}}) {
+      torque_squared_integral += torque * torque * dt;
+      absolute_power_integral += std::abs(torque * rate) * dt;
+    }
+  }
+  internal_sq += s.internal_force * s.internal_force;
+  max_internal_force = std::max(max_internal_force, s.internal_force);
+  if (s.rate_residuals.size() == modules) {
+    IsolationEvidence& sq = isolation_sq;
+    if (isolation_steps++ == 0)
+      sq = {ModuleVector::Zero(modules), 0.0, ModuleVector::Zero(modules), 0.0};
+    sq.rate_rms += s.rate_residuals.cwiseAbs2();
+    sq.rate_full_rms += s.odometry.residual_norm * s.odometry.residual_norm;
+    sq.force_rms += s.force_residuals.cwiseAbs2();
+    sq.force_full_rms += s.torque_internal_force * s.torque_internal_force;
   }
   // below 50 mJ (the base all but still) the suspension's own small vibrations, which the
   // planar model has no term for, dominate the ratio
@@ -39,6 +57,24 @@ double RunStatistics::angular_rms() const {
 }
 double RunStatistics::residual_rms() const {
   return std::sqrt(residual_sq / std::max<long>(steps, 1));
+}
+
+double RunStatistics::internal_force_rms() const {
+  return std::sqrt(internal_sq / std::max<long>(steps, 1));
+}
+
+std::optional<IsolationEvidence> RunStatistics::isolation_rms() const {
+  if (isolation_steps == 0) return std::nullopt;
+  const double steps_taken = static_cast<double>(isolation_steps);
+  const IsolationEvidence& sq = isolation_sq;
+  return IsolationEvidence{
+      (sq.rate_rms / steps_taken).cwiseSqrt(), std::sqrt(sq.rate_full_rms / steps_taken),
+      (sq.force_rms / steps_taken).cwiseSqrt(), std::sqrt(sq.force_full_rms / steps_taken)};
+}
+
+std::optional<int> RunStatistics::suspect() const {
+  const auto rms = isolation_rms();
+  return rms ? suspect_module(*rms) : std::nullopt;
 }
 
 }  // namespace omnicaster

@@ -3,6 +3,8 @@
 
 #include <array>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "app/run/simulation.hpp"
 
@@ -22,13 +24,28 @@ struct RunStatistics {
   double max_grip_use = 0.0;        // max |f| / (μ N): 1 is sliding
   double wheel_lift_seconds = 0.0;  // the longest time any one wheel was off the ground [s]
   std::array<double, kMaxModules> airborne{};  // per wheel, how long it has been off so far [s]
+  // the wheels against each other and the effort (core/README.md, Internal forces)
+  double internal_sq = 0.0;              // Σ |f_int|² [N²]
+  double max_internal_force = 0.0;       // [N]
+  double torque_squared_integral = 0.0;  // ∫ Σ τ² dt over all joints [N² m² s]
+  double absolute_power_integral = 0.0;  // ∫ Σ |τ q̇| dt over all joints [J]
+  // fault isolation (core/README.md, Fault isolation): Σ of each module's leave-one-out
+  // residual² and of the all-module residual², of the rates and of the forces, over the steps
+  // that have them
+  IsolationEvidence isolation_sq;
+  long isolation_steps = 0;
 
   // `dt`: the step's length, for the time a wheel spends off the ground.
   void add(const ControlStep& step, int modules, double dt);
 
-  double linear_rms() const;    // twist error against the saturated reference [m/s]
-  double angular_rms() const;   // [rad/s]
-  double residual_rms() const;  // [rad/s]
+  double linear_rms() const;          // twist error against the saturated reference [m/s]
+  double angular_rms() const;         // [rad/s]
+  double residual_rms() const;        // [rad/s]
+  double internal_force_rms() const;  // [N]
+  // the leave-one-out RMS over the run; nullopt below three modules
+  std::optional<IsolationEvidence> isolation_rms() const;
+  // the module the whole run's residuals point at (core/fault_isolation.hpp), if any
+  std::optional<int> suspect() const;
 };
 
 }  // namespace omnicaster

@@ -82,7 +82,6 @@ Simulation::Simulation(const DemoScript& script, const std::vector<std::string>&
       vehicle_(params_, script_.world.world, Pose2::Zero(), dt_),
       mode_(script.controller),
       encoders_(params_.sensors, params_.geometry.count),
-      isolation_mean_square_(ModuleVector::Zero(params_.geometry.count)),
       airborne_since_(static_cast<std::size_t>(params_.geometry.count), -1.0) {
   const int n = params_.geometry.count;
   const auto check = [n](std::optional<int> module, const char* option) {
@@ -174,8 +173,8 @@ void Simulation::rebuild(const Pose2& at) {
   reference_ = Reference{};
   reference_.pose = at;
   encoders_ = Encoders(params_.sensors, n);
-  isolation_mean_square_ = ModuleVector::Zero(n);
-  residual_mean_square_ = 0.0;
+  isolation_mean_square_ = IsolationEvidence{};
+  candidate_.reset();
   last_.state = vehicle_.state();
   last_.reading = encoders_.read(last_.state, faults_.steer, dt_);
   last_.odometry = odometry_;
@@ -289,17 +288,39 @@ void Simulation::assess(ControlStep& step) {
   if (const auto maps = contact_force_maps(params_, step.reading.steer)) {
     step.elongation_rates = elongation_rates(*maps, step.reading.rates);
   }
-  // which module disagrees with the others
-  const auto residuals = leave_one_out_residuals(
+  // which module disagrees with the others: in its rates, or by making the others fight it
+  const auto rates = leave_one_out_residuals(
       augmented_inverse_jacobian(params_, step.reading.steer), step.reading.rates);
-  if (!residuals) return;
-  step.isolation_residuals = *residuals;
+  const auto read_maps = contact_force_maps(params_, step.reading.steer);
+  if (!rates || !read_maps) return;
+  JointVector torques(2 * n);
+  for (int i = 0; i < n; ++i) {
+    torques[steer_index(i)] = step.state.steer_torque[i];
+    torques[drive_index(i)] = step.state.drive_torque[i];
+  }
+  const ContactForces implied = contact_forces(*read_maps, torques);
+  const auto forces = leave_one_out_internal_forces(*read_maps, implied);
+  if (!forces) return;
+  step.rate_residuals = *rates;
+  step.force_residuals = *forces;
+  step.torque_internal_force = internal_force_norm(*read_maps, implied);
+
+  IsolationEvidence& ms = isolation_mean_square_;
+  if (ms.rate_rms.size() != n) ms = {ModuleVector::Zero(n), 0.0, ModuleVector::Zero(n), 0.0};
   const double weight = std::min(1.0, dt_ / kIsolationWindow);
-  isolation_mean_square_ += weight * (residuals->cwiseAbs2() - isolation_mean_square_);
-  residual_mean_square_ +=
-      weight * (step.odometry.residual_norm * step.odometry.residual_norm - residual_mean_square_);
-  step.suspect =
-      suspect_module(isolation_mean_square_.cwiseSqrt(), std::sqrt(residual_mean_square_));
+  const auto average = [weight](auto& mean, const auto& value) { mean += weight * (value - mean); };
+  average(ms.rate_rms, rates->cwiseAbs2());
+  average(ms.rate_full_rms, step.odometry.residual_norm * step.odometry.residual_norm);
+  average(ms.force_rms, forces->cwiseAbs2());
+  average(ms.force_full_rms, step.torque_internal_force * step.torque_internal_force);
+  const auto candidate =
+      suspect_module(IsolationEvidence{ms.rate_rms.cwiseSqrt(), std::sqrt(ms.rate_full_rms),
+                                       ms.force_rms.cwiseSqrt(), std::sqrt(ms.force_full_rms)});
+  // named once it has stood out for a whole window: a start or a turn-in can single a module
+  // out for a fraction of a second
+  if (candidate != candidate_) candidate_since_ = step.t;
+  candidate_ = candidate;
+  if (candidate && step.t - candidate_since_ >= kIsolationWindow) step.suspect = candidate;
 }
 
 void Simulation::check_divergence() {

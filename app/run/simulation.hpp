@@ -10,6 +10,7 @@
 
 #include "app/files/demo_script.hpp"
 #include "app/run/encoders.hpp"
+#include "core/fault_isolation.hpp"
 #include "core/internal_forces.hpp"
 #include "core/odometry.hpp"
 #include "core/reference.hpp"
@@ -36,9 +37,13 @@ struct ControlStep {
   TensionVector command_tensions;  // of the commanded torques, T τ (torque mode; else empty)
   TensionVector elongation_rates;  // Eᵀ B q̇ from the joints as read [m/s]
   double internal_force = 0.0;     // |f − W⁺W f| of the measured contact forces [N]
-  // which wheel is at fault: each module's leave-one-out residual [rad/s] this step (N ≥ 3),
-  // and the suspect from their mean squares over the last second or so
-  ModuleVector isolation_residuals;
+  // which wheel is at fault (N ≥ 3; core/fault_isolation.hpp): each module's leave-one-out
+  // residual this step, of the rates as read [rad/s] and of the internal force that the joint
+  // torques imply [N] with that force over all modules; the suspect from their mean squares over
+  // the last second or so
+  ModuleVector rate_residuals;
+  ModuleVector force_residuals;
+  double torque_internal_force = 0.0;
   std::optional<int> suspect;
 };
 
@@ -123,8 +128,10 @@ class Simulation {
   OdometryEstimate odometry_;
   ControlStep last_;
   Encoders encoders_;
-  ModuleVector isolation_mean_square_;  // per module, an exponential average over ~1 s
-  double residual_mean_square_ = 0.0;   // of the all-module residual, alike
+  // the residuals' mean squares, exponential averages over ~kIsolationWindow
+  IsolationEvidence isolation_mean_square_;
+  std::optional<int> candidate_;  // the module the averages single out, and since when [s]
+  double candidate_since_ = 0.0;
   std::vector<double> airborne_since_;  // per wheel: time it left the ground, or < 0
   std::optional<Divergence> divergence_;
   int rebuilds_ = 0;

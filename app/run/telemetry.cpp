@@ -1,6 +1,14 @@
 #include "app/run/telemetry.hpp"
 
+#include <limits>
+
+#include "core/internal_forces.hpp"
+
 namespace omnicaster {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
 
 std::vector<std::string> telemetry_columns(int modules) {
   std::vector<std::string> c{"t",      "x",      "y",     "theta",  "vx",     "vy",        "w",
@@ -20,6 +28,15 @@ std::vector<std::string> telemetry_columns(int modules) {
       c.push_back(name + std::to_string(i));
     }
   }
+  // appended with the internal forces: the fan truss's members (2N − 3 of them), then the fault
+  // isolation's leave-one-out residuals and the suspect (−1 for none)
+  for (const char* name : {"tension_", "elongation_rate_"}) {
+    for (int k = 0; k < fan_truss(modules).count; ++k) c.push_back(name + std::to_string(k));
+  }
+  for (const char* name : {"rate_residual_", "force_residual_"}) {
+    for (int i = 0; i < modules; ++i) c.push_back(name + std::to_string(i));
+  }
+  c.insert(c.end(), {"internal_force", "suspect"});
   return c;
 }
 
@@ -48,6 +65,15 @@ std::vector<double> telemetry_row(const ControlStep& s, int modules) {
   for (int i = 0; i < modules; ++i) {
     row.insert(row.end(), {v.friction(0, i), v.friction(1, i), v.grip_use[i], v.suspension[i]});
   }
+  // NaN where a quantity is undefined this step (the contact points at one place)
+  const auto append = [&row](const auto& values, int count) {
+    for (int k = 0; k < count; ++k) row.push_back(values.size() == count ? values[k] : kNaN);
+  };
+  append(s.tensions, fan_truss(modules).count);
+  append(s.elongation_rates, fan_truss(modules).count);
+  append(s.rate_residuals, modules);
+  append(s.force_residuals, modules);
+  row.insert(row.end(), {s.internal_force, s.suspect ? static_cast<double>(*s.suspect) : -1.0});
   return row;
 }
 
