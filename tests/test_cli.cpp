@@ -158,6 +158,52 @@ TEST_F(Cli, AnalyzeWarnsWhenTheTwistIsBeyondTheLimits) {
   EXPECT_NE(j["warnings"].back().get<std::string>().find("scale it by"), std::string::npos);
 }
 
+// The note's spot values (paper-4 and xr4000 from rest with radial wheels), and the statics of the
+// contact forces checked here: they sum to the wrench, their moments about the centre to M_z.
+TEST_F(Cli, AnalyzeDistributesAWrenchByEachLaw) {
+  struct Spot {
+    const char* robot;
+    double fy;
+    std::vector<double> tensions;  // of min_torque
+    double internal_force;         // of min_torque
+  };
+  for (const Spot& spot : {Spot{"paper-4", 309.2, {-39.6, -39.6, 39.6, 39.6, 0}, 112},
+                           Spot{"xr4000", 250.4, {-48.0, 0, 48.0, 0, 0}, 96}}) {
+    SCOPED_TRACE(spot.robot);
+    const CliRun r =
+        run(std::string("analyze --robot ") + spot.robot + " --steer-deg 0,0,0,0 --wrench 0," +
+            std::to_string(spot.fy) + ",0 --truss-tensions 10,-20,0,5,30 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["truss_members"], json::parse("[[0,1],[1,2],[2,3],[3,0],[0,2]]"));
+    const json& laws = j["torque_distribution"];
+    const std::vector<double> commanded{10, -20, 0, 5, 30};
+    for (int k = 0; k < 5; ++k) {
+      EXPECT_NEAR(laws["min_torque"]["truss_tensions"][k].get<double>(), spot.tensions[k], 0.05);
+      EXPECT_NEAR(laws["zero_internal"]["truss_tensions"][k].get<double>(), 0.0, 1e-9);
+      EXPECT_NEAR(laws["commanded"]["truss_tensions"][k].get<double>(),
+                  commanded[static_cast<std::size_t>(k)], 1e-9);
+    }
+    EXPECT_NEAR(laws["min_torque"]["internal_force"].get<double>(), spot.internal_force, 0.5);
+    EXPECT_NEAR(laws["zero_internal"]["internal_force"].get<double>(), 0.0, 1e-9);
+    for (const char* law : {"min_torque", "zero_internal", "commanded"}) {
+      SCOPED_TRACE(law);
+      EXPECT_EQ(laws[law]["joint_torques"].size(), 8u);
+      double fx = 0, fy = 0, mz = 0;
+      for (int i = 0; i < 4; ++i) {
+        const json& f = laws[law]["contact_forces"][i];
+        const json& c = j["modules"][i]["contact_point"];
+        fx += f[0].get<double>();
+        fy += f[1].get<double>();
+        mz += c[0].get<double>() * f[1].get<double>() - c[1].get<double>() * f[0].get<double>();
+      }
+      EXPECT_NEAR(fx, 0.0, 1e-9);
+      EXPECT_NEAR(fy, spot.fy, 1e-9);
+      EXPECT_NEAR(mz, 0.0, 1e-9);
+    }
+  }
+}
+
 TEST_F(Cli, ReadableTableByDefault) {
   const CliRun r = run("analyze --robot xr4000");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -230,6 +276,29 @@ TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
                      "--metric");
   expect_input_error(run("sweep polar --robot paper-4 --counts 3,1"), "--counts");
   expect_input_error(run("analyze --no-such-flag"), "no-such-flag");
+  expect_input_error(run("analyze --robot paper-4 --wrench 1,2"), "--wrench");
+  expect_input_error(run("analyze --robot paper-4 --wrench 1,inf,0"), "--wrench");
+  expect_input_error(run("analyze --robot paper-4 --wrench 1,0,0 --truss-tensions 1,2"),
+                     "--truss-tensions");
+  expect_input_error(run("analyze --robot paper-4 --set controller.truss_tensions=[1,2]"),
+                     "truss_tensions");
+}
+
+TEST_F(Cli, AFaultOnAModuleTheRobotLacksIsRefused) {
+  const std::string square = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/square.toml").string();
+  expect_input_error(run("simulate --script " + square + " --perturb-steer 4,2"),
+                     "--perturb-steer");
+  expect_input_error(run("simulate --script " + square + " --perturb-drive 9,1.05"),
+                     "--perturb-drive");
+  expect_input_error(run("simulate --script " + square + " --perturb-steer 1,2,3"),
+                     "--perturb-steer");
+  const fs::path script = write("fault.toml",
+                                "robot = \"paper-3\"\nduration = 2.0\n[[event]]\nt = 0.0\n"
+                                "twist = [0.1, 0.0, 0.0]\n[[event]]\nt = 1.0\n"
+                                "fault = { steer = [3, 2.0] }\n");
+  // named at its event, whose robot (rebuilt by a `set`, say) can differ from the first
+  expect_input_error(run("simulate --script " + script.string()),
+                     script.string() + ":6: fault.steer");
 }
 
 TEST_F(Cli, FailedWriteLeavesNothingBehind) {

@@ -8,7 +8,9 @@
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "core/command_limits.hpp"
+#include "core/controllers.hpp"
 #include "core/ellipses.hpp"
+#include "core/internal_forces.hpp"
 #include "core/mass_distribution.hpp"
 #include "core/module_kinematics.hpp"
 #include "core/platform_dynamics.hpp"
@@ -26,7 +28,18 @@ struct AnalyzeOptions {
   std::string steer_deg;
   std::optional<double> heading_deg;
   std::string twist = "0.3,0,0";
+  std::string wrench;          // FX,FY,MZ in {B}; empty: no torque distribution
+  std::string truss_tensions;  // t_1,…,t_{2N−3}: a third, commanded, distribution
   bool json = false;
+};
+
+// One torque law's answer for a wrench (core/README.md, Internal forces).
+struct Distribution {
+  std::string name;
+  JointVector joint_torques;
+  ContactForces contact_forces;
+  TensionVector truss_tensions;
+  double internal_force = 0.0;
 };
 
 // Everything `analyze` reports, computed once and printed as JSON or as a table.
@@ -40,6 +53,9 @@ struct Analysis {
   TaskSpaceAnalysis task;
   Eigen::Vector3d center_of_mass;  // (x, y) in {B}, z above the ground
   ModuleVector wheel_loads;        // static, flat ground, the sprung model [N]
+  std::optional<Wrench> wrench;
+  std::vector<Distribution> distributions;  // min_torque, zero_internal[, commanded]
+  VirtualTruss truss;
   std::vector<std::string> warnings;
 };
 
@@ -49,6 +65,50 @@ std::string fixed(double v, int digits = 4) {
   std::ostringstream os;
   os << std::setprecision(digits) << v;
   return os.str();
+}
+
+Distribution distribution(const ContactForceMaps& maps, const std::string& name,
+                          const JointVector& torques) {
+  const ContactForces f = contact_forces(maps, torques);
+  return {name, torques, f, truss_tensions(maps, f), internal_force_norm(maps, f)};
+}
+
+// The wrench's torques by each law; empty where the maps are (forward kinematics undefined).
+void distribute(const AnalyzeOptions& o, Analysis& a) {
+  if (o.wrench.empty()) {
+    if (!o.truss_tensions.empty()) {
+      throw InputError("--truss-tensions", 0, "needs --wrench (the wrench they go with)");
+    }
+    return;
+  }
+  const std::vector<double> w = parse_number_list(o.wrench, "--wrench");
+  if (w.size() != 3) {
+    throw InputError("--wrench", 0,
+                     "needs FX,FY,MZ (3 numbers: N, N, N m), got " + std::to_string(w.size()));
+  }
+  a.wrench = Wrench(w[0], w[1], w[2]);
+  const int members = 2 * a.params.geometry.count - 3;
+  TensionVector commanded;
+  if (!o.truss_tensions.empty()) {
+    const std::vector<double> t = parse_number_list(o.truss_tensions, "--truss-tensions");
+    if (static_cast<int>(t.size()) != members) {
+      throw InputError("--truss-tensions", 0,
+                       "needs 2N - 3 = " + std::to_string(members) +
+                           " tensions (one per truss member), got " + std::to_string(t.size()));
+    }
+    commanded = Eigen::Map<const Eigen::VectorXd>(t.data(), members);
+  }
+  const auto maps = contact_force_maps(a.params, a.steer);
+  if (!maps || !a.forward_jacobian) return;  // warned about with the forward kinematics
+  a.truss = maps->truss;
+  a.distributions.push_back(
+      distribution(*maps, "min_torque", joint_torques(*a.forward_jacobian, *a.wrench)));
+  a.distributions.push_back(distribution(
+      *maps, "zero_internal", distribute_torques(*maps, *a.wrench, TensionVector::Zero(members))));
+  if (commanded.size() == members) {
+    a.distributions.push_back(
+        distribution(*maps, "commanded", distribute_torques(*maps, *a.wrench, commanded)));
+  }
 }
 
 Analysis analyze(const AnalyzeOptions& o) {
@@ -65,6 +125,7 @@ Analysis analyze(const AnalyzeOptions& o) {
   a.task = analyze_task_space(a.params, a.steer);
   a.center_of_mass = mass_distribution(a.params, a.steer).center_of_mass;
   a.wheel_loads = wheel_loads(a.params, a.steer);
+  distribute(o, a);
 
   if (!a.forward_jacobian) {
     a.warnings.push_back("forward kinematics undefined: the contact points coincide (spread " +
@@ -125,6 +186,27 @@ nlohmann::json to_json(const Analysis& a) {
   out["maneuverability_axes"] = json_vector(a.task.maneuverability.semi_axes);
   out["center_of_mass"] = json_vector(a.center_of_mass);
   out["wheel_loads"] = json_vector(a.wheel_loads);
+  if (a.wrench) {
+    json laws = json::object();
+    for (const Distribution& d : a.distributions) {
+      json forces = json::array();
+      for (int i = 0; i < a.params.geometry.count; ++i) {
+        forces.push_back(json_vector(Eigen::Vector2d(d.contact_forces.segment<2>(2 * i))));
+      }
+      laws[d.name] = {{"joint_torques", json_vector(d.joint_torques)},
+                      {"contact_forces", forces},
+                      {"truss_tensions", json_vector(d.truss_tensions)},
+                      {"internal_force", d.internal_force}};
+    }
+    json members = json::array();
+    for (int k = 0; k < a.truss.count; ++k) {
+      members.push_back({a.truss.members[static_cast<std::size_t>(k)].from,
+                         a.truss.members[static_cast<std::size_t>(k)].to});
+    }
+    out["wrench"] = json_vector(*a.wrench);
+    out["torque_distribution"] = a.distributions.empty() ? json(nullptr) : laws;
+    out["truss_members"] = members;
+  }
   out["warnings"] = a.warnings;
   return out;
 }
@@ -134,6 +216,39 @@ void print_matrix(std::ostream& out, const std::string& title, const Eigen::Matr
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     out << "  ";
     for (Eigen::Index j = 0; j < m.cols(); ++j) out << std::setw(12) << fixed(m(i, j), 5);
+    out << '\n';
+  }
+}
+
+void print_distributions(std::ostream& out, const Analysis& a) {
+  if (!a.wrench) return;
+  const Wrench& w = *a.wrench;
+  out << "\ntorques for the wrench (" << fixed(w[0]) << " N, " << fixed(w[1]) << " N, "
+      << fixed(w[2]) << " N m) in {B}";
+  if (a.distributions.empty()) {
+    out << ": undefined (forward kinematics is)\n";
+    return;
+  }
+  out << "; truss members";
+  for (int k = 0; k < a.truss.count; ++k) {
+    const TrussMember& m = a.truss.members[static_cast<std::size_t>(k)];
+    out << " (" << m.from << "," << m.to << ")";
+  }
+  out << '\n';
+  for (const Distribution& d : a.distributions) {
+    out << "  " << d.name << ": internal force " << fixed(d.internal_force, 5) << " N\n"
+        << "    drive, steer torque (N m):";
+    for (int i = 0; i < a.params.geometry.count; ++i) {
+      out << "  " << fixed(d.joint_torques[drive_index(i)]) << ", "
+          << fixed(d.joint_torques[steer_index(i)]);
+    }
+    out << "\n    contact force fx, fy (N):";
+    for (int i = 0; i < a.params.geometry.count; ++i) {
+      out << "  " << fixed(d.contact_forces[2 * i], 5) << ", "
+          << fixed(d.contact_forces[2 * i + 1], 5);
+    }
+    out << "\n    truss tensions (N):";
+    for (int k = 0; k < d.truss_tensions.size(); ++k) out << ' ' << fixed(d.truss_tensions[k], 5);
     out << '\n';
   }
 }
@@ -185,6 +300,7 @@ void print_table(std::ostream& out, const Analysis& a) {
   out << "wheel loads at rest, flat ground (N):";
   for (int i = 0; i < g.count; ++i) out << ' ' << fixed(a.wheel_loads[i], 5);
   out << '\n';
+  print_distributions(out, a);
   for (const std::string& w : a.warnings) out << "warning: " << w << '\n';
 }
 
@@ -202,6 +318,10 @@ void add_analyze_command(CLI::App& app, std::ostream& out) {
       ->excludes(steer);
   cmd->add_option("--twist", options->twist, "twist vx,vy,w in {B} (m/s, m/s, rad/s)")
       ->capture_default_str();
+  cmd->add_option("--wrench", options->wrench,
+                  "also distribute the wrench FX,FY,MZ in {B} (N, N, N m) by each torque law");
+  cmd->add_option("--truss-tensions", options->truss_tensions,
+                  "with --wrench: a third, commanded, distribution with these 2N-3 tensions (N)");
   cmd->add_flag("--json", options->json, "print one JSON object");
   cmd->callback([options, &out] {
     const Analysis a = analyze(*options);
