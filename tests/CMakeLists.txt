@@ -32,6 +32,7 @@ omnicaster_test(test_world_file SOURCES test_world_file.cpp LIBS omnicaster_file
 omnicaster_test(test_simulation SOURCES test_simulation.cpp LIBS omnicaster_run)
 omnicaster_test(test_physics SOURCES test_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_faults SOURCES test_faults.cpp LIBS omnicaster_run)
+omnicaster_test(test_truss_physics SOURCES test_truss_physics.cpp LIBS omnicaster_run)
 
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)
