@@ -343,8 +343,9 @@ TEST(ShippedDemos, AllLoad) {
     // a header comment says what the demo shows
     EXPECT_TRUE(file_text(path).starts_with("# " + path.stem().string() + ": "));
   }
-  EXPECT_EQ(names, (std::set<std::string>{"figure8", "lateral", "osc-vs-kinematic", "ramp",
-                                          "small-offset", "spin", "square", "threshold", "tour",
+  EXPECT_EQ(names, (std::set<std::string>{"figure8", "internal-forces", "lateral",
+                                          "osc-vs-kinematic", "ramp", "small-offset", "spin",
+                                          "square", "steer-fault", "threshold", "tour",
                                           "waypoints", "wet-floor"}));
 }
 
