@@ -385,6 +385,32 @@ TEST_F(SceneTest, RollingAndForcesShow) {
   write_png("scene_test_follow_forces.png", forces, kWidth, kHeight);
 }
 
+// the truss between the contact points: a pulling member red, a pushing one blue, at their middles
+// (under the deck in the top view, where the see-through pass shows them), and only with the
+// contact-force toggle
+TEST_F(SceneTest, TheTrussShowsEachMembersTension) {
+  Snapshot s = paper_snapshot(CameraMode::top);
+  s.truss = {{0, 1, 100.0}, {1, 2, -100.0}, {2, 3, 0.0}, {3, 0, 0.0}, {0, 2, 0.0}};
+  const CameraMatrices camera = camera_matrices(s.camera, s.pose, kWidth, kHeight);
+  const auto middle = [&](int a, int b) {
+    const Eigen::Vector2d p = project_to_pixel(
+        camera.view_proj, 0.5 * (contact_in_world(s, a) + contact_in_world(s, b)), kWidth, kHeight);
+    return pixel(gl.read_rgb(), kWidth, static_cast<int>(p.x()), static_cast<int>(p.y()));
+  };
+  s.show_contact_forces = false;
+  render(gl, scene, s);
+  const Rgb8 hidden_pull = middle(0, 1), hidden_push = middle(1, 2);
+  s.show_contact_forces = true;
+  const std::vector<unsigned char> shown = render(gl, scene, s);
+  const Rgb8 pull = middle(0, 1), push = middle(1, 2);
+  EXPECT_GT(pull.r, pull.b + 60) << pull.r << " " << pull.g << " " << pull.b;
+  EXPECT_GT(push.b, push.r + 60) << push.r << " " << push.g << " " << push.b;
+  for (const Rgb8& c : {hidden_pull, hidden_push}) {
+    EXPECT_LT(std::abs(c.r - c.b), 60) << c.r << " " << c.g << " " << c.b;
+  }
+  write_png("scene_test_truss.png", shown, kWidth, kHeight);
+}
+
 TEST_F(SceneTest, BadInputsThrowAndTheStateIsLeftClean) {
   Snapshot s = paper_snapshot(CameraMode::follow);
   EXPECT_THROW(scene.draw(s, 0, 10), std::invalid_argument);

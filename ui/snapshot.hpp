@@ -6,6 +6,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,17 @@ struct WheelSnapshot {
   // the wheel's centre in the world [m]; NaN: on the floor below the kinematic wheel position
   Eigen::Vector3d centre = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   bool in_contact = true;
+  // the share of the base's inconsistency (of its joint rates, or of the fight between the
+  // wheels, whichever this wheel explains more of) that leaving this wheel out removes, over the
+  // last second: 0 for a wheel that agrees with the rest, near 1 for the one at fault
+  double fault_share = 0;
+};
+
+// A member of the virtual truss between two contact points (core/README.md, Internal forces).
+struct TrussMemberSnapshot {
+  int from = 0;  // module indices
+  int to = 0;
+  double tension = 0;  // from the measured contact forces [N]; > 0 pulls the contacts apart
 };
 
 // Analyses that change only with the robot: computed once per design, shared between frames.
@@ -103,6 +115,11 @@ struct Snapshot {
   double odometry_residual = 0;           // [rad/s]
   ControllerMode mode = ControllerMode::kinematic;
   std::vector<WheelSnapshot> wheels;  // one per module
+  // the wheels against each other: the fan truss (empty where undefined), the norm of the
+  // internal part of the contact forces [N], and the wheel the fault isolation names (N ≥ 3)
+  std::vector<TrussMemberSnapshot> truss;
+  double internal_force = 0;
+  std::optional<int> suspect;
 
   // trails (world xy), oldest first
   std::vector<Eigen::Vector2d> trail_truth;

@@ -1,10 +1,12 @@
 #include "app/frames/snapshot_recorder.hpp"
 
-#include "core/wheel_loads.hpp"
-
+#include <algorithm>
 #include <cmath>
 
 #include "core/ellipses.hpp"
+#include "core/fault_isolation.hpp"
+#include "core/internal_forces.hpp"
+#include "core/wheel_loads.hpp"
 
 namespace omnicaster {
 
@@ -38,6 +40,18 @@ double common_heading(const ControlStep& step, const RobotParams& params) {
     sx += std::cos(psi), sy += std::sin(psi);
   }
   return std::atan2(sy, sx);
+}
+
+// What leaving module k out removes of the all-module residual², in the channel (rates or forces)
+// where that is more; a channel under half its floor counts as consistent.
+double fault_share(const IsolationEvidence& e, int k) {
+  if (e.rate_rms.size() <= k || e.force_rms.size() <= k) return 0.0;
+  const auto share = [](double without, double full, double floor) {
+    if (!(full > 0.5 * floor)) return 0.0;
+    return std::clamp(1.0 - (without * without) / (full * full), 0.0, 1.0);
+  };
+  return std::max(share(e.rate_rms[k], e.rate_full_rms, kRateIsolationFloor),
+                  share(e.force_rms[k], e.force_full_rms, kForceIsolationFloor));
 }
 
 }  // namespace
@@ -162,8 +176,18 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
     w.centre = v.wheel_centre.col(i);
     w.slip = v.slip_speed[i];
     w.in_contact = v.in_contact[static_cast<std::size_t>(i)];
+    w.fault_share = fault_share(step.isolation, i);
     s.wheels.push_back(w);
   }
+  if (step.tensions.size() > 0) {
+    const VirtualTruss truss = fan_truss(params.geometry.count);
+    for (int k = 0; k < truss.count; ++k) {
+      const TrussMember& m = truss.members[static_cast<std::size_t>(k)];
+      s.truss.push_back({m.from, m.to, step.tensions[k]});
+    }
+  }
+  s.internal_force = step.internal_force;
+  s.suspect = step.suspect;
   s.trail_truth = trail_truth_;
   s.trail_odometry = trail_odometry_;
   s.analysis = analyze_task_space(params, v.steer);

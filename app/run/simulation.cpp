@@ -313,9 +313,9 @@ void Simulation::assess(ControlStep& step) {
   average(ms.rate_full_rms, step.odometry.residual_norm * step.odometry.residual_norm);
   average(ms.force_rms, forces->cwiseAbs2());
   average(ms.force_full_rms, step.torque_internal_force * step.torque_internal_force);
-  const auto candidate =
-      suspect_module(IsolationEvidence{ms.rate_rms.cwiseSqrt(), std::sqrt(ms.rate_full_rms),
-                                       ms.force_rms.cwiseSqrt(), std::sqrt(ms.force_full_rms)});
+  step.isolation = IsolationEvidence{ms.rate_rms.cwiseSqrt(), std::sqrt(ms.rate_full_rms),
+                                     ms.force_rms.cwiseSqrt(), std::sqrt(ms.force_full_rms)};
+  const auto candidate = suspect_module(step.isolation);
   // named once it has stood out for a whole window: a start or a turn-in can single a module
   // out for a fraction of a second
   if (candidate != candidate_) candidate_since_ = step.t;

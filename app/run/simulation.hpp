@@ -44,6 +44,7 @@ struct ControlStep {
   ModuleVector rate_residuals;
   ModuleVector force_residuals;
   double torque_internal_force = 0.0;
+  IsolationEvidence isolation;  // the RMS over the last second or so that `suspect` comes from
   std::optional<int> suspect;
 };
 

@@ -105,6 +105,15 @@ void DriveSession::toggle_controller() {
   add_event(e);
 }
 
+void DriveSession::set_torque_distribution(TorqueDistribution distribution) {
+  if (sim_->params().controller.torque_distribution == distribution) return;
+  take_over();
+  ScriptEvent e;
+  e.set = {"controller.torque_distribution=\"" +
+           std::string(kTorqueDistributions.name(distribution)) + "\""};
+  add_event(e);
+}
+
 void DriveSession::set_camera(CameraMode mode) {
   if (mode == CameraMode::fixed) {
     const Pose2& p = sim_->last().state.pose;

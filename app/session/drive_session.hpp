@@ -38,6 +38,8 @@ class DriveSession {
   // The motion request: recorded when the twist or frame differs from the last one.
   void command_twist(const Twist& twist, TwistFrame frame);
   void toggle_controller();
+  // The operational-space torque law, from now on (a `set` of controller.torque_distribution).
+  void set_torque_distribution(TorqueDistribution distribution);
   void set_camera(CameraMode mode);
   void reset_pose();
   // "section.key=value" robot-file overrides applied at once (a design key rebuilds the vehicle

@@ -392,6 +392,7 @@ void apply_panel_commands(DriveLoop& d, const PanelCommands& commands,
     session.view().show_contact_forces = *commands.show_contact_forces;
   }
   if (commands.panels) session.view().panels = *commands.panels;
+  if (commands.torque_distribution) session.set_torque_distribution(*commands.torque_distribution);
   if (edit) d.refusal = session.edit_field(*edit).value_or("");
 }
 

@@ -35,7 +35,7 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
 
   // bottom strip above the status line: Wheels (a row per module), then the Design map
   const float rows = static_cast<float>(std::clamp(module_count, 1, kMaxModules));
-  const float wheels_need = (1.7f + 2.7f + rows * 2.6f + 0.8f) * em;
+  const float wheels_need = (1.7f + 2.7f + rows * 2.6f + 0.8f + 1.4f) * em;  // + fault line
   const bool bottom = visible.wheels || visible.design;
   const float bottom_need = visible.design ? std::max(wheels_need, 0.42f * avail_h) : wheels_need;
   const float bottom_h =

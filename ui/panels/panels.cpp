@@ -112,6 +112,26 @@ ImU32 module_colour(const draw::Theme& theme, int module) {
 
 // --- Wheels ------------------------------------------------------------------------------------
 
+// which wheel the leave-one-module-out residuals point at, and each one's share
+void fault_line(const Snapshot& s) {
+  if (s.wheels.size() < 3) {
+    ImGui::TextDisabled("fault isolation needs three modules or more");
+    return;
+  }
+  std::string shares;
+  for (std::size_t i = 0; i < s.wheels.size(); ++i) {
+    shares += (i ? "  " : "") + format_value("%.0f", 100.0 * s.wheels[i].fault_share) + "%";
+  }
+  if (s.suspect) {
+    ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.35f, 1.0f), "suspect: wheel %d (module %d)",
+                       *s.suspect + 1, *s.suspect);
+  } else {
+    ImGui::TextDisabled("no suspect");
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("· residual share %s", shares.c_str());
+}
+
 void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
   const float em = ImGui::GetFontSize();
   const bool torque_mode = s.mode == ControllerMode::operational_space;
@@ -119,7 +139,13 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit |
                                 ImGuiTableFlags_ScrollY;
-  if (!ImGui::BeginTable("wheels", kColumns, flags, ImGui::GetContentRegionAvail())) return;
+  // the table above one line of fault isolation
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float footer = ImGui::GetTextLineHeightWithSpacing();
+  if (!ImGui::BeginTable("wheels", kColumns, flags,
+                         {avail.x, std::max(avail.y - footer, 4.0f * em)})) {
+    return;
+  }
   // rates: the command (dim) above the measurement
   const char* headers[kColumns] = {
       "module",         "φ [°]",          "φ̇ [rad/s]\ncmd, meas", "ρ̇ [rad/s]\ncmd, meas",
@@ -160,8 +186,14 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
     ImGui::TableNextColumn();
     const ImVec2 p = ImGui::GetCursorScreenPos();
     const float d = row_h - 6.0f;
+    const bool suspect = s.suspect == static_cast<int>(i);
     draw::text(ImGui::GetWindowDrawList(), theme, {p.x, p.y + 0.5f * row_h - 2.0f},
-               std::to_string(i + 1), colour, Align::start, Align::centre);
+               std::to_string(i + 1), suspect ? IM_COL32(240, 90, 90, 255) : colour, Align::start,
+               Align::centre);
+    if (suspect) {  // a ring about the number: the fault isolation names this wheel
+      ImGui::GetWindowDrawList()->AddCircle({p.x + 0.3f * em, p.y + 0.5f * row_h - 2.0f},
+                                            0.55f * em, IM_COL32(240, 90, 90, 255), 16, 1.5f);
+    }
     const ImVec2 dial{p.x + 1.1f * em + 0.5f * d, p.y + 0.5f * row_h - 2.0f};
     widgets::wheel_dial(ImGui::GetWindowDrawList(), theme, dial, 0.5f * d, w, s.params.limits,
                         colour);
@@ -183,6 +215,7 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
     cell(format_value("%.1f", w.suspension * 1000.0));
   }
   ImGui::EndTable();
+  fault_line(s);
 }
 
 // --- Ellipses ----------------------------------------------------------------------------------
@@ -368,7 +401,7 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
 
 // --- Controller --------------------------------------------------------------------------------
 
-void controller_panel(const Snapshot& s) {
+void controller_panel(const Snapshot& s, PanelCommands& commands) {
   const ControllerGains& g = s.params.controller;
   const Limits& l = s.params.limits;
   const bool osc = s.mode == ControllerMode::operational_space;
@@ -386,11 +419,21 @@ void controller_panel(const Snapshot& s) {
   gain(osc, "  kv " + format_value("%.1f", g.kv) + " 1/s");
   ImGui::SameLine();
   gain(!osc, "  pose " + format_value("%.1f", g.pose_gain) + " 1/s");
-  ImGui::TextDisabled("twist ≤ %.2f m/s, %.2f rad/s", l.linear_speed, l.angular_speed);
-  ImGui::TextDisabled("accel ≤ %.2f m/s², %.2f rad/s²", l.linear_acceleration,
-                      l.angular_acceleration);
+  ImGui::TextDisabled("≤ %.2f m/s, %.2f rad/s; %.2f m/s², %.2f rad/s²", l.linear_speed,
+                      l.angular_speed, l.linear_acceleration, l.angular_acceleration);
   ImGui::TextDisabled("φ̇ ≤ %.1f, ρ̇ ≤ %.1f rad/s; τ ≤ %.0f, %.0f N m", l.steer_rate, l.drive_rate,
                       l.steer_torque, l.drive_torque);
+  // the torque law (operational space only) and how hard the wheels push against each other
+  gain(osc, "torque law:");
+  for (const TorqueDistribution d :
+       {TorqueDistribution::zero_internal, TorqueDistribution::min_torque}) {
+    ImGui::SameLine();
+    const std::string name(kTorqueDistributions.name(d));
+    if (ImGui::RadioButton(name.c_str(), g.torque_distribution == d) &&
+        g.torque_distribution != d) {
+      commands.torque_distribution = d;
+    }
+  }
 
   // reference versus measured twist, in {B}
   const ImGuiTableFlags flags =
@@ -417,8 +460,10 @@ void controller_panel(const Snapshot& s) {
       std::hypot(s.pose[0] - s.reference_pose[0], s.pose[1] - s.reference_pose[1]);
   const double yaw_err = std::remainder(s.pose[2] - s.reference_pose[2], 2 * kPi);
   const double drift = std::hypot(s.odometry_pose[0] - s.pose[0], s.odometry_pose[1] - s.pose[1]);
-  ImGui::Text("pose error %s mm, %s°", format_value("%.1f", pos_err * 1000.0).c_str(),
-              format_value("%.2f", rad_to_deg(yaw_err)).c_str());
+  ImGui::Text("pose error %s mm, %s° · internal force %s N",
+              format_value("%.1f", pos_err * 1000.0).c_str(),
+              format_value("%.2f", rad_to_deg(yaw_err)).c_str(),
+              format_value("%.0f", s.internal_force).c_str());
   ImGui::Text("odometry drift %s mm, residual %s rad/s",
               format_value("%.1f", drift * 1000.0).c_str(),
               format_value("%.4f", s.odometry_residual).c_str());
@@ -613,7 +658,7 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
       ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
   panel(v.controller, &PanelVisibility::controller, kControllerWindow, layout.controller, 0, [&] {
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, {ImGui::GetStyle().ItemSpacing.x, 2.0f});
-    controller_panel(s);
+    controller_panel(s, commands);
     ImGui::PopStyleVar();
   });
   panel(v.wheels, &PanelVisibility::wheels, kWheelsWindow, layout.wheels, 0,

@@ -75,7 +75,10 @@ struct PanelCommands {
   std::optional<CameraMode> camera_mode;    // Status line camera buttons
   std::optional<bool> show_contact_forces;  // Status line checkbox
   std::optional<PanelVisibility> panels;    // a window's close button
-  bool any() const { return metric || camera_mode || show_contact_forces || panels; }
+  std::optional<TorqueDistribution> torque_distribution;  // Controller panel's torque law
+  bool any() const {
+    return metric || camera_mode || show_contact_forces || panels || torque_distribution;
+  }
 };
 
 // Draws every visible panel of `snapshot.panels` for a width×height frame, inside an ImGui frame

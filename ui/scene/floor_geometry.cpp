@@ -1,6 +1,7 @@
 // What lies on the floor, a few millimetres above z = 0: soft blob shadows, the trails (ground
 // truth under odometry), the inertia and maneuverability ellipses about the base centre
-// (oriented with the base: they live in {B}), the steer arrows and grip rings (at the contacts).
+// (oriented with the base: they live in {B}), the steer arrows and grip rings (at the contacts)
+// and the virtual truss between them.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -28,6 +29,7 @@ constexpr double kTrailTruthZ = 0.0012;
 constexpr double kTrailOdometryZ = 0.0016;
 constexpr double kEllipseFillZ = 0.0020;
 constexpr double kEllipseLineZ = 0.0024;
+constexpr double kTrussZ = 0.0027;       // the truss between the contacts (above the contact)
 constexpr double kSteerArrowZ = 0.0030;  // and the grip rings (above the contact)
 
 // the grip rings about each contact, beyond the tyre's footprint [m]
@@ -188,7 +190,49 @@ void build_grip_rings(const Snapshot& s, const BodyPoses& poses, FlatMesh& mesh)
   }
 }
 
+// each truss member a flat band between two contact points (stopping short of the grip rings),
+// coloured and widened by its tension
+void build_truss(const Snapshot& s, const BodyPoses& poses, FlatMesh& mesh, float opacity) {
+  const double full = truss_full_scale(s.params);
+  const double clear = s.params.geometry.wheel_radius + kGripRingOuter + 0.006;
+  for (const TrussMemberSnapshot& m : s.truss) {
+    if (!std::isfinite(m.tension) || m.from >= s.params.geometry.count ||
+        m.to >= s.params.geometry.count) {
+      continue;
+    }
+    const Eigen::Vector3d a = poses.contact(s, m.from), b = poses.contact(s, m.to);
+    const Eigen::Vector2d along = (b - a).head<2>();
+    const double length = along.norm();
+    if (length < 2 * clear + 0.01) continue;
+    const Eigen::Vector2d u = along / length, side(-u.y(), u.x());
+    const double level = std::min(1.0, std::abs(m.tension) / full);
+    const double half_width = 0.005 + 0.010 * level;
+    const Eigen::Vector2d p0 = a.head<2>() + clear * u, p1 = b.head<2>() - clear * u;
+    const double z0 = a.z() + kTrussZ, z1 = b.z() + kTrussZ;
+    const auto at = [](const Eigen::Vector2d& p, double z) {
+      return Eigen::Vector3d(p.x(), p.y(), z);
+    };
+    const palette::Rgb colour = truss_colour(m.tension, full);
+    const float alpha = opacity * static_cast<float>(0.55 + 0.4 * level);
+    mesh.triangle(at(p0 - half_width * side, z0), at(p1 - half_width * side, z1),
+                  at(p1 + half_width * side, z1), colour, alpha, alpha, alpha);
+    mesh.triangle(at(p0 - half_width * side, z0), at(p1 + half_width * side, z1),
+                  at(p0 + half_width * side, z0), colour, alpha, alpha, alpha);
+  }
+}
+
 }  // namespace
+
+double truss_full_scale(const RobotParams& params) {
+  return 0.1 * nominal_wheel_load(params);
+}
+
+palette::Rgb truss_colour(double tension, double full_scale) {
+  const palette::Rgb end = tension >= 0 ? palette::kTrussTension : palette::kTrussCompression;
+  const auto f = static_cast<float>(std::clamp(std::abs(tension) / full_scale, 0.0, 1.0));
+  const palette::Rgb& n = palette::kTrussNeutral;
+  return {n.r + f * (end.r - n.r), n.g + f * (end.g - n.g), n.b + f * (end.b - n.b)};
+}
 
 void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeometry& geometry) {
   build_shadows(snapshot, layout, geometry.floor_overlays);
@@ -199,7 +243,11 @@ void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeome
                 geometry.floor_overlays, geometry.floor_lines);
   const BodyPoses poses(snapshot);
   build_steer_arrows(snapshot, poses, geometry.robot_floor);
-  if (snapshot.show_contact_forces) build_grip_rings(snapshot, poses, geometry.robot_floor);
+  if (snapshot.show_contact_forces) {
+    build_truss(snapshot, poses, geometry.robot_floor, 1.0f);
+    build_truss(snapshot, poses, geometry.see_through, 0.75f);
+    build_grip_rings(snapshot, poses, geometry.robot_floor);
+  }
 }
 
 }  // namespace omnicaster

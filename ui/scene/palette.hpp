@@ -40,6 +40,10 @@ inline constexpr Rgb kShadow = {0.0f, 0.0f, 0.0f};
 inline constexpr Rgb kGripLow = {0.180f, 0.620f, 0.330f};   // grip use well inside the cone
 inline constexpr Rgb kGripHigh = {0.950f, 0.620f, 0.080f};  // near its edge (0.8)
 inline constexpr Rgb kGripLost = {0.860f, 0.100f, 0.150f};  // sliding (1)
+// the virtual truss between the contact points, a diverging scale about no force
+inline constexpr Rgb kTrussNeutral = {0.560f, 0.575f, 0.600f};      // 0 N
+inline constexpr Rgb kTrussCompression = {0.100f, 0.330f, 0.800f};  // pushing the contacts together
+inline constexpr Rgb kTrussTension = {0.780f, 0.160f, 0.120f};      // pulling them apart
 
 // the world's obstacles
 inline constexpr Rgb kObstacle = {0.640f, 0.600f, 0.540f};       // stone: sides

@@ -39,6 +39,11 @@ std::vector<Eigen::Vector2d> deck_outline(const RobotParams& params, const Robot
 // How far from the base centre the floor ellipses' major semi-axes are drawn [m] (core/README.md,
 // Analyses ellipses are in 1/kg and m/s per rad/s; the view scales each to this length).
 inline constexpr double kEllipseDrawnMajor = 0.6;
+// The truss tension drawn at full colour and width, ± [N]: a tenth of the static wheel load.
+double truss_full_scale(const RobotParams& params);
+// Its colour for `tension` [N]: blue (compression) through grey (0) to red (tension).
+palette::Rgb truss_colour(double tension, double full_scale);
+
 // The drawn length of a contact-force arrow carrying the static load m g / N [m].
 inline constexpr double kForceArrowNominal = 0.3;
 
@@ -62,6 +67,7 @@ struct SceneGeometry {
   LitMesh world_solids;     // the obstacles, with depth, after the floor
   FlatMesh robot_floor;     // the steer arrows and grip rings, anti-aliased with the robot
   LitMesh solids;           // the robot and the contact-force arrows
+  FlatMesh see_through;  // the truss once more, faint, over the solids: it shows through the deck
 
   void clear() {
     floor_overlays.clear();
@@ -69,6 +75,7 @@ struct SceneGeometry {
     world_solids.clear();
     robot_floor.clear();
     solids.clear();
+    see_through.clear();
   }
   std::size_t triangle_count() const {
     return floor_overlays.triangle_count() + floor_lines.triangle_count() +

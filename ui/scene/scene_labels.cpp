@@ -1,5 +1,6 @@
 // The 3D view's text, through ImGui's draw list: the legend, the 1 m lines' values along the
-// frame's edges, and the module numbers beside their rings.
+// frame's edges, the truss members' tensions, and the module numbers beside their rings (the
+// suspect of the fault isolation marked).
 #include <imgui.h>
 
 #include <algorithm>
@@ -164,10 +165,48 @@ void module_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& ca
     const std::string text = std::to_string(i + 1);
     const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str());
     const ImVec2 centre(static_cast<float>(p.x()), static_cast<float>(p.y()));
-    list->AddCircleFilled(centre, 0.5f * std::max(extent.x, extent.y) + 3.0f,
-                          colour(palette::kFork, 0.85f), 16);
+    const bool suspect = s.suspect == i;
+    const float radius = 0.5f * std::max(extent.x, extent.y) + 3.0f;
+    list->AddCircleFilled(centre, radius,
+                          colour(suspect ? palette::kGripLost : palette::kFork, 0.9f), 16);
     list->AddText(font, size, ImVec2(centre.x - 0.5f * extent.x, centre.y - 0.5f * extent.y),
                   colour(palette::kFrontMarker), text.c_str());
+    if (suspect) {  // the fault isolation's verdict beside the number
+      const char* verdict = "suspect";
+      const ImVec2 at(centre.x + radius + 4.0f, centre.y - 0.5f * extent.y);
+      const ImVec2 box = font->CalcTextSizeA(size, FLT_MAX, 0.0f, verdict);
+      list->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f),
+                          ImVec2(at.x + box.x + 3.0f, at.y + box.y + 1.0f),
+                          colour(palette::kGripLost, 0.9f), 3.0f);
+      list->AddText(font, size, at, colour(palette::kFrontMarker), verdict);
+    }
+  }
+}
+
+// each truss member's tension at its middle, in the member's colour, from a few newtons up
+void truss_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& camera, int width,
+                  int height) {
+  if (!s.show_contact_forces || s.truss.empty()) return;
+  const BodyPoses poses(s);
+  const double full = truss_full_scale(s.params);
+  const float size = ImGui::GetFontSize() * 0.78f;
+  ImFont* font = ImGui::GetFont();
+  for (const TrussMemberSnapshot& m : s.truss) {
+    if (!std::isfinite(m.tension) || std::abs(m.tension) < 2.0 ||
+        m.from >= s.params.geometry.count || m.to >= s.params.geometry.count) {
+      continue;
+    }
+    const Eigen::Vector3d mid = 0.5 * (poses.contact(s, m.from) + poses.contact(s, m.to));
+    const Eigen::Vector2d p = project_to_pixel(camera.view_proj, mid, width, height);
+    if (!inside(p, width, height)) continue;
+    const std::string text = format_value("%+.0f", m.tension) + " N";
+    const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str());
+    const ImVec2 at(static_cast<float>(p.x()) - 0.5f * extent.x,
+                    static_cast<float>(p.y()) - 0.5f * extent.y);
+    list->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f),
+                        ImVec2(at.x + extent.x + 3.0f, at.y + extent.y + 1.0f),
+                        IM_COL32(255, 255, 255, 215), 3.0f);
+    list->AddText(font, size, at, colour(truss_colour(m.tension, full)), text.c_str());
   }
 }
 
@@ -202,6 +241,13 @@ Box legend(ImDrawList* list, const Snapshot& s, int height) {
     rows.push_back({palette::kForce, false,
                     "contact force: 0.3 m \u2259 " +
                         format_value("%.0f", nominal_wheel_load(s.params)) + " N"});
+    if (!s.truss.empty()) {
+      const std::string full = format_value("%.0f", truss_full_scale(s.params));
+      rows.push_back({palette::kTrussTension, false,
+                      "truss tension: pulls apart, full at " + full + " N; internal force " +
+                          format_value("%.0f", s.internal_force) + " N"});
+      rows.push_back({palette::kTrussCompression, false, "truss compression: pushes together"});
+    }
   }
 
   ImFont* font = ImGui::GetFont();
@@ -244,6 +290,7 @@ void SceneRenderer::draw_labels(ImDrawList* draw_list, const Snapshot& snapshot,
   const CameraMatrices camera = camera_matrices(snapshot.camera, snapshot.pose, width, height);
   const Box legend_box = legend(draw_list, snapshot, height);
   grid_labels(draw_list, snapshot, camera, width, height, legend_box);
+  truss_labels(draw_list, snapshot, camera, width, height);
   module_labels(draw_list, snapshot, camera, width, height);
 }
 

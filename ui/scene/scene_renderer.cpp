@@ -308,7 +308,8 @@ struct SceneRenderer::Gl {
     draw_lit(geometry.world_solids.vertices(), camera);  // the obstacles stand on the floor
   }
 
-  // the robot: its steer arrows and grip rings (blended), then its solids with depth
+  // the robot: its steer arrows, grip rings and truss (blended), then its solids with depth,
+  // then the truss faintly over them
   void draw_robot(const CameraMatrices& camera) {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
@@ -316,6 +317,10 @@ struct SceneRenderer::Gl {
     draw_flat(geometry.robot_floor.vertices(), camera.view_proj);
     glDisable(GL_BLEND);
     draw_lit(geometry.solids.vertices(), camera);
+    if (geometry.see_through.vertices().empty()) return;
+    glEnable(GL_BLEND);
+    draw_flat(geometry.see_through.vertices(), camera.view_proj);
+    glDisable(GL_BLEND);
   }
 
   // lit solids with depth, back faces culled if asked
