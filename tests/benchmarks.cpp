@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "core/ellipses.hpp"
+#include "core/fault_isolation.hpp"
+#include "core/internal_forces.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/sweeps.hpp"
 
@@ -43,6 +45,41 @@ void BM_ForwardKinematics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForwardKinematics)->Arg(4);
+
+// The zero-internal torque law of a step: the contact-force maps at the measured steer angles,
+// then τ = Bᵀ(W⁺F + E t_d) with the damping's tensions.
+void BM_TorqueDistribution(benchmark::State& state) {
+  const RobotParams p = bench_robot(static_cast<int>(state.range(0)));
+  const ModuleVector steer = parallel_steer(p, 0.3);
+  const JointVector rates = inverse_kinematics(p, steer, Twist(0.3, 0.1, 0.2));
+  Wrench force(120.0, -40.0, 8.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(force);
+    const auto maps = contact_force_maps(p, steer);
+    const TensionVector tensions = -50.0 * elongation_rates(*maps, rates);
+    JointVector tau = distribute_torques(*maps, force, tensions);
+    benchmark::DoNotOptimize(tau);
+  }
+}
+BENCHMARK(BM_TorqueDistribution)->Arg(4)->Arg(8);
+
+// What each step adds to find a faulty module: the two leave-one-out fits.
+void BM_FaultIsolation(benchmark::State& state) {
+  const RobotParams p = bench_robot(static_cast<int>(state.range(0)));
+  const ModuleVector steer = parallel_steer(p, 0.3);
+  const InverseJacobian jinv = augmented_inverse_jacobian(p, steer);
+  JointVector rates = jinv * Twist(0.3, 0.1, 0.2);
+  const ContactForces forces = JointVector::Constant(rates.size(), 20.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rates);
+    const auto maps = contact_force_maps(p, steer);
+    auto by_rates = leave_one_out_residuals(jinv, rates);
+    auto by_forces = leave_one_out_internal_forces(*maps, forces);
+    benchmark::DoNotOptimize(by_rates);
+    benchmark::DoNotOptimize(by_forces);
+  }
+}
+BENCHMARK(BM_FaultIsolation)->Arg(4);
 
 void BM_TaskSpaceAnalysis(benchmark::State& state) {
   const RobotParams p = bench_robot(static_cast<int>(state.range(0)));

@@ -4,6 +4,8 @@
 
 #include "core/controllers.hpp"
 #include "core/ellipses.hpp"
+#include "core/fault_isolation.hpp"
+#include "core/internal_forces.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/sweeps.hpp"
 #include "robots_for_tests.hpp"
@@ -26,9 +28,24 @@ TEST(NoMalloc, HotPathsDoNotAllocate) {
   const TaskSpaceAnalysis analysis = analyze_task_space(p, steer);
   const JointVector tau =
       joint_torques(*left_pseudo_inverse(Jinv), analysis.inertias.task_space * twist);
+  // the internal forces and the fault isolation (core/internal_forces, core/fault_isolation)
+  const auto maps = contact_force_maps(p, steer);
+  const TensionVector rates_of_members = elongation_rates(*maps, q);
+  const JointVector zero_internal = distribute_torques(*maps, Wrench(10, 5, 1), -rates_of_members);
+  const ContactForces f = contact_forces(*maps, zero_internal);
+  const TensionVector t = truss_tensions(*maps, f);
+  const TensionVector t_of_torques = torque_tensions(*maps, zero_internal);
+  const double internal = internal_force_norm(*maps, f);
+  const auto by_rates = leave_one_out_residuals(Jinv, q);
+  const auto by_forces = leave_one_out_internal_forces(*maps, f);
+  const auto suspect = suspect_module(IsolationEvidence{*by_rates, 0.0, *by_forces, internal});
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_TRUE(fk.has_value());
   EXPECT_EQ(tau.size(), 16);
+  EXPECT_EQ(t.size(), 13);
+  EXPECT_LT((t - t_of_torques).norm(), 1e-6);
+  EXPECT_EQ(by_rates->size(), 8);
+  EXPECT_FALSE(suspect.has_value());
 }
 
 TEST(NoMalloc, TheCheckIsLive) {

@@ -270,7 +270,12 @@ TEST(ShippedRobots, DocumentEveryKey) {
                                          "kp",
                                          "kv",
                                          "pose_gain",
-                                         "rolling_resistance"};
+                                         "rolling_resistance",
+                                         "torque_distribution",
+                                         "internal_damping",
+                                         "truss_tensions",
+                                         "steer_counts",
+                                         "drive_counts"};
   for (const auto& entry : std::filesystem::directory_iterator(asset_dir() / "robots")) {
     if (entry.path().extension() != ".toml") continue;
     const std::vector<std::string> lines = lines_of(entry.path());
