@@ -62,13 +62,13 @@ std::optional<ContactForceMaps> contact_force_maps(const RobotParams& params,
     const double psi = heading(g, steer[i]);
     const Eigen::Vector2d u(std::cos(psi), std::sin(psi)), u_perp(-u.y(), u.x());
     maps.B[static_cast<std::size_t>(i)] << g.wheel_radius * u, g.caster_offset * u_perp;
-    const Eigen::Vector2d c = contact_point(g, steer[i]);
+    const Eigen::Vector2d c = steer_axis(g) - g.caster_offset * u;  // contact_point, u reused
     contact[static_cast<std::size_t>(i)] = c;
     // T_Cᵀ: the force's two components, and its moment about the {B} origin, c × f
     maps.W.block<3, 2>(0, 2 * i) << 1.0, 0.0, 0.0, 1.0, -c.y(), c.x();
   }
 
-  const Eigen::Matrix3d gram = maps.W * maps.W.transpose();
+  const Eigen::Matrix3d gram = maps.W.lazyProduct(maps.W.transpose());
   const Eigen::LDLT<Eigen::Matrix3d> w_ldlt(gram);
   if (!full_rank(w_ldlt, gram)) return std::nullopt;
   maps.W_plus = w_ldlt.solve(maps.W).transpose();
@@ -83,10 +83,10 @@ std::optional<ContactForceMaps> contact_force_maps(const RobotParams& params,
     maps.E.block<2, 1>(2 * member.from, k) = -along / length;
     maps.E.block<2, 1>(2 * member.to, k) = along / length;
   }
-  const SquareTruss e_gram = maps.E.transpose() * maps.E;
-  const Eigen::LDLT<SquareTruss> e_ldlt(e_gram);
-  if (!full_rank(e_ldlt, e_gram)) return std::nullopt;
-  maps.E_bar = e_ldlt.solve(maps.E.transpose());
+  // coefficient-wise products: these are too small for the blocked kernels to pay
+  const SquareTruss e_gram = maps.E.transpose().lazyProduct(maps.E);
+  maps.E_gram.compute(e_gram);
+  if (!full_rank(maps.E_gram, e_gram)) return std::nullopt;
   return maps;
 }
 
@@ -116,7 +116,7 @@ ContactForces contact_forces(const ContactForceMaps& maps, const JointVector& to
 
 TensionVector truss_tensions(const ContactForceMaps& maps, const ContactForces& forces) {
   expect(forces.size() == 2 * maps.modules, "one force pair per module");
-  return maps.E_bar * forces;
+  return maps.E_gram.solve(maps.E.transpose().lazyProduct(forces));
 }
 
 TensionVector torque_tensions(const ContactForceMaps& maps, const JointVector& torques) {

@@ -12,6 +12,7 @@
 #include <array>
 #include <optional>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "core/types.hpp"
@@ -46,8 +47,10 @@ struct ContactForceMaps {
   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints> W;
   Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxJoints, 3> W_plus;  // Wᵀ(W Wᵀ)⁻¹
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxTrussMembers> E;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTrussMembers, kMaxJoints>
-      E_bar;  // (EᵀE)⁻¹Eᵀ: tensions of a set of contact forces
+  // EᵀE factorised: the read-out Ē = (EᵀE)⁻¹Eᵀ of a set of contact forces, applied as a solve
+  Eigen::LDLT<
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTrussMembers, kMaxTrussMembers>>
+      E_gram;
   VirtualTruss truss;
 };
 

@@ -36,8 +36,10 @@ omnicaster_test(test_truss_physics SOURCES test_truss_physics.cpp LIBS omnicaste
 
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(omnicaster_bench benchmarks.cpp bench_vehicle.cpp)
-  target_link_libraries(omnicaster_bench PRIVATE omnicaster_sim benchmark::benchmark omnicaster_warnings)
+  add_executable(omnicaster_bench benchmarks.cpp bench_vehicle.cpp bench_simulation.cpp)
+  target_link_libraries(omnicaster_bench PRIVATE omnicaster_sim omnicaster_run benchmark::benchmark
+                                                 omnicaster_warnings)
+  target_compile_definitions(omnicaster_bench PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 endif()
 
 if(OMNICASTER_FUZZ)

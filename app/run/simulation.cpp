@@ -174,6 +174,7 @@ void Simulation::rebuild(const Pose2& at) {
   reference_.pose = at;
   encoders_ = Encoders(params_.sensors, n);
   isolation_mean_square_ = IsolationEvidence{};
+  read_maps_.reset();
   candidate_.reset();
   last_.state = vehicle_.state();
   last_.reading = encoders_.read(last_.state, faults_.steer, dt_);
@@ -236,7 +237,9 @@ ControlStep Simulation::control(const VehicleState& s, const JointReading& readi
                                 pose_error_in_base(odometry_.pose, reference_.pose),
                                 params_.controller.kp, params_.controller.kv) +
         gravity_compensation(mass.total_mass, mass.center_of_mass.head<2>(), s.roll, s.pitch);
-    const auto maps = contact_force_maps(params_, steer);
+    // the maps at the angles as read: the last assessment's, for this very reading
+    if (!read_maps_) read_maps_ = contact_force_maps(params_, steer);
+    const std::optional<ContactForceMaps>& maps = read_maps_;
     if (!maps) throw std::runtime_error("operational space: forward kinematics undefined");
     const JointVector distributed =
         distributed_torques(params_, steer, *maps, force, reading.rates);
@@ -277,22 +280,29 @@ void Simulation::step() {
 
 void Simulation::assess(ControlStep& step) {
   const int n = params_.geometry.count;
+  // the maps at the angles as read (kept for the next control step, which reads the same), and
+  // at the true angles, the same ones unless an encoder quantises or a fault offsets them
+  read_maps_ = contact_force_maps(params_, step.reading.steer);
+  const std::optional<ContactForceMaps> true_maps =
+      step.state.steer == step.reading.steer ? std::nullopt
+                                             : contact_force_maps(params_, step.state.steer);
+  const std::optional<ContactForceMaps>& maps =
+      step.state.steer == step.reading.steer ? read_maps_ : true_maps;
   // the measured contact forces over the truss of the true contact points
-  if (const auto maps = contact_force_maps(params_, step.state.steer)) {
+  if (maps) {
     ContactForces f(2 * n);
     for (int i = 0; i < n; ++i) f.segment<2>(2 * i) = step.state.friction.col(i);
     step.tensions = truss_tensions(*maps, f);
     step.internal_force = internal_force_norm(*maps, f);
   }
+  const std::optional<ContactForceMaps>& read_maps = read_maps_;
+  if (!read_maps) return;
   // the members' elongation rates as the joints read them (slip, or a steering error)
-  if (const auto maps = contact_force_maps(params_, step.reading.steer)) {
-    step.elongation_rates = elongation_rates(*maps, step.reading.rates);
-  }
+  step.elongation_rates = elongation_rates(*read_maps, step.reading.rates);
   // which module disagrees with the others: in its rates, or by making the others fight it
   const auto rates = leave_one_out_residuals(
       augmented_inverse_jacobian(params_, step.reading.steer), step.reading.rates);
-  const auto read_maps = contact_force_maps(params_, step.reading.steer);
-  if (!rates || !read_maps) return;
+  if (!rates) return;
   JointVector torques(2 * n);
   for (int i = 0; i < n; ++i) {
     torques[steer_index(i)] = step.state.steer_torque[i];

@@ -131,6 +131,7 @@ class Simulation {
   Encoders encoders_;
   // the residuals' mean squares, exponential averages over ~kIsolationWindow
   IsolationEvidence isolation_mean_square_;
+  std::optional<ContactForceMaps> read_maps_;  // at last_.reading's steer angles, if computed
   std::optional<int> candidate_;  // the module the averages single out, and since when [s]
   double candidate_since_ = 0.0;
   std::vector<double> airborne_since_;  // per wheel: time it left the ground, or < 0
