@@ -126,10 +126,13 @@ testing::AssertionResult SameEvent(const ScriptEvent& a, const ScriptEvent& b) {
   if (a.panels != b.panels) return testing::AssertionFailure() << "panels at " << a.t;
   if (a.screenshot != b.screenshot) return testing::AssertionFailure() << "screenshot at " << a.t;
   if (a.caption != b.caption) return testing::AssertionFailure() << "caption at " << a.t;
-  const auto same_drive = [](const std::optional<DriveFault>& x, const std::optional<DriveFault>& y) {
-    return x.has_value() == y.has_value() && (!x || (x->module == y->module && x->factor == y->factor));
+  const auto same_drive = [](const std::optional<DriveFault>& x,
+                             const std::optional<DriveFault>& y) {
+    return x.has_value() == y.has_value() &&
+           (!x || (x->module == y->module && x->factor == y->factor));
   };
-  const auto same_steer = [](const std::optional<SteerFault>& x, const std::optional<SteerFault>& y) {
+  const auto same_steer = [](const std::optional<SteerFault>& x,
+                             const std::optional<SteerFault>& y) {
     return x.has_value() == y.has_value() &&
            (!x || (x->module == y->module && std::abs(x->offset - y->offset) < 1e-15));
   };
@@ -343,10 +346,10 @@ TEST(ShippedDemos, AllLoad) {
     // a header comment says what the demo shows
     EXPECT_TRUE(file_text(path).starts_with("# " + path.stem().string() + ": "));
   }
-  EXPECT_EQ(names, (std::set<std::string>{"figure8", "internal-forces", "lateral",
-                                          "osc-vs-kinematic", "ramp", "small-offset", "spin",
-                                          "square", "steer-fault", "threshold", "tour",
-                                          "waypoints", "wet-floor"}));
+  EXPECT_EQ(names,
+            (std::set<std::string>{"figure8", "internal-forces", "lateral", "osc-vs-kinematic",
+                                   "ramp", "small-offset", "spin", "square", "steer-fault",
+                                   "threshold", "tour", "waypoints", "wet-floor"}));
 }
 
 // Every twist within the robot's limits, and the motion ends with a zero twist.
@@ -689,9 +692,10 @@ TEST(BadScript, UnknownKeyWithoutANearOne) {
                       "unknown key 'zz' in [[event]] (known keys: t, twist, frame, waypoint, "
                       "controller, set, reset, camera, panels, screenshot, caption, fault)"));
   // control characters in a key are escaped, so the error stays one line
-  EXPECT_TRUE(Refuses(with("camera = \"top\"", "\"a\\nb\" = 3"), 12,
-                      "unknown key 'a\\x0ab' in [[event]] (known keys: t, twist, frame, "
-                      "waypoint, controller, set, reset, camera, panels, screenshot, caption, fault)"));
+  EXPECT_TRUE(
+      Refuses(with("camera = \"top\"", "\"a\\nb\" = 3"), 12,
+              "unknown key 'a\\x0ab' in [[event]] (known keys: t, twist, frame, "
+              "waypoint, controller, set, reset, camera, panels, screenshot, caption, fault)"));
 }
 
 TEST(BadScript, EventsThatAreNotTables) {

@@ -130,8 +130,9 @@ void write_output(const std::string& path, const std::string& content, std::ostr
 }
 
 void FaultOptions::add_to(CLI::App& command) {
-  command.add_option("--perturb-drive", perturb_drive,
-                     "fault injection: scale module MODULE's drive command by FACTOR (MODULE,FACTOR)");
+  command.add_option(
+      "--perturb-drive", perturb_drive,
+      "fault injection: scale module MODULE's drive command by FACTOR (MODULE,FACTOR)");
   command.add_option("--perturb-steer", perturb_steer,
                      "fault injection: offset the steer angle that the controller and the odometry "
                      "read for module MODULE by DEG degrees (MODULE,DEG)");
@@ -142,7 +143,8 @@ Faults FaultOptions::parse() const {
   const auto pair = [](const std::string& text, const char* option, const char* example) {
     const std::vector<double> v = parse_number_list(text, option);
     if (v.size() != 2 || v[0] != std::floor(v[0]) || v[0] < 0 || v[0] > kMaxModules) {
-      throw InputError(option, 0, std::string("expected MODULE,") + example + ", got '" + text + "'");
+      throw InputError(option, 0,
+                       std::string("expected MODULE,") + example + ", got '" + text + "'");
     }
     return std::pair<int, double>(static_cast<int>(v[0]), v[1]);
   };

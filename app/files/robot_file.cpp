@@ -214,14 +214,6 @@ class TableReader {
   const toml::table* table_;  // the same, as a table
 };
 
-std::string read_name(const toml::table& root, const Locator& at) {
-  const toml::node* node = root.get("name");
-  if (node == nullptr) at.fail(nullptr, "missing required key 'name'");
-  const auto* name = node->as_string();
-  if (name == nullptr) at.fail(node, "name: expected a string, got " + type_name(*node));
-  return name->get();
-}
-
 int read_count(const TableReader& geometry) {
   const toml::node& node = geometry.require("count");
   const auto* count = node.as_integer();

@@ -276,4 +276,13 @@ inline std::string read_text_file(const std::filesystem::path& path, const std::
   return text.str();
 }
 
+// The file's required top-level `name`, a string (robot and world files).
+inline std::string read_name(const toml::table& root, const Locator& at) {
+  const toml::node* node = root.get("name");
+  if (node == nullptr) at.fail(nullptr, "missing required key 'name'");
+  const auto* name = node->as_string();
+  if (name == nullptr) at.fail(node, "name: expected a string, got " + type_name(*node));
+  return name->get();
+}
+
 }  // namespace omnicaster::toml_helpers

@@ -53,14 +53,6 @@ int line_of(const toml::node& node) {
 
 // ---- reading
 
-std::string read_name(const toml::table& root, const Locator& at) {
-  const toml::node* node = root.get("name");
-  if (node == nullptr) at.fail(nullptr, "missing required key 'name'");
-  const auto* name = node->as_string();
-  if (name == nullptr) at.fail(node, "name: expected a string, got " + type_name(*node));
-  return name->get();
-}
-
 Ground read_ground(const toml::table& root, const Locator& at) {
   Ground g;
   const toml::node* node = root.get("ground");

@@ -71,10 +71,10 @@ struct PanelState {
 // What the user asked for this frame; empty fields: nothing. The caller applies them to the next
 // snapshot (the panels never change the snapshot or the run).
 struct PanelCommands {
-  std::optional<InertiaMetric> metric;      // Ellipses/Polar/Design metric selector
-  std::optional<CameraMode> camera_mode;    // Status line camera buttons
-  std::optional<bool> show_contact_forces;  // Status line checkbox
-  std::optional<PanelVisibility> panels;    // a window's close button
+  std::optional<InertiaMetric> metric;                    // Ellipses/Polar/Design metric selector
+  std::optional<CameraMode> camera_mode;                  // Status line camera buttons
+  std::optional<bool> show_contact_forces;                // Status line checkbox
+  std::optional<PanelVisibility> panels;                  // a window's close button
   std::optional<TorqueDistribution> torque_distribution;  // Controller panel's torque law
   bool any() const {
     return metric || camera_mode || show_contact_forces || panels || torque_distribution;
