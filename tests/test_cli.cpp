@@ -284,6 +284,19 @@ TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
                      "truss_tensions");
 }
 
+TEST_F(Cli, TwoModulesSayIsolationNeedsThree) {
+  const std::string square = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/square.toml").string();
+  const std::string two = " --set geometry.count=2 --set geometry.angles_deg=[0,180]";
+  const CliRun r = run("simulate --script " + square + two + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["fault_isolation"]["suspect"].is_null());
+  EXPECT_TRUE(j["fault_isolation"]["residuals"].is_null());
+  EXPECT_EQ(j["fault_isolation"]["note"], "isolation needs three modules or more");
+  const CliRun text = run("simulate --script " + square + two);
+  EXPECT_NE(text.out.find("fault isolation needs three modules or more"), std::string::npos);
+}
+
 TEST_F(Cli, AFaultOnAModuleTheRobotLacksIsRefused) {
   const std::string square = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/square.toml").string();
   expect_input_error(run("simulate --script " + square + " --perturb-steer 4,2"),

@@ -240,6 +240,31 @@ TEST(Recording, EditsBeforeTheFirstStepAndControllerSwitchesReplay) {
   EXPECT_LT((replayed_pose(session) - live).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// The Controller panel's torque law: switched mid-run in operational space, without a jump in the
+// base's motion (the wrench is the same; only the internal part of the torques changes), recorded
+// as a `set`, and replayed exactly.
+TEST(Recording, TheTorqueLawSwitchesBumplesslyAndReplays) {
+  DriveSession session("paper-4", {"controller.mode=\"operational_space\""});
+  session.command_twist({0.0, 0.3, 0.0}, TwistFrame::base);
+  step_for(session, 0.1);  // the casters still swing round: min_torque pushes the wheels apart
+  session.set_torque_distribution(TorqueDistribution::min_torque);
+  step_for(session, 0.05);
+  EXPECT_EQ(session.simulation().params().controller.torque_distribution,
+            TorqueDistribution::min_torque);
+  EXPECT_GT(session.simulation().last().internal_force, 30.0);
+  const Twist before = session.simulation().last().state.twist;
+  session.set_torque_distribution(TorqueDistribution::zero_internal);
+  step_for(session, 0.001);
+  const Twist after = session.simulation().last().state.twist;
+  // one step's change in the twist no larger than the acceleration limit allows, and then some
+  EXPECT_LT((after - before).head<2>().norm(), 2.0 * 1.5 * 0.001 + 1e-4);
+  step_for(session, 0.2);
+  EXPECT_LT(session.simulation().last().internal_force, 20.0);
+  EXPECT_NE(session.recording_text().find("controller.torque_distribution"), std::string::npos);
+  const Pose2 live = session.simulation().last().state.pose;
+  EXPECT_LT((replayed_pose(session) - live).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(Recording, ReplayTakenOverKeepsWhatWasPlayedAndDropsTheRest) {
   DemoScript script = parse_demo_script(
       "robot = \"paper-4\"\nduration = 4.0\n[[event]]\nt = 0.0\n"
