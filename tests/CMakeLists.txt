@@ -63,6 +63,7 @@ omnicaster_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE
   OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(test_cli omnicaster)
+omnicaster_test(test_progress_line SOURCES test_progress_line.cpp LIBS omnicaster_cli)
 
 # headless rendering end to end: OSMesa, GL 3.3, ImGui, PNG
 find_package(PNG REQUIRED)

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/progress_line.hpp"
 #include "app/files/atomic_file.hpp"
 #include "app/files/input_error.hpp"
 #include "app/files/robot_file.hpp"
@@ -99,8 +101,11 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
 
   const int frames = static_cast<int>(std::floor(script.duration * o.fps + 1e-9)) + 1;
   const StopSignals signals;
+  ProgressLine progress("render " + fs::path(o.script).filename().string(), frames, "frames",
+                        !o.json && ProgressLine::stderr_is_terminal(), std::cerr);
   std::size_t next_event = 0;
   for (int k = 0; k < frames; ++k) {
+    progress.update(k);
     if (const int signal = signals.received()) {
       writer.abandon();
       throw Interrupted(signal, "at frame " + std::to_string(k) + " of " + std::to_string(frames) +
@@ -137,6 +142,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     writer.add(std::move(rgb), dir / frame_file(k));
   }
   writer.finish();
+  progress.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.json) {

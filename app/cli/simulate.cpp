@@ -2,11 +2,14 @@
 // telemetry CSV and a JSON summary.
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <memory>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
@@ -74,9 +77,13 @@ void run(const Options& o, std::ostream& out) {
   Table telemetry{telemetry_columns(n), {}};
   RunStatistics acc;
   const StopSignals signals;
+  ProgressLine progress("simulate " + std::filesystem::path(o.script).filename().string(),
+                        std::lround(script.duration * script.physics_rate), "steps",
+                        !o.json && ProgressLine::stderr_is_terminal(), std::cerr);
   const auto start = std::chrono::steady_clock::now();
   while (!sim.done() && signals.received() == 0) {
     sim.step();
+    if (sim.steps() % 256 == 0) progress.update(sim.steps());
     acc.add(sim.last(), sim.params().geometry.count, sim.dt());
     if (!o.telemetry.empty() && sim.params().geometry.count != n) {
       throw InputError(o.script, 0,
@@ -86,6 +93,7 @@ void run(const Options& o, std::ostream& out) {
       telemetry.rows.push_back(telemetry_row(sim.last(), n));
     }
   }
+  progress.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // the telemetry written so far is kept and valid, also after a divergence
