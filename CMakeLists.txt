@@ -44,6 +44,12 @@ add_library(omnicaster_warnings INTERFACE)
 target_compile_options(omnicaster_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
   # g++ 12 reports std::string concatenation falsely at -O2 (GCC bug 105651)
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(OMNICASTER_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # under the sanitizers' instrumentation at -O1, g++ 12 flags libstdc++'s own <regex> and
+  # std::function as maybe-uninitialized (a known false positive of that analysis with
+  # -fsanitize); the Release and Debug builds keep the warning as an error
+  target_compile_options(omnicaster_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(sim)
