@@ -282,6 +282,9 @@ TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
                      "--truss-tensions");
   expect_input_error(run("analyze --robot paper-4 --set controller.truss_tensions=[1,2]"),
                      "truss_tensions");
+  // the internal damping above half its explicit-step bound, the bound in the message
+  const CliRun damping = run("analyze --robot paper-4 --set controller.internal_damping=1000");
+  expect_input_error(damping, "controller.internal_damping: must be at most 142.9");
 }
 
 TEST_F(Cli, TwoModulesSayIsolationNeedsThree) {
