@@ -283,11 +283,10 @@ void Simulation::assess(ControlStep& step) {
   // the maps at the angles as read (kept for the next control step, which reads the same), and
   // at the true angles, the same ones unless an encoder quantises or a fault offsets them
   read_maps_ = contact_force_maps(params_, step.reading.steer);
+  const bool read_as_they_are = step.state.steer == step.reading.steer;
   const std::optional<ContactForceMaps> true_maps =
-      step.state.steer == step.reading.steer ? std::nullopt
-                                             : contact_force_maps(params_, step.state.steer);
-  const std::optional<ContactForceMaps>& maps =
-      step.state.steer == step.reading.steer ? read_maps_ : true_maps;
+      read_as_they_are ? std::nullopt : contact_force_maps(params_, step.state.steer);
+  const std::optional<ContactForceMaps>& maps = read_as_they_are ? read_maps_ : true_maps;
   // the measured contact forces over the truss of the true contact points
   if (maps) {
     ContactForces f(2 * n);
