@@ -7,6 +7,7 @@ set(OMNICASTER_CORE_SOURCES
   module_dynamics.cpp
   platform_dynamics.cpp
   ellipses.cpp
+  ellipsoids.cpp
   sweeps.cpp
   design_search.cpp
   command_limits.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/check.hpp"
@@ -91,6 +92,41 @@ DesignSearchResult design_search(const RobotParams& params, Interval caster_offs
       out.table[static_cast<std::size_t>(best_i * b_range.n + best_j)];
   if (grid_best.worst_condition < out.best.worst_condition) out.best = grid_best;
   return out;
+}
+
+OptimalLine optimal_line(const RobotParams& params, Interval caster_offset, Interval wheel_radius,
+                         InertiaMetric metric, int samples, int grid_points, double heading_step) {
+  expect(samples >= 2, "need at least 2 radii");
+  expect(wheel_radius.lo > 0.0 && wheel_radius.hi >= wheel_radius.lo, "bad radius interval");
+  OptimalLine line;
+  const Range radii{wheel_radius.lo, wheel_radius.hi, samples};
+  double least = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < samples; ++k) {
+    RobotParams at = params;
+    at.geometry.wheel_radius = radii.at(k);
+    line.samples.push_back(
+        design_search(at, caster_offset, std::nullopt, metric, grid_points, heading_step).best);
+    least = std::min(least, line.samples.back().worst_condition);
+  }
+  // the samples on the optimum: the least worst κ, b inside the interval
+  const double edge = 1e-3 * (caster_offset.hi - caster_offset.lo);
+  std::vector<const DesignCandidate*> on;
+  for (const DesignCandidate& c : line.samples) {
+    if (c.worst_condition <= least + kLineConditionTolerance &&
+        c.caster_offset > caster_offset.lo + edge && c.caster_offset < caster_offset.hi - edge) {
+      on.push_back(&c);
+    }
+  }
+  if (on.size() < 2) return line;
+  line.radius = Interval{on.front()->wheel_radius, on.back()->wheel_radius};
+  double mean = 0.0;
+  for (const DesignCandidate* c : on) mean += c->caster_offset / c->wheel_radius;
+  mean /= static_cast<double>(on.size());
+  for (const DesignCandidate* c : on) {
+    if (std::abs(c->caster_offset / c->wheel_radius - mean) > kLineRatioSpread * mean) return line;
+  }
+  line.ratio = mean;
+  return line;
 }
 
 }  // namespace omnicaster

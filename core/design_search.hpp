@@ -39,4 +39,24 @@ DesignSearchResult design_search(const RobotParams& params, Interval caster_offs
                                  int grid_points = 41,
                                  double heading_step = std::numbers::pi / 360.0);
 
+// With the wheel radius free as well, the optimum is not one design: for the disc wheels of the
+// mass model every design on b = r/√6 has worst κ = 1 (core/README.md, Analyses), and a 2-D
+// search returns whichever it meets last. The best b for each of `samples` radii across
+// `wheel_radius` (each by design_search with r fixed), and the line b = ratio · r through them:
+struct OptimalLine {
+  std::vector<DesignCandidate> samples;  // the best b per sampled r, r ascending
+  // The r spanned by the samples on the optimum (the least worst κ within
+  // kLineConditionTolerance, b not at an end of the offset interval), when two or more are: the
+  // optimum is then a curve b*(r), not a design. Empty when it is one design (use design_search).
+  std::optional<Interval> radius;
+  // b/r when that curve is a line through the origin (b/r within kLineRatioSpread of its mean).
+  std::optional<double> ratio;
+};
+inline constexpr double kLineConditionTolerance = 1e-6;
+inline constexpr double kLineRatioSpread = 0.01;
+// @pre valid intervals, samples >= 2.
+OptimalLine optimal_line(const RobotParams& params, Interval caster_offset, Interval wheel_radius,
+                         InertiaMetric metric, int samples = 9, int grid_points = 41,
+                         double heading_step = std::numbers::pi / 360.0);
+
 }  // namespace omnicaster

@@ -169,5 +169,44 @@ TEST(DesignSearch, OptimumBeatsItsGridAndItsNeighbours) {
   }
 }
 
+// With r free the optimum of the paper's metric is the line b = r/√6, not a corner of the grid:
+// every radius's own best b lies on it at the same worst κ, checked against an independent
+// worst-case search just off the line.
+TEST(DesignSearch, WithRadiusFreeTheOptimumIsTheLineBOverROneOverRootSix) {
+  const RobotParams p = paper_robot();
+  const OptimalLine line = optimal_line(p, Interval{0.002, 0.1}, Interval{0.03, 0.12},
+                                        InertiaMetric::locked, 5, 41, deg(2));
+  ASSERT_EQ(line.samples.size(), 5u);
+  ASSERT_TRUE(line.ratio.has_value());
+  ASSERT_TRUE(line.radius.has_value());
+  EXPECT_NEAR(*line.ratio, 1.0 / std::sqrt(6.0), 2e-3);
+  EXPECT_DOUBLE_EQ(line.radius->lo, 0.03);
+  EXPECT_DOUBLE_EQ(line.radius->hi, 0.12);
+  for (const DesignCandidate& c : line.samples) {
+    EXPECT_NEAR(c.worst_condition, 1.0, 1e-6);
+    // off the line by 20 % towards small b, the worst case is worse (the steep side)
+    const RobotParams below = with_wheel(p, c.wheel_radius, 0.8 * c.caster_offset);
+    EXPECT_GT(worst_over_headings(below, InertiaMetric::locked, deg(2)).worst_condition,
+              c.worst_condition + 1e-3);
+  }
+}
+
+// With the wheel inertias fixed in the robot file they no longer grow with r², the best b is a
+// curve b*(r), not a line through the origin: a radius range, no ratio.
+TEST(DesignSearch, FixedWheelInertiasMakeTheOptimumACurveNotALine) {
+  RobotParams p = paper_robot();
+  p.mass.wheel_spin_inertia = 0.5 * p.mass.wheel * 0.05 * 0.05;
+  p.mass.wheel_yaw_inertia = 0.25 * p.mass.wheel * 0.05 * 0.05;
+  const OptimalLine line = optimal_line(p, Interval{0.002, 0.1}, Interval{0.03, 0.12},
+                                        InertiaMetric::locked, 4, 41, deg(2));
+  ASSERT_TRUE(line.radius.has_value());
+  EXPECT_FALSE(line.ratio.has_value());
+  // b* still grows with r, just not in proportion
+  EXPECT_LT(line.samples.front().caster_offset, line.samples.back().caster_offset);
+  const double first = line.samples.front().caster_offset / line.samples.front().wheel_radius;
+  const double last = line.samples.back().caster_offset / line.samples.back().wheel_radius;
+  EXPECT_GT(std::abs(first - last), 0.05 * first);
+}
+
 }  // namespace
 }  // namespace omnicaster

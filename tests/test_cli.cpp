@@ -258,6 +258,26 @@ TEST_F(Cli, DesignSearchJson) {
   EXPECT_EQ(j["metric"], "locked");
 }
 
+// With r free: the optimal line's ratio and radius range, and the best b for the robot's own r
+// (not a corner of the grid)
+TEST_F(Cli, DesignWithRadiusFreeReportsTheOptimalLine) {
+  const CliRun r = run(
+      "design --robot paper-4 --offset-range 0.002:0.1 --radius-range 0.03:0.125 --metric locked "
+      "--json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_TRUE(j["optimal_ratio"].is_number()) << r.out.substr(0, 400);
+  EXPECT_NEAR(j["optimal_ratio"].get<double>(), 1.0 / std::sqrt(6.0), 2e-3);
+  ASSERT_EQ(j["radius_range"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["radius_range"][0].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(j["radius_range"][1].get<double>(), 0.125);
+  const double r_robot = j["wheel_radius"].get<double>();
+  EXPECT_DOUBLE_EQ(r_robot, 0.05);  // paper-4's own wheel
+  EXPECT_NEAR(j["caster_offset"].get<double>(), r_robot / std::sqrt(6.0), 1e-4);
+  EXPECT_TRUE(j["best_over_both"].is_null());
+  EXPECT_EQ(j["line"].size(), 9u);
+}
+
 TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
   const fs::path robot =
       write("bad.toml", slurp(fs::path(OMNICASTER_ASSETS_DIR) / "robots/paper-4.toml") +

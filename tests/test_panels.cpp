@@ -52,8 +52,10 @@ std::shared_ptr<const DesignAnalyses> paper_design(const RobotParams& params, do
   d->wheel_radius_range = {0.02, 0.10, grid_r};
   d->caster_offset_range = {0.004, 0.08, grid_b};
   d->design_grid = design_grid(params, d->wheel_radius_range, d->caster_offset_range, heading);
-  d->optimum =
+  d->best_for_radius =
       design_search(params, {0.004, 0.08}, std::nullopt, InertiaMetric::paper, 11, deg(5)).best;
+  d->optimal_ratio = 1.0 / std::sqrt(6.0);  // disc wheels (core/README.md, Analyses)
+  for (const double r : {0.02, 0.10}) d->optimal_curve.push_back({r, r / std::sqrt(6.0), 1.0, 0.0});
   return d;
 }
 

@@ -63,7 +63,7 @@ Snapshot paper_snapshot(CameraMode mode, const Pose2& pose = Pose2(1.3, -0.7, de
   }
   s.camera.mode = mode;
   if (mode == CameraMode::top) s.camera.distance = 2.0;
-  s.show_contact_forces = false;
+  s.overlays = ViewOverlays{false, false, false};
   return s;
 }
 
@@ -230,7 +230,7 @@ TEST_F(SceneTest, GridLinesAreWhereTheWorldsLinesProject) {
 TEST_F(SceneTest, SameSnapshotSameBytes) {
   for (const CameraMode mode : {CameraMode::top, CameraMode::follow}) {
     Snapshot s = paper_snapshot(mode);
-    s.show_contact_forces = true;
+    s.overlays = ViewOverlays{};
     const std::vector<unsigned char> first = render(gl, scene, s);
     const std::vector<unsigned char> second = render(gl, scene, s);
     EXPECT_TRUE(first == second);
@@ -257,7 +257,7 @@ TEST_F(SceneTest, SupersampledRobotAgreesWithTheWholeFrameMultisampled) {
   };
   for (const CameraMode mode : {CameraMode::top, CameraMode::follow}) {
     Snapshot s = paper_snapshot(mode);
-    s.show_contact_forces = true;
+    s.overlays = ViewOverlays{};
     const std::vector<unsigned char> supersampled = render(gl, scene, s);
     EXPECT_EQ(scene.stats().samples, 4);
     SceneRendererOptions options;
@@ -289,7 +289,7 @@ TEST_F(SceneTest, CullingTheRobotsBackFacesHidesNothingVisible) {
   // wound the wrong way would leave a hole of many pixels
   for (const CameraMode mode : {CameraMode::top, CameraMode::follow}) {
     Snapshot s = paper_snapshot(mode);
-    s.show_contact_forces = true;
+    s.overlays = ViewOverlays{};
     const std::vector<unsigned char> culled = render(gl, scene, s);
     SceneRendererOptions options;
     options.cull_back_faces = false;
@@ -379,7 +379,7 @@ TEST_F(SceneTest, RollingAndForcesShow) {
     return n;
   };
   EXPECT_EQ(count_force(still), 0);
-  s.show_contact_forces = true;
+  s.overlays = ViewOverlays{};
   const std::vector<unsigned char> forces = render(gl, scene, s);
   EXPECT_GT(count_force(forces), 200);  // four arrows of ~70 px each, partly behind the deck
   write_png("scene_test_follow_forces.png", forces, kWidth, kHeight);
@@ -397,10 +397,10 @@ TEST_F(SceneTest, TheTrussShowsEachMembersTension) {
         camera.view_proj, 0.5 * (contact_in_world(s, a) + contact_in_world(s, b)), kWidth, kHeight);
     return pixel(gl.read_rgb(), kWidth, static_cast<int>(p.x()), static_cast<int>(p.y()));
   };
-  s.show_contact_forces = false;
+  s.overlays = ViewOverlays{false, false, false};
   render(gl, scene, s);
   const Rgb8 hidden_pull = middle(0, 1), hidden_push = middle(1, 2);
-  s.show_contact_forces = true;
+  s.overlays = ViewOverlays{};
   const std::vector<unsigned char> shown = render(gl, scene, s);
   const Rgb8 pull = middle(0, 1), push = middle(1, 2);
   EXPECT_GT(pull.r, pull.b + 60) << pull.r << " " << pull.g << " " << pull.b;
@@ -461,7 +461,7 @@ TEST(ScenePictures, FollowAndTopViewsAndTimings) {
         View{"low", CameraMode::follow, -2.6, 0.2, 3.2, {}},
         View{"wheel", CameraMode::fixed, 0.2, 0.3, 0.6, {wheel_1.x(), wheel_1.y(), 0.06}}}) {
     Snapshot s = paper_snapshot(v.mode);
-    s.show_contact_forces = true;
+    s.overlays = ViewOverlays{};
     s.camera.yaw = v.yaw;
     s.camera.pitch = v.pitch;
     s.camera.distance = v.distance;
@@ -501,7 +501,7 @@ TEST(ScenePictures, FollowAndTopViewsAndTimings) {
 
   // median of 20 frames of the follow view, after two warm-up frames, in each mode
   Snapshot s = paper_snapshot(CameraMode::follow);
-  s.show_contact_forces = true;
+  s.overlays = ViewOverlays{};
   using Clock = std::chrono::steady_clock;
   const auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());

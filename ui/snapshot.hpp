@@ -63,7 +63,12 @@ struct DesignAnalyses {
   std::vector<DesignSample> design_grid;     // r-major grid at the current heading (Fig 5)
   Range wheel_radius_range;                  // the grid's axes
   Range caster_offset_range;
-  DesignCandidate optimum;  // the design search's optimum (paper metric)
+  // the paper metric's best b for the robot's own r (worst κ over headings), and the best designs
+  // with r free over the grid's box: a curve b*(r) (a line b = ratio · r for disc wheels), or
+  // one design when the optimum is a point (then `optimal_curve` holds just it)
+  DesignCandidate best_for_radius;
+  std::vector<DesignCandidate> optimal_curve;
+  std::optional<double> optimal_ratio;
 };
 
 // Scrolling time series: samples of the last few seconds, oldest first, all the same length.
@@ -75,6 +80,14 @@ struct TimeSeries {
   std::vector<std::vector<double>> drive_rate;
   std::vector<std::vector<double>> steer_torque;
   std::vector<std::vector<double>> drive_torque;
+};
+
+// What the 3D view draws over the robot, each switched in the view bar (the status line).
+struct ViewOverlays {
+  bool loads = true;  // the contact-force arrows: normal load and friction at each contact
+  bool grip = true;   // the grip rings: |f| / (μ N) about each contact, red once sliding
+  bool truss = true;  // the virtual truss between the contacts: tensions, internal force
+  bool operator==(const ViewOverlays&) const = default;
 };
 
 // An orbit camera about `target` (world frame, z up).
@@ -135,7 +148,7 @@ struct Snapshot {
 
   CameraView camera;
   PanelVisibility panels;
-  bool show_contact_forces = true;  // the force arrows and the grip rings
+  ViewOverlays overlays;  // what the view draws over the robot (the view bar's toggles)
 };
 
 }  // namespace omnicaster

@@ -21,6 +21,7 @@ inline constexpr NameTable<CameraMode, 3> kCameraModes{{{
 struct PanelVisibility {
   bool wheels = true;
   bool ellipses = true;
+  bool ellipsoids = false;
   bool polar = true;
   bool design = false;
   bool controller = true;
@@ -28,7 +29,7 @@ struct PanelVisibility {
   bool status = true;
 
   static constexpr PanelVisibility none() {
-    return {false, false, false, false, false, false, false};
+    return {false, false, false, false, false, false, false, false};
   }
   bool operator==(const PanelVisibility&) const = default;
 };
@@ -40,9 +41,10 @@ struct PanelName {
   bool PanelVisibility::*shown;
   const char* window;
 };
-inline constexpr std::array<PanelName, 7> kPanels = {{
+inline constexpr std::array<PanelName, 8> kPanels = {{
     {"wheels", &PanelVisibility::wheels, "Wheels"},
     {"ellipses", &PanelVisibility::ellipses, "Ellipses"},
+    {"ellipsoids", &PanelVisibility::ellipsoids, "Ellipsoids"},
     {"polar", &PanelVisibility::polar, "Polar"},
     {"design", &PanelVisibility::design, "Design map"},
     {"controller", &PanelVisibility::controller, "Controller"},

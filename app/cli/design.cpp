@@ -26,44 +26,80 @@ InertiaMetric parse_metric(const std::string& text) {
   throw InputError("--metric", 0, "expected paper, locked or free, got '" + text + "'");
 }
 
+nlohmann::json candidate_json(const DesignCandidate& c) {
+  return {{"caster_offset", c.caster_offset},
+          {"wheel_radius", c.wheel_radius},
+          {"worst_condition", json_number(c.worst_condition)},
+          {"worst_heading_deg", rad_to_deg(c.worst_heading)}};
+}
+
+void print_grid(std::ostream& out, const std::vector<DesignCandidate>& table) {
+  const std::size_t every = table.size() > 41 ? 40 : 5;
+  out << "grid (" << table.size() << " designs), every " << every
+      << "th:\n       b [m]       r [m]   worst cond\n";
+  for (std::size_t k = 0; k < table.size(); k += every) {
+    const DesignCandidate& c = table[k];
+    out << std::setw(12) << c.caster_offset << std::setw(12) << c.wheel_radius << std::setw(13)
+        << c.worst_condition << '\n';
+  }
+}
+
 void run(const Options& o, std::ostream& out) {
   const RobotParams params = o.robot.load();
   const Interval offset = parse_interval(o.offset_range, "--offset-range");
   std::optional<Interval> radius;
   if (!o.radius_range.empty()) radius = parse_interval(o.radius_range, "--radius-range");
   const InertiaMetric metric = parse_metric(o.metric);
-  // a 2-D search gets a coarser grid: 21 × 21 designs × 720 headings
-  const DesignSearchResult result = design_search(params, offset, radius, metric, radius ? 21 : 41);
+  // the best b for this robot's own r; with r free, also the best b across the radius range,
+  // which is a line b = ratio · r when the optimum is not one design (core/README.md, Analyses)
+  const DesignSearchResult result = design_search(params, offset, std::nullopt, metric);
+  std::optional<OptimalLine> line;
+  std::optional<DesignSearchResult> over_both;  // a 2-D search, when the optimum is one design
+  if (radius) {
+    line = optimal_line(params, offset, *radius, metric);
+    if (!line->radius) over_both = design_search(params, offset, radius, metric, 21);
+  }
 
   if (o.json) {
     nlohmann::json table = nlohmann::json::array();
-    for (const DesignCandidate& c : result.table) {
-      table.push_back({{"caster_offset", c.caster_offset},
-                       {"wheel_radius", c.wheel_radius},
-                       {"worst_condition", json_number(c.worst_condition)},
-                       {"worst_heading_deg", rad_to_deg(c.worst_heading)}});
+    for (const DesignCandidate& c : result.table) table.push_back(candidate_json(c));
+    nlohmann::json summary = {{"caster_offset", result.best.caster_offset},
+                              {"wheel_radius", result.best.wheel_radius},
+                              {"worst_condition", json_number(result.best.worst_condition)},
+                              {"metric", kInertiaMetrics.name(metric)},
+                              {"table", table}};
+    if (line) {
+      nlohmann::json samples = nlohmann::json::array();
+      for (const DesignCandidate& c : line->samples) samples.push_back(candidate_json(c));
+      summary["line"] = samples;
+      summary["optimal_ratio"] = line->ratio ? nlohmann::json(*line->ratio) : nullptr;
+      summary["radius_range"] = line->radius ? nlohmann::json({line->radius->lo, line->radius->hi})
+                                             : nlohmann::json(nullptr);
+      summary["best_over_both"] = over_both ? candidate_json(over_both->best) : nullptr;
     }
-    const nlohmann::json summary = {{"caster_offset", result.best.caster_offset},
-                                    {"wheel_radius", result.best.wheel_radius},
-                                    {"worst_condition", json_number(result.best.worst_condition)},
-                                    {"metric", kInertiaMetrics.name(metric)},
-                                    {"table", table}};
     out << summary.dump(2) << '\n';
     return;
   }
   out << std::setprecision(6) << "best design for " << params.name << " (metric "
-      << kInertiaMetrics.name(metric) << ", worst case over headings):\n"
-      << "  caster_offset b = " << result.best.caster_offset << " m\n"
-      << "  wheel_radius  r = " << result.best.wheel_radius << " m\n"
-      << "  worst condition " << result.best.worst_condition
-      << " at ψ = " << rad_to_deg(result.best.worst_heading) << "°\n"
-      << "grid (" << result.table.size() << " designs), every "
-      << (result.table.size() > 41 ? 40 : 5) << "th:\n       b [m]       r [m]   worst cond\n";
-  for (std::size_t k = 0; k<result.table.size(); k += result.table.size()> 41 ? 40 : 5) {
-    const DesignCandidate& c = result.table[k];
-    out << std::setw(12) << c.caster_offset << std::setw(12) << c.wheel_radius << std::setw(13)
-        << c.worst_condition << '\n';
+      << kInertiaMetrics.name(metric) << ", worst case over headings):\n";
+  if (line && line->ratio) {
+    out << "  with r free, every best design lies on b = " << *line->ratio << " r (r/b = "
+        << 1.0 / *line->ratio << ") for r from " << line->radius->lo << " to " << line->radius->hi
+        << " m: no single optimum\n";
+  } else if (line && line->radius) {
+    out << "  with r free, the best designs share one worst condition along a curve b*(r), not a "
+           "line (--json: line), for r from "
+        << line->radius->lo << " to " << line->radius->hi << " m: no single optimum\n";
+  } else if (over_both) {
+    out << "  with r free: caster_offset b = " << over_both->best.caster_offset
+        << " m, wheel_radius r = " << over_both->best.wheel_radius << " m, worst condition "
+        << over_both->best.worst_condition << "\n";
   }
+  out << "  for this robot's r = " << result.best.wheel_radius
+      << " m: caster_offset b = " << result.best.caster_offset << " m\n"
+      << "  worst condition " << result.best.worst_condition
+      << " at ψ = " << rad_to_deg(result.best.worst_heading) << "°\n";
+  print_grid(out, result.table);
 }
 
 }  // namespace

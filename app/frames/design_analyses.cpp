@@ -23,11 +23,24 @@ std::shared_ptr<const DesignAnalyses> compute_design_analyses(const RobotParams&
   out->wheel_radius_range = Range{0.4 * r, 2.5 * r, 48};
   out->caster_offset_range = Range{0.05 * r, 2.0 * r, 48};
   out->design_grid = design_grid(params, out->wheel_radius_range, out->caster_offset_range, 0.0);
-  out->optimum =
-      design_search(params, Interval{out->caster_offset_range.lo, out->caster_offset_range.hi},
-                    Interval{out->wheel_radius_range.lo, out->wheel_radius_range.hi},
-                    InertiaMetric::paper, 11, 2.0 * degree)
-          .best;
+  const Interval offsets{out->caster_offset_range.lo, out->caster_offset_range.hi};
+  const Interval radii{out->wheel_radius_range.lo, out->wheel_radius_range.hi};
+  constexpr int kGrid = 11;
+  out->best_for_radius =
+      design_search(params, offsets, std::nullopt, InertiaMetric::paper, kGrid, 2.0 * degree).best;
+  const OptimalLine line =
+      optimal_line(params, offsets, radii, InertiaMetric::paper, 7, kGrid, 2.0 * degree);
+  out->optimal_ratio = line.ratio;
+  if (line.radius) {
+    for (const DesignCandidate& c : line.samples) {
+      if (c.wheel_radius >= line.radius->lo && c.wheel_radius <= line.radius->hi) {
+        out->optimal_curve.push_back(c);
+      }
+    }
+  } else {
+    out->optimal_curve.push_back(
+        design_search(params, offsets, radii, InertiaMetric::paper, kGrid, 2.0 * degree).best);
+  }
   return out;
 }
 

@@ -36,10 +36,15 @@ int HeadlessRenderer::height() const {
 
 std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, float dt) {
   const int w = width(), h = height();
-  // 3D view, then the panels and labels over it in one ImGui frame
-  parts_->scene.draw(snapshot, w, h);
+  // the 3D view framed in the region the panels leave free, then the panels and labels over it
+  // in one ImGui frame
   parts_->ui.begin_frame(w, h, dt);
-  SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h);
+  const PanelRect free = panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()),
+                                      w, h, ImGui::GetFontSize())
+                             .scene;
+  const ViewRegion region{free.x, free.y, free.w, free.h};
+  parts_->scene.draw(snapshot, w, h, region);
+  SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h, region);
   draw_panels(snapshot, parts_->panels, w, h, &parts_->layers);
   parts_->ui.end_frame();
   return parts_->context.read_rgb();

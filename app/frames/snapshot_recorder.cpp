@@ -85,7 +85,7 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
   s.common_heading = std::atan2(sy, sx);
   s.camera = view.camera;
   s.panels = view.panels;
-  s.show_contact_forces = view.show_contact_forces;
+  s.overlays = view.overlays;
   return s;
 }
 
@@ -196,7 +196,7 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
   s.series = series_;
   s.camera = view.camera;
   s.panels = view.panels;
-  s.show_contact_forces = view.show_contact_forces;
+  s.overlays = view.overlays;
   return s;
 }
 

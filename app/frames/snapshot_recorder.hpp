@@ -17,7 +17,7 @@ struct ViewState {
   std::string caption;
   std::string status_note;
   InertiaMetric metric = InertiaMetric::paper;
-  bool show_contact_forces = true;
+  ViewOverlays overlays;
 };
 
 // Applies a script event's view fields (camera, panels, caption) to the view.

@@ -388,8 +388,8 @@ void apply_panel_commands(DriveLoop& d, const PanelCommands& commands,
   DriveSession& session = *d.session;
   if (commands.metric) session.view().metric = *commands.metric;
   if (commands.camera_mode) session.set_camera(*commands.camera_mode);
-  if (commands.show_contact_forces) {
-    session.view().show_contact_forces = *commands.show_contact_forces;
+  if (commands.overlays) {
+    session.view().overlays = *commands.overlays;
   }
   if (commands.panels) session.view().panels = *commands.panels;
   if (commands.torque_distribution) session.set_torque_distribution(*commands.torque_distribution);
@@ -403,18 +403,21 @@ void draw_frame(DriveLoop& d) {
   const double fps = d.clock.frame_seconds.empty() ? 0.0 : 1.0 / std::max(d.clock.wall_dt, 1e-6);
   session.view().status_note = status_note(d);
   const Snapshot snapshot = session.snapshot(d.loop.paused ? 0.0 : d.loop.speed, fps);
-  d.scene.draw(snapshot, w, h);
   ImGui_ImplSDL2_NewFrame();
   d.ui.begin_frame(w, h, static_cast<float>(std::clamp(d.clock.wall_dt, 1e-4, 0.5)));
-  SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h);
-  const PanelCommands commands = draw_panels(snapshot, d.panels, w, h, &d.layers);
-  // the editor and the drive window start collapsed at the top of the view, out of the way
+  // the 3D view framed in the region the panels' places leave free (they start there)
   const float em = ImGui::GetFontSize();
-  const PanelRect view =
-      panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w, h, em).scene;
+  const PanelLayout layout =
+      panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w, h, em);
+  const ViewRegion region{layout.scene.x, layout.scene.y, layout.scene.w, layout.scene.h};
+  d.scene.draw(snapshot, w, h, region);
+  SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h, region);
+  const PanelCommands commands = draw_panels(snapshot, d.panels, w, h, &d.layers);
+  // the editor and the drive window start collapsed at the view's top right, out of the way
+  const PanelRect& tools = layout.tools;
   const std::optional<DesignEdit> edit =
-      draw_robot_editor(snapshot, d.editor, d.refusal, view.x + 0.5f * em, view.y + 0.5f * em);
-  drive_window(d, view.x + 0.5f * em, view.y + 2.4f * em);
+      draw_robot_editor(snapshot, d.editor, d.refusal, tools.x + 0.5f * em, tools.y);
+  drive_window(d, tools.x + 0.5f * em, tools.y + 2.0f * em);
   d.ui.end_frame();
   apply_panel_commands(d, commands, edit);
 }

@@ -12,6 +12,7 @@
 
 #include "core/units.hpp"
 #include "ui/panels/draw.hpp"
+#include "ui/panels/ellipsoids_panel.hpp"
 #include "ui/panels/widgets.hpp"
 
 namespace omnicaster {
@@ -142,15 +143,18 @@ void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
     return;
   }
   const Geometry& g = s.params.geometry;
-  const DesignCandidate& o = d.optimum;
+  const DesignCandidate& o = d.best_for_radius;
   const widgets::DesignMapInput in{
       .map = &map,
       .current = Eigen::Vector2d(g.caster_offset, g.wheel_radius),
       .optimum = o,
-      .optimum_label = "optimum: r = " + format_value("%.1f", o.wheel_radius * 1000) +
-                       " mm, b = " + format_value("%.1f", o.caster_offset * 1000) +
+      .optimum_label = "best b for r = " + format_value("%.1f", o.wheel_radius * 1000) +
+                       " mm: " + format_value("%.1f", o.caster_offset * 1000) +
                        " mm, worst κ over ψ = " + plot::format_kappa(o.worst_condition) +
                        " (paper)",
+      .optimal_curve = widgets::optimal_curve_points(d),
+      .optimal_is_line = d.optimal_ratio.has_value(),
+      .curve_label = widgets::optimal_curve_label(d, false),
       .current_label = "current: r = " + format_value("%.1f", g.wheel_radius * 1000) +
                        " mm, b = " + format_value("%.1f", g.caster_offset * 1000) + " mm",
       .disc_threshold = !s.params.mass.wheel_spin_inertia && !s.params.mass.wheel_yaw_inertia,
@@ -182,6 +186,34 @@ void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
   widgets::polar_plot(
       list, theme, area, in,
       area.width() > 1.2f * area.height() ? widgets::LegendAt::right : widgets::LegendAt::bottom);
+}
+
+// Fig 4 in 3D: both ellipsoids over (vx, vy, L ω) with L = h, their principal axes and the ω = 0
+// sections that Fig 4 draws, and how they relate
+void ellipsoids_figure(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame,
+                       const Snapshot& s) {
+  const float em = theme.em();
+  const SnapshotEllipsoids e = snapshot_ellipsoids(s);
+  const plot::Box area = titles(
+      list, theme, frame, "Inertia and maneuverability ellipsoids over (vx, vy, L ω)",
+      robot_line(s.params, true) + "; L = h = " + format_value("%.0f", 1000.0 * e.length) +
+          " mm; measured steer angles, ψ = " + format_value("%.0f", rad_to_deg(s.common_heading)) +
+          "°");
+  const float notes_h = 5.0f * em;
+  draw_ellipsoid_pair(list, theme, {area.min, {area.max.x, area.max.y - notes_h}}, s, e,
+                      widgets::EllipsoidView{});
+  float y = area.max.y - notes_h + 0.6f * em;
+  for (const std::string& note :
+       {std::string("Drawn axes: the eigenvectors of Q, semi-axes 1/√λ(Q), S = diag(1, 1, L); "
+                    "inertia Q = S⁻¹ Λ_aug S⁻¹ (the twists of unit kinetic energy),"),
+        std::string("maneuverability Q = S⁻¹ J⁻ᵀ J⁻¹ S⁻¹ (the twists |q̇| = 1 reaches). "
+                    "κ ellipsoid: of Λ scaled (λ ratio) and of J⁻¹ scaled (σ ratio)."),
+        std::string("Orange: the ω = 0 section. Maneuverability: Fig 4's ellipse itself. Inertia: "
+                    "the locked Λv's ellipse (Fig 4 draws it with semi-axes 1/λ, here 1/√λ).")}) {
+    draw::text(list, theme, {area.min.x, y}, note, theme.text_dim, draw::Align::start,
+               draw::Align::start, 0.8f);
+    y += 1.25f * em;
+  }
 }
 
 }  // namespace
@@ -221,6 +253,9 @@ void draw_figure(FigureKind kind, const Snapshot& s, int width, int height) {
         break;
       case FigureKind::fig6:
         fig6(list, theme, frame, s);
+        break;
+      case FigureKind::ellipsoids:
+        ellipsoids_figure(list, theme, frame, s);
         break;
     }
   }

@@ -9,11 +9,13 @@
 
 namespace omnicaster {
 
-enum class FigureKind { fig4, fig5, fig6 };
-inline constexpr NameTable<FigureKind, 3> kFigureKinds{{{
+// fig4..fig6 as in the paper; ellipsoids: Fig 4's ellipses as the full ellipsoids in 3D
+enum class FigureKind { fig4, fig5, fig6, ellipsoids };
+inline constexpr NameTable<FigureKind, 4> kFigureKinds{{{
     {FigureKind::fig4, "fig4"},
     {FigureKind::fig5, "fig5"},
     {FigureKind::fig6, "fig6"},
+    {FigureKind::ellipsoids, "ellipsoids"},
 }}};
 
 inline constexpr const char* kFigureWindow = "Figure";

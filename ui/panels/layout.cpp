@@ -1,4 +1,8 @@
 // panel_layout: where each panel goes for a frame size (pure arithmetic, no ImGui).
+//
+// The 3D view comes first: the panels are grouped at the frame's edges (a column of plots on the
+// right, the Wheels table along the bottom, the status line under everything) and the view is
+// the rectangle they leave, which the camera then frames (camera_matrices' view region).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -7,64 +11,88 @@
 
 namespace omnicaster {
 
+namespace {
+
+// What a panel in a side column needs at least, in em (its own lines; the rest is shared).
+struct Stacked {
+  PanelRect* rect;
+  float need;    // [em]
+  float weight;  // share of what is left over
+};
+
+// Stacks panels top to bottom in the column at x, sharing the height above `bottom` by need and
+// weight.
+void stack(std::vector<Stacked>& panels, float x, float w, float bottom, float em) {
+  float need = 0.0f, weights = 0.0f;
+  for (const Stacked& p : panels) {
+    need += p.need * em;
+    weights += p.weight;
+  }
+  const float spare = std::max(bottom - need, 0.0f);
+  const float scale = need > bottom ? bottom / need : 1.0f;  // too small a frame: shrink all
+  float y = 0.0f;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const bool last = k + 1 == panels.size();
+    const float h = last ? bottom - y
+                         : std::round(scale * panels[k].need * em +
+                                      (weights > 0 ? spare * panels[k].weight / weights : 0.0f));
+    *panels[k].rect = {x, y, w, std::max(h, 0.0f)};
+    y += h;
+  }
+}
+
+}  // namespace
+
+float wheels_panel_height(int module_count, float em) {
+  const float rows = static_cast<float>(std::clamp(module_count, 1, kMaxModules));
+  // title bar, the two-line header, one line per module, the window's padding
+  return std::round((1.7f + 2.7f + rows * kWheelRowEm + 0.9f) * em);
+}
+
 PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int width, int height,
                          float em) {
   const float w = static_cast<float>(width);
   const float h = static_cast<float>(height);
   PanelLayout out;
 
-  // status line along the bottom
+  // the status line (the view's bar) along the bottom, the whole width
   const float status_h = visible.status ? std::round(2.2f * em) : 0.0f;
   if (visible.status) out.status = {0, h - status_h, w, status_h};
   const float avail_h = h - status_h;
 
-  // right column: Ellipses over Polar
-  const bool column = visible.ellipses || visible.polar;
-  const float right_w =
-      column ? std::round(std::min(std::clamp(0.3f * w, 20.0f * em, 28.0f * em), 0.5f * w)) : 0;
-  if (visible.ellipses && visible.polar) {
-    const float top = std::round(0.46f * avail_h);
-    out.ellipses = {w - right_w, 0, right_w, top};
-    out.polar = {w - right_w, top, right_w, avail_h - top};
-  } else if (visible.ellipses) {
-    out.ellipses = {w - right_w, 0, right_w, avail_h};
-  } else if (visible.polar) {
-    out.polar = {w - right_w, 0, right_w, avail_h};
+  // the side panels, stacked in columns of at most three from the right edge inwards
+  std::vector<Stacked> side;
+  if (visible.controller) side.push_back({&out.controller, 15.8f, 0.0f});
+  if (visible.ellipses) side.push_back({&out.ellipses, 12.5f, 1.3f});
+  if (visible.ellipsoids) side.push_back({&out.ellipsoids, 12.5f, 1.0f});
+  if (visible.polar) side.push_back({&out.polar, 12.5f, 1.1f});
+  if (visible.design) side.push_back({&out.design, 12.5f, 1.0f});
+  if (visible.timeseries) side.push_back({&out.timeseries, 12.5f, 1.0f});
+  const int columns = static_cast<int>((side.size() + 2) / 3);
+  const float column_w =
+      std::round(std::min(std::clamp(0.27f * w, 19.0f * em, 27.0f * em), 0.5f * w / columns));
+  const float side_w = column_w * static_cast<float>(columns);
+  for (int c = 0; c < columns; ++c) {
+    // the first panels in the rightmost column; the columns share them evenly
+    const std::size_t per = (side.size() + columns - 1) / columns;
+    const std::size_t from = per * static_cast<std::size_t>(c);
+    const std::size_t to = std::min(side.size(), from + per);
+    std::vector<Stacked> column(side.begin() + static_cast<std::ptrdiff_t>(from),
+                                side.begin() + static_cast<std::ptrdiff_t>(to));
+    stack(column, w - column_w * static_cast<float>(c + 1), column_w, avail_h, em);
   }
-  const float strip_w = w - right_w;
+  const float view_w = std::max(w - side_w, 0.0f);
 
-  // bottom strip above the status line: Wheels (a row per module), then the Design map
-  const float rows = static_cast<float>(std::clamp(module_count, 1, kMaxModules));
-  const float wheels_need = (1.7f + 2.7f + rows * 2.6f + 0.8f + 1.4f) * em;  // + fault line
-  const bool bottom = visible.wheels || visible.design;
-  const float bottom_need = visible.design ? std::max(wheels_need, 0.42f * avail_h) : wheels_need;
-  const float bottom_h =
-      bottom ? std::round(std::clamp(bottom_need, 13.0f * em, 0.45f * avail_h)) : 0.0f;
-  const float bottom_y = avail_h - bottom_h;
-  float x = 0.0f;
-  if (visible.wheels) {
-    const float natural = 42.0f * em;  // the table's columns and cell padding
-    const float wheels_w =
-        std::round(visible.design ? std::clamp(strip_w - 15.0f * em, 0.45f * strip_w, natural)
-                                  : std::min(natural, strip_w));
-    out.wheels = {0, bottom_y, wheels_w, bottom_h};
-    x = wheels_w;
-  }
-  if (visible.design) out.design = {x, bottom_y, std::max(strip_w - x, 0.0f), bottom_h};
+  // the Wheels table under the view, one line per module
+  const float wheels_h =
+      visible.wheels ? std::min(wheels_panel_height(module_count, em), 0.45f * avail_h) : 0.0f;
+  if (visible.wheels) out.wheels = {0, avail_h - wheels_h, view_w, wheels_h};
 
-  // top strip: Controller, then Time series; the Controller's lines need 15.8 em
-  const float top_h = std::round(
-      std::clamp(0.64f * bottom_y, std::min(15.8f * em, bottom_y - 5.0f * em), 17.0f * em));
-  if (visible.controller) out.controller = {0, 0, std::min(23.0f * em, strip_w), top_h};
-  if (visible.timeseries) {
-    out.timeseries = {out.controller.w, 0, std::max(strip_w - out.controller.w, 0.0f), top_h};
-  }
-
-  // the scene: what is left between the strips; the caption along its top
-  const float scene_top = visible.timeseries ? top_h : 0.0f;
-  out.scene = {0, scene_top, strip_w, std::max(bottom_y - scene_top, 0.0f)};
-  const float caption_x = visible.timeseries ? 0.0f : out.controller.w;
-  out.caption = {caption_x, scene_top, std::max(strip_w - caption_x, 0.0f), 3.2f * em};
+  // the view: what is left; the caption along its top, the window's tools at its top right
+  out.scene = {0, 0, view_w, std::max(avail_h - wheels_h, 0.0f)};
+  out.caption = {0, 0, view_w, 3.2f * em};
+  out.tools = {std::max(view_w - 20.5f * em, 0.0f), 0.5f * em, std::min(20.0f * em, view_w),
+               3.8f * em};
   return out;
 }
 

@@ -15,6 +15,7 @@
 
 #include "core/units.hpp"
 #include "ui/panels/draw.hpp"
+#include "ui/panels/ellipsoids_panel.hpp"
 #include "ui/panels/widgets.hpp"
 
 namespace omnicaster {
@@ -34,6 +35,11 @@ plot::Box plot_box_above_a_line() {
   const float line = ImGui::GetTextLineHeightWithSpacing();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   return box_of(ImGui::GetCursorScreenPos(), {avail.x, std::max(avail.y - line, 4.0f * line)});
+}
+
+// A plot's legend beside it in a wide box (a short panel in the side column), else below.
+widgets::LegendAt legend_side(const plot::Box& box) {
+  return box.width() > 1.45f * box.height() ? widgets::LegendAt::right : widgets::LegendAt::bottom;
 }
 
 // Right-aligned text in the current table cell (or item width).
@@ -112,110 +118,75 @@ ImU32 module_colour(const draw::Theme& theme, int module) {
 
 // --- Wheels ------------------------------------------------------------------------------------
 
-// which wheel the leave-one-module-out residuals point at, and each one's share
-void fault_line(const Snapshot& s) {
-  if (s.wheels.size() < 3) {
-    ImGui::TextDisabled("fault isolation needs three modules or more");
-    return;
-  }
-  std::string shares;
-  for (std::size_t i = 0; i < s.wheels.size(); ++i) {
-    shares += (i ? "  " : "") + format_value("%.0f", 100.0 * s.wheels[i].fault_share) + "%";
-  }
-  if (s.suspect) {
-    ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.35f, 1.0f), "suspect: wheel %d (module %d)",
-                       *s.suspect + 1, *s.suspect);
-  } else {
-    ImGui::TextDisabled("no suspect");
-  }
-  ImGui::SameLine();
-  ImGui::TextDisabled("· residual share %s", shares.c_str());
-}
-
+// One line per module: its number and dial, the steer angle, each rate's command beside its
+// measurement, the torques, the contact (load, slip, grip use), the spring and the module's
+// share of the fault-isolation residual (the wheel it names circled and marked in red).
 void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
   const float em = ImGui::GetFontSize();
   const bool torque_mode = s.mode == ControllerMode::operational_space;
-  constexpr int kColumns = 10;  // β is the module's label's, constant: not a column
+  const bool isolation = s.wheels.size() >= 3;  // leave-one-out needs three modules or more
+  constexpr int kColumns = 13;  // β is the module's label's, constant: not a column
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit |
                                 ImGuiTableFlags_ScrollY;
-  // the table above one line of fault isolation
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float footer = ImGui::GetTextLineHeightWithSpacing();
-  if (!ImGui::BeginTable("wheels", kColumns, flags,
-                         {avail.x, std::max(avail.y - footer, 4.0f * em)})) {
-    return;
-  }
-  // rates: the command (dim) above the measurement
+  if (!ImGui::BeginTable("wheels", kColumns, flags, ImGui::GetContentRegionAvail())) return;
   const char* headers[kColumns] = {
-      "module",         "φ [°]",          "φ̇ [rad/s]\ncmd, meas", "ρ̇ [rad/s]\ncmd, meas",
-      "τ steer\n[N m]", "τ drive\n[N m]", "normal\n[N]",          "slip\n[mm/s]",
-      "grip\n[%]",      "spring\n[mm]"};
-  const float widths[kColumns] = {3.3f, 3.3f, 4.6f, 4.6f, 3.0f, 3.0f, 3.1f, 3.1f, 2.8f, 3.1f};
+      "module",          "φ\n[°]",         "φ̇ cmd\n[rad/s]", "φ̇\n[rad/s]",  "ρ̇ cmd\n[rad/s]",
+      "ρ̇\n[rad/s]",      "τ steer\n[N m]", "τ drive\n[N m]",  "normal\n[N]", "slip\n[mm/s]",
+      "grip\n[%]",       "spring\n[mm]",   "fault\n[%]"};
+  const float widths[kColumns] = {3.6f, 3.2f, 3.2f, 3.0f, 3.2f, 3.0f, 2.9f,
+                                  2.9f, 3.2f, 3.1f, 2.4f, 2.9f, 2.8f};
   ImGui::TableSetupScrollFreeze(0, 1);
   for (int c = 0; c < kColumns; ++c) {
     ImGui::TableSetupColumn(headers[c], ImGuiTableColumnFlags_WidthFixed, widths[c] * em);
   }
   ImGui::TableHeadersRow();
-  // rows share the height left under the header, between two text lines and a comfortable dial
   const float line = ImGui::GetTextLineHeight();
-  const float rows_h = ImGui::GetContentRegionAvail().y;
-  const float row_h =
-      std::clamp(rows_h / static_cast<float>(std::max<std::size_t>(s.wheels.size(), 1)),
-                 2.0f * line + 2.0f, 2.6f * em);
+  const float row_h = std::round(kWheelRowEm * em);
+  const ImU32 red = IM_COL32(240, 90, 90, 255);
   for (std::size_t i = 0; i < s.wheels.size(); ++i) {
     const WheelSnapshot& w = s.wheels[i];
     const ImU32 colour = module_colour(theme, static_cast<int>(i));
+    const bool suspect = s.suspect == static_cast<int>(i);
     ImGui::TableNextRow(0, row_h);
     const float y0 = ImGui::GetCursorPosY();
-    // one value, vertically centred
-    const auto cell = [&](const std::string& value, bool dim = false) {
+    // one value, vertically centred; dim for a command, red for a warning
+    const auto cell = [&](const std::string& value, bool dim = false, bool warn = false) {
       ImGui::TableNextColumn();
       ImGui::SetCursorPosY(y0 + 0.5f * (row_h - line) - 2.0f);
+      if (warn) ImGui::PushStyleColor(ImGuiCol_Text, red);
       text_right(value, dim);
+      if (warn) ImGui::PopStyleColor();
     };
-    // command above measurement
-    const auto pair = [&](double command, double measured) {
-      ImGui::TableNextColumn();
-      ImGui::SetCursorPosY(y0 + 0.5f * row_h - line - 2.0f);
-      text_right(torque_mode ? "—" : format_value("%.2f", command), true);
-      ImGui::SetCursorPosY(y0 + 0.5f * row_h - 2.0f);
-      text_right(format_value("%.2f", measured));
-    };
-    // the module's number and dial
+    // the module's number (circled red when the fault isolation names it) and dial
     ImGui::TableNextColumn();
     const ImVec2 p = ImGui::GetCursorScreenPos();
-    const float d = row_h - 6.0f;
-    const bool suspect = s.suspect == static_cast<int>(i);
-    draw::text(ImGui::GetWindowDrawList(), theme, {p.x, p.y + 0.5f * row_h - 2.0f},
-               std::to_string(i + 1), suspect ? IM_COL32(240, 90, 90, 255) : colour, Align::start,
-               Align::centre);
-    if (suspect) {  // a ring about the number: the fault isolation names this wheel
-      ImGui::GetWindowDrawList()->AddCircle({p.x + 0.3f * em, p.y + 0.5f * row_h - 2.0f},
-                                            0.55f * em, IM_COL32(240, 90, 90, 255), 16, 1.5f);
+    const float d = row_h - 4.0f;
+    const float mid_y = p.y + 0.5f * row_h - 2.0f;
+    draw::text(ImGui::GetWindowDrawList(), theme, {p.x, mid_y}, std::to_string(i + 1),
+               suspect ? red : colour, Align::start, Align::centre);
+    if (suspect) {
+      ImGui::GetWindowDrawList()->AddCircle({p.x + 0.3f * em, mid_y}, 0.55f * em, red, 16, 1.5f);
     }
-    const ImVec2 dial{p.x + 1.1f * em + 0.5f * d, p.y + 0.5f * row_h - 2.0f};
-    widgets::wheel_dial(ImGui::GetWindowDrawList(), theme, dial, 0.5f * d, w, s.params.limits,
-                        colour);
+    widgets::wheel_dial(ImGui::GetWindowDrawList(), theme, {p.x + 1.1f * em + 0.5f * d, mid_y},
+                        0.5f * d, w, s.params.limits, colour);
     ImGui::Dummy({1.1f * em + d, d});
     cell(format_value("%.1f", rad_to_deg(std::remainder(w.steer, 2 * kPi))));
-    pair(w.steer_rate_cmd, w.steer_rate);
-    pair(w.drive_rate_cmd, w.drive_rate);
+    cell(torque_mode ? "—" : format_value("%.2f", w.steer_rate_cmd), true);
+    cell(format_value("%.2f", w.steer_rate));
+    cell(torque_mode ? "—" : format_value("%.2f", w.drive_rate_cmd), true);
+    cell(format_value("%.2f", w.drive_rate));
     cell(format_value("%.2f", w.steer_torque));
     cell(format_value("%.2f", w.drive_torque));
     cell(w.in_contact ? format_value("%.0f", w.normal_force) : "air", !w.in_contact);
     cell(format_value("%.1f", w.slip * 1000.0));
-    // grip use |f|/(μN), red once the wheel slides; the spring's compression
-    ImGui::TableNextColumn();
-    ImGui::SetCursorPosY(y0 + 0.5f * (row_h - line) - 2.0f);
+    // grip use |f|/(μN), red once the wheel slides
     const bool sliding = w.in_contact && w.grip_use >= 0.98;
-    if (sliding) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(240, 90, 90, 255));
-    text_right(w.in_contact ? format_value("%.0f", 100.0 * w.grip_use) : "—", !w.in_contact);
-    if (sliding) ImGui::PopStyleColor();
+    cell(w.in_contact ? format_value("%.0f", 100.0 * w.grip_use) : "—", !w.in_contact, sliding);
     cell(format_value("%.1f", w.suspension * 1000.0));
+    cell(isolation ? format_value("%.0f", 100.0 * w.fault_share) : "—", !isolation, suspect);
   }
   ImGui::EndTable();
-  fault_line(s);
 }
 
 // --- Ellipses ----------------------------------------------------------------------------------
@@ -233,7 +204,7 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
   const Ellipse& maneuver = s.analysis.maneuverability;
 
   // two plots side by side, each in its own units, a table of numbers below
-  const float table_h = 4.0f * ImGui::GetTextLineHeightWithSpacing() + 0.5f * em;
+  const float table_h = 3.0f * ImGui::GetTextLineHeightWithSpacing() + 0.5f * em;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float gap = 0.5f * em;
@@ -277,8 +248,7 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
              format_value(format, 1000.0 * e.semi_axes[1]);
     };
     row("κ", plot::format_kappa(inertia.condition), plot::format_kappa(maneuver.condition));
-    row("semi-axes", axes(inertia, "%.3f"), axes(maneuver, "%.1f"));
-    row("", "mm/s² per N", "mm/s per rad/s", true);
+    row("semi-axes", axes(inertia, "%.3f"), axes(maneuver, "%.1f"));  // the plots' units
     ImGui::EndTable();
   }
 }
@@ -305,6 +275,7 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
   in.heading_label = "heading now";
 
   const plot::Box box = plot_box_above_a_line();
+  const widgets::LegendAt legend = legend_side(box);
   ImDrawList* list = ImGui::GetWindowDrawList();
   if (layers) {
     // all but the heading from the picture of the data; the heading over it
@@ -315,12 +286,12 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
     hash_combine(key, still.heading_label);
     hash_combine(key, current);
     layers->draw(list, kPolarWindow, box.min, box.max, s.design, key, [&](ImDrawList* l) {
-      widgets::polar_plot(l, theme, box, still, widgets::LegendAt::bottom);
+      widgets::polar_plot(l, theme, box, still, legend);
     });
     widgets::polar_heading(list, theme,
-                           widgets::polar_frame(theme, box, still, widgets::LegendAt::bottom), in);
+                           widgets::polar_frame(theme, box, still, legend), in);
   } else {
-    widgets::polar_plot(list, theme, box, in, widgets::LegendAt::bottom);
+    widgets::polar_plot(list, theme, box, in, legend);
   }
   ImGui::Dummy({box.width(), box.height()});
 
@@ -360,12 +331,15 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
     return;
   }
   const Geometry& g = s.params.geometry;
-  const DesignCandidate& o = d.optimum;
+  const DesignCandidate& o = d.best_for_radius;
   const widgets::DesignMapInput in{
       .map = &map,
       .current = Eigen::Vector2d(g.caster_offset, g.wheel_radius),
       .optimum = o,
-      .optimum_label = "optimum",
+      .optimum_label = "best b",
+      .optimal_curve = widgets::optimal_curve_points(d),
+      .optimal_is_line = d.optimal_ratio.has_value(),
+      .curve_label = widgets::optimal_curve_label(d, true),
       .current_label = "current",
       .disc_threshold = !s.params.mass.wheel_spin_inertia && !s.params.mass.wheel_yaw_inertia,
       .contour_threes = false,
@@ -373,9 +347,10 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
       .colour_label = "κ",
       .compact = true};
   const plot::Box box = plot_box_above_a_line();
+  const widgets::LegendAt legend = legend_side(box);
   ImDrawList* list = ImGui::GetWindowDrawList();
   const auto plot = [&](ImDrawList* l) {
-    widgets::design_map_plot(l, theme, box, in, widgets::LegendAt::bottom);
+    widgets::design_map_plot(l, theme, box, in, legend);
   };
   if (layers) {
     // the whole map changes only with the design (its analyses) and the choice of κ
@@ -391,10 +366,10 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip(
         "κ at the current heading over wheel radius r and caster offset b;\n"
-        "the optimum minimises the worst κ over all headings (paper Λv)");
+        "the star is the best b for this r, the dashed line the best designs with r free:\n"
+        "each minimises the worst κ over all headings (paper Λv)");
   }
-  ImGui::Text("optimum r %s, b %s mm, κ ≤ %s",
-              format_value("%.1f", o.wheel_radius * 1000.0).c_str(),
+  ImGui::Text("best b for r %s: %s mm, κ ≤ %s", format_value("%.1f", o.wheel_radius * 1000.0).c_str(),
               format_value("%.1f", o.caster_offset * 1000.0).c_str(),
               plot::format_kappa(o.worst_condition).c_str());
 }
@@ -554,6 +529,47 @@ void timeseries_panel(const Snapshot& s, const draw::Theme& theme, PanelState& s
   ImGui::Dummy(avail);
 }
 
+// --- Ellipsoids --------------------------------------------------------------------------------
+
+// Both ellipsoids in 3D; L settable and the view turned by dragging when the layout is movable
+// (the window), a fixed view headless.
+void ellipsoids_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state) {
+  const float em = ImGui::GetFontSize();
+  const double h = s.params.geometry.base_radius;
+  const double length = state.ellipsoid_length > 0.0 ? state.ellipsoid_length : h;
+  if (state.fixed_layout) {
+    ImGui::Text("L = %s mm%s", format_value("%.0f", 1000.0 * length).c_str(),
+                length == h ? " (h)" : "");
+  } else {
+    double mm = 1000.0 * length;
+    ImGui::SetNextItemWidth(7.0f * em);
+    if (ImGui::InputDouble("L [mm]", &mm, 5.0, 50.0, "%.0f")) {
+      state.ellipsoid_length = std::max(mm, 1.0) / 1000.0;
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("drag to turn");
+  }
+  ImGui::SameLine();
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(theme.series[widgets::kSectionSeries]),
+                     "— ω = 0 section");
+  const SnapshotEllipsoids e = snapshot_ellipsoids(s, length);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (avail.x < 4.0f * em || avail.y < 4.0f * em) return;
+  if (state.fixed_layout) {
+    ImGui::Dummy(avail);
+  } else {
+    ImGui::InvisibleButton("##turn ellipsoids", avail);
+    if (ImGui::IsItemActive()) {
+      const ImVec2 d = ImGui::GetIO().MouseDelta;
+      state.ellipsoid_yaw -= 0.01 * d.x;
+      state.ellipsoid_pitch = std::clamp(state.ellipsoid_pitch + 0.01 * d.y, -1.4, 1.4);
+    }
+  }
+  draw_ellipsoid_pair(ImGui::GetWindowDrawList(), theme, box_of(origin, avail), s, e,
+                      {state.ellipsoid_yaw, state.ellipsoid_pitch});
+}
+
 // --- Status line and caption ---------------------------------------------------------------------
 
 void status_panel(const Snapshot& s, PanelCommands& commands) {
@@ -567,15 +583,20 @@ void status_panel(const Snapshot& s, PanelCommands& commands) {
     ImGui::SameLine(0, 2.0f * ImGui::GetFontSize());
     ImGui::TextDisabled("%s", s.status_note.c_str());
   }
-  // camera and contact forces at the right end
+  // the view's bar at the right end: the camera, then what is drawn over the robot
   const ImGuiStyle& style = ImGui::GetStyle();
   const float box = ImGui::GetFrameHeight();
-  const auto radio_w = [&](const char* label) {
-    return box + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+  const auto control_w = [&](const char* label) {
+    return box + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x + style.ItemSpacing.x;
   };
-  const float width = ImGui::CalcTextSize("camera").x + radio_w("follow") + radio_w("fixed") +
-                      radio_w("top") + radio_w("contact forces") + 4.0f * style.ItemSpacing.x +
-                      1.5f * ImGui::GetFontSize();
+  constexpr std::array<std::pair<bool ViewOverlays::*, const char*>, 3> kOverlays = {{
+      {&ViewOverlays::loads, "loads"},
+      {&ViewOverlays::grip, "grip"},
+      {&ViewOverlays::truss, "truss"},
+  }};
+  float width = ImGui::CalcTextSize("camera").x + control_w("follow") + control_w("fixed") +
+                control_w("top") + 1.5f * ImGui::GetFontSize();
+  for (const auto& [flag, label] : kOverlays) width += control_w(label);
   ImGui::SameLine(std::max(ImGui::GetWindowContentRegionMax().x - width, ImGui::GetCursorPosX()));
   ImGui::TextUnformatted("camera");
   for (const auto& [mode, label] :
@@ -587,8 +608,11 @@ void status_panel(const Snapshot& s, PanelCommands& commands) {
     }
   }
   ImGui::SameLine(0, 1.5f * ImGui::GetFontSize());
-  bool forces = s.show_contact_forces;
-  if (ImGui::Checkbox("contact forces", &forces)) commands.show_contact_forces = forces;
+  ViewOverlays overlays = s.overlays;
+  for (const auto& [flag, label] : kOverlays) {
+    if (flag != kOverlays.front().first) ImGui::SameLine();
+    if (ImGui::Checkbox(label, &(overlays.*flag))) commands.overlays = overlays;
+  }
 }
 
 void caption_window(const Snapshot& s, const PanelRect& rect) {
@@ -667,6 +691,8 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
         plot_flags, [&] { timeseries_panel(s, theme, state); });
   panel(v.ellipses, &PanelVisibility::ellipses, kEllipsesWindow, layout.ellipses, plot_flags,
         [&] { ellipses_panel(s, theme, commands); });
+  panel(v.ellipsoids, &PanelVisibility::ellipsoids, kEllipsoidsWindow, layout.ellipsoids,
+        plot_flags, [&] { ellipsoids_panel(s, theme, state); });
   panel(v.polar, &PanelVisibility::polar, kPolarWindow, layout.polar, plot_flags,
         [&] { polar_panel(s, theme, state, commands, layers); });
   panel(v.design, &PanelVisibility::design, kDesignWindow, layout.design, plot_flags,
@@ -683,12 +709,7 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
     ImGui::GetBackgroundDrawList()->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   }
 
-  const auto same = [](const PanelVisibility& a, const PanelVisibility& b) {
-    return a.wheels == b.wheels && a.ellipses == b.ellipses && a.polar == b.polar &&
-           a.design == b.design && a.controller == b.controller && a.timeseries == b.timeseries &&
-           a.status == b.status;
-  };
-  if (!same(after, v)) commands.panels = after;
+  if (!(after == v)) commands.panels = after;
   return commands;
 }
 

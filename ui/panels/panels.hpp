@@ -16,6 +16,7 @@ namespace omnicaster {
 // The window names (fixed: tests and scripts look them up).
 inline constexpr const char* kWheelsWindow = "Wheels";
 inline constexpr const char* kEllipsesWindow = "Ellipses";
+inline constexpr const char* kEllipsoidsWindow = "Ellipsoids";
 inline constexpr const char* kPolarWindow = "Polar";
 inline constexpr const char* kDesignWindow = "Design map";
 inline constexpr const char* kControllerWindow = "Controller";
@@ -34,19 +35,26 @@ struct PanelRect {
 struct PanelLayout {
   PanelRect wheels;
   PanelRect ellipses;
+  PanelRect ellipsoids;
   PanelRect polar;
   PanelRect design;
   PanelRect controller;
   PanelRect timeseries;
   PanelRect status;
   PanelRect caption;  // where the caption is centred (its top strip of the scene)
-  PanelRect scene;
+  PanelRect tools;    // the window's Robot and Drive windows at start-up (top right of the view)
+  PanelRect scene;    // the 3D view's free region: no panel over it
 };
-// Right column: Ellipses over Polar. Bottom strip above the status line: Wheels, then the Design
-// map. Top strip: Controller, then Time series. The scene is what is left in the middle; the
-// caption is centred along its top. `em` is the font size [px].
+// The status line along the bottom; the other panels stacked in columns of at most three from
+// the right edge inwards (Controller, Ellipses, Ellipsoids, Polar, Design map, Time series, in
+// that order); the Wheels table under the view, one line per module. The scene is the rectangle
+// left at the top left, which the camera frames; the caption is centred along its top. `em` is
+// the font size [px].
 PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int width, int height,
                          float em);
+// The Wheels table's rows [em] and the panel's height for `module_count` rows [px].
+inline constexpr float kWheelRowEm = 1.5f;
+float wheels_panel_height(int module_count, float em);
 
 // What the user may change from the panels, kept by the caller between frames.
 struct PanelState {
@@ -57,6 +65,10 @@ struct PanelState {
   plot::Quantity design_quantity = plot::Quantity::inertia;  // Design map: the same choice
   bool polar_reference = true;                               // Polar: draw N = 3, 4, 5
   int series_page = 0;  // Time series: 0 twist, 1 joint rates, 2 torques
+  // Ellipsoids: the characteristic length L [m] (0: h) and the view's azimuth and elevation
+  double ellipsoid_length = 0.0;
+  double ellipsoid_yaw = -0.9;
+  double ellipsoid_pitch = 0.55;
 
   // Filled by draw_panels with a fixed layout, read when ImGui renders that frame: the windows'
   // rectangles, cleared to an opaque background colour between the labels and the windows.
@@ -73,11 +85,11 @@ struct PanelState {
 struct PanelCommands {
   std::optional<InertiaMetric> metric;                    // Ellipses/Polar/Design metric selector
   std::optional<CameraMode> camera_mode;                  // Status line camera buttons
-  std::optional<bool> show_contact_forces;                // Status line checkbox
+  std::optional<ViewOverlays> overlays;                   // Status line: loads, grip, truss
   std::optional<PanelVisibility> panels;                  // a window's close button
   std::optional<TorqueDistribution> torque_distribution;  // Controller panel's torque law
   bool any() const {
-    return metric || camera_mode || show_contact_forces || panels || torque_distribution;
+    return metric || camera_mode || overlays || panels || torque_distribution;
   }
 };
 

@@ -391,6 +391,23 @@ std::string level_label(double level) {
 
 }  // namespace
 
+std::vector<Eigen::Vector2d> optimal_curve_points(const DesignAnalyses& d) {
+  std::vector<Eigen::Vector2d> points;
+  if (d.optimal_curve.size() < 2) return points;  // one design: the map has no line to draw
+  for (const DesignCandidate& c : d.optimal_curve) points.emplace_back(c.caster_offset, c.wheel_radius);
+  return points;
+}
+
+std::string optimal_curve_label(const DesignAnalyses& d, bool compact) {
+  if (d.optimal_curve.size() < 2) return {};
+  if (d.optimal_ratio) {
+    return (compact ? "optimal b = r/" : "optimal line (r free): b = r/") +
+           format_value("%.3g", 1.0 / *d.optimal_ratio);
+  }
+  return (compact ? "optimal curve" : "optimal curve (r free), worst κ ") +
+         (compact ? std::string() : plot::format_kappa(d.optimal_curve.front().worst_condition));
+}
+
 void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
                      const DesignMapInput& in, LegendAt legend) {
   const float em = theme.em();
@@ -407,7 +424,10 @@ void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box
     entries.push_back({in.optimum_label, theme.series[3 % theme.series.size()], false, true,
                        draw::Marker::star, overlay_dark});
   }
-  if (in.disc_threshold) entries.push_back({"b = r/√6", theme.highlight, true});
+  if (!in.optimal_curve.empty()) entries.push_back({in.curve_label, theme.highlight, true});
+  if (in.disc_threshold && in.optimal_curve.empty()) {
+    entries.push_back({"b = r/√6", theme.highlight, true});
+  }
   plot::Box area = place_legend(list, theme, box, entries, legend);
 
   // axes in mm: x = caster offset b, y = wheel radius r
@@ -489,13 +509,21 @@ void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box
                        IM_COL32(0, 0, 0, 150));
     }
   }
-  if (in.disc_threshold) {
-    // b = r/√6 across the r range
+  // the optimal curve (a line across the r range), else for disc wheels b = r/√6
+  std::vector<ImVec2> curve;
+  if (in.optimal_is_line && in.optimal_curve.size() >= 2) {
+    const double k = in.optimal_curve.front().x() / in.optimal_curve.front().y();
+    curve = {t.map(ry.lo * k, ry.lo), t.map(ry.hi * k, ry.hi)};
+  } else if (in.optimal_curve.size() >= 2) {
+    for (const Eigen::Vector2d& p : in.optimal_curve) curve.push_back(t.map(p.x(), p.y()));
+  } else if (in.disc_threshold && in.optimal_curve.empty()) {
     const double k = 1.0 / std::sqrt(6.0);
-    draw::dashed_line(list, t.map(ry.lo * k, ry.lo), t.map(ry.hi * k, ry.hi), overlay_dark,
-                      theme.line + 2.0f, 0.6f * em, 0.4f * em);
-    draw::dashed_line(list, t.map(ry.lo * k, ry.lo), t.map(ry.hi * k, ry.hi), overlay, theme.line,
-                      0.6f * em, 0.4f * em);
+    curve = {t.map(ry.lo * k, ry.lo), t.map(ry.hi * k, ry.hi)};
+  }
+  if (curve.size() >= 2) {
+    draw::dashed_polyline(list, curve, false, overlay_dark, theme.line + 2.0f, 0.6f * em,
+                          0.4f * em);
+    draw::dashed_polyline(list, curve, false, overlay, theme.line, 0.6f * em, 0.4f * em);
   }
   if (in.current) {
     draw::marker(list, t.map(in.current->x(), in.current->y()), draw::Marker::ring, 1.2f * em,

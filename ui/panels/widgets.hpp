@@ -76,8 +76,13 @@ void ellipse_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& b
 struct DesignMapInput {
   const plot::DesignMap* map;              // must be non-empty
   std::optional<Eigen::Vector2d> current;  // (b, r) [m], the current design
-  std::optional<DesignCandidate> optimum;  // marked with a star
+  std::optional<DesignCandidate> optimum;  // marked with a star: the best b for the current r
   std::string optimum_label;               // legend text of the star
+  // the best designs with r free, (b, r) [m], drawn dashed through the box (a line is extended
+  // to its edges); empty: none
+  std::vector<Eigen::Vector2d> optimal_curve;
+  bool optimal_is_line = false;
+  std::string curve_label;  // legend text of the curve
   std::string current_label;               // legend text of the current design
   bool disc_threshold = false;  // draw b = r/√6 (core/README.md, Analyses, disc wheels)
   bool contour_threes = true;   // contours at 3 × 10^k too
@@ -86,6 +91,11 @@ struct DesignMapInput {
   bool compact = false;         // panel: short axis labels, decade contours, a bar only if wide
   double low_quantile = 0.005;  // of the colour scale (see plot::colour_scale)
 };
+// The design analyses' optimal curve as (b, r) points, and its legend text ("optimal line
+// b = r/2.45" or "optimal curve, worst κ 1"; `compact` shorter).
+std::vector<Eigen::Vector2d> optimal_curve_points(const DesignAnalyses& d);
+std::string optimal_curve_label(const DesignAnalyses& d, bool compact);
+
 // A heat map of κ over b (x, mm) and r (y, mm), colour = log10(κ − 1) (viridis), contours
 // labelled with κ, a colour bar labelled with κ.
 void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,

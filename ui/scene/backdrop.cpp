@@ -35,8 +35,10 @@ void build_grid(const CameraMatrices& camera, const CameraView& view, const Pose
   // how far the lines reach about the target: the view's corners (top) or the fog's end
   double reach = fog_range(view).end;
   if (camera.orthographic) {
+    // the frame seen through the framed region's camera: its half extents over the region's
+    // share of the frame, twice that for an off-centre region
     const double half_height = view.distance * std::tan(view.fov_y / 2);
-    reach = std::hypot(half_height, half_height * width / height) + 1.0;
+    reach = 2.0 * std::hypot(half_height, half_height * width / height) / camera.ndc_scale.y() + 1.0;
   }
 
   // 0.1 m lines: chords of the disc about the base (the shader fades them towards its edge)
@@ -94,7 +96,9 @@ void build_sky(const CameraMatrices& camera, const CameraView& view, int height,
   const double tan_half = std::tan(view.fov_y / 2);
   const auto row = [&](int k, float x) -> FlatVertex {
     const double y = y_horizon + (1.0 - y_horizon) * k / kSkyRows;
-    const double elevation = std::atan(y * tan_half) - pitch;
+    // the frame's NDC y back to the framed region's, where the frustum is symmetric
+    const double v = (y - camera.ndc_offset.y()) / camera.ndc_scale.y();
+    const double elevation = std::atan(v * tan_half) - pitch;
     const palette::Rgb c =
         mix(palette::kHorizon, palette::kZenith, smoothstep(0.0, 0.55, elevation));
     return {{x, static_cast<float>(y), 0.0f}, {c.r, c.g, c.b, 1.0f}};

@@ -83,10 +83,20 @@ Eigen::Matrix4d orthographic(double half_width, double half_height, double near_
   return m;
 }
 
+ViewRegion framed_region(const ViewRegion& region, int width, int height) {
+  const double w = width, h = height;
+  const double x0 = std::clamp(region.x, 0.0, w), y0 = std::clamp(region.y, 0.0, h);
+  const double x1 = std::clamp(region.x + region.w, 0.0, w);
+  const double y1 = std::clamp(region.y + region.h, 0.0, h);
+  if (region.empty() || !(x1 - x0 >= 16.0) || !(y1 - y0 >= 16.0)) return {0, 0, w, h};
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
 CameraMatrices camera_matrices(const CameraView& view, const Pose2& base_pose, int width,
-                               int height) {
+                               int height, const ViewRegion& requested) {
   check_camera(view, base_pose, width, height);
-  const double aspect = static_cast<double>(width) / height;
+  const ViewRegion region = framed_region(requested, width, height);
+  const double aspect = region.w / region.h;
   const Eigen::Vector3d base(base_pose.x(), base_pose.y(), 0.0);
   CameraMatrices c;
   c.orthographic = view.mode == CameraMode::top;
@@ -111,6 +121,16 @@ CameraMatrices camera_matrices(const CameraView& view, const Pose2& base_pose, i
     c.view = look_at(c.eye, c.target, Eigen::Vector3d::UnitZ());
     c.projection = perspective(view.fov_y, aspect, c.near_plane, c.far_plane);
   }
+  // the region's normalised device coordinates [−1, 1]² into the frame's, applied in clip space
+  // (x_ndc → a x_ndc + b, so x_clip → a x_clip + b w_clip): pixels y down, NDC y up
+  Eigen::Matrix4d to_frame = Eigen::Matrix4d::Identity();
+  to_frame(0, 0) = region.w / width;
+  to_frame(0, 3) = (2.0 * region.x + region.w) / width - 1.0;
+  to_frame(1, 1) = region.h / height;
+  to_frame(1, 3) = 1.0 - (2.0 * region.y + region.h) / height;
+  c.projection = to_frame * c.projection;
+  c.ndc_scale = {to_frame(0, 0), to_frame(1, 1)};
+  c.ndc_offset = {to_frame(0, 3), to_frame(1, 3)};
   c.view_proj = c.projection * c.view;
   return c;
 }

@@ -20,6 +20,17 @@ struct CameraMatrices {
   double near_plane;           // [m]
   double far_plane;            // [m]
   bool orthographic;           // top mode
+  // the frame's normalised device coordinates from the region's: ndc = scale ⊙ ndc_region +
+  // offset (1, 0 for the whole frame)
+  Eigen::Vector2d ndc_scale;
+  Eigen::Vector2d ndc_offset;
+};
+
+// The part of a frame the 3D view is framed in [px], from the frame's top-left corner: the region
+// the panels leave free. Empty (the default): the whole frame.
+struct ViewRegion {
+  double x = 0, y = 0, w = 0, h = 0;
+  bool empty() const { return !(w > 0.0 && h > 0.0); }
 };
 
 // The pitch the orbit modes actually use: clamped to [0, π/2 − 0.002] so the view never looks
@@ -33,10 +44,16 @@ double clamped_pitch(double pitch);
 // - top: straight down onto the base position, world +x to the right and +y up on screen;
 //   orthographic, framing as a perspective view at `distance` would (half-height d·tan(fov/2)).
 //   yaw and pitch are ignored.
+// With a `region`, the camera frames that part of the frame as it would a frame of the region's
+// size (the target at the region's centre, fov_y across its height; an off-centre frustum), and
+// the rest of the frame shows the same scene beyond its edges, under the panels. A region
+// smaller than 16 px either way, or empty, is the whole frame.
 // @throws std::invalid_argument for a non-positive size, a non-finite pose or camera value, or a
 //   non-positive distance or field of view (fov_y must be in (0, π)).
 CameraMatrices camera_matrices(const CameraView& view, const Pose2& base_pose, int width,
-                               int height);
+                               int height, const ViewRegion& region = {});
+// The region camera_matrices frames: `region` clipped to the frame, or the whole frame.
+ViewRegion framed_region(const ViewRegion& region, int width, int height);
 
 // Right-handed look-at (gluLookAt): eye space x right, y up, looking down −z.
 Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,

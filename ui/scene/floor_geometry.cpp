@@ -243,11 +243,11 @@ void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeome
                 geometry.floor_overlays, geometry.floor_lines);
   const BodyPoses poses(snapshot);
   build_steer_arrows(snapshot, poses, geometry.robot_floor);
-  if (snapshot.show_contact_forces) {
+  if (snapshot.overlays.truss) {
     build_truss(snapshot, poses, geometry.robot_floor, 1.0f);
     build_truss(snapshot, poses, geometry.see_through, 0.75f);
-    build_grip_rings(snapshot, poses, geometry.robot_floor);
   }
+  if (snapshot.overlays.grip) build_grip_rings(snapshot, poses, geometry.robot_floor);
 }
 
 }  // namespace omnicaster

@@ -231,7 +231,7 @@ void build_robot(const Snapshot& snapshot, const RobotLayout& layout, LitMesh& s
   for (int i = 0; i < snapshot.params.geometry.count; ++i) {
     build_module(snapshot, layout, poses, i, solids);
   }
-  if (snapshot.show_contact_forces) build_force_arrows(snapshot, poses, solids);
+  if (snapshot.overlays.loads) build_force_arrows(snapshot, poses, solids);
 }
 
 }  // namespace omnicaster

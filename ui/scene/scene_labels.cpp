@@ -28,9 +28,9 @@ ImU32 colour(palette::Rgb c, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
 }
 
-bool inside(const Eigen::Vector2d& p, int width, int height) {
-  return std::isfinite(p.x()) && std::isfinite(p.y()) && p.x() >= kMargin && p.y() >= kMargin &&
-         p.x() <= width - kMargin && p.y() <= height - kMargin;
+bool inside(const Eigen::Vector2d& p, const ViewRegion& r) {
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && p.x() >= r.x + kMargin &&
+         p.y() >= r.y + kMargin && p.x() <= r.x + r.w - kMargin && p.y() <= r.y + r.h - kMargin;
 }
 
 std::string metres(long k) {
@@ -96,15 +96,16 @@ bool clip_to_rect(Eigen::Vector2d& p, Eigen::Vector2d& q, const Eigen::Vector2d&
 // the 1 m lines' values where they leave the view nearest the camera (the lower end on screen),
 // like a ruler along the frame's edges; none under the legend or crowding another
 void grid_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& camera, int width,
-                 int height, const Box& legend_box) {
+                 int height, const ViewRegion& region, const Box& legend_box) {
   double reach = fog_range(s.camera).start;
   if (camera.orthographic) {
     const double half_height = s.camera.distance * std::tan(s.camera.fov_y / 2);
-    reach = std::hypot(half_height, half_height * width / height) + 1.0;
+    reach = std::hypot(half_height, half_height * region.w / region.h) + 1.0;
   }
   const float size = ImGui::GetFontSize() * 0.86f;
   ImFont* font = ImGui::GetFont();
-  const Eigen::Vector2d lo(kMargin, kMargin), hi(width - kMargin, height - kMargin);
+  const Eigen::Vector2d lo(region.x + kMargin, region.y + kMargin);
+  const Eigen::Vector2d hi(region.x + region.w - kMargin, region.y + region.h - kMargin);
   std::vector<Box> placed = {legend_box};
   const Eigen::Vector2d t = camera.target.head<2>();
   for (int axis = 0; axis < 2; ++axis) {
@@ -134,8 +135,10 @@ void grid_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& came
                     static_cast<float>(p.y()) - 0.5f * extent.y);
       else if (p.y() <= lo.y() + 0.5)
         at = ImVec2(static_cast<float>(p.x()) - 0.5f * extent.x, static_cast<float>(p.y()) + 3.0f);
-      at.x = std::clamp(at.x, 2.0f, width - extent.x - 2.0f);
-      at.y = std::clamp(at.y, 2.0f, height - extent.y - 2.0f);
+      at.x = std::clamp(at.x, static_cast<float>(lo.x()) - 4.0f,
+                        static_cast<float>(hi.x()) - extent.x + 4.0f);
+      at.y = std::clamp(at.y, static_cast<float>(lo.y()) - 4.0f,
+                        static_cast<float>(hi.y()) - extent.y + 4.0f);
       const Box box{ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + extent.x + 3, at.y + extent.y + 1)};
       const bool crowded = std::any_of(placed.begin(), placed.end(),
                                        [&](const Box& other) { return box.overlaps(other, 6.0f); });
@@ -149,7 +152,7 @@ void grid_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& came
 
 // "1" … "N" just outside each module's ring, at deck height
 void module_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& camera, int width,
-                   int height) {
+                   int height, const ViewRegion& region) {
   const RobotLayout layout = robot_layout(s.params);
   const float size = ImGui::GetFontSize() * 0.86f;
   ImFont* font = ImGui::GetFont();
@@ -161,7 +164,7 @@ void module_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& ca
     const Eigen::Vector2d p_W = base_to_world_point(s.pose, p_B);
     const Eigen::Vector2d p = project_to_pixel(
         camera.view_proj, Eigen::Vector3d(p_W.x(), p_W.y(), layout.deck_top), width, height);
-    if (!inside(p, width, height)) continue;
+    if (!inside(p, region)) continue;
     const std::string text = std::to_string(i + 1);
     const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str());
     const ImVec2 centre(static_cast<float>(p.x()), static_cast<float>(p.y()));
@@ -185,8 +188,8 @@ void module_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& ca
 
 // each truss member's tension at its middle, in the member's colour, from a few newtons up
 void truss_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& camera, int width,
-                  int height) {
-  if (!s.show_contact_forces || s.truss.empty()) return;
+                  int height, const ViewRegion& region) {
+  if (!s.overlays.truss || s.truss.empty()) return;
   const BodyPoses poses(s);
   const double full = truss_full_scale(s.params);
   const float size = ImGui::GetFontSize() * 0.78f;
@@ -198,7 +201,7 @@ void truss_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& cam
     }
     const Eigen::Vector3d mid = 0.5 * (poses.contact(s, m.from) + poses.contact(s, m.to));
     const Eigen::Vector2d p = project_to_pixel(camera.view_proj, mid, width, height);
-    if (!inside(p, width, height)) continue;
+    if (!inside(p, region)) continue;
     const std::string text = format_value("%+.0f", m.tension) + " N";
     const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str());
     const ImVec2 at(static_cast<float>(p.x()) - 0.5f * extent.x,
@@ -211,7 +214,7 @@ void truss_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& cam
 }
 
 // bottom left: what each colour is, and the scales of the ellipses and the force arrows
-Box legend(ImDrawList* list, const Snapshot& s, int height) {
+Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
   struct Row {
     palette::Rgb swatch;
     bool loop;  // an ellipse swatch, else a line
@@ -237,17 +240,19 @@ Box legend(ImDrawList* list, const Snapshot& s, int height) {
                        : ": degenerate";
   rows.push_back({palette::kManeuverability, true, maneuver_text});
   rows.push_back({palette::kSteerArrow, false, "steer direction (along u)"});
-  if (s.show_contact_forces) {
+  if (s.overlays.loads) {
     rows.push_back({palette::kForce, false,
                     "contact force: 0.3 m \u2259 " +
                         format_value("%.0f", nominal_wheel_load(s.params)) + " N"});
-    if (!s.truss.empty()) {
-      const std::string full = format_value("%.0f", truss_full_scale(s.params));
-      rows.push_back({palette::kTrussTension, false,
-                      "truss tension: pulls apart, full at " + full + " N; internal force " +
-                          format_value("%.0f", s.internal_force) + " N"});
-      rows.push_back({palette::kTrussCompression, false, "truss compression: pushes together"});
-    }
+  }
+  if (s.overlays.grip) {
+    rows.push_back({palette::kGripLow, true, "grip ring: filled by |f| / \u03bcN, red when sliding"});
+  }
+  if (s.overlays.truss && !s.truss.empty()) {
+    const std::string full = format_value("%.0f", truss_full_scale(s.params));
+    rows.push_back({palette::kTrussTension, false,
+                    "truss: red pulls apart, blue pushes, full at " + full + " N; internal " +
+                        format_value("%.0f", s.internal_force) + " N"});
   }
 
   ImFont* font = ImGui::GetFont();
@@ -257,8 +262,10 @@ Box legend(ImDrawList* list, const Snapshot& s, int height) {
   for (const Row& r : rows) {
     text_width = std::max(text_width, font->CalcTextSizeA(size, FLT_MAX, 0.0f, r.text.c_str()).x);
   }
-  const ImVec2 top_left(10.0f, height - 10.0f - 2 * pad - line * rows.size());
-  const ImVec2 bottom_right(top_left.x + 2 * pad + swatch + 6.0f + text_width, height - 10.0f);
+  const auto left = static_cast<float>(region.x) + 10.0f;
+  const auto bottom = static_cast<float>(region.y + region.h) - 10.0f;
+  const ImVec2 top_left(left, bottom - 2 * pad - line * rows.size());
+  const ImVec2 bottom_right(left + 2 * pad + swatch + 6.0f + text_width, bottom);
   list->AddRectFilled(top_left, bottom_right, IM_COL32(255, 255, 255, 200), 5.0f);
   list->AddRect(top_left, bottom_right, colour(palette::kGridMinor, 0.9f), 5.0f);
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -286,12 +293,14 @@ Box legend(ImDrawList* list, const Snapshot& s, int height) {
 }  // namespace
 
 void SceneRenderer::draw_labels(ImDrawList* draw_list, const Snapshot& snapshot, int width,
-                                int height) {
-  const CameraMatrices camera = camera_matrices(snapshot.camera, snapshot.pose, width, height);
-  const Box legend_box = legend(draw_list, snapshot, height);
-  grid_labels(draw_list, snapshot, camera, width, height, legend_box);
-  truss_labels(draw_list, snapshot, camera, width, height);
-  module_labels(draw_list, snapshot, camera, width, height);
+                                int height, const ViewRegion& requested) {
+  const ViewRegion region = framed_region(requested, width, height);
+  const CameraMatrices camera =
+      camera_matrices(snapshot.camera, snapshot.pose, width, height, region);
+  const Box legend_box = legend(draw_list, snapshot, region);
+  grid_labels(draw_list, snapshot, camera, width, height, region, legend_box);
+  truss_labels(draw_list, snapshot, camera, width, height, region);
+  module_labels(draw_list, snapshot, camera, width, height, region);
 }
 
 }  // namespace omnicaster

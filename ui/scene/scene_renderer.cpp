@@ -390,9 +390,11 @@ SceneRenderer::SceneRenderer(const SceneRendererOptions& options)
 
 SceneRenderer::~SceneRenderer() = default;
 
-void SceneRenderer::draw(const Snapshot& snapshot, int width, int height) {
+void SceneRenderer::draw(const Snapshot& snapshot, int width, int height,
+                         const ViewRegion& region) {
   // the camera first: it checks the size, pose and view
-  const CameraMatrices camera = camera_matrices(snapshot.camera, snapshot.pose, width, height);
+  const CameraMatrices camera =
+      camera_matrices(snapshot.camera, snapshot.pose, width, height, region);
   Gl& g = *gl_;
   build_scene_geometry(snapshot, g.geometry);
   build_backdrop(camera, snapshot.camera, snapshot.pose, width, height, g.backdrop);

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <memory>
 
+#include "ui/scene/camera.hpp"
 #include "ui/snapshot.hpp"
 
 struct ImDrawList;
@@ -62,13 +63,16 @@ class SceneRenderer {
   // culling and scissor off.
   // @throws std::invalid_argument for a non-positive size, a size beyond GL_MAX_RENDERBUFFER_SIZE,
   //   or a non-finite pose or camera; std::runtime_error if a framebuffer is incomplete.
-  void draw(const Snapshot& snapshot, int width, int height);
+  // With a `region` (the panels' free region), the camera frames that region
+  // (camera_matrices); the whole frame is still drawn.
+  void draw(const Snapshot& snapshot, int width, int height, const ViewRegion& region = {});
 
   // Text for the view, drawn into `draw_list` (ImGui's background list, inside an ImGui frame):
-  // a legend (bottom left) with the trails' colours and the ellipses' and force arrows' scales,
-  // the 1 m grid lines' values where they meet the frame's edges, and module numbers beside
-  // their rings. No GL; only ImGui.
-  static void draw_labels(ImDrawList* draw_list, const Snapshot& snapshot, int width, int height);
+  // a legend (the region's bottom left) with the trails' colours and the ellipses' and force
+  // arrows' scales, the 1 m grid lines' values where they meet the region's edges, and module
+  // numbers beside their rings, all inside the region draw() was given. No GL; only ImGui.
+  static void draw_labels(ImDrawList* draw_list, const Snapshot& snapshot, int width, int height,
+                          const ViewRegion& region = {});
 
   const SceneStats& stats() const { return stats_; }
 
