@@ -1,10 +1,12 @@
 # app: everything that wires the libraries into a program, one library per folder, in the order
 # of the data flow: files (robot files, demo scripts, atomic outputs) → run (the scripted run on
-# the Bullet vehicle) → frames (snapshots drawn headless, PNG and MP4) → session (interactive
-# driving without a window) → platform (OSMesa, SDL2) → window (the interactive loop) → cli.
+# the Bullet vehicle) and export (URDF and MJCF) → frames (snapshots drawn headless, PNG and MP4)
+# → session (interactive driving without a window) → platform (OSMesa, SDL2) → window (the
+# interactive loop) → cli.
 
 add_subdirectory(files)
 add_subdirectory(run)
+add_subdirectory(export)
 if(OMNICASTER_UI)
   add_subdirectory(platform)
   add_subdirectory(frames)

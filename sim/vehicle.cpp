@@ -7,6 +7,7 @@
 
 #include "core/controllers.hpp"
 #include "core/se2.hpp"
+#include "core/suspension.hpp"
 #include "sim/bullet_world.hpp"
 
 namespace omnicaster {
@@ -279,6 +280,37 @@ VehicleState Vehicle::state() const {
     s.slip_speed[i] = v_point.length();
   }
   return s;
+}
+
+void Vehicle::set_motion(const Pose2& pose, const ModuleVector& steer, const Twist& twist,
+                         const JointVector& rates) {
+  const int n = params_.geometry.count;
+  if (steer.size() != n || rates.size() != 2 * n) {
+    throw std::invalid_argument("set_motion: need N steer angles and 2N rates");
+  }
+  sim_detail::BulletWorld& w = *world_;
+  btMultiBody& body = *w.body;
+  const btQuaternion yaw(btVector3(0, 0, 1), pose[2]);
+  const btMatrix3x3 R(yaw);
+  const btVector3 p_BCom = R * btVector3(masses_.base_com.x(), masses_.base_com.y(), 0.0);
+  btTransform base;
+  base.setIdentity();
+  base.setOrigin(btVector3(pose[0], pose[1], 0.0) + p_BCom + btVector3(0, 0, masses_.base_com.z()));
+  base.setRotation(yaw);
+  body.setBaseWorldTransform(base);
+  const btVector3 omega(0, 0, twist[2]);
+  body.setBaseOmega(omega);
+  body.setBaseVel(R * btVector3(twist[0], twist[1], 0.0) + omega.cross(p_BCom));
+  const SuspensionSpring spring = resolve_suspension(params_);
+  for (int i = 0; i < n; ++i) {
+    if (w.layout.suspension) {
+      body.setJointPos(w.layout.strut(i), spring.sag);
+      body.setJointVel(w.layout.strut(i), 0.0);
+    }
+    body.setJointPos(w.layout.steer(i), steer[i]);
+    body.setJointVel(w.layout.steer(i), rates[steer_index(i)]);
+    body.setJointVel(w.layout.wheel(i), rates[drive_index(i)]);
+  }
 }
 
 double Vehicle::kinetic_energy() const {

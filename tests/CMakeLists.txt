@@ -34,12 +34,34 @@ omnicaster_test(test_physics SOURCES test_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_faults SOURCES test_faults.cpp LIBS omnicaster_run)
 omnicaster_test(test_truss_physics SOURCES test_truss_physics.cpp LIBS omnicaster_run)
 
+# the URDF and MJCF exports, parsed by urdfdom (and check_urdf) and loaded by MuJoCo, and checked
+# against the Bullet model with MuJoCo as the independent engine. MuJoCo and urdfdom are linked
+# into these tests and the benchmark only.
+find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_program(CHECK_URDF check_urdf REQUIRED)
+add_library(omnicaster_mujoco_run STATIC mujoco_run.cpp)
+target_link_libraries(omnicaster_mujoco_run PUBLIC omnicaster_files mujoco::mujoco
+                      PRIVATE omnicaster_warnings)
+omnicaster_test(test_export SOURCES test_export.cpp
+  LIBS omnicaster_export omnicaster_files omnicaster_mujoco_run PkgConfig::URDFDOM)
+target_compile_definitions(test_export PRIVATE CHECK_URDF="${CHECK_URDF}")
+omnicaster_test(test_mujoco SOURCES test_mujoco.cpp
+  LIBS omnicaster_export omnicaster_run omnicaster_mujoco_run)
+
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(omnicaster_bench benchmarks.cpp bench_vehicle.cpp bench_simulation.cpp)
   target_link_libraries(omnicaster_bench PRIVATE omnicaster_sim omnicaster_run benchmark::benchmark
                                                  omnicaster_warnings)
   target_compile_definitions(omnicaster_bench PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+  # the figure-8 on Bullet and on MuJoCo side by side (README.md, Export)
+  add_executable(omnicaster_bench_mujoco bench_mujoco.cpp)
+  target_link_libraries(omnicaster_bench_mujoco PRIVATE omnicaster_export omnicaster_run
+                        omnicaster_mujoco_run benchmark::benchmark omnicaster_warnings)
+  target_compile_definitions(omnicaster_bench_mujoco PRIVATE
+    OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 endif()
 
 if(OMNICASTER_FUZZ)

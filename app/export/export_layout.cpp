@@ -1,0 +1,86 @@
+#include "app/export/export_layout.hpp"
+
+#include <array>
+#include <charconv>
+
+#include "core/module_kinematics.hpp"
+
+namespace omnicaster {
+
+ExportLayout export_layout(const RobotParams& params) {
+  ExportLayout out;
+  out.robot = params.name;
+  out.count = params.geometry.count;
+  out.wheel_radius = params.geometry.wheel_radius;
+  out.caster_offset = params.geometry.caster_offset;
+  out.base_radius = params.geometry.base_radius;
+  out.suspension = params.suspension.enabled;
+  out.spring = resolve_suspension(params);
+  out.masses = vehicle_masses(params);
+  out.limits = params.limits;
+  // the Bullet chassis's centre of mass sits com_height above the floor; the frame is at r
+  out.chassis_com = out.masses.base_com;
+  out.chassis_com.z() -= out.wheel_radius;
+  for (int i = 0; i < out.count; ++i) {
+    const ModuleGeometry g = module_geometry(params, i);
+    const Eigen::Vector2d s = steer_axis(g);
+    out.modules.push_back({g.beta, Eigen::Vector3d(s.x(), s.y(), 0.0)});
+  }
+  return out;
+}
+
+std::string module_name(const char* role, int module) {
+  return std::string(role) + "_" + std::to_string(module);
+}
+
+std::string xml_attribute_text(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string xml_comment_text(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
+    out += c;
+  }
+  return out;
+}
+
+std::string number_text_exact(double value) {
+  if (value == 0.0) return "0";  // also -0
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+  return std::string(text.data(), result.ptr);
+}
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  return number_text_exact(v.x()) + " " + number_text_exact(v.y()) + " " + number_text_exact(v.z());
+}
+
+double wheel_visual_width(const ExportLayout& layout) {
+  return 0.5 * layout.wheel_radius;
+}
+
+}  // namespace omnicaster
