@@ -98,11 +98,22 @@ Twist mujoco_twist(const Mujoco& mj) {
   return Twist(vx, vy, v[5]);
 }
 
-void apply_settings(Mujoco& mj, const MujocoSettings& settings) {
-  if (!settings.tuned) return;
-  mjOption& o = mj.model->opt;
-  o.cone = mjCONE_ELLIPTIC;
-  o.noslip_iterations = 3;
+void apply_settings(Mujoco& mj, MujocoSettings settings) {
+  mjModel* m = mj.model.get();
+  if (settings == MujocoSettings::mujoco_defaults) {
+    m->opt.cone = mjCONE_PYRAMIDAL;
+    m->opt.noslip_iterations = 0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      m->geom_solref[mjNREF * g] = 0.02;
+      m->geom_solref[mjNREF * g + 1] = 1.0;
+    }
+  } else if (settings == MujocoSettings::stiff_actuators) {
+    for (int k = 0; k < m->nu; ++k) {
+      if (m->actuator_biasprm[mjNBIAS * k + 2] == 0.0) continue;  // a motor
+      m->actuator_gainprm[mjNGAIN * k] *= 2.0;
+      m->actuator_biasprm[mjNBIAS * k + 2] *= 2.0;
+    }
+  }
 }
 
 MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,

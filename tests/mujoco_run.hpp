@@ -45,11 +45,13 @@ std::vector<std::string> take_mujoco_warning_texts();
 Pose2 mujoco_pose(const Mujoco& mj);
 Twist mujoco_twist(const Mujoco& mj);
 
-// Settings beyond the exported file's, applied to the loaded model.
-struct MujocoSettings {
-  bool tuned = false;  // elliptic cones, noslip iterations, stiffer contacts (README.md table)
+// The settings a run uses, applied to the loaded model (README.md, Export: the benchmark table).
+enum class MujocoSettings {
+  exported,         // the file's: elliptic cones, 10 noslip iterations, contacts of two steps
+  mujoco_defaults,  // MuJoCo's defaults instead: pyramidal cones, no noslip, solref 0.02 1
+  stiff_actuators,  // the file's with the velocity actuators' kv doubled (kv dt / I = 1)
 };
-void apply_settings(Mujoco& mj, const MujocoSettings& settings);
+void apply_settings(Mujoco& mj, MujocoSettings settings);
 
 struct MujocoRunResult {
   Pose2 final_pose = Pose2::Zero();

@@ -122,8 +122,11 @@ void header(std::ostream& out, const ExportLayout& l, const World& world) {
          "joint\n"
          "  in the same order (ctrl: the torque). For torque control, set the velocity actuators'\n"
          "  kv (gainprm[0] and -biasprm[2]) to 0. Sensors: jointpos and jointvel of every joint.\n"
-         "  Options: the integrator is implicit, which the velocity actuators' stiff gains need;\n"
-         "  the solver settings are MuJoCo's defaults.\n"
+         "  Options: Euler at the robot's physics step; elliptic friction cones, 10 noslip\n"
+         "  iterations and contacts with a time constant of two steps (solref), so that MuJoCo\n"
+         "  tracks as omnicaster's Bullet vehicle does. With MuJoCo's defaults (pyramidal cones,\n"
+         "  no noslip, solref 0.02 1) the wheels creep: 35 times the Bullet twist error on the\n"
+         "  figure-8. The velocity actuators' kv is the joint's loaded inertia over two steps.\n"
          "  Left out: rolling resistance, the patches of other friction, the controllers and the\n"
          "  encoders. Cylinders are visuals only (group 1).\n-->\n";
 }
@@ -184,9 +187,10 @@ void module(std::ostream& out, const ExportLayout& l, int i) {
   }
 }
 
-void actuators(std::ostream& out, const ExportLayout& l, const RobotParams& params) {
-  const double kv_drive = drive_velocity_gain(params);
-  const double kv_steer = steer_velocity_gain(params);
+void actuators(std::ostream& out, const ExportLayout& l, const RobotParams& params,
+               double timestep) {
+  const double kv_drive = drive_velocity_gain(params, timestep);
+  const double kv_steer = steer_velocity_gain(params, timestep);
   const Limits& lim = l.limits;
   out << "  <actuator>\n";
   for (int i = 0; i < l.count; ++i) {
@@ -227,18 +231,18 @@ void sensors(std::ostream& out, const ExportLayout& l) {
 
 }  // namespace
 
-double drive_velocity_gain(const RobotParams& params) {
+double drive_velocity_gain(const RobotParams& params, double timestep) {
   const VehicleMasses m = vehicle_masses(params);
   const double r = params.geometry.wheel_radius;
   const double share = m.total_mass / params.geometry.count;  // the load each wheel moves
-  return (m.wheel_inertia.y() + share * r * r) / kVelocityTimeConstant;
+  return (m.wheel_inertia.y() + share * r * r) / (kVelocitySteps * timestep);
 }
 
-double steer_velocity_gain(const RobotParams& params) {
+double steer_velocity_gain(const RobotParams& params, double timestep) {
   const VehicleMasses m = vehicle_masses(params);
   const double b = params.geometry.caster_offset;
   const double share = m.total_mass / params.geometry.count;
-  return (m.fork_inertia.z() + m.wheel_inertia.x() + share * b * b) / kVelocityTimeConstant;
+  return (m.fork_inertia.z() + m.wheel_inertia.x() + share * b * b) / (kVelocitySteps * timestep);
 }
 
 std::string mjcf_text(const RobotParams& params, const World& world, const MjcfOptions& options) {
@@ -248,7 +252,10 @@ std::string mjcf_text(const RobotParams& params, const World& world, const MjcfO
   out << "<mujoco" << attr("model", xml_attribute_text(l.robot)) << ">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       << "  <option" << attr("timestep", options.timestep)
-      << attr("gravity", vector_text(V3(0, 0, -kGravity))) << " integrator=\"implicit\"/>\n"
+      << attr("gravity", vector_text(V3(0, 0, -kGravity))) << " integrator=\"Euler\""
+      << " cone=\"elliptic\"" << attr("noslip_iterations", std::to_string(kNoslipIterations))
+      << "/>\n  <default>\n    <geom"
+      << attr("solref", pair_text(kContactSteps * options.timestep, 1.0)) << "/>\n  </default>\n"
       << "  <worldbody>\n";
   const double mu = world.ground.friction;
   solid(out, "floor", "plane", "0 0 1", V3::Zero(), Q::Identity(), mu);
@@ -262,7 +269,7 @@ std::string mjcf_text(const RobotParams& params, const World& world, const MjcfO
       << "\n";
   for (int i = 0; i < l.count; ++i) module(out, l, i);
   out << "    </body>\n  </worldbody>\n";
-  actuators(out, l, params);
+  actuators(out, l, params, options.timestep);
   sensors(out, l);
   out << "</mujoco>\n";
   return out.str();
