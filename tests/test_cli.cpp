@@ -2,6 +2,7 @@
 // one-line errors (app/README.md, Errors and outputs). Runs the built binary as a user would.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -329,6 +330,50 @@ TEST_F(Cli, FailedWriteLeavesNothingBehind) {
       run("sweep polar --robot paper-4 --counts 4 --csv " + (dir_ / "polar.csv").string());
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(files(), (std::set<std::string>{"polar.csv"}));
+}
+
+// export (README.md, Export): both formats written whole; a bad format, a world for URDF or a
+// bad override is one line with exit 2, an unwritable --out exit 1, and no file is left behind.
+TEST_F(Cli, ExportWritesUrdfAndMjcfAndRefusesBadInput) {
+  const fs::path urdf = dir_ / "paper-4.urdf", mjcf = dir_ / "paper-4.xml";
+  const CliRun u = run("export --robot paper-4 --format urdf --out " + urdf.string());
+  ASSERT_EQ(u.exit_code, 0) << u.err;
+  EXPECT_NE(slurp(urdf).find("<robot name=\"paper-4\">"), std::string::npos);
+  EXPECT_NE(slurp(urdf).find("<joint name=\"steer_3\" type=\"continuous\">"), std::string::npos);
+  const CliRun m =
+      run("export --robot paper-4 --format mjcf --world ramp --set limits.drive_rate=30 "
+          "--out " +
+          mjcf.string());
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(slurp(mjcf).find("<geom name=\"obstacle_0_up\""), std::string::npos);
+  EXPECT_NE(slurp(mjcf).find("ctrlrange=\"-30 30\""), std::string::npos);
+  EXPECT_EQ(files(), (std::set<std::string>{"paper-4.urdf", "paper-4.xml"}));
+
+  const auto one_line = [](const CliRun& r) {
+    return std::count(r.err.begin(), r.err.end(), '\n') == 1 && r.err.rfind("omnicaster: ", 0) == 0;
+  };
+  const fs::path other = dir_ / "other.urdf";
+  const CliRun format = run("export --robot paper-4 --format sdf --out " + other.string());
+  EXPECT_EQ(format.exit_code, 2);
+  EXPECT_TRUE(one_line(format)) << format.err;
+  EXPECT_NE(format.err.find("--format: expected urdf or mjcf, got 'sdf'"), std::string::npos)
+      << format.err;
+  const CliRun world = run("export --format urdf --world ramp --out " + other.string());
+  EXPECT_EQ(world.exit_code, 2);
+  EXPECT_TRUE(one_line(world)) << world.err;
+  const CliRun set =
+      run("export --format mjcf --set geometry.caster_ofset=0.1 --out " + other.string());
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_TRUE(one_line(set)) << set.err;
+  EXPECT_NE(set.err.find("caster_ofset"), std::string::npos) << set.err;
+  const fs::path unwritable = dir_ / "missing_dir" / "paper-4.urdf";
+  const CliRun write = run("export --format urdf --out " + unwritable.string());
+  EXPECT_EQ(write.exit_code, 1);
+  EXPECT_TRUE(one_line(write)) << write.err;
+  EXPECT_NE(write.err.find("cannot write"), std::string::npos) << write.err;
+  EXPECT_FALSE(fs::exists(unwritable));
+  // nothing but the two good files
+  EXPECT_EQ(files(), (std::set<std::string>{"paper-4.urdf", "paper-4.xml"}));
 }
 
 TEST_F(Cli, SimulateIsDeterministicAcrossProcesses) {
