@@ -1,1 +1,145 @@
-int main() { return 0; }
+// The figure-8 on both engines, side by side (README.md, Export): the shipped figure8.toml at
+// 1 kHz under the project's kinematic controller, on omnicaster's Bullet vehicle and on the
+// exported MJCF in MuJoCo 2.2.2 (its default solver and contact settings, the file's, and the
+// file's with stiffer velocity actuators). Both loops are the same: the reference, the controller
+// (q̇ = J_aug⁻¹(φ) ẋ_cmd with pose feedback on odometry), the engine's step, the joints read back,
+// the odometry. One iteration is the whole 20 s run; the settling before t = 0 is not timed.
+// Counters: steps_per_second, real_time_factor and the twist RMS error against the reference
+// (twist_rms_mm_s linear, twist_rms_mrad_s angular).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "app/export/mjcf_export.hpp"
+#include "app/files/demo_script.hpp"
+#include "app/run/simulation.hpp"
+#include "core/controllers.hpp"
+#include "core/odometry.hpp"
+#include "core/reference.hpp"
+#include "sim/vehicle.hpp"
+#include "tests/mujoco_run.hpp"
+
+namespace omnicaster {
+namespace {
+
+using testing::MujocoRunResult;
+using testing::MujocoSettings;
+
+DemoScript figure_8() {
+  return load_demo_script(std::filesystem::path(OMNICASTER_ASSET_DIR) / "demos/figure8.toml");
+}
+
+RobotParams robot_of(const DemoScript& script) {
+  return Simulation(script, {}).params();  // the script's robot with its `set`s at t = 0
+}
+
+// the loop of testing::run_script_in_mujoco, on the Bullet vehicle
+MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& params) {
+  const double dt = 1.0 / script.physics_rate;
+  Vehicle vehicle(params, script.world.world, Pose2::Zero(), dt);  // settles 0.3 s
+  const int n = params.geometry.count;
+  MotionRequest request;
+  Reference reference;
+  OdometryEstimate odometry;
+  odometry.module_residual = ModuleVector::Zero(n);
+  const long steps = std::lround(script.duration * script.physics_rate);
+  std::size_t next_event = 0;
+  double linear_sq = 0.0, angular_sq = 0.0;
+  VehicleState s = vehicle.state();
+  const auto start = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    while (next_event < script.events.size() && script.events[next_event].t <= t + 0.5 * dt) {
+      const ScriptEvent& e = script.events[next_event++];
+      if (e.twist) {
+        request = {MotionRequest::Kind::twist, *e.twist, e.frame == TwistFrame::world,
+                   Pose2::Zero()};
+      }
+    }
+    reference = advance_reference(params, s.steer, reference, request, dt);
+    const Twist command = pose_feedback_twist(odometry.pose, reference.pose, reference.twist,
+                                              params.controller.pose_gain);
+    vehicle.command_joint_rates(kinematic_joint_rates(params, s.steer, command));
+    vehicle.step();
+    s = vehicle.state();
+    odometry = update_odometry(params, odometry, s.steer, measured_joint_rates(s), dt);
+    const Twist e = s.twist - reference.twist;
+    linear_sq += e.head<2>().squaredNorm();
+    angular_sq += e[2] * e[2];
+  }
+  MujocoRunResult out;
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.steps = steps;
+  out.final_pose = s.pose;
+  out.linear_rms = std::sqrt(linear_sq / static_cast<double>(steps));
+  out.angular_rms = std::sqrt(angular_sq / static_cast<double>(steps));
+  return out;
+}
+
+void report(benchmark::State& state, const MujocoRunResult& r, double sim_seconds,
+            double wall_total) {
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["steps_per_second"] = static_cast<double>(r.steps) * iterations / wall_total;
+  state.counters["real_time_factor"] = sim_seconds * iterations / wall_total;
+  state.counters["twist_rms_mm_s"] = 1e3 * r.linear_rms;
+  state.counters["twist_rms_mrad_s"] = 1e3 * r.angular_rms;
+}
+
+void BM_Figure8Bullet(benchmark::State& state) {
+  const DemoScript script = figure_8();
+  const RobotParams params = robot_of(script);
+  MujocoRunResult r;
+  double wall = 0.0;
+  for (auto _ : state) {
+    r = run_in_bullet(script, params);
+    state.SetIterationTime(r.wall_seconds);
+    wall += r.wall_seconds;
+  }
+  report(state, r, script.duration, wall);
+}
+BENCHMARK(BM_Figure8Bullet)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void run_mujoco(benchmark::State& state, MujocoSettings settings) {
+  const DemoScript script = figure_8();
+  const RobotParams params = robot_of(script);
+  testing::Mujoco mj = testing::load_mujoco(mjcf_text(params, script.world.world));
+  if (!mj.model) {
+    state.SkipWithError(mj.error.c_str());
+    return;
+  }
+  testing::apply_settings(mj, settings);
+  MujocoRunResult r;
+  double wall = 0.0;
+  for (auto _ : state) {
+    r = testing::run_script_in_mujoco(mj, script, params);
+    state.SetIterationTime(r.wall_seconds);
+    wall += r.wall_seconds;
+  }
+  report(state, r, script.duration, wall);
+}
+
+void BM_Figure8MujocoDefaults(benchmark::State& state) {
+  run_mujoco(state, MujocoSettings::mujoco_defaults);
+}
+BENCHMARK(BM_Figure8MujocoDefaults)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Figure8MujocoExported(benchmark::State& state) {
+  run_mujoco(state, MujocoSettings::exported);
+}
+BENCHMARK(BM_Figure8MujocoExported)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Figure8MujocoStiffActuators(benchmark::State& state) {
+  run_mujoco(state, MujocoSettings::stiff_actuators);
+}
+BENCHMARK(BM_Figure8MujocoStiffActuators)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+}  // namespace
+}  // namespace omnicaster
+
+BENCHMARK_MAIN();
