@@ -7,7 +7,8 @@
 #   ./run.sh model           build the model alone (-DOMNICASTER_UI=OFF: core, sim, files, runs;
 #                            no ImGui, OSMesa, SDL2) in build-model/ and run its tests
 #   ./run.sh fuzz [SECONDS]  build the libFuzzer targets with clang and run each (default 60 s)
-#   ./run.sh bench           build and run the benchmarks (median of 5, JSON in out/bench.json)
+#   ./run.sh bench           build and run the benchmarks (median of 5, JSON in out/bench.json;
+#                            the figure-8 on Bullet and MuJoCo in out/bench_mujoco.json)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -24,6 +25,10 @@ packages=(
   fonts-dejavu-core ffmpeg          # UI font, video encoding
   libsdl2-dev                       # the window (SDL2 also opens libGL for us)
   xvfb xdotool libgl1-mesa-dri      # window tests: a virtual X server with GLX, keys sent to it
+  libmujoco-dev                     # export tests and benchmark: MuJoCo 2.2 loads the MJCF
+  liburdfdom-dev                    # export tests: urdfdom parses the URDF
+  liburdfdom-tools                  # export tests: check_urdf on every shipped robot's URDF
+  libqhull-dev                      # MuJoCo's CMake package asks for qhull's
 )
 jobs=$(nproc)
 
@@ -88,6 +93,10 @@ case "${1:-}" in
     mkdir -p out
     build/tests/omnicaster_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
       --benchmark_out=out/bench.json --benchmark_out_format=json
+    # the figure-8 on Bullet and on MuJoCo side by side, on one core (README.md, Export)
+    taskset -c 0 build/tests/omnicaster_bench_mujoco --benchmark_repetitions=5 \
+      --benchmark_report_aggregates_only=true --benchmark_out=out/bench_mujoco.json \
+      --benchmark_out_format=json
     ;;
   *)
     build build -DCMAKE_BUILD_TYPE=Release
