@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 
@@ -35,6 +36,12 @@ std::vector<RobotParams> shipped_robots() {
   return out;
 }
 
+std::string sci(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", value);
+  return text;
+}
+
 Mujoco load(const RobotParams& p, const World& world = World{}) {
   Mujoco mj = load_mujoco(mjcf_text(p, world));
   EXPECT_TRUE(mj.model) << mj.error;
@@ -48,7 +55,7 @@ TEST(Mujoco, TotalMassIsTheBulletModels) {
     const Vehicle v(p);
     const double bullet = v.masses().total_mass;
     const double mujoco = mj_getTotalmass(mj.model.get());
-    RecordProperty("mass_relative_error_" + p.name, std::to_string(std::abs(mujoco / bullet - 1)));
+    RecordProperty("mass_relative_error_" + p.name, sci(std::abs(mujoco / bullet - 1)));
     EXPECT_NEAR(mujoco, bullet, 1e-9 * bullet) << p.name;
   }
 }
@@ -104,8 +111,8 @@ TEST(Mujoco, KineticEnergyIsTheBulletModelsAtRandomStates) {
       EXPECT_NEAR(mujoco, analytic, 0.02 * analytic) << p.name << " state " << k;
     }
   }
-  RecordProperty("worst_relative_error_bullet", std::to_string(worst_bullet));
-  RecordProperty("worst_relative_error_task_space", std::to_string(worst_analytic));
+  RecordProperty("worst_relative_error_bullet", sci(worst_bullet));
+  RecordProperty("worst_relative_error_task_space", sci(worst_analytic));
 }
 
 TEST(Mujoco, Figure8EndsWithinOneCentimetreOfTheBulletRun) {
@@ -125,10 +132,10 @@ TEST(Mujoco, Figure8EndsWithinOneCentimetreOfTheBulletRun) {
   const testing::MujocoRunResult run = testing::run_script_in_mujoco(mj, script, sim.params());
   const double distance = (run.final_pose - bullet).head<2>().norm();
   const double heading = std::abs(wrap_angle(run.final_pose[2] - bullet[2]));
-  RecordProperty("final_distance_mm", std::to_string(1e3 * distance));
-  RecordProperty("final_heading_mrad", std::to_string(1e3 * heading));
-  RecordProperty("mujoco_linear_rms_mm_s", std::to_string(1e3 * run.linear_rms));
-  RecordProperty("bullet_linear_rms_mm_s", std::to_string(1e3 * stats.linear_rms()));
+  RecordProperty("final_distance_mm", sci(1e3 * distance));
+  RecordProperty("final_heading_mrad", sci(1e3 * heading));
+  RecordProperty("mujoco_linear_rms_mm_s", sci(1e3 * run.linear_rms));
+  RecordProperty("bullet_linear_rms_mm_s", sci(1e3 * stats.linear_rms()));
   std::printf(
       "figure-8: Bullet (%.5f, %.5f, %.5f), MuJoCo (%.5f, %.5f, %.5f): %.3f mm apart; "
       "twist RMS Bullet %.4f, MuJoCo %.4f mm/s\n",
