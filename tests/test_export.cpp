@@ -3,6 +3,7 @@
 // joints of the project's conventions: a steer angle φ_i puts the wheel over the contact point
 // C_i = S_i − b u_i of core's kinematics, and ρ̇ > 0 rolls the wheel along +u_i.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
