@@ -568,7 +568,7 @@ TEST(ShippedDemos, TourShowsEverything) {
   }
   EXPECT_EQ(cameras,
             (std::set<CameraMode>{CameraMode::follow, CameraMode::fixed, CameraMode::top}));
-  EXPECT_EQ(panels, (PanelVisibility{true, true, true, true, true, true, true}));
+  EXPECT_EQ(panels, (PanelVisibility{true, true, true, true, true, true, true, true}));
   EXPECT_EQ(screenshots, (std::vector<std::string>{"tour_start.png", "tour_end.png"}));
   EXPECT_GE(captions, 3);
   EXPECT_TRUE(spin);
@@ -814,9 +814,10 @@ TEST(BadScript, UnknownNames) {
                       "camera: unknown camera 'side' (expected 'follow', 'fixed' or 'top')"));
   EXPECT_TRUE(Refuses(with("\"polar\"]", "\"polr\"]"), 17,
                       "panels[1]: unknown panel 'polr' (did you mean 'polar'?)"));
-  EXPECT_TRUE(Refuses(with("\"polar\"]", "\"map\"]"), 17,
-                      "panels[1]: unknown panel 'map' (expected 'wheels', 'ellipses', 'polar', "
-                      "'design', 'controller', 'timeseries' or 'status')"));
+  EXPECT_TRUE(Refuses(
+      with("\"polar\"]", "\"map\"]"), 17,
+      "panels[1]: unknown panel 'map' (expected 'wheels', 'ellipses', 'ellipsoids', 'polar', "
+      "'design', 'controller', 'timeseries' or 'status')"));
   EXPECT_TRUE(
       Refuses(with("\"polar\"]", "\"wheels\"]"), 17, "panels[1]: 'wheels' is listed twice"));
 }

@@ -2,3 +2,8 @@
 # figures written as PNGs for a look
 omnicaster_test(test_panels SOURCES test_panels.cpp
   LIBS omnicaster_ui_panels omnicaster_platform)
+
+# the headless layout: the view's share of the frame, panels at the edges, the vehicle uncovered
+omnicaster_test(test_layout SOURCES test_layout.cpp LIBS omnicaster_ui_panels omnicaster_ui_scene)
+# the Ellipsoids panel's picture as geometry
+omnicaster_test(test_ellipsoid_plot SOURCES test_ellipsoid_plot.cpp LIBS omnicaster_ui_panels)

@@ -190,8 +190,9 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   r->add_option("--size", render->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   r->add_option("--fps", render->fps, "frames per second of sim time")->capture_default_str();
   r->add_option("--video", render->video, "also encode an H.264 MP4 (needs ffmpeg)");
-  r->add_option("--panels", render->panels,
-                "panels to show: wheels,ellipses,polar,design,controller,timeseries,status");
+  r->add_option(
+      "--panels", render->panels,
+      "panels to show: wheels,ellipses,ellipsoids,polar,design,controller,timeseries,status");
   render->faults.add_to(*r);
   r->add_option("--world", render->world,
                 "the world instead of the script's: a name in assets/worlds/ or a path");
@@ -229,9 +230,10 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   // figure
   auto figure = std::make_shared<StillOptions>();
   auto kind = std::make_shared<std::string>();
-  CLI::App* f = app.add_subcommand(
-      "figure", "a publication figure: fig4 (ellipses), fig5 (design map), fig6 (polar)");
-  f->add_option("kind", *kind, "fig4, fig5 or fig6")
+  CLI::App* f = app.add_subcommand("figure",
+                                   "a publication figure: fig4 (ellipses), fig5 (design map), fig6 "
+                                   "(polar), ellipsoids (Fig 4 in 3D)");
+  f->add_option("kind", *kind, "fig4, fig5, fig6 or ellipsoids")
       ->required()
       ->check(CLI::IsMember(names_of(kFigureKinds)));
   figure->robot.add_to(*f);

@@ -1,10 +1,12 @@
 // omnicaster sweep polar | design: condition numbers over headings (Fig 6) or over r × b (Fig 5).
 #include <algorithm>
 #include <iomanip>
+#include <iostream>
 #include <memory>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
 #include "core/sweeps.hpp"
 #include "core/units.hpp"
@@ -112,7 +114,18 @@ void run_design_grid(const DesignOptions& o, std::ostream& out) {
   const RobotParams params = o.robot.load();
   const Range r = parse_range(o.radius_range, "--radius-range");
   const Range b = parse_range(o.offset_range, "--offset-range");
-  const std::vector<DesignSample> samples = design_grid(params, r, b, deg_to_rad(o.heading_deg));
+  // a radius at a time, so that a large grid shows its progress on a terminal
+  ProgressLine progress("sweep design", static_cast<long>(r.n) * b.n, "designs",
+                        !o.output.json && o.output.csv != "-" && ProgressLine::stderr_is_terminal(),
+                        std::cerr);
+  std::vector<DesignSample> samples;
+  for (int i = 0; i < r.n; ++i) {
+    const std::vector<DesignSample> row =
+        design_grid(params, Range{r.at(i), r.at(i), 1}, b, deg_to_rad(o.heading_deg));
+    samples.insert(samples.end(), row.begin(), row.end());
+    progress.update(static_cast<long>(i + 1) * b.n);
+  }
+  progress.finish();
   Table table{{"wheel_radius", "caster_offset", "cond_paper", "cond_locked", "cond_free",
                "cond_maneuverability"},
               {}};

@@ -9,8 +9,8 @@ namespace omnicaster::widgets {
 
 namespace {
 
-constexpr int kRings = 14;     // latitude steps of the surface mesh
-constexpr int kSegments = 28;  // longitude steps
+constexpr int kRings = 20;     // latitude steps of the surface mesh
+constexpr int kSegments = 40;  // longitude steps
 constexpr int kSectionPoints = 72;
 
 // the view's screen right, screen up and towards-the-viewer directions in (vx, vy, L ω)
@@ -84,8 +84,9 @@ EllipsoidPicture ellipsoid_picture(const Ellipsoid& e, const Ellipse& section,
   }
   for (int k = 0; k < kSectionPoints; ++k) {
     const double t = 2.0 * std::numbers::pi * k / kSectionPoints;
-    const Eigen::Vector2d v = section.directions * Eigen::Vector2d(section.semi_axes[0] * std::cos(t),
-                                                                   section.semi_axes[1] * std::sin(t));
+    const Eigen::Vector2d v =
+        section.directions *
+        Eigen::Vector2d(section.semi_axes[0] * std::cos(t), section.semi_axes[1] * std::sin(t));
     pic.section.push_back(project(view, pic.centre, scale, Eigen::Vector3d(v.x(), v.y(), 0.0)));
   }
   const double reach = 1.15 * e.semi_axes[0];
@@ -99,8 +100,9 @@ void ellipsoid_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box&
                     const EllipsoidPlotInput& in) {
   if (!in.ellipsoid) return;
   const float em = theme.em();
-  const plot::Box title = draw::text(list, theme, {box.centre().x, box.min.y}, in.title,
-                                     theme.text_dim, draw::Align::centre, draw::Align::start, 0.85f);
+  const plot::Box title =
+      draw::text(list, theme, {box.centre().x, box.min.y}, in.title, theme.text_dim,
+                 draw::Align::centre, draw::Align::start, 0.85f);
   const plot::Box area{{box.min.x, title.max.y + 0.2f * em}, box.max};
   if (area.height() < 2.0f * em || area.width() < 2.0f * em) return;
   const EllipsoidPicture pic = ellipsoid_picture(*in.ellipsoid, in.section, in.view, area);
@@ -111,10 +113,11 @@ void ellipsoid_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box&
     list->AddLine(pic.centre, pic.frame_axes[k], theme.axis, theme.thin);
     const ImVec2 d{pic.frame_axes[k].x - pic.centre.x, pic.frame_axes[k].y - pic.centre.y};
     const float n = std::max(std::hypot(d.x, d.y), 1.0f);
-    draw::text(list, theme, {pic.frame_axes[k].x + 0.5f * em * d.x / n,
-                             pic.frame_axes[k].y + 0.5f * em * d.y / n},
-               names[k], theme.text_dim, d.x < -0.3f * n ? draw::Align::end : draw::Align::start,
-               draw::Align::centre, 0.8f);
+    draw::text(
+        list, theme,
+        {pic.frame_axes[k].x + 0.5f * em * d.x / n, pic.frame_axes[k].y + 0.5f * em * d.y / n},
+        names[k], theme.text_dim, d.x < -0.3f * n ? draw::Align::end : draw::Align::start,
+        draw::Align::centre, 0.8f);
   }
   // the surface without ImGui's anti-aliased fringes, which would show every seam between
   // translucent triangles

@@ -60,7 +60,12 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   if (visible.status) out.status = {0, h - status_h, w, status_h};
   const float avail_h = h - status_h;
 
-  // the side panels, stacked in columns of at most three from the right edge inwards
+  // the Wheels table along the bottom, one line per module, under the view and any inner column
+  const float wheels_h =
+      visible.wheels ? std::min(wheels_panel_height(module_count, em), 0.45f * avail_h) : 0.0f;
+
+  // the side panels, stacked in columns of at most three from the right edge inwards: the first
+  // column the full height, the inner ones above the Wheels table
   std::vector<Stacked> side;
   if (visible.controller) side.push_back({&out.controller, 15.8f, 0.0f});
   if (visible.ellipses) side.push_back({&out.ellipses, 12.5f, 1.3f});
@@ -69,29 +74,26 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   if (visible.design) side.push_back({&out.design, 12.5f, 1.0f});
   if (visible.timeseries) side.push_back({&out.timeseries, 12.5f, 1.0f});
   const int columns = static_cast<int>((side.size() + 2) / 3);
-  const float column_w =
-      std::round(std::min(std::clamp(0.27f * w, 19.0f * em, 27.0f * em), 0.5f * w / columns));
-  const float side_w = column_w * static_cast<float>(columns);
+  const float column_w = columns == 0
+                             ? 0.0f
+                             : std::round(std::min(std::clamp(0.27f * w, 19.0f * em, 27.0f * em),
+                                                   0.55f * w / columns));
   for (int c = 0; c < columns; ++c) {
-    // the first panels in the rightmost column; the columns share them evenly
-    const std::size_t per = (side.size() + columns - 1) / columns;
-    const std::size_t from = per * static_cast<std::size_t>(c);
-    const std::size_t to = std::min(side.size(), from + per);
+    // three to a column, the first ones in the rightmost
+    const std::size_t from = 3 * static_cast<std::size_t>(c);
+    const std::size_t to = std::min(side.size(), from + 3);
     std::vector<Stacked> column(side.begin() + static_cast<std::ptrdiff_t>(from),
                                 side.begin() + static_cast<std::ptrdiff_t>(to));
-    stack(column, w - column_w * static_cast<float>(c + 1), column_w, avail_h, em);
+    stack(column, w - column_w * static_cast<float>(c + 1), column_w,
+          c == 0 ? avail_h : avail_h - wheels_h, em);
   }
-  const float view_w = std::max(w - side_w, 0.0f);
-
-  // the Wheels table under the view, one line per module
-  const float wheels_h =
-      visible.wheels ? std::min(wheels_panel_height(module_count, em), 0.45f * avail_h) : 0.0f;
-  if (visible.wheels) out.wheels = {0, avail_h - wheels_h, view_w, wheels_h};
+  const float view_w = std::max(w - column_w * static_cast<float>(columns), 0.0f);
+  if (visible.wheels) out.wheels = {0, avail_h - wheels_h, w - column_w, wheels_h};
 
   // the view: what is left; the caption along its top, the window's tools at its top right
   out.scene = {0, 0, view_w, std::max(avail_h - wheels_h, 0.0f)};
   out.caption = {0, 0, view_w, 3.2f * em};
-  out.tools = {std::max(view_w - 20.5f * em, 0.0f), 0.5f * em, std::min(20.0f * em, view_w),
+  out.tools = {std::max(view_w - 22.5f * em, 0.0f), 0.5f * em, std::min(22.0f * em, view_w),
                3.8f * em};
   return out;
 }

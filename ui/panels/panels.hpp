@@ -45,11 +45,11 @@ struct PanelLayout {
   PanelRect tools;    // the window's Robot and Drive windows at start-up (top right of the view)
   PanelRect scene;    // the 3D view's free region: no panel over it
 };
-// The status line along the bottom; the other panels stacked in columns of at most three from
-// the right edge inwards (Controller, Ellipses, Ellipsoids, Polar, Design map, Time series, in
-// that order); the Wheels table under the view, one line per module. The scene is the rectangle
-// left at the top left, which the camera frames; the caption is centred along its top. `em` is
-// the font size [px].
+// The status line along the bottom; the other panels stacked three to a column from the right
+// edge inwards (Controller, Ellipses, Ellipsoids, Polar, Design map, Time series, in that order),
+// the first column the full height, the inner ones above the Wheels table, which runs along the
+// bottom under the view, one line per module. The scene is the rectangle left at the top left,
+// which the camera frames; the caption is centred along its top. `em` is the font size [px].
 PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int width, int height,
                          float em);
 // The Wheels table's rows [em] and the panel's height for `module_count` rows [px].
@@ -88,9 +88,7 @@ struct PanelCommands {
   std::optional<ViewOverlays> overlays;                   // Status line: loads, grip, truss
   std::optional<PanelVisibility> panels;                  // a window's close button
   std::optional<TorqueDistribution> torque_distribution;  // Controller panel's torque law
-  bool any() const {
-    return metric || camera_mode || overlays || panels || torque_distribution;
-  }
+  bool any() const { return metric || camera_mode || overlays || panels || torque_distribution; }
 };
 
 // Draws every visible panel of `snapshot.panels` for a width×height frame, inside an ImGui frame

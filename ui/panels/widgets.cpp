@@ -248,13 +248,17 @@ plot::PolarFrame polar_plot(ImDrawList* list, const draw::Theme& theme, const pl
                           0.35f * em);
   }
 
-  // ring labels just right of the 90° spoke, under each ring
-  for (const double ring : scale.rings) {
-    const float r = radius * scale.fraction(ring);
-    const std::string s = format_number(ring, scale.decimals);
+  // ring labels just right of the 90° spoke, under each ring; in a small plot only those with
+  // room below the last one drawn (outermost first)
+  float taken_to = -INFINITY;  // the bottom of the last label drawn
+  for (auto ring = scale.rings.rbegin(); ring != scale.rings.rend(); ++ring) {
+    const float r = radius * scale.fraction(*ring);
+    const std::string s = format_number(*ring, scale.decimals);
     const ImVec2 size = draw::text_size(theme, s);
     const ImVec2 at{c.x + 0.25f * em + 0.5f * size.x, c.y - r + 0.1f * em + 0.5f * size.y};
+    if (at.y - 0.5f * size.y < taken_to + 0.1f * em) continue;
     draw::boxed_text(list, theme, at, s, theme.text_dim, theme.label_background);
+    taken_to = at.y + 0.5f * size.y;
   }
 
   polar_heading(list, theme, frame, in);
@@ -394,17 +398,18 @@ std::string level_label(double level) {
 std::vector<Eigen::Vector2d> optimal_curve_points(const DesignAnalyses& d) {
   std::vector<Eigen::Vector2d> points;
   if (d.optimal_curve.size() < 2) return points;  // one design: the map has no line to draw
-  for (const DesignCandidate& c : d.optimal_curve) points.emplace_back(c.caster_offset, c.wheel_radius);
+  for (const DesignCandidate& c : d.optimal_curve)
+    points.emplace_back(c.caster_offset, c.wheel_radius);
   return points;
 }
 
 std::string optimal_curve_label(const DesignAnalyses& d, bool compact) {
   if (d.optimal_curve.size() < 2) return {};
   if (d.optimal_ratio) {
-    return (compact ? "optimal b = r/" : "optimal line (r free): b = r/") +
+    return (compact ? "b = r/" : "optimal line (r free): b = r/") +
            format_value("%.3g", 1.0 / *d.optimal_ratio);
   }
-  return (compact ? "optimal curve" : "optimal curve (r free), worst κ ") +
+  return (compact ? "best b*(r)" : "optimal curve (r free), worst κ ") +
          (compact ? std::string() : plot::format_kappa(d.optimal_curve.front().worst_condition));
 }
 
