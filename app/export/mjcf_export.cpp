@@ -8,6 +8,7 @@
 
 #include "app/export/export_layout.hpp"
 #include "core/mass_distribution.hpp"
+#include "core/number_text.hpp"
 
 namespace omnicaster {
 
@@ -92,7 +93,7 @@ void obstacle(std::ostream& out, const Obstacle& o, std::size_t k, double fricti
             yaw * about(V3::UnitX(), 0.5 * std::numbers::pi), friction);
       break;
     case ObstacleKind::patch:
-      out << "    <!-- " << name << ": a patch of friction " << number_text_exact(o.friction)
+      out << "    <!-- " << name << ": a patch of friction " << number_text(o.friction)
           << " has no geometry and is left out -->\n";
       break;
   }
@@ -107,7 +108,7 @@ void header(std::ostream& out, const ExportLayout& l, const World& world) {
          "  rigid body; its frame is {B} at the wheel centres' height at rest: x forward, y left,\n"
          "  z up) and per module i (from 0) the strut, fork and wheel bodies with the Bullet\n"
          "  bodies' masses and inertias (total "
-      << number_text_exact(l.masses.total_mass)
+      << number_text(l.masses.total_mass)
       << " kg). Joints: suspension_i, a slide along +z\n"
          "  at the steer axis, its position the spring's compression from its free length (ref,\n"
          "  the rest position, is the mean sag; stiffness and damping are the robot's spring);\n"

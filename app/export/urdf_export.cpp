@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/export/export_layout.hpp"
+#include "core/number_text.hpp"
 
 namespace omnicaster {
 
@@ -44,16 +45,16 @@ void header(std::ostream& out, const ExportLayout& l) {
          "  Contains: the chassis (the module shares m2 and the chassis extra, one rigid body),\n"
          "  and per module i (from 0) the strut (the suspension's moving part), the fork and the\n"
          "  wheel, with the Bullet bodies' masses and inertias; total mass "
-      << number_text_exact(m.total_mass)
+      << number_text(m.total_mass)
       << " kg.\n"
          "  Frames: the chassis frame is {B} at the wheel centres' height at rest (x forward, y\n"
          "  left, z up). suspension_i is prismatic along +z at the steer axis S_i, its position "
          "the\n"
          "  spring's compression from its free length (";
   if (l.suspension) {
-    out << "at rest " << number_text_exact(l.spring.sag) << " m, stops at ";
-    out << number_text_exact(l.spring.sag - l.spring.travel) << " and "
-        << number_text_exact(l.spring.sag + l.spring.travel) << " m";
+    out << "at rest " << number_text(l.spring.sag) << " m, stops at ";
+    out << number_text(l.spring.sag - l.spring.travel) << " and "
+        << number_text(l.spring.sag + l.spring.travel) << " m";
   } else {
     out << "this robot has no suspension: no suspension joints";
   }
@@ -62,9 +63,9 @@ void header(std::ostream& out, const ExportLayout& l) {
          "  continuous about the axle, angle rho_i, positive rho rolling the wheel forward along\n"
          "  its heading. The joint states mean what they mean in omnicaster and in its MJCF.\n";
   if (l.suspension) {
-    out << "  Suspension: stiffness " << number_text_exact(l.spring.stiffness)
+    out << "  Suspension: stiffness " << number_text(l.spring.stiffness)
         << " N/m per module (URDF has no tag for a spring: it is only here), damping "
-        << number_text_exact(l.spring.damping) << " N s/m (the dynamics tag).\n";
+        << number_text(l.spring.damping) << " N s/m (the dynamics tag).\n";
   }
   out << "  Limits: effort and velocity of steer and wheel joints from the robot's [limits]; the\n"
          "  suspension is passive (its effort is the spring's force at the upper stop).\n"

@@ -9,8 +9,8 @@ namespace omnicaster::widgets {
 
 namespace {
 
-constexpr int kRings = 20;     // latitude steps of the surface mesh
-constexpr int kSegments = 40;  // longitude steps
+constexpr int kRings = 16;     // latitude steps of the surface mesh
+constexpr int kSegments = 32;  // longitude steps
 constexpr int kSectionPoints = 72;
 
 // the view's screen right, screen up and towards-the-viewer directions in (vx, vy, L ω)
