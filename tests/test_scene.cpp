@@ -379,6 +379,8 @@ TEST_F(SceneTest, RollingAndForcesShow) {
     return n;
   };
   EXPECT_EQ(count_force(still), 0);
+  s.overlays = ViewOverlays{false, true, true};  // the grip rings and the truss: no arrow
+  EXPECT_EQ(count_force(render(gl, scene, s)), 0);
   s.overlays = ViewOverlays{};
   const std::vector<unsigned char> forces = render(gl, scene, s);
   EXPECT_GT(count_force(forces), 200);  // four arrows of ~70 px each, partly behind the deck
@@ -387,7 +389,7 @@ TEST_F(SceneTest, RollingAndForcesShow) {
 
 // the truss between the contact points: a pulling member red, a pushing one blue, at their middles
 // (under the deck in the top view, where the see-through pass shows them), and only with the
-// contact-force toggle
+// truss toggle
 TEST_F(SceneTest, TheTrussShowsEachMembersTension) {
   Snapshot s = paper_snapshot(CameraMode::top);
   s.truss = {{0, 1, 100.0}, {1, 2, -100.0}, {2, 3, 0.0}, {3, 0, 0.0}, {0, 2, 0.0}};
@@ -397,7 +399,7 @@ TEST_F(SceneTest, TheTrussShowsEachMembersTension) {
         camera.view_proj, 0.5 * (contact_in_world(s, a) + contact_in_world(s, b)), kWidth, kHeight);
     return pixel(gl.read_rgb(), kWidth, static_cast<int>(p.x()), static_cast<int>(p.y()));
   };
-  s.overlays = ViewOverlays{false, false, false};
+  s.overlays = ViewOverlays{true, true, false};  // the loads and the grip rings, no truss
   render(gl, scene, s);
   const Rgb8 hidden_pull = middle(0, 1), hidden_push = middle(1, 2);
   s.overlays = ViewOverlays{};

@@ -131,9 +131,9 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
                                 ImGuiTableFlags_ScrollY;
   if (!ImGui::BeginTable("wheels", kColumns, flags, ImGui::GetContentRegionAvail())) return;
   const char* headers[kColumns] = {
-      "module",          "φ\n[°]",         "φ̇ cmd\n[rad/s]", "φ̇\n[rad/s]",  "ρ̇ cmd\n[rad/s]",
-      "ρ̇\n[rad/s]",      "τ steer\n[N m]", "τ drive\n[N m]",  "normal\n[N]", "slip\n[mm/s]",
-      "grip\n[%]",       "spring\n[mm]",   "fault\n[%]"};
+      "module",     "φ\n[°]",         "φ̇ cmd\n[rad/s]", "φ̇\n[rad/s]",  "ρ̇ cmd\n[rad/s]",
+      "ρ̇\n[rad/s]", "τ steer\n[N m]", "τ drive\n[N m]", "normal\n[N]", "slip\n[mm/s]",
+      "grip\n[%]",  "spring\n[mm]",   "fault\n[%]"};
   const float widths[kColumns] = {3.6f, 3.2f, 3.2f, 3.0f, 3.2f, 3.0f, 2.9f,
                                   2.9f, 3.2f, 3.1f, 2.4f, 2.9f, 2.8f};
   ImGui::TableSetupScrollFreeze(0, 1);
@@ -204,7 +204,11 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
   const Ellipse& maneuver = s.analysis.maneuverability;
 
   // two plots side by side, each in its own units, a table of numbers below
-  const float table_h = 3.0f * ImGui::GetTextLineHeightWithSpacing() + 0.5f * em;
+  // the table's header (which metric, which ellipse) only when there is room: the plots' titles
+  // and the metric buttons say it too
+  const bool with_header = ImGui::GetContentRegionAvail().y > 16.0f * em;
+  const float table_h =
+      (with_header ? 3.0f : 2.0f) * ImGui::GetTextLineHeightWithSpacing() + 0.5f * em;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float gap = 0.5f * em;
@@ -228,7 +232,7 @@ void ellipses_panel(const Snapshot& s, const draw::Theme& theme, PanelCommands& 
     ImGui::TableSetupColumn(("inertia, " + std::string(kInertiaMetrics.name(s.metric))).c_str(),
                             ImGuiTableColumnFlags_WidthStretch, 1.1f);
     ImGui::TableSetupColumn("maneuverability", ImGuiTableColumnFlags_WidthStretch, 1.1f);
-    ImGui::TableHeadersRow();
+    if (with_header) ImGui::TableHeadersRow();
     const auto row = [&](const char* name, const std::string& a, const std::string& b,
                          bool dim = false) {
       ImGui::TableNextRow();
@@ -285,11 +289,9 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
     hash_combine(key, state.polar_reference);
     hash_combine(key, still.heading_label);
     hash_combine(key, current);
-    layers->draw(list, kPolarWindow, box.min, box.max, s.design, key, [&](ImDrawList* l) {
-      widgets::polar_plot(l, theme, box, still, legend);
-    });
-    widgets::polar_heading(list, theme,
-                           widgets::polar_frame(theme, box, still, legend), in);
+    layers->draw(list, kPolarWindow, box.min, box.max, s.design, key,
+                 [&](ImDrawList* l) { widgets::polar_plot(l, theme, box, still, legend); });
+    widgets::polar_heading(list, theme, widgets::polar_frame(theme, box, still, legend), in);
   } else {
     widgets::polar_plot(list, theme, box, in, legend);
   }
@@ -349,9 +351,7 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
   const plot::Box box = plot_box_above_a_line();
   const widgets::LegendAt legend = legend_side(box);
   ImDrawList* list = ImGui::GetWindowDrawList();
-  const auto plot = [&](ImDrawList* l) {
-    widgets::design_map_plot(l, theme, box, in, legend);
-  };
+  const auto plot = [&](ImDrawList* l) { widgets::design_map_plot(l, theme, box, in, legend); };
   if (layers) {
     // the whole map changes only with the design (its analyses) and the choice of κ
     std::size_t key = choice_key(choice);
@@ -369,7 +369,8 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
         "the star is the best b for this r, the dashed line the best designs with r free:\n"
         "each minimises the worst κ over all headings (paper Λv)");
   }
-  ImGui::Text("best b for r %s: %s mm, κ ≤ %s", format_value("%.1f", o.wheel_radius * 1000.0).c_str(),
+  ImGui::Text("best b for r %s: %s mm, κ ≤ %s",
+              format_value("%.1f", o.wheel_radius * 1000.0).c_str(),
               format_value("%.1f", o.caster_offset * 1000.0).c_str(),
               plot::format_kappa(o.worst_condition).c_str());
 }
