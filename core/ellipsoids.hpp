@@ -13,13 +13,14 @@ namespace omnicaster {
 // The ellipsoid {x : xᵀ Q x ≤ 1} in the scaled coordinates x = (vx, vy, L ω) (or the same for
 // accelerations), Q symmetric positive definite.
 struct Ellipsoid {
-  Eigen::Matrix3d shape;       // Q
-  Eigen::Vector3d semi_axes;   // 1/√λ_k(Q), largest first
-  Eigen::Matrix3d directions;  // column k: the unit eigenvector of Q along semi_axes[k]
+  Eigen::Matrix3d shape = Eigen::Matrix3d::Zero();      // Q
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero();  // 1/√λ_k(Q), largest first
+  // column k: the unit eigenvector of Q along semi_axes[k]
+  Eigen::Matrix3d directions = Eigen::Matrix3d::Identity();
   // the condition number of the matrix the ellipsoid is drawn from (Λ̃ or J̃⁻¹), comparable with
   // the planar κ of the same matrix: λmax/λmin(Λ̃) (the axes' ratio squared) for the inertia,
   // σmax/σmin(J̃⁻¹) (the axes' ratio) for the maneuverability
-  double condition;
+  double condition = 0.0;
 };
 
 // The ellipsoid of a symmetric positive definite Q: eigenvectors, 1/√eigenvalues.

@@ -1,5 +1,6 @@
 #include "ui/panels/ellipsoids_panel.hpp"
 
+#include <stdexcept>
 #include <string>
 
 #include "core/platform_kinematics.hpp"
@@ -12,11 +13,15 @@ SnapshotEllipsoids snapshot_ellipsoids(const Snapshot& s, double length) {
   for (std::size_t i = 0; i < s.wheels.size(); ++i) {
     steer[static_cast<Eigen::Index>(i)] = s.wheels[i].steer;
   }
-  SnapshotEllipsoids out{l, inertia_ellipsoid(s.analysis.inertias.task_space, l),
-                         maneuverability_ellipsoid(augmented_inverse_jacobian(s.params, steer), l),
-                         {}, {}};
-  out.inertia_section = section_at_zero_rate(out.inertia);
-  out.maneuverability_section = section_at_zero_rate(out.maneuverability);
+  SnapshotEllipsoids out{l, true, {}, {}, {}, {}};
+  try {
+    out.inertia = inertia_ellipsoid(s.analysis.inertias.task_space, l);
+    out.maneuverability = maneuverability_ellipsoid(augmented_inverse_jacobian(s.params, steer), l);
+    out.inertia_section = section_at_zero_rate(out.inertia);
+    out.maneuverability_section = section_at_zero_rate(out.maneuverability);
+  } catch (const std::logic_error&) {  // a singular matrix: core's precondition
+    out.valid = false;
+  }
   return out;
 }
 
@@ -24,6 +29,11 @@ void draw_ellipsoid_pair(ImDrawList* list, const draw::Theme& theme, const plot:
                          const Snapshot& s, const SnapshotEllipsoids& e,
                          const widgets::EllipsoidView& view) {
   const float em = theme.em();
+  if (!e.valid) {
+    draw::text(list, theme, box.centre(), "degenerate: J_aug⁻¹ loses rank here", theme.text_dim,
+               draw::Align::centre, draw::Align::centre);
+    return;
+  }
   const float gap = 0.5f * em;
   const float lines_h = 2.6f * em;  // two lines of numbers under each plot
   const float half = 0.5f * (box.width() - gap);
@@ -48,8 +58,8 @@ void draw_ellipsoid_pair(ImDrawList* list, const draw::Theme& theme, const plot:
     widgets::ellipsoid_plot(list, theme, plot_box, in);
     // the scaled ellipsoid's κ beside the planar one it is compared with
     const float y = box.max.y - lines_h + 0.2f * em;
-    const std::string solid = plot::format_kappa(inertia ? e.inertia.condition
-                                                         : e.maneuverability.condition);
+    const std::string solid =
+        plot::format_kappa(inertia ? e.inertia.condition : e.maneuverability.condition);
     const std::string planar = plot::format_kappa(inertia ? s.analysis.inertia(s.metric).condition
                                                           : s.analysis.maneuverability.condition);
     const std::string metric = std::string(kInertiaMetrics.name(s.metric));
@@ -59,10 +69,10 @@ void draw_ellipsoid_pair(ImDrawList* list, const draw::Theme& theme, const plot:
     } else {
       number(x0, y, (inertia ? "κ ellipsoid, Λ scaled " : "κ ellipsoid, J⁻¹ scaled ") + solid,
              theme.text);
-      number(x0, y + 1.2f * em,
-             (inertia ? "κ planar (" + metric + " Λv) " : std::string("κ planar (ω = 0) ")) +
-                 planar,
-             theme.text_dim);
+      number(
+          x0, y + 1.2f * em,
+          (inertia ? "κ planar (" + metric + " Λv) " : std::string("κ planar (ω = 0) ")) + planar,
+          theme.text_dim);
     }
   }
 }

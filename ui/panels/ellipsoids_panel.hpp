@@ -13,6 +13,9 @@ namespace omnicaster {
 // positive), and their ω = 0 sections.
 struct SnapshotEllipsoids {
   double length;  // L [m]
+  // false when a matrix is singular (J_aug⁻¹ loses rank for some two-module steer angles): the
+  // plots then say so instead of drawing
+  bool valid = true;
   Ellipsoid inertia;
   Ellipsoid maneuverability;
   Ellipse inertia_section;
