@@ -36,9 +36,8 @@ Extremes brute_force_radii(const Eigen::Matrix3d& q, std::mt19937& rng) {
       Eigen::Vector3d best = u.normalized();
       double step = 0.2;
       for (int it = 0; it < 3000 && step > 1e-9; ++it) {
-        Eigen::Vector3d trial = (best + step * Eigen::Vector3d(normal(rng), normal(rng),
-                                                               normal(rng)))
-                                    .normalized();
+        Eigen::Vector3d trial =
+            (best + step * Eigen::Vector3d(normal(rng), normal(rng), normal(rng))).normalized();
         if (sign * radius_along(q, trial) > sign * radius_along(q, best)) {
           best = trial;
         } else {
@@ -145,7 +144,9 @@ TEST(Ellipsoids, TheCharacteristicLengthScalesTheAngularAxisOnly) {
   const InverseJacobian jinv = augmented_inverse_jacobian(p, steer);
   const Ellipsoid a = maneuverability_ellipsoid(jinv, 0.2);
   const Ellipsoid b = maneuverability_ellipsoid(jinv, 0.6);
-  const auto reach_along_rate = [](const Ellipsoid& e) { return std::sqrt(e.shape.inverse()(2, 2)); };
+  const auto reach_along_rate = [](const Ellipsoid& e) {
+    return std::sqrt(e.shape.inverse()(2, 2));
+  };
   EXPECT_NEAR(reach_along_rate(b), 3.0 * reach_along_rate(a), 1e-9 * reach_along_rate(b));
   // the largest pure turn with ‖q̇‖ = 1: ω = 1/‖J⁻¹ e_ω‖, at L ω on the axis
   const double omega = 1.0 / jinv.col(2).norm();

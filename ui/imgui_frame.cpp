@@ -18,9 +18,8 @@ namespace {
 
 // Latin-1, combining marks (φ̇), Greek, phonetic and Latin extensions (ᵀ, ẋ), punctuation,
 // super- and subscripts (⁻¹), arrows, math operators; zero-terminated
-constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0300, 0x03FF, 0x1D00, 0x1DBF,
-                                    0x1E00, 0x1EFF, 0x2000, 0x209F, 0x2190, 0x21FF,
-                                    0x2200, 0x22FF, 0};
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0300, 0x03FF, 0x1D00, 0x1DBF, 0x1E00, 0x1EFF,
+                                    0x2000, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 
 // a TrueType/OpenType file starts with the tag 00 01 00 00, "true" or "OTTO"
 bool is_font_file(const std::vector<unsigned char>& data) {

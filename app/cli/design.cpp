@@ -83,9 +83,9 @@ void run(const Options& o, std::ostream& out) {
   out << std::setprecision(6) << "best design for " << params.name << " (metric "
       << kInertiaMetrics.name(metric) << ", worst case over headings):\n";
   if (line && line->ratio) {
-    out << "  with r free, every best design lies on b = " << *line->ratio << " r (r/b = "
-        << 1.0 / *line->ratio << ") for r from " << line->radius->lo << " to " << line->radius->hi
-        << " m: no single optimum\n";
+    out << "  with r free, every best design lies on b = " << *line->ratio
+        << " r (r/b = " << 1.0 / *line->ratio << ") for r from " << line->radius->lo << " to "
+        << line->radius->hi << " m: no single optimum\n";
   } else if (line && line->radius) {
     out << "  with r free, the best designs share one worst condition along a curve b*(r), not a "
            "line (--json: line), for r from "

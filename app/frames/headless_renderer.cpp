@@ -39,8 +39,8 @@ std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, fl
   // the 3D view framed in the region the panels leave free, then the panels and labels over it
   // in one ImGui frame
   parts_->ui.begin_frame(w, h, dt);
-  const PanelRect free = panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()),
-                                      w, h, ImGui::GetFontSize())
+  const PanelRect free = panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w,
+                                      h, ImGui::GetFontSize())
                              .scene;
   const ViewRegion region{free.x, free.y, free.w, free.h};
   parts_->scene.draw(snapshot, w, h, region);

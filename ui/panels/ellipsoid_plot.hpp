@@ -17,7 +17,7 @@ namespace omnicaster::widgets {
 
 // The orthographic view: eye direction from azimuth `yaw` about the ω axis and elevation `pitch`.
 struct EllipsoidView {
-  double yaw = -0.9;   // [rad]
+  double yaw = -0.9;    // [rad]
   double pitch = 0.55;  // [rad], clamped to ±1.4
 };
 
@@ -25,15 +25,15 @@ struct EllipsoidView {
 struct EllipsoidPicture {
   struct Triangle {
     std::array<ImVec2, 3> corners;
-    float depth;      // mean depth of the corners (larger = nearer)
-    float lighting;   // Lambert term in [0, 1] of the surface normal
+    float depth;     // mean depth of the corners (larger = nearer)
+    float lighting;  // Lambert term in [0, 1] of the surface normal
   };
-  std::vector<Triangle> surface;          // back to front
+  std::vector<Triangle> surface;              // back to front
   std::array<std::array<ImVec2, 2>, 3> axes;  // each principal axis, end to end (−a d, +a d)
-  std::vector<ImVec2> section;            // the ω = 0 section, closed
-  std::array<ImVec2, 3> frame_axes;       // the tips of the vx, vy and L ω axes
+  std::vector<ImVec2> section;                // the ω = 0 section, closed
+  std::array<ImVec2, 3> frame_axes;           // the tips of the vx, vy and L ω axes
   ImVec2 centre;
-  double pixels_per_unit;                 // the drawing scale [px per unit of the semi-axes]
+  double pixels_per_unit;  // the drawing scale [px per unit of the semi-axes]
 };
 
 // Pixels of a point x = (vx, vy, L ω) for this view, centre and scale.
@@ -52,8 +52,8 @@ struct EllipsoidPlotInput {
   const Ellipsoid* ellipsoid = nullptr;
   Ellipse section;
   ImU32 colour = 0;
-  std::string title;       // above the plot
-  std::string rate_axis;   // the label of the L ω axis, with L
+  std::string title;      // above the plot
+  std::string rate_axis;  // the label of the L ω axis, with L
   EllipsoidView view;
 };
 // Draws the picture into `box`: the frame axes (vx, vy, L ω), the surface, the principal axes

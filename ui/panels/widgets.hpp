@@ -82,8 +82,8 @@ struct DesignMapInput {
   // to its edges); empty: none
   std::vector<Eigen::Vector2d> optimal_curve;
   bool optimal_is_line = false;
-  std::string curve_label;  // legend text of the curve
-  std::string current_label;               // legend text of the current design
+  std::string curve_label;      // legend text of the curve
+  std::string current_label;    // legend text of the current design
   bool disc_threshold = false;  // draw b = r/√6 (core/README.md, Analyses, disc wheels)
   bool contour_threes = true;   // contours at 3 × 10^k too
   bool smooth = true;           // shade between nodes (else one flat cell each)

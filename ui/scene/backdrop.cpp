@@ -38,7 +38,8 @@ void build_grid(const CameraMatrices& camera, const CameraView& view, const Pose
     // the frame seen through the framed region's camera: its half extents over the region's
     // share of the frame, twice that for an off-centre region
     const double half_height = view.distance * std::tan(view.fov_y / 2);
-    reach = 2.0 * std::hypot(half_height, half_height * width / height) / camera.ndc_scale.y() + 1.0;
+    reach =
+        2.0 * std::hypot(half_height, half_height * width / height) / camera.ndc_scale.y() + 1.0;
   }
 
   // 0.1 m lines: chords of the disc about the base (the shader fades them towards its edge)

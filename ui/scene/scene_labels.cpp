@@ -246,7 +246,8 @@ Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
                         format_value("%.0f", nominal_wheel_load(s.params)) + " N"});
   }
   if (s.overlays.grip) {
-    rows.push_back({palette::kGripLow, true, "grip ring: filled by |f| / \u03bcN, red when sliding"});
+    rows.push_back(
+        {palette::kGripLow, true, "grip ring: filled by |f| / \u03bcN, red when sliding"});
   }
   if (s.overlays.truss && !s.truss.empty()) {
     const std::string full = format_value("%.0f", truss_full_scale(s.params));
