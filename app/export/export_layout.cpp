@@ -1,8 +1,6 @@
 #include "app/export/export_layout.hpp"
 
-#include <array>
-#include <charconv>
-
+#include "app/files/toml_helpers.hpp"
 #include "core/module_kinematics.hpp"
 
 namespace omnicaster {
@@ -69,10 +67,7 @@ std::string xml_comment_text(const std::string& text) {
 }
 
 std::string number_text_exact(double value) {
-  if (value == 0.0) return "0";  // also -0
-  std::array<char, 32> text{};
-  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
-  return std::string(text.data(), result.ptr);
+  return value == 0.0 ? "0" : toml_helpers::exact_text(value);  // −0 written as 0
 }
 
 std::string vector_text(const Eigen::Vector3d& v) {

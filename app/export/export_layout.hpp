@@ -58,7 +58,8 @@ std::string module_name(const char* role, int module);
 std::string xml_attribute_text(const std::string& text);
 std::string xml_comment_text(const std::string& text);
 
-// A number as the shortest text that reads back to the same double ("0.1", "1e-09").
+// A number as the shortest text that reads back to the same double ("0.1", "1e-09"; exact_text
+// of app/files with −0 as "0").
 std::string number_text_exact(double value);
 // Three numbers separated by spaces.
 std::string vector_text(const Eigen::Vector3d& v);
