@@ -20,6 +20,8 @@ set(OMNICASTER_CORE_SOURCES
   world.cpp
   internal_forces.cpp
   fault_isolation.cpp
+  motors.cpp
+  joint_servo.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)

@@ -148,8 +148,10 @@ std::optional<double> internal_damping_rate(const RobotParams& params, const Mod
   // A^(−1/2) Bᵀ E, so that the symmetric (A^(−1/2) Bᵀ E)(…)ᵀ has the eigenvalues of A⁻¹BᵀEEᵀB
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxTrussMembers> scaled(
       2 * n, maps->truss.count);
-  const Eigen::Vector2d root_inverse(1.0 / std::sqrt(inertia.wheel_spin_inertia),
-                                     1.0 / std::sqrt(inertia.wheel_yaw_inertia));
+  // a slipping wheel's own inertia, its motors' rotors included
+  const Eigen::Vector2d root_inverse(
+      1.0 / std::sqrt(inertia.wheel_spin_inertia + inertia.drive_rotor_inertia),
+      1.0 / std::sqrt(inertia.wheel_yaw_inertia + inertia.steer_rotor_inertia));
   for (int i = 0; i < n; ++i) {
     scaled.middleRows<2>(2 * i) = root_inverse.asDiagonal() *
                                   maps->B[static_cast<std::size_t>(i)].transpose() *

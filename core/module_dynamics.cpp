@@ -23,12 +23,15 @@ Eigen::Matrix3d joint_space_inertia(const ModuleGeometry& g, const ModuleInertia
   const Eigen::RowVector3d wheel_spin(0.0, 1.0, 0.0);  // ρ̇
   const Eigen::RowVector3d base_yaw(1.0, 0.0, -1.0);   // w = σ̇ − φ̇
 
-  // A = Σ m Jvᵀ Jv + Jωᵀ I Jω
-  return m.wheel_mass * Jv_wheel.transpose() * Jv_wheel +
-         m.wheel_yaw_inertia * wheel_yaw.transpose() * wheel_yaw +
-         m.wheel_spin_inertia * wheel_spin.transpose() * wheel_spin +
-         m.module_mass * Jv_module.transpose() * Jv_module +
-         m.module_yaw_inertia * base_yaw.transpose() * base_yaw;
+  // A = Σ m Jvᵀ Jv + Jωᵀ I Jω, and the motors' rotors G² J on their joints' own coordinates
+  Eigen::Matrix3d a = m.wheel_mass * Jv_wheel.transpose() * Jv_wheel +
+                      m.wheel_yaw_inertia * wheel_yaw.transpose() * wheel_yaw +
+                      m.wheel_spin_inertia * wheel_spin.transpose() * wheel_spin +
+                      m.module_mass * Jv_module.transpose() * Jv_module +
+                      m.module_yaw_inertia * base_yaw.transpose() * base_yaw;
+  a(1, 1) += m.drive_rotor_inertia;
+  a(2, 2) += m.steer_rotor_inertia;
+  return a;
 }
 
 Eigen::Matrix3d module_task_space_inertia(const ModuleGeometry& g, const ModuleInertia& m,

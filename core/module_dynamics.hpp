@@ -10,8 +10,9 @@
 
 namespace omnicaster {
 
-// Joint-space inertia A (Eq 16), 3×3 in (σ, ρ, φ): ½ q̇ᵀ A q̇ is the module's kinetic energy.
-// Depends on φ only when d2 ≠ h.
+// Joint-space inertia A (Eq 16), 3×3 in (σ, ρ, φ): ½ q̇ᵀ A q̇ is the module's kinetic energy,
+// the rotors of its motors (G² J on ρ and on φ, core/README.md, Motors) included. Depends on φ only
+// when d2 ≠ h.
 Eigen::Matrix3d joint_space_inertia(const ModuleGeometry& g, const ModuleInertia& m, double steer);
 
 // Λ_i = J_i⁻ᵀ A J_i⁻¹ (Eq 17 with J, not the printed Eq 8; congruence form, valid for singular A).

@@ -2,11 +2,21 @@
 
 #include "core/internal_forces.hpp"
 #include "core/number_text.hpp"
+#include "core/units.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace omnicaster {
+
+namespace {
+
+// G² J: the rotor as the joint sees it (0 for an ideal joint)
+double reflected_inertia(const Motor* motor) {
+  return motor ? motor->gear_ratio * motor->gear_ratio * motor->rotor_inertia : 0.0;
+}
+
+}  // namespace
 
 ModuleInertia resolve_module_inertia(const RobotParams& params) {
   const MassModel& m = params.mass;
@@ -20,7 +30,21 @@ ModuleInertia resolve_module_inertia(const RobotParams& params) {
       .wheel_yaw_inertia = m.wheel_yaw_inertia.value_or(m.wheel * r * r / 4.0),
       .module_radius = m.module_radius.value_or(params.geometry.base_radius),
       .module_yaw_inertia = m.module_yaw_inertia.value_or(m.module * 0.1 * 0.1),
+      .drive_rotor_inertia = reflected_inertia(drive_motor(params)),
+      .steer_rotor_inertia = reflected_inertia(steer_motor(params)),
   };
+}
+
+const Motor* drive_motor(const RobotParams& params) {
+  return params.motors.enabled && params.motors.drive ? &*params.motors.drive : nullptr;
+}
+
+const Motor* steer_motor(const RobotParams& params) {
+  return params.motors.enabled && params.motors.steer ? &*params.motors.steer : nullptr;
+}
+
+const Motor* joint_motor(const RobotParams& params, int joint) {
+  return joint % 2 == 0 ? drive_motor(params) : steer_motor(params);
 }
 
 std::array<double, kMaxModules> polar_symmetric_angles(int count, double beta0) {
@@ -40,13 +64,13 @@ RobotParams with_module_count(const RobotParams& params, int count) {
 
 std::vector<ParamProblem> validate(const RobotParams& params) {
   std::vector<ParamProblem> problems;
-  auto need = [&](bool ok, const char* key, const std::string& message) {
+  auto need = [&](bool ok, const std::string& key, const std::string& message) {
     if (!ok) problems.push_back({key, message});
   };
-  auto positive = [&](double v, const char* key) {
+  auto positive = [&](double v, const std::string& key) {
     need(std::isfinite(v) && v > 0.0, key, "must be a finite number > 0, got " + number_text(v));
   };
-  auto non_negative = [&](double v, const char* key) {
+  auto non_negative = [&](double v, const std::string& key) {
     need(std::isfinite(v) && v >= 0.0, key, "must be a finite number >= 0, got " + number_text(v));
   };
 
@@ -124,6 +148,24 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
                               " 1/kg, core/README.md, Internal forces), got " +
                               number_text(c.internal_damping)});
     }
+  }
+  for (const auto& [motor, table] : {std::pair{&params.motors.drive, "motors.drive"},
+                                     std::pair{&params.motors.steer, "motors.steer"}}) {
+    if (!*motor) continue;
+    const Motor& mo = **motor;
+    const auto key = [table](const char* k) { return std::string(table) + "." + k; };
+    positive(mo.gear_ratio, key("gear_ratio"));
+    positive(mo.stall_torque, key("stall_torque"));
+    positive(mo.peak_torque, key("peak_torque"));
+    positive(mo.continuous_torque, key("continuous_torque"));
+    need(std::isfinite(mo.no_load_speed) && mo.no_load_speed > 0.0, key("no_load_speed"),
+         "must be a finite number > 0 [rpm], got " +
+             number_text(mo.no_load_speed * kRpmPerRadPerSecond));
+    non_negative(mo.rotor_inertia, key("rotor_inertia"));
+    need(std::isfinite(mo.efficiency) && mo.efficiency > 0.0 && mo.efficiency <= 1.0,
+         key("efficiency"), "must be in (0, 1], got " + number_text(mo.efficiency));
+    positive(mo.torque_constant, key("torque_constant"));
+    positive(mo.velocity_bandwidth, key("velocity_bandwidth"));
   }
   if (params.sensors.steer_counts < 0)
     problems.push_back({"sensors.steer_counts", "must be >= 0 (0: an ideal encoder)"});

@@ -98,6 +98,30 @@ struct ControllerGains {
   std::vector<double> truss_tensions;
 };
 
+// One motor type and its gearbox (README.md, Motors), driving every joint of one kind (all drives,
+// or all steers). Torques and speeds at the motor's shaft; the joint turns G times slower and gets
+// G η times the torque while the motor drives it.
+struct Motor {
+  double gear_ratio = 1.0;           // G, motor turns per joint turn
+  double stall_torque = 1.0;         // [N m] at zero speed at the supply voltage
+  double peak_torque = 1.0;          // [N m] the current limit
+  double continuous_torque = 1.0;    // [N m] the thermal rating (reported, not enforced)
+  double no_load_speed = 100.0;      // ω₀ [rad/s] (the file says rpm)
+  double rotor_inertia = 0.0;        // J [kg m²] about the motor's shaft
+  double efficiency = 1.0;           // η of the gearbox, in (0, 1]
+  double torque_constant = 0.1;      // k_t [N m/A]
+  double velocity_bandwidth = 20.0;  // [Hz] of the velocity loop in kinematic mode
+};
+
+// The motors of the base: one type for the drives and one for the steers. A joint kind without
+// one is an ideal actuator limited by [limits] alone; `enabled = false` makes every joint ideal
+// (the paper's model, with no rotor inertia).
+struct Motors {
+  bool enabled = true;
+  std::optional<Motor> drive;
+  std::optional<Motor> steer;
+};
+
 // The encoders: counts per revolution of the steer and drive joints (0: ideal). The controller
 // and the odometry read angles quantised to a count and rates from the change of the count.
 struct Sensors {
@@ -113,7 +137,13 @@ struct RobotParams {
   ControllerGains controller;
   Suspension suspension;
   Sensors sensors;
+  Motors motors;
 };
+
+// The motor of core joint j (drive for even j, steer for odd), or null where the joint is ideal.
+const Motor* joint_motor(const RobotParams& params, int joint);
+const Motor* drive_motor(const RobotParams& params);
+const Motor* steer_motor(const RobotParams& params);
 
 // The per-module inertias with the defaults of core/README.md, Mass model filled in.
 struct ModuleInertia {
@@ -123,6 +153,10 @@ struct ModuleInertia {
   double wheel_yaw_inertia;   // I_yaw
   double module_radius;       // d2
   double module_yaw_inertia;  // I2
+  // the motors' rotors reflected through their gearboxes, G² J: an inertia on the joint's own
+  // coordinate (an armature), 0 for an ideal joint
+  double drive_rotor_inertia;  // about the axle, on ρ
+  double steer_rotor_inertia;  // about the steer axis, on φ
 };
 ModuleInertia resolve_module_inertia(const RobotParams& params);
 

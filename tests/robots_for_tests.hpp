@@ -69,6 +69,27 @@ class RandomRobots {
     return p;
   }
 
+  // Motors for both joint kinds, of figures a datasheet might give (their rotors reflected through
+  // the gear: G² J from about 1e-4 to 0.05 kg m²).
+  Motor motor() {
+    Motor m;
+    m.gear_ratio = uniform(5.0, 80.0);
+    m.stall_torque = uniform(0.2, 3.0);
+    m.peak_torque = m.stall_torque * uniform(0.3, 1.2);
+    m.continuous_torque = m.peak_torque * uniform(0.2, 0.6);
+    m.no_load_speed = uniform(200.0, 1000.0);
+    m.rotor_inertia = uniform(2e-6, 8e-6);
+    m.efficiency = uniform(0.6, 1.0);
+    m.torque_constant = uniform(0.02, 0.2);
+    m.velocity_bandwidth = uniform(5.0, 50.0);
+    return m;
+  }
+  RobotParams with_motors(RobotParams p) {
+    p.motors.drive = motor();
+    p.motors.steer = motor();
+    return p;
+  }
+
   ModuleVector steer(int count) {
     ModuleVector s(count);
     for (int i = 0; i < count; ++i) s[i] = uniform(-kPi, kPi);

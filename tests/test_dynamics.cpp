@@ -41,15 +41,24 @@ double module_energy_body_by_body(const RobotParams& p, int i, double steer, con
   const double spin = v_wheel.dot(Eigen::Vector2d(std::cos(psi), std::sin(psi))) / g.wheel_radius;
   const Eigen::Vector2d v_module = v + cross_z(w, P2);
 
+  // the motors' rotors turn G times faster than their joints: ½ J (G ρ̇)² and ½ J (G φ̇)², with
+  // the steer rate φ̇ = σ̇ − w (the fork against the chassis)
+  double rotors = 0.0;
+  if (const Motor* d = drive_motor(p))
+    rotors += 0.5 * d->rotor_inertia * std::pow(d->gear_ratio * spin, 2);
+  if (const Motor* s = steer_motor(p)) {
+    rotors += 0.5 * s->rotor_inertia * std::pow(s->gear_ratio * (sigma_rate - w), 2);
+  }
   return 0.5 * m.wheel_mass * v_wheel.squaredNorm() + 0.5 * m.wheel_spin_inertia * spin * spin +
          0.5 * m.wheel_yaw_inertia * sigma_rate * sigma_rate +
-         0.5 * m.module_mass * v_module.squaredNorm() + 0.5 * m.module_yaw_inertia * w * w;
+         0.5 * m.module_mass * v_module.squaredNorm() + 0.5 * m.module_yaw_inertia * w * w + rotors;
 }
 
 TEST(Dynamics, ModuleTaskSpaceInertiaIsKineticEnergy) {
   RandomRobots random(11);
   for (int trial = 0; trial < 200; ++trial) {
-    const RobotParams p = random.robot();
+    // every other robot with motors: their rotors' energy too
+    const RobotParams p = trial % 2 ? random.with_motors(random.robot()) : random.robot();
     const double steer = random.uniform(-3, 3);
     const Twist twist = random.twist();
     const Eigen::Matrix3d lambda =
@@ -63,7 +72,7 @@ TEST(Dynamics, ModuleTaskSpaceInertiaIsKineticEnergy) {
 TEST(Dynamics, AugmentedInertiaIsPlatformKineticEnergy) {
   RandomRobots random(12);
   for (int trial = 0; trial < 100; ++trial) {
-    const RobotParams p = random.robot();
+    const RobotParams p = trial % 2 ? random.with_motors(random.robot()) : random.robot();
     const ModuleVector steer = random.steer(p.geometry.count);
     const Twist twist = random.twist();
     double expected = 0.5 * p.mass.chassis * twist.head<2>().squaredNorm() +

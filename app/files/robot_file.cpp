@@ -22,10 +22,11 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema: every table and key a robot file may contain (documented in assets/robots/)
 
-constexpr std::array<std::string_view, 6> kTableNames = {"geometry",   "mass",       "limits",
-                                                         "controller", "suspension", "sensors"};
-constexpr std::array<std::string_view, 7> kTopLevelKeys = {
-    "name", "geometry", "mass", "limits", "controller", "suspension", "sensors"};
+constexpr std::array<std::string_view, 9> kTableNames = {
+    "geometry", "mass",   "limits",       "controller",  "suspension",
+    "sensors",  "motors", "motors.drive", "motors.steer"};
+constexpr std::array<std::string_view, 8> kTopLevelKeys = {
+    "name", "geometry", "mass", "limits", "controller", "suspension", "sensors", "motors"};
 constexpr std::array<std::string_view, 5> kGeometryKeys = {"count", "radius", "angles_deg",
                                                            "wheel_radius", "caster_offset"};
 constexpr std::array<std::string_view, 10> kMassKeys = {"wheel",
@@ -53,21 +54,42 @@ constexpr std::array<std::string_view, 8> kControllerKeys = {"mode",
 constexpr std::array<std::string_view, 4> kSuspensionKeys = {"enabled", "stiffness", "damping",
                                                              "travel"};
 constexpr std::array<std::string_view, 2> kSensorsKeys = {"steer_counts", "drive_counts"};
+constexpr std::array<std::string_view, 3> kMotorsKeys = {"enabled", "drive", "steer"};
+constexpr std::array<std::string_view, 9> kMotorKeys = {
+    "gear_ratio",    "stall_torque", "peak_torque",     "continuous_torque", "no_load_speed",
+    "rotor_inertia", "efficiency",   "torque_constant", "velocity_bandwidth"};
 
+// A table by its dotted name ("motors.drive" is [drive] inside [motors]).
 struct TableSchema {
   std::string_view name;
   std::span<const std::string_view> keys;
 };
-constexpr std::array<TableSchema, 6> kTables = {{{kTableNames[0], kGeometryKeys},
+constexpr std::array<TableSchema, 9> kTables = {{{kTableNames[0], kGeometryKeys},
                                                  {kTableNames[1], kMassKeys},
                                                  {kTableNames[2], kLimitsKeys},
                                                  {kTableNames[3], kControllerKeys},
                                                  {kTableNames[4], kSuspensionKeys},
-                                                 {kTableNames[5], kSensorsKeys}}};
+                                                 {kTableNames[5], kSensorsKeys},
+                                                 {kTableNames[6], kMotorsKeys},
+                                                 {kTableNames[7], kMotorKeys},
+                                                 {kTableNames[8], kMotorKeys}}};
 
 const TableSchema* find_schema(std::string_view table) {
   const auto it = std::ranges::find(kTables, table, &TableSchema::name);
   return it == kTables.end() ? nullptr : &*it;
+}
+
+// The node at a dotted path of tables and keys ("motors.drive.gear_ratio"), or null.
+const toml::node* node_at(const toml::table& root, std::string_view path) {
+  const toml::table* table = &root;
+  for (;;) {
+    const std::size_t dot = path.find('.');
+    const toml::node* node = table->get(path.substr(0, dot));
+    if (dot == std::string_view::npos || node == nullptr) return node;
+    table = node->as_table();
+    if (table == nullptr) return nullptr;
+    path.remove_prefix(dot + 1);
+  }
 }
 
 // ---- suggestions for misspelt names
@@ -108,14 +130,19 @@ std::string unknown_key_message(const TableSchema* schema, std::string_view key)
 // One table of the document (possibly absent), read key by key.
 class TableReader {
  public:
+  // `name` is dotted for a table inside a table ("motors.drive")
   TableReader(const toml::table& root, std::string_view name, const Locator& at)
-      : name_(name), at_(at), node_(root.get(name)), table_(node_ ? node_->as_table() : nullptr) {
+      : name_(name),
+        at_(at),
+        node_(node_at(root, name)),
+        table_(node_ ? node_->as_table() : nullptr) {
     if (node_ != nullptr && table_ == nullptr) {
       at_.fail(node_, name_ + ": expected a table, got " + type_name(*node_));
     }
   }
 
   const Locator& at() const { return at_; }
+  bool present() const { return table_ != nullptr; }
   std::string dotted(std::string_view key) const { return name_ + "." + std::string(key); }
 
   const toml::node* find(std::string_view key) const {
@@ -332,7 +359,8 @@ void check_known_keys(const toml::table& root, const Locator& at) {
                                    : unknown_key_message(nullptr, key.str()));
   }
   for (const TableSchema& schema : kTables) {
-    const toml::table* table = root.get_as<toml::table>(schema.name);
+    const toml::node* table_node = node_at(root, schema.name);
+    const toml::table* table = table_node ? table_node->as_table() : nullptr;
     if (table == nullptr) continue;  // absent, or not a table (reported by its reader)
     for (auto&& [key, node] : *table) {
       if (!contains(schema.keys, key.str()))
@@ -357,6 +385,32 @@ Sensors read_sensors(const TableReader& t) {
   return s;
 }
 
+// One motor table; a speed in rpm becomes rad/s.
+Motor read_motor(const TableReader& t) {
+  Motor m;
+  m.gear_ratio = t.number("gear_ratio");
+  m.stall_torque = t.number("stall_torque");
+  m.peak_torque = t.number("peak_torque");
+  m.continuous_torque = t.number("continuous_torque");
+  m.no_load_speed = rpm_to_rad_per_second(t.number("no_load_speed"));
+  m.rotor_inertia = t.number("rotor_inertia");
+  m.efficiency = t.number("efficiency");
+  m.torque_constant = t.number("torque_constant");
+  m.velocity_bandwidth = t.number("velocity_bandwidth");
+  return m;
+}
+
+Motors read_motors(const toml::table& root, const Locator& at) {
+  const TableReader motors(root, "motors", at);
+  Motors m;
+  m.enabled = motors.boolean("enabled", m.enabled);
+  for (const auto& [name, motor] :
+       {std::pair{"motors.drive", &m.drive}, std::pair{"motors.steer", &m.steer}}) {
+    if (const TableReader t(root, name, at); t.present()) *motor = read_motor(t);
+  }
+  return m;
+}
+
 RobotParams to_params(const toml::table& root, const Locator& at) {
   RobotParams params;
   params.name = read_name(root, at);
@@ -366,17 +420,19 @@ RobotParams to_params(const toml::table& root, const Locator& at) {
   params.controller = read_controller(TableReader(root, "controller", at));
   params.suspension = read_suspension(TableReader(root, "suspension", at));
   params.sensors = read_sensors(TableReader(root, "sensors", at));
+  params.motors = read_motors(root, at);
   return params;
 }
 
-// The node a dotted key ("geometry.radius") names; else its table; else null.
+// The node a dotted key ("geometry.radius", "motors.drive.gear_ratio") names; else the
+// innermost table on its path that exists; else null.
 const toml::node* node_for_key(const toml::table& root, std::string_view key) {
-  const std::size_t dot = key.find('.');
-  if (dot == std::string_view::npos) return root.get(key);
-  const toml::node* table_node = root.get(key.substr(0, dot));
-  const toml::table* table = table_node != nullptr ? table_node->as_table() : nullptr;
-  const toml::node* node = table != nullptr ? table->get(key.substr(dot + 1)) : nullptr;
-  return node != nullptr ? node : table_node;
+  for (;;) {
+    if (const toml::node* node = node_at(root, key)) return node;
+    const std::size_t dot = key.rfind('.');
+    if (dot == std::string_view::npos) return nullptr;
+    key = key.substr(0, dot);
+  }
 }
 
 // The first problem validate() finds, at the line of the key it names.
@@ -394,10 +450,11 @@ struct OverrideTarget {
   std::string key;
 };
 
-// "section.key" (or "name") checked against the schema.
+// "section.key" (or "name", or "section.table.key" for a table inside a table) checked against
+// the schema.
 OverrideTarget parse_override_key(const std::string& path, const std::string& label) {
   if (path.empty()) throw InputError(label, 0, "expected section.key=value");
-  const std::size_t dot = path.find('.');
+  const std::size_t dot = path.rfind('.');
   if (dot == std::string::npos) {
     if (path == "name") return {"", path};
     if (find_schema(path) != nullptr) {
@@ -408,6 +465,9 @@ OverrideTarget parse_override_key(const std::string& path, const std::string& la
   OverrideTarget target{path.substr(0, dot), path.substr(dot + 1)};
   const TableSchema* schema = find_schema(target.table);
   if (schema == nullptr) throw InputError(label, 0, unknown_table_message(target.table));
+  if (find_schema(path) != nullptr) {
+    throw InputError(label, 0, "[" + path + "] is a table: use --set " + path + ".<key>=value");
+  }
   if (!contains(schema->keys, target.key)) {
     throw InputError(label, 0, unknown_key_message(schema, target.key));
   }
@@ -432,13 +492,22 @@ toml::table parse_override_value(const std::string& key, const std::string& valu
   return parsed;
 }
 
-// The document's table `name`, created when absent.
+// The document's table `name` (dotted for a table inside a table), created when absent.
 toml::table& table_for_override(toml::table& root, const std::string& name, const Locator& at) {
-  toml::node* node = root.get(name);
-  if (node == nullptr) node = &root.insert(name, toml::table{}).first->second;
-  toml::table* table = node->as_table();
-  if (table == nullptr) at.fail(node, name + ": expected a table, got " + type_name(*node));
-  return *table;
+  toml::table* table = &root;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = name.find('.', start);
+    const std::string part = name.substr(start, dot - start);
+    toml::node* node = table->get(part);
+    if (node == nullptr) node = &table->insert(part, toml::table{}).first->second;
+    table = node->as_table();
+    if (table == nullptr) {
+      at.fail(node, name.substr(0, dot) + ": expected a table, got " + type_name(*node));
+    }
+    if (dot == std::string::npos) return *table;
+    start = dot + 1;
+  }
 }
 
 void apply_override(toml::table& root, const std::string& text, const Locator& at) {
