@@ -29,7 +29,7 @@ ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double
   const double alpha = std::sqrt(1.0 - 2.0 * beta - beta * beta);
   // implicit step: q̇' = (I q̇ + dt K_p q̇_cmd) / (I + dt K_p), pole 1 / (1 + dt K_p / I)
   const double proportional = joint_inertia * std::expm1(alpha * omega * dt) / dt;
-  return {proportional, beta * joint_inertia * omega * omega};
+  return {proportional, beta * joint_inertia * omega * omega, 2.0 / (beta * omega)};
 }
 
 }  // namespace omnicaster

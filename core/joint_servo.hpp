@@ -15,14 +15,19 @@ namespace omnicaster {
 //   whole vehicle, m r² / N; a steer its share moved sideways at the offset, m b² / N.
 double loaded_joint_inertia(const RobotParams& params, int joint, bool on_ground);
 
-// PI gains: τ = K_p e + K_i ∫e with e = q̇_cmd − q̇. For a joint of inertia I they put the
-// closed loop's −3 dB bandwidth at ω = 2π velocity_bandwidth: K_i = β I ω² with β = 0.1 (the
-// integral's zero a tenth of the way), and K_p = α I ω with α² = 1 − 2β − β² (|T(jω)|² = ½);
-// K_p is then corrected for the step dt, so that the implicit step's pole e^{−α ω dt} is where the
-// continuous loop's is.
+// PI gains: τ = K_p e + τ_I, τ̇_I = K_i e − τ_I / T, with e = q̇_cmd − q̇. For a joint of inertia I
+// they put the closed loop's −3 dB bandwidth at ω = 2π velocity_bandwidth: K_i = β I ω² with
+// β = 0.1 (the integral's zero a tenth of the way), and K_p = α I ω with α² = 1 − 2β − β²
+// (|T(jω)|² = ½); K_p is then corrected for the step dt, so that the implicit step's pole
+// e^{−α ω dt} is where the continuous loop's is.
+// The integral leaks, with T = 2 / (β ω) (its pole at half its zero): on a base of N ≥ 2 casters
+// the 2N joints over-determine the motion, and integrals that wound up unevenly in a transient
+// would otherwise push the wheels against each other for ever while every joint reads exactly its
+// command.
 struct ServoGains {
   double proportional;  // K_p [N m s/rad]
   double integral;      // K_i [N m/rad]
+  double leak_time;     // T [s]
 };
 inline constexpr double kServoIntegralRatio = 0.1;  // β
 ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double dt);

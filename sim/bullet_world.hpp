@@ -14,9 +14,11 @@
 
 #include "core/types.hpp"
 #include "core/world.hpp"
+#include "sim/joint_armature.hpp"
 #include "sim/joint_constraint.hpp"
 #include "sim/suspension_constraint.hpp"
 #include "sim/vehicle_masses.hpp"
+#include "sim/vehicle_solver.hpp"
 
 namespace omnicaster::sim_detail {
 
@@ -53,7 +55,7 @@ struct BulletWorld {
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
   std::unique_ptr<FrictionDispatcher> dispatcher;
   std::unique_ptr<btBroadphaseInterface> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<VehicleSolver> solver;
   std::unique_ptr<btStaticPlaneShape> ground_shape;
   std::unique_ptr<btCollisionObject> ground;
   std::vector<std::unique_ptr<btCollisionShape>> obstacle_shapes;
@@ -61,6 +63,8 @@ struct BulletWorld {
   std::unique_ptr<btSphereShape> wheel_shape;
   std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btMultiBody> body;
+  // the motors' rotors on their joints (none without motors), applied by the solver
+  std::unique_ptr<JointArmature> armature;
   std::unique_ptr<btMultiBodyLinkCollider> chassis_collider;              // touches nothing
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> wheel_colliders;  // per module
   // per core joint; in torque mode a drive joint's motor holds the rolling resistance

@@ -26,6 +26,13 @@ int JointConstraint::getIslandIdA() const {
   return -1;
 }
 
+void JointConstraint::soften(btMultiBodySolverConstraint& row, double target, double softness) {
+  const double rel_vel = target - row.m_rhs / row.m_jacDiagABInv;  // J v before the solve
+  row.m_jacDiagABInv = 1.0 / (1.0 / row.m_jacDiagABInv + softness);
+  row.m_rhs = (target - rel_vel) * row.m_jacDiagABInv;
+  row.m_cfm = softness * row.m_jacDiagABInv;
+}
+
 btMultiBodySolverConstraint& JointConstraint::add_row(int row, double sign, double target,
                                                       double lower, double upper,
                                                       btMultiBodyConstraintArray& rows,
@@ -61,8 +68,10 @@ btMultiBodySolverConstraint& JointConstraint::add_row(int row, double sign, doub
 void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows,
                                       btMultiBodyJacobianData& data,
                                       const btContactSolverInfo& info) {
-  if (m_maxAppliedImpulse == 0) return;
-  add_row(0, 1.0, target_, -m_maxAppliedImpulse, m_maxAppliedImpulse, rows, data, info);
+  if (!active()) return;
+  btMultiBodySolverConstraint& row =
+      add_row(0, 1.0, target_, lower_, m_maxAppliedImpulse, rows, data, info);
+  if (softness_ > 0 && row.m_jacDiagABInv > 0) soften(row, target_, softness_);
 }
 
 }  // namespace omnicaster::sim_detail

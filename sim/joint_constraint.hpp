@@ -30,26 +30,42 @@ class JointConstraint : public btMultiBodyConstraint {
                                        double upper, btMultiBodyConstraintArray& rows,
                                        btMultiBodyJacobianData& data,
                                        const btContactSolverInfo& info);
+  // Makes a row soft: q̇' = target − softness · λ (impulse-scaled constraint-force mixing γ).
+  static void soften(btMultiBodySolverConstraint& row, double target, double softness);
 };
 
-// A velocity motor: q̇ → a target rate, with at most a given impulse per step.
+// A velocity motor: q̇ → a target rate, with at most a given impulse per step; rigid (an ideal
+// servo) or soft (a servo of finite gain, sim/README.md, Motors).
 class JointMotor : public JointConstraint {
  public:
   JointMotor(btMultiBody* body, int link) : JointConstraint(body, link, 1) {}
 
-  // q̇ → `rate`, |impulse| ≤ max_impulse per step; 0 switches the row off.
+  // Rigid: q̇ → `rate`, |impulse| ≤ max_impulse per step; 0 switches the row off.
   void set_target(double rate, double max_impulse) {
     target_ = rate;
+    softness_ = 0.0;
+    lower_ = -max_impulse;
     m_maxAppliedImpulse = max_impulse;
   }
+  // Soft: the impulse λ = (rate − q̇') / softness at the step's end rate q̇' (backward Euler of a
+  // torque K (rate − q̇) with softness = 1 / (dt K)), within [lower, upper] (lower < upper).
+  void set_servo(double rate, double softness, double lower_impulse, double upper_impulse) {
+    target_ = rate;
+    softness_ = softness;
+    lower_ = lower_impulse;
+    m_maxAppliedImpulse = upper_impulse;
+  }
+  bool active() const { return m_maxAppliedImpulse > lower_; }
   // The impulse applied in the last step (0 while off) [N s or N m s].
-  double applied_impulse() { return m_maxAppliedImpulse > 0 ? getAppliedImpulse(0) : 0.0; }
+  double applied_impulse() { return active() ? getAppliedImpulse(0) : 0.0; }
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
 
  private:
   double target_ = 0;
+  double softness_ = 0;  // γ, impulse-scaled CFM; 0 rigid
+  double lower_ = 0;     // the impulse's lower bound; the upper is m_maxAppliedImpulse
 };
 
 }  // namespace omnicaster::sim_detail

@@ -35,12 +35,7 @@ void SuspensionConstraint::createConstraintRows(btMultiBodyConstraintArray& rows
   const double target = -stiffness_ * q / (damping_ + h * stiffness_);  // v*
   btMultiBodySolverConstraint& spring =
       add_row(kSpringRow, 1.0, target, -kUnbounded, kUnbounded, rows, data, info);
-  if (spring.m_jacDiagABInv > 0) {
-    const double rel_vel = target - spring.m_rhs / spring.m_jacDiagABInv;  // J v before the solve
-    spring.m_jacDiagABInv = 1.0 / (1.0 / spring.m_jacDiagABInv + softness);
-    spring.m_rhs = (target - rel_vel) * spring.m_jacDiagABInv;
-    spring.m_cfm = softness * spring.m_jacDiagABInv;
-  }
+  if (spring.m_jacDiagABInv > 0) soften(spring, target, softness);
 
   // a stop, when this step could reach it
   const double reach = std::abs(velocity()) * h + 1e-4;

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/controllers.hpp"
+#include "core/motors.hpp"
 #include "core/se2.hpp"
 #include "core/suspension.hpp"
 #include "sim/bullet_world.hpp"
@@ -31,6 +33,23 @@ double torque_limit(const Limits& limits, int joint) {
 struct LinkVelocities {
   btAlignedObjectArray<btVector3> omega, vel;
 };
+
+// The torques a joint with a motor may apply over the coming step, from its envelope at its speed
+// q̇ (core/motors.hpp). Where the stall line binds, the driving bound is taken at the speed the
+// joint would reach by the step's end driven along that line (its inertia I, solved implicitly):
+// explicitly, the line is a damper of rate G² η τ_stall / (ω₀ I) per second, which a step of a
+// light joint in the air could overshoot at a coarse physics rate.
+TorqueBounds step_torque_bounds(const RobotParams& params, int joint, double speed, double inertia,
+                                double dt) {
+  const Motor& m = *joint_motor(params, joint);
+  const TorqueBounds now = joint_torque_bounds(params, joint, speed);
+  const double gain = dt * m.gear_ratio * m.efficiency * m.stall_torque / inertia;
+  const double ahead =
+      (std::abs(speed) + gain) / (1.0 + gain * m.gear_ratio / m.no_load_speed);  // |q̇'|
+  const double upper = speed >= 0.0 ? joint_torque_limit(params, joint, ahead, 1.0) : now.upper;
+  const double lower = speed <= 0.0 ? -joint_torque_limit(params, joint, -ahead, -1.0) : now.lower;
+  return {lower, upper};
+}
 
 LinkVelocities link_velocities(const btMultiBody& body) {
   LinkVelocities v;
@@ -116,6 +135,19 @@ Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& sta
   masses_ = vehicle_masses(params_);
   world_ = sim_detail::build_world(params_, masses_, world, start, dt_);
   last_normal_ = ModuleVector::Zero(params_.geometry.count);
+  const int joints = 2 * params_.geometry.count;
+  servo_integral_ = JointVector::Zero(joints);
+  servo_integral_gain_ = JointVector::Zero(joints);
+  servo_lower_ = JointVector::Zero(joints);
+  servo_upper_ = JointVector::Zero(joints);
+  for (int kind = 0; kind < 2; ++kind) {
+    const Motor* motor = joint_motor(params_, kind);
+    for (const bool ground : {false, true}) {
+      const double inertia = loaded_joint_inertia(params_, kind, ground);
+      servo_inertia_[kind][ground] = inertia;
+      if (motor) servo_gains_[kind][ground] = velocity_servo_gains(*motor, inertia, dt_);
+    }
+  }
   // motors hold every joint still until the first command
   command_joint_rates(JointVector::Zero(2 * params_.geometry.count));
   settle();
@@ -138,9 +170,15 @@ void Vehicle::settle() {
 void Vehicle::command_joint_rates(const JointVector& rates) {
   const int joints = 2 * params_.geometry.count;
   if (rates.size() != joints) throw std::invalid_argument("command_joint_rates: need 2N rates");
+  // from torque mode, each velocity loop takes over at the torque its joint was applying
+  if (mode_ == ActuationMode::torque) {
+    for (int j = 0; j < joints; ++j) servo_integral_[j] = applied_torque_[j];
+  }
   mode_ = ActuationMode::velocity;
   command_ = rates;
   for (int j = 0; j < joints; ++j) {
+    // a joint with a motor gets its loop's row for each step (prepare_actuators)
+    if (joint_motor(params_, j) != nullptr) continue;
     world_->motors[static_cast<std::size_t>(j)]->set_target(rates[j],
                                                             torque_limit(params_.limits, j) * dt_);
   }
@@ -154,15 +192,63 @@ void Vehicle::command_joint_torques(const JointVector& torques) {
   command_ = torques;
   applied_torque_.resize(joints);
   for (int j = 0; j < joints; ++j) {
-    const double limit = torque_limit(params_.limits, j);
-    // a non-finite command applies nothing rather than poisoning the state
+    // a non-finite command applies nothing rather than poisoning the state; a joint with a motor
+    // is clamped to its envelope at each step (prepare_actuators), an ideal one to [limits] here
+    const double limit = joint_motor(params_, j) ? std::numeric_limits<double>::infinity()
+                                                 : torque_limit(params_.limits, j);
     applied_torque_[j] = std::isfinite(torques[j]) ? std::clamp(torques[j], -limit, limit) : 0.0;
     world_->motors[static_cast<std::size_t>(j)]->set_target(0.0, 0.0);  // motor off
   }
 }
 
+void Vehicle::prepare_actuators() {
+  sim_detail::BulletWorld& w = *world_;
+  for (int j = 0; j < command_.size(); ++j) {
+    const Motor* motor = joint_motor(params_, j);
+    if (motor == nullptr) continue;
+    const int kind = j % 2;
+    const bool ground = last_normal_[j / 2] > 0.0;
+    const double speed = w.body->getJointVel(w.layout.joint(j));
+    const TorqueBounds bounds =
+        step_torque_bounds(params_, j, speed, servo_inertia_[kind][ground], dt_);
+    if (mode_ == ActuationMode::torque) {
+      applied_torque_[j] = std::clamp(command_[j], bounds.lower, bounds.upper);
+      continue;
+    }
+    // the PI loop, implicit in the step's end rate: τ = K (q̇_cmd − q̇') + e^{−dt/T} τ_I with
+    // K = K_p + dt K_i (the integral's own update over the step included)
+    const ServoGains& gains = servo_gains_[kind][ground];
+    const double gain = gains.proportional + dt_ * gains.integral;
+    servo_integral_[j] *= std::exp(-dt_ / gains.leak_time);
+    servo_integral_gain_[j] = gains.integral;
+    servo_lower_[j] = bounds.lower;
+    servo_upper_[j] = bounds.upper;
+    w.motors[static_cast<std::size_t>(j)]->set_servo(command_[j] + servo_integral_[j] / gain,
+                                                     1.0 / (dt_ * gain), bounds.lower * dt_,
+                                                     bounds.upper * dt_);
+  }
+}
+
+void Vehicle::update_servo_integrals() {
+  if (mode_ != ActuationMode::velocity) return;
+  sim_detail::BulletWorld& w = *world_;
+  for (int j = 0; j < command_.size(); ++j) {
+    if (joint_motor(params_, j) == nullptr) continue;
+    const double torque = w.motors[static_cast<std::size_t>(j)]->applied_impulse() / dt_;
+    const double lower = servo_lower_[j], upper = servo_upper_[j];
+    const double tolerance = 1e-9 * std::max({1.0, std::abs(lower), std::abs(upper)});
+    // no integration against a bound (anti-windup), and never past one
+    if (torque > lower + tolerance && torque < upper - tolerance) {
+      const double rate = w.body->getJointVel(w.layout.joint(j));
+      servo_integral_[j] += dt_ * servo_integral_gain_[j] * (command_[j] - rate);
+    }
+    servo_integral_[j] = std::clamp(servo_integral_[j], std::min(lower, 0.0), std::max(upper, 0.0));
+  }
+}
+
 void Vehicle::step() {
   sim_detail::BulletWorld& w = *world_;
+  prepare_actuators();
   // the step clears joint torques: apply them again every time
   if (mode_ == ActuationMode::torque) {
     for (int j = 0; j < applied_torque_.size(); ++j) {
@@ -183,8 +269,10 @@ void Vehicle::step() {
       w.body->addJointTorque(w.layout.wheel(i), -torque * std::tanh(rate / kResistanceRate));
     }
   }
+  if (w.armature) w.armature->begin_step();
   w.dynamics->stepSimulation(dt_, 0);  // exactly one fixed step of dt
   ++steps_;
+  update_servo_integrals();
   last_normal_ = read_contacts(w, params_.geometry.count, dt_).normal;
 }
 
@@ -328,6 +416,35 @@ double Vehicle::kinetic_energy() const {
     energy +=
         body_energy(body.getLinkMass(k), body.getLinkInertia(k), v.vel[k + 1], v.omega[k + 1]);
   }
+  if (world_->armature) energy += world_->armature->kinetic_energy();
+  return energy;
+}
+
+double Vehicle::planar_kinetic_energy() const {
+  const sim_detail::BulletWorld& w = *world_;
+  const btMultiBody& body = *w.body;
+  const LinkVelocities v = link_velocities(body);
+  // body k's (−1: the chassis) horizontal motion and its turning about the world's vertical, and
+  // for a wheel its spin about the axle (its local y): the motions the plane model has
+  auto planar_energy = [&](int k, double mass, const btVector3& inertia, bool wheel) {
+    const btVector3 vel = body.localDirToWorld(k, v.vel[k + 1]);
+    const btVector3 omega = body.localDirToWorld(k, v.omega[k + 1]);
+    btVector3 turning(0, 0, omega.z());
+    if (wheel) {
+      const btVector3 axle = body.localDirToWorld(k, btVector3(0, 1, 0));
+      turning += axle * omega.dot(axle);
+    }
+    const btVector3 local = body.worldDirToLocal(k, turning);
+    return 0.5 * mass * (vel.x() * vel.x() + vel.y() * vel.y()) +
+           0.5 * (inertia.x() * local.x() * local.x() + inertia.y() * local.y() * local.y() +
+                  inertia.z() * local.z() * local.z());
+  };
+  double energy = planar_energy(-1, body.getBaseMass(), body.getBaseInertia(), false);
+  for (int k = 0; k < body.getNumLinks(); ++k) {
+    const bool wheel = k % w.layout.per_module() == w.layout.per_module() - 1;
+    energy += planar_energy(k, body.getLinkMass(k), body.getLinkInertia(k), wheel);
+  }
+  if (w.armature) energy += w.armature->kinetic_energy();
   return energy;
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/joint_servo.hpp"
 #include "core/types.hpp"
 #include "core/world.hpp"
 #include "sim/vehicle_masses.hpp"
@@ -17,8 +18,10 @@ namespace sim_detail {
 struct BulletWorld;
 }
 
-// Velocity mode: one joint motor per joint tracks a rate, within its torque limit.
-// Torque mode: motors off, the commanded torques are applied before every step.
+// Velocity mode: one joint motor per joint tracks a rate, within its torque limit: rigidly for an
+// ideal joint, through a PI velocity loop of finite gain clamped to its envelope for a joint with a
+// motor (core/joint_servo.hpp). Torque mode: motors off, the commanded torques are applied before
+// every step (clamped to the envelope at the joint's speed where there is a motor).
 enum class ActuationMode { velocity, torque };
 
 // Per-module vectors in the plane and in space.
@@ -83,8 +86,13 @@ class Vehicle {
   // @throws std::invalid_argument for vectors of the wrong size.
   void set_motion(const Pose2& pose, const ModuleVector& steer, const Twist& twist,
                   const JointVector& rates);
-  // Σ over chassis, struts, forks and wheels of ½ m v² + ½ ωᵀ I ω, from the Bullet state [J].
+  // Σ over chassis, struts, forks and wheels of ½ m v² + ½ ωᵀ I ω, and the motors' rotors
+  // ½ G²J q̇², from the Bullet state [J].
   double kinetic_energy() const;
+  // Its planar part, what ½ ẋᵀ Λ_aug ẋ models: each body's horizontal motion and yaw, the wheels'
+  // spin about their axles, the rotors [J]. The rest (kinetic_energy() less this) is the
+  // suspension's: vertical motion, roll and pitch.
+  double planar_kinetic_energy() const;
   // Every state double: base position (3), orientation quaternion (4), base linear and angular
   // velocity (3 + 3, world frame), joint positions and joint velocities, Bullet order.
   std::vector<double> state_vector() const;
@@ -101,6 +109,10 @@ class Vehicle {
 
  private:
   void settle();
+  // The joints' actuation for the coming step: the velocity loops' rows and the torques clamped
+  // to the envelopes (joints with motors); then each loop's integral from the step's end rate.
+  void prepare_actuators();
+  void update_servo_integrals();
 
   RobotParams params_;
   VehicleMasses masses_;
@@ -110,6 +122,16 @@ class Vehicle {
   JointVector command_;
   JointVector applied_torque_;  // torque mode: the clamped torques applied every step
   ModuleVector last_normal_;    // the normal forces of the last step, for the rolling resistance
+  // the velocity loops of the joints with motors (kinematic mode): each one's integral τ_I [N m],
+  // and this step's gains and torque bounds [N m]
+  JointVector servo_integral_;
+  JointVector servo_integral_gain_;
+  JointVector servo_lower_;
+  JointVector servo_upper_;
+  // per joint kind (drive, steer) and contact (in the air, on the ground): the inertia the loop
+  // moves and its gains at this dt
+  double servo_inertia_[2][2] = {};
+  ServoGains servo_gains_[2][2] = {};
   std::unique_ptr<sim_detail::BulletWorld> world_;
 };
 

@@ -11,7 +11,6 @@
 #include "core/module_kinematics.hpp"
 #include "core/suspension.hpp"
 #include "sim/bullet_world.hpp"
-#include "sim/friction_warm_start.hpp"
 #include "sim/world_builder.hpp"
 
 namespace omnicaster::sim_detail {
@@ -22,7 +21,7 @@ constexpr double kMaxCoordinateVelocity = 1000.0;  // [rad/s]; Bullet's default 
 // The PGS solver: at most kSolverIterations per step, stopping early once the sum of squared
 // impulse changes over an iteration is below (kSolverForceTolerance · dt)². Most steps of a smooth
 // run converge in a few iterations from the last step's impulses: Bullet's articulated warm
-// starting for the normal contacts, FrictionWarmStartSolver's for their friction. Measured on the
+// starting for the normal contacts, VehicleSolver's for their friction. Measured on the
 // paper base's 20 s figure-8 in velocity mode, with the suspension: 7.8 iterations a step on
 // average (11.1 without the friction's warm start, 31 on a smooth figure-8 that turns all the
 // time), 0.32 mm/s RMS twist error. A fixed 10 iterations (Bullet's default) gave 1.9 mm/s.
@@ -143,6 +142,20 @@ void add_constraints(BulletWorld& w, const RobotParams& params) {
   }
 }
 
+// the rotors of the motors, G² J on each drive and steer coordinate, for the solver to apply
+void add_armature(BulletWorld& w, const RobotParams& params) {
+  const ModuleInertia m = resolve_module_inertia(params);
+  if (m.drive_rotor_inertia == 0.0 && m.steer_rotor_inertia == 0.0) return;
+  std::vector<int> links;
+  std::vector<double> inertias;
+  for (int j = 0; j < 2 * params.geometry.count; ++j) {
+    links.push_back(w.layout.joint(j));
+    inertias.push_back(j % 2 == 0 ? m.drive_rotor_inertia : m.steer_rotor_inertia);
+  }
+  w.armature = std::make_unique<JointArmature>(w.body.get(), links, inertias);
+  w.solver->set_armature(w.armature.get());
+}
+
 }  // namespace
 
 BulletWorld::~BulletWorld() {
@@ -164,7 +177,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotParams& params, const Vehicl
   w->configuration = std::make_unique<btDefaultCollisionConfiguration>();
   w->dispatcher = std::make_unique<FrictionDispatcher>(w->configuration.get(), &w->world);
   w->broadphase = std::make_unique<btDbvtBroadphase>();
-  w->solver = std::make_unique<FrictionWarmStartSolver>();
+  w->solver = std::make_unique<VehicleSolver>();
   w->dynamics = std::make_unique<btMultiBodyDynamicsWorld>(w->dispatcher.get(), w->broadphase.get(),
                                                            w->solver.get(), w->configuration.get());
   w->dynamics->setGravity(btVector3(0, 0, -kGravity));
@@ -191,6 +204,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotParams& params, const Vehicl
   add_wheel_colliders(*w, params);
   add_chassis_collider(*w, params);
   add_constraints(*w, params);
+  add_armature(*w, params);
   return w;
 }
 

@@ -249,7 +249,10 @@ TEST_F(Cli, DesignSweepCsv) {
 }
 
 TEST_F(Cli, DesignSearchJson) {
-  const CliRun r = run("design --robot paper-4 --offset-range 0.002:0.1 --metric locked --json");
+  // the paper's model: ideal joints, no rotors
+  const CliRun r = run(
+      "design --robot paper-4 --set motors.enabled=false --offset-range 0.002:0.1 --metric locked "
+      "--json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* k : {"caster_offset", "wheel_radius", "worst_condition", "metric", "table"}) {
@@ -259,12 +262,29 @@ TEST_F(Cli, DesignSearchJson) {
   EXPECT_EQ(j["metric"], "locked");
 }
 
+// paper-4's motors: the rotors reflected through the gears, G² J, weigh on the wheel's spin and on
+// the steer. With yaw held, a push along every wheel moves m1 + m2 and spins the wheel and its
+// rotor, one across them swings each fork and its steer rotor at v / b: equal at
+// b² = (I_yaw + X_steer) / (m1 + (I_spin + X_drive) / r²), worked out here from the robot file.
+TEST_F(Cli, DesignWithMotorsMovesTheOptimalOffset) {
+  const CliRun r = run("design --robot paper-4 --offset-range 0.002:0.1 --metric locked --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  const double r_wheel = 0.05, m1 = 1.0;
+  const double spin = m1 * r_wheel * r_wheel / 2, yaw = m1 * r_wheel * r_wheel / 4;
+  const double drive = 30.0 * 30.0 * 2.1e-5, steer = 50.0 * 50.0 * 2.4e-6;  // paper-4.toml
+  const double expected = std::sqrt((yaw + steer) / (m1 + (spin + drive) / (r_wheel * r_wheel)));
+  EXPECT_NEAR(j["caster_offset"].get<double>(), expected, 1e-4);
+  EXPECT_NEAR(j["worst_condition"].get<double>(), 1.0, 1e-4);
+  RecordProperty("caster_offset_with_motors", std::to_string(j["caster_offset"].get<double>()));
+}
+
 // With r free: the optimal line's ratio and radius range, and the best b for the robot's own r
 // (not a corner of the grid)
 TEST_F(Cli, DesignWithRadiusFreeReportsTheOptimalLine) {
-  const CliRun r = run(
-      "design --robot paper-4 --offset-range 0.002:0.1 --radius-range 0.03:0.125 --metric locked "
-      "--json");
+  const CliRun r =
+      run("design --robot paper-4 --set motors.enabled=false --offset-range 0.002:0.1 "
+          "--radius-range 0.03:0.125 --metric locked --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_TRUE(j["optimal_ratio"].is_number()) << r.out.substr(0, 400);
@@ -304,8 +324,12 @@ TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
   expect_input_error(run("analyze --robot paper-4 --set controller.truss_tensions=[1,2]"),
                      "truss_tensions");
   // the internal damping above half its explicit-step bound, the bound in the message
-  const CliRun damping = run("analyze --robot paper-4 --set controller.internal_damping=1000");
-  expect_input_error(damping, "controller.internal_damping: must be at most 142.9");
+  // (paper-4's rotors add to the wheels' own inertias: 142.9 N s/m on ideal joints)
+  const CliRun damping = run("analyze --robot paper-4 --set controller.internal_damping=10000");
+  expect_input_error(damping, "controller.internal_damping: must be at most 2303.9");
+  const CliRun ideal = run(
+      "analyze --robot paper-4 --set motors.enabled=false --set controller.internal_damping=1000");
+  expect_input_error(ideal, "controller.internal_damping: must be at most 142.9");
 }
 
 TEST_F(Cli, TwoModulesSayIsolationNeedsThree) {
@@ -457,8 +481,8 @@ TEST_F(Cli, DivergenceStopsWithTimeAndQuantityAndKeepsTelemetry) {
   const fs::path csv_path = dir_ / "t.csv";
   const CliRun r =
       run("simulate --script " + demo + " --set controller.kv=5000 --set controller.kp=1000000 " +
-          "--set limits.drive_torque=10000 --set limits.steer_torque=10000 --telemetry " +
-          csv_path.string());
+          "--set limits.drive_torque=10000 --set limits.steer_torque=10000 " +
+          "--set motors.enabled=false --telemetry " + csv_path.string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("diverged at t = "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("rate"), std::string::npos) << r.err;

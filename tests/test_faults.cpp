@@ -38,8 +38,11 @@ struct FaultRun {
   double odometry_error = 0;         // final position [m]
 };
 
+// The isolation's floors were chosen for ideal rate servos (core/README.md, Fault isolation):
+// these runs use the paper's ideal joints.
 FaultRun play(const DemoScript& script, const Faults& faults, std::optional<int> faulty,
-              const std::vector<std::string>& overrides = {}) {
+              std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(), "motors.enabled=false");
   Simulation sim(script, overrides, faults);
   FaultRun run;
   while (!sim.done()) {

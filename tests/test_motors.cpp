@@ -145,7 +145,7 @@ double bandwidth_of_step(const std::vector<double>& step, double dt) {
 }
 
 // The loop as the physics steps it: τ = K_p e' + τ_I + dt K_i e' on a free inertia, implicit in
-// the new rate (sim/README.md, Motors), the integral updated after the step.
+// the new rate (sim/README.md, Motors), the integral leaking, then updated after the step.
 std::vector<double> servo_step_response(const ServoGains& k, double inertia, double dt,
                                         double seconds) {
   std::vector<double> out;
@@ -153,6 +153,7 @@ std::vector<double> servo_step_response(const ServoGains& k, double inertia, dou
   const double command = 1.0;
   const double gain = k.proportional + dt * k.integral;
   for (double t = 0.0; t < seconds; t += dt) {
+    integral *= std::exp(-dt / k.leak_time);
     rate = (inertia * rate + dt * (gain * command + integral)) / (inertia + dt * gain);
     integral += dt * k.integral * (command - rate);
     out.push_back(rate);

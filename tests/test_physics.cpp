@@ -179,14 +179,18 @@ struct Sample {
 
 // Plays `script_text` (a demo script; a relative robot or world is taken from assets/demos) and
 // hands every step to `each`; the run's statistics come back.
+// The paper's ideal joints (no motors): statics against rate servos that follow exactly.
+const std::vector<std::string> kIdealJoints = {"motors.enabled=false"};
+
 RunStatistics play(const std::string& script_text, ControllerMode mode,
                    const std::function<void(const Sample&)>& each = {},
-                   const std::string& world = {}) {
+                   const std::string& world = {},
+                   const std::vector<std::string>& overrides = kIdealJoints) {
   DemoScript script =
       parse_demo_script(script_text, "test.toml", fs::path(OMNICASTER_ASSET_DIR) / "demos");
   script.controller = mode;
   if (!world.empty()) use_world(script, world);
-  Simulation sim(script, {});
+  Simulation sim(script, overrides);
   RunStatistics stats;
   while (!sim.done()) {
     sim.step();

@@ -28,8 +28,12 @@ struct Outcome {
   std::string hash;
 };
 
-Outcome run(const DemoScript& script, const Faults& faults = {}) {
-  Simulation sim(script, {}, faults);
+// The paper's ideal joints (no motors): what the first releases measured and pinned.
+const std::vector<std::string> kIdealJoints = {"motors.enabled=false"};
+
+Outcome run(const DemoScript& script, const Faults& faults = {},
+            const std::vector<std::string>& overrides = {}) {
+  Simulation sim(script, overrides, faults);
   Outcome out;
   while (!sim.done()) {
     sim.step();
@@ -46,9 +50,20 @@ double odometry_error(const ControlStep& s) {
 }
 
 TEST(Simulation, Figure8KinematicTracksWithinAMillimetrePerSecond) {
-  const Outcome o = run(demo("figure8"));
+  // ideal rate servos follow their commands exactly
+  const Outcome o = run(demo("figure8"), {}, kIdealJoints);
   ASSERT_FALSE(o.divergence) << o.divergence->what;
   EXPECT_LE(o.stats.linear_rms(), 1e-3);
+  EXPECT_LE(odometry_error(o.last), 5e-3);
+  EXPECT_LT(o.stats.max_energy_error, 0.02);
+  RecordProperty("linear_rms_mm_s", std::to_string(o.stats.linear_rms() * 1e3));
+}
+
+TEST(Simulation, Figure8KinematicWithMotorsTracksWithinFiveMillimetresPerSecond) {
+  // paper-4's motors: velocity loops of 10 Hz (drives) and 20 Hz (steers) lag the commands
+  const Outcome o = run(demo("figure8"));
+  ASSERT_FALSE(o.divergence) << o.divergence->what;
+  EXPECT_LE(o.stats.linear_rms(), 5e-3);
   EXPECT_LE(odometry_error(o.last), 5e-3);
   EXPECT_LT(o.stats.max_energy_error, 0.02);
   RecordProperty("linear_rms_mm_s", std::to_string(o.stats.linear_rms() * 1e3));
@@ -119,15 +134,21 @@ TEST(Simulation, SameScriptSameStateHash) {
 // If a change is meant to move the physics, run
 //   omnicaster simulate --script assets/demos/figure8.toml [--controller operational_space] --json
 // and put its "state_hash" here, saying in the commit why the physics moved.
+// The ideal joints' hashes are the first releases': motors.enabled = false is exactly the model
+// that had no motors.
 TEST(Simulation, PinnedFigure8Hashes) {
   DemoScript kinematic = demo("figure8");
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "466a703271f72089")
+  EXPECT_EQ(run(kinematic).hash, "KINEMATIC_MOTORS")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "a33bceb9f1090ddb")
+  EXPECT_EQ(run(osc).hash, "OSC_MOTORS")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
+  EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "466a703271f72089")
+      << "the kinematic figure-8 on ideal joints moved";
+  EXPECT_EQ(run(osc, {}, kIdealJoints).hash, "a33bceb9f1090ddb")
+      << "the operational-space figure-8 on ideal joints moved";
 }
 
 // A robot file edited while a run plays (or after its script loaded) cannot change the run: every
@@ -158,8 +179,10 @@ TEST(Simulation, EditingTheRobotFileAfterLoadingChangesNothing) {
 }
 
 TEST(Simulation, PerturbedWheelRaisesResidualAndTorque) {
-  const Outcome clean = run(demo("figure8"));
-  const Outcome faulty = run(demo("figure8"), Faults{DriveFault{0, 1.05}, std::nullopt});
+  // on ideal joints (with motors the loops' compliance absorbs much of it: README.md, Motors)
+  const Outcome clean = run(demo("figure8"), {}, kIdealJoints);
+  const Outcome faulty =
+      run(demo("figure8"), Faults{DriveFault{0, 1.05}, std::nullopt}, kIdealJoints);
   ASSERT_FALSE(faulty.divergence);
   EXPECT_GT(faulty.stats.residual_rms(), 5 * clean.stats.residual_rms());
   EXPECT_GT(faulty.stats.max_drive_torque, clean.stats.max_drive_torque);

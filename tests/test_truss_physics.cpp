@@ -32,7 +32,11 @@ RunStatistics play(const std::string& demo, const std::vector<std::string>& over
   DemoScript script = load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos" / (demo + ".toml"));
   if (!world.empty()) use_world(script, world);
   if (mode) script.controller = *mode;
-  Simulation sim(script, overrides);
+  // the laws' contact forces are the torques' through massless wheels (core/README.md, Internal
+  // forces): on the paper's ideal joints, without the rotors' inertia in between
+  std::vector<std::string> ideal = {"motors.enabled=false"};
+  ideal.insert(ideal.end(), overrides.begin(), overrides.end());
+  Simulation sim(script, ideal);
   RunStatistics stats;
   while (!sim.done()) {
     sim.step();
@@ -119,7 +123,8 @@ TEST(InternalDamping, AtHalfItsBoundTheWetFloorSlipsLess) {
   const DemoScript script =
       load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos/wet-floor.toml");
   const double half_bound =
-      0.5 * internal_damping_bound(Simulation(script, {}).params(), 1.0 / script.physics_rate);
+      0.5 * internal_damping_bound(Simulation(script, {"motors.enabled=false"}).params(),
+                                   1.0 / script.physics_rate);
   const RunStatistics undamped = run(0.0);
   const RunStatistics damped = run(0.999 * half_bound);
   EXPECT_LT(damped.max_slip, 0.8 * undamped.max_slip);

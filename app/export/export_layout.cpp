@@ -15,6 +15,9 @@ ExportLayout export_layout(const RobotParams& params) {
   out.suspension = params.suspension.enabled;
   out.spring = resolve_suspension(params);
   out.masses = vehicle_masses(params);
+  const ModuleInertia inertia = resolve_module_inertia(params);
+  out.drive_armature = inertia.drive_rotor_inertia;
+  out.steer_armature = inertia.steer_rotor_inertia;
   out.limits = params.limits;
   // the Bullet chassis's centre of mass sits com_height above the floor; the frame is at r
   out.chassis_com = out.masses.base_com;

@@ -41,8 +41,10 @@ struct ExportLayout {
   double caster_offset;  // b [m]: the wheel centre is at −b along the steer frame's x
   double base_radius;    // h [m]
   bool suspension;
-  SuspensionSpring spring;      // k, c, travel, sag (used when `suspension`)
-  VehicleMasses masses;         // exactly the Bullet model's bodies
+  SuspensionSpring spring;  // k, c, travel, sag (used when `suspension`)
+  VehicleMasses masses;     // exactly the Bullet model's bodies
+  double drive_armature;    // the motors' rotors on their joints, G² J [kg m²] (0: none)
+  double steer_armature;
   Eigen::Vector3d chassis_com;  // the chassis's centre of mass in the chassis frame [m]
   std::vector<ExportModule> modules;
   Limits limits;

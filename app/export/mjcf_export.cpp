@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "app/export/export_layout.hpp"
+#include "core/joint_servo.hpp"
 #include "core/mass_distribution.hpp"
 #include "core/number_text.hpp"
 
@@ -99,6 +100,11 @@ void obstacle(std::ostream& out, const Obstacle& o, std::size_t k, double fricti
   }
 }
 
+// the motor's rotor on a joint, G² J (none without a motor)
+std::string armature(double inertia) {
+  return inertia > 0.0 ? attr("armature", inertia) : std::string();
+}
+
 void header(std::ostream& out, const ExportLayout& l, const World& world) {
   out << "<!--\n  " << xml_comment_text(l.robot) << " in the world '"
       << xml_comment_text(world.name)
@@ -115,7 +121,9 @@ void header(std::ostream& out, const ExportLayout& l, const World& world) {
          "  steer_i, a hinge about +z, angle phi_i from the outward radial; wheel_i, a hinge "
          "about\n"
          "  the axle, angle rho_i, positive rho rolling the wheel forward along its heading. A\n"
-         "  joint state means what it means in omnicaster and in its URDF. Each wheel touches the\n"
+         "  joint state means what it means in omnicaster and in its URDF. A joint with a motor\n"
+         "  carries its rotor reflected through the gear, G^2 J, as its armature. Each wheel "
+         "touches the\n"
          "  floor as a sphere of radius r (as in Bullet); the floor and every solid obstacle have\n"
          "  the ground's friction (condim 3: sliding friction only).\n"
          "  Actuators: a velocity actuator per joint, in the order wheel_0, steer_0, wheel_1, ...\n"
@@ -158,7 +166,7 @@ void module(std::ostream& out, const ExportLayout& l, int i) {
       << ">\n";
   in += "  ";
   out << in << "<joint" << attr("name", module_name("steer", i))
-      << " type=\"hinge\" axis=\"0 0 1\" limited=\"false\"/>\n";
+      << " type=\"hinge\" axis=\"0 0 1\" limited=\"false\"" << armature(l.steer_armature) << "/>\n";
   inertial(out, in, m.fork_mass, zero, m.fork_inertia);
   out << in
       << visual("cylinder", pair_text(0.1 * r, 0.5 * l.caster_offset + 0.1 * r),
@@ -168,7 +176,7 @@ void module(std::ostream& out, const ExportLayout& l, int i) {
       << attr("pos", vector_text(V3(-l.caster_offset, 0, 0))) << ">\n";
   const std::string wheel_in = in + "  ";
   out << wheel_in << "<joint" << attr("name", module_name("wheel", i))
-      << " type=\"hinge\" axis=\"0 1 0\" limited=\"false\"/>\n";
+      << " type=\"hinge\" axis=\"0 1 0\" limited=\"false\"" << armature(l.drive_armature) << "/>\n";
   inertial(out, wheel_in, m.wheel_mass, zero, m.wheel_inertia);
   // the wheel's own friction is 0: MuJoCo takes the larger of the two geoms', the floor's
   out << wheel_in << "<geom" << attr("name", module_name("wheel", i)) << " type=\"sphere\""
@@ -233,17 +241,12 @@ void sensors(std::ostream& out, const ExportLayout& l) {
 }  // namespace
 
 double drive_velocity_gain(const RobotParams& params, double timestep) {
-  const VehicleMasses m = vehicle_masses(params);
-  const double r = params.geometry.wheel_radius;
-  const double share = m.total_mass / params.geometry.count;  // the load each wheel moves
-  return (m.wheel_inertia.y() + share * r * r) / (kVelocitySteps * timestep);
+  // the load each wheel moves, its rotor included (core/joint_servo.hpp)
+  return loaded_joint_inertia(params, drive_index(0), true) / (kVelocitySteps * timestep);
 }
 
 double steer_velocity_gain(const RobotParams& params, double timestep) {
-  const VehicleMasses m = vehicle_masses(params);
-  const double b = params.geometry.caster_offset;
-  const double share = m.total_mass / params.geometry.count;
-  return (m.fork_inertia.z() + m.wheel_inertia.x() + share * b * b) / (kVelocitySteps * timestep);
+  return loaded_joint_inertia(params, steer_index(0), true) / (kVelocitySteps * timestep);
 }
 
 std::string mjcf_text(const RobotParams& params, const World& world, const MjcfOptions& options) {

@@ -1,4 +1,4 @@
-#include "sim/friction_warm_start.hpp"
+#include "sim/vehicle_solver.hpp"
 
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -7,7 +7,7 @@
 
 namespace omnicaster::sim_detail {
 
-btScalar FrictionWarmStartSolver::solveGroupCacheFriendlySetup(
+btScalar VehicleSolver::solveGroupCacheFriendlySetup(
     btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
     btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& info,
     btIDebugDraw* debugDrawer) {
@@ -21,8 +21,18 @@ btScalar FrictionWarmStartSolver::solveGroupCacheFriendlySetup(
                                p.m_appliedImpulseLateral2 * p.m_lateralFrictionDir2});
     }
   }
+  // the rotors: the free motion as the armature makes it, before any row reads the velocities
+  if (armature_ != nullptr) armature_->correct_free_motion();
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  // and every row's response (before the friction's warm start, which uses them)
+  if (armature_ != nullptr) {
+    armature_->correct_rows(
+        m_data,
+        {&m_multiBodyNonContactConstraints, &m_multiBodyNormalContactConstraints,
+         &m_multiBodyFrictionContactConstraints, &m_multiBodyTorsionalFrictionContactConstraints,
+         &m_multiBodySpinningFrictionContactConstraints});
+  }
   if (!(info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING)) return result;
 
   // each friction row starts at the last impulse along its new direction, inside its cone

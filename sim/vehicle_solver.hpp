@@ -1,0 +1,38 @@
+// Internal to sim/: Bullet's multibody solver with two additions (sim/README.md, Solver).
+// - The motors' rotors as an armature on their joints (joint_armature.hpp), in the free motion and
+//   in every row's response, before the iterations.
+// - The contacts' friction warm started. Bullet starts each normal contact at its last impulse but
+//   every friction row at zero, so a wheel that carries a steady side force (in a turn, under
+//   acceleration) has it rebuilt by the iterations of every step: on a smooth figure-8 that took
+//   31 iterations a step where a straight run takes 4.
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+#include <vector>
+
+#include "sim/joint_armature.hpp"
+
+namespace omnicaster::sim_detail {
+
+class VehicleSolver : public btMultiBodyConstraintSolver {
+ public:
+  // The armature to apply in every solve (none: null); it outlives the solver's use of it.
+  void set_armature(JointArmature* armature) { armature_ = armature; }
+
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
+                                        btPersistentManifold** manifolds, int numManifolds,
+                                        btTypedConstraint** constraints, int numConstraints,
+                                        const btContactSolverInfo& info,
+                                        btIDebugDraw* debugDrawer) override;
+
+ private:
+  struct LastFriction {
+    const btManifoldPoint* point;
+    btVector3 impulse;  // the friction impulse on body A in the last step, world
+  };
+  std::vector<LastFriction> last_;  // reused between steps
+  JointArmature* armature_ = nullptr;
+};
+
+}  // namespace omnicaster::sim_detail
