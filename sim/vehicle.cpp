@@ -371,7 +371,7 @@ VehicleState Vehicle::state() const {
 }
 
 void Vehicle::set_motion(const Pose2& pose, const ModuleVector& steer, const Twist& twist,
-                         const JointVector& rates) {
+                         const JointVector& rates, double lift) {
   const int n = params_.geometry.count;
   if (steer.size() != n || rates.size() != 2 * n) {
     throw std::invalid_argument("set_motion: need N steer angles and 2N rates");
@@ -383,12 +383,14 @@ void Vehicle::set_motion(const Pose2& pose, const ModuleVector& steer, const Twi
   const btVector3 p_BCom = R * btVector3(masses_.base_com.x(), masses_.base_com.y(), 0.0);
   btTransform base;
   base.setIdentity();
-  base.setOrigin(btVector3(pose[0], pose[1], 0.0) + p_BCom + btVector3(0, 0, masses_.base_com.z()));
+  base.setOrigin(btVector3(pose[0], pose[1], lift) + p_BCom +
+                 btVector3(0, 0, masses_.base_com.z()));
   base.setRotation(yaw);
   body.setBaseWorldTransform(base);
   const btVector3 omega(0, 0, twist[2]);
   body.setBaseOmega(omega);
   body.setBaseVel(R * btVector3(twist[0], twist[1], 0.0) + omega.cross(p_BCom));
+  servo_integral_.setZero();  // the loops start afresh with the new motion
   const SuspensionSpring spring = resolve_suspension(params_);
   for (int i = 0; i < n; ++i) {
     if (w.layout.suspension) {

@@ -81,11 +81,12 @@ class Vehicle {
 
   VehicleState state() const;
   // Puts the base in a given motion without stepping (to compare its kinetic energy with another
-  // model's): the chassis level at its rest height with {B} at `pose`, every spring at its mean
-  // sag and still, steer angles φ_i, the {B} twist (in {B}) and joint rates (ρ̇_1, φ̇_1, ...).
+  // model's): the chassis level at its rest height, raised by `lift` [m] (a drop: the wheels in
+  // the air), with {B} at `pose`, every spring at its mean sag and still, steer angles φ_i, the
+  // {B} twist (in {B}) and joint rates (ρ̇_1, φ̇_1, ...).
   // @throws std::invalid_argument for vectors of the wrong size.
   void set_motion(const Pose2& pose, const ModuleVector& steer, const Twist& twist,
-                  const JointVector& rates);
+                  const JointVector& rates, double lift = 0.0);
   // Σ over chassis, struts, forks and wheels of ½ m v² + ½ ωᵀ I ω, and the motors' rotors
   // ½ G²J q̇², from the Bullet state [J].
   double kinetic_energy() const;
