@@ -90,17 +90,48 @@ std::optional<ContactForceMaps> contact_force_maps(const RobotParams& params,
   return maps;
 }
 
+JointVector joint_torques_of(const ContactForceMaps& maps, const ContactForces& forces) {
+  expect(forces.size() == 2 * maps.modules, "one force pair per module");
+  JointVector torques(2 * maps.modules);
+  for (int i = 0; i < maps.modules; ++i) {
+    torques.segment<2>(2 * i) =
+        maps.B[static_cast<std::size_t>(i)].transpose() * forces.segment<2>(2 * i);
+  }
+  return torques;
+}
+
 JointVector distribute_torques(const ContactForceMaps& maps, const Wrench& force,
                                const TensionVector& tensions) {
   expect(tensions.size() == maps.truss.count, "one tension per truss member");
   ContactForces f = maps.W_plus * force;
   f.noalias() += maps.E * tensions;
-  JointVector torques(2 * maps.modules);
+  return joint_torques_of(maps, f);
+}
+
+ContactForces grip_balanced_forces(const ContactForceMaps& maps, const Wrench& force,
+                                   const ModuleVector& grip) {
+  expect(grip.size() == maps.modules, "one grip per module");
+  // D = diag(c_i²) on both components of each wheel's force, floored
+  const double largest = grip.cwiseAbs2().maxCoeff();
+  JointVector weight(2 * maps.modules);
   for (int i = 0; i < maps.modules; ++i) {
-    torques.segment<2>(2 * i) =
-        maps.B[static_cast<std::size_t>(i)].transpose() * f.segment<2>(2 * i);
+    const double c2 = std::max(grip[i] * grip[i], 1e-9 * largest);
+    weight.segment<2>(2 * i).setConstant(largest > 0.0 ? c2 : 1.0);
   }
-  return torques;
+  // f = D Wᵀ (W D Wᵀ)⁻¹ F (Lagrange: ∇ of Σ f_i²/c_i² is 2 D⁻¹ f = Wᵀ λ)
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints> WD =
+      maps.W * weight.asDiagonal();
+  const Eigen::Matrix3d gram = WD * maps.W.transpose();
+  const Eigen::Vector3d multiplier = gram.ldlt().solve(force);
+  return WD.transpose() * multiplier;
+}
+
+JointVector distribute_torques_by_grip(const ContactForceMaps& maps, const Wrench& force,
+                                       const TensionVector& tensions, const ModuleVector& grip) {
+  expect(tensions.size() == maps.truss.count, "one tension per truss member");
+  ContactForces f = grip_balanced_forces(maps, force, grip);
+  f.noalias() += maps.E * tensions;
+  return joint_torques_of(maps, f);
 }
 
 ContactForces contact_forces(const ContactForceMaps& maps, const JointVector& torques) {

@@ -64,6 +64,19 @@ std::optional<ContactForceMaps> contact_force_maps(const RobotParams& params,
 JointVector distribute_torques(const ContactForceMaps& maps, const Wrench& force,
                                const TensionVector& tensions);
 
+// The grip-balanced law: the contact forces that make the wrench F with the least
+// Σ |f_i|² / c_i², c_i = μ_i N_i the grip of wheel i [N] (its load times the friction where it
+// touches): f = D Wᵀ (W D Wᵀ)⁻¹ F with D = diag(c_i²), so each wheel carries its share of the push
+// in proportion to the square of its grip. A wheel without grip (in the air) is asked for nothing;
+// weights are floored at 1e-9 of the largest so that W D Wᵀ stays invertible. Then, as the
+// zero-internal law, τ = Bᵀ(f + E t_d). @pre one grip per module, one tension per member.
+ContactForces grip_balanced_forces(const ContactForceMaps& maps, const Wrench& force,
+                                   const ModuleVector& grip);
+JointVector distribute_torques_by_grip(const ContactForceMaps& maps, const Wrench& force,
+                                       const TensionVector& tensions, const ModuleVector& grip);
+
+// The torques that apply contact forces f through massless wheels and forks, τ = Bᵀ f.
+JointVector joint_torques_of(const ContactForceMaps& maps, const ContactForces& forces);
 // The contact forces a torque vector applies with massless wheels and forks, f = B⁻ᵀτ.
 ContactForces contact_forces(const ContactForceMaps& maps, const JointVector& torques);
 // The tensions of a set of contact forces, t = Ē f, and of a torque vector, T τ = Ē B⁻ᵀτ.

@@ -74,12 +74,14 @@ inline constexpr NameTable<ControllerMode, 2> kControllerModes{{{
 
 // How the operational-space controller shares a wrench among the 2N joints (core/README.md,
 // Internal forces): with no internal force between the wheels (the least Σ|f_i|², the default),
-// or with the least ‖τ‖ (the first release's τ = J_LPIᵀF, which pushes the wheels against each
-// other whenever the casters are not steered for the push).
-enum class TorqueDistribution { zero_internal, min_torque };
-inline constexpr NameTable<TorqueDistribution, 2> kTorqueDistributions{{{
+// with the least ‖τ‖ (the first release's τ = J_LPIᵀF, which pushes the wheels against each
+// other whenever the casters are not steered for the push), or in proportion to each wheel's grip
+// (the least Σ|f_i|²/(μ_i N_i)², which asks less of a lightly loaded wheel).
+enum class TorqueDistribution { zero_internal, min_torque, grip_balanced };
+inline constexpr NameTable<TorqueDistribution, 3> kTorqueDistributions{{{
     {TorqueDistribution::zero_internal, "zero_internal"},
     {TorqueDistribution::min_torque, "min_torque"},
+    {TorqueDistribution::grip_balanced, "grip_balanced"},
 }}};
 
 struct ControllerGains {

@@ -174,6 +174,52 @@ TEST(ContactForceMaps, EachLawIsOptimalAgainstRandomNullSpaceSteps) {
   }
 }
 
+// The grip-balanced law: the wrench by virtual work, and no step that makes no wrench lowers
+// Σ |f_i|² / c_i²; equal grips give the zero-internal law; a wheel without grip gets nothing.
+TEST(ContactForceMaps, TheGripBalancedLawIsOptimalForItsWeights) {
+  RandomRobots random(21);
+  std::mt19937 rng(22);
+  const auto weighted = [](const std::vector<Eigen::Vector2d>& f, const ModuleVector& grip) {
+    double s = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      s += f[i].squaredNorm() /
+           (grip[static_cast<Eigen::Index>(i)] * grip[static_cast<Eigen::Index>(i)]);
+    }
+    return s;
+  };
+  for (int trial = 0; trial < 100; ++trial) {
+    const RobotParams p = random.robot();
+    const int n = p.geometry.count;
+    const ModuleVector steer = random.steer(n);
+    const auto maps = contact_force_maps(p, steer);
+    ASSERT_TRUE(maps);
+    const int m = maps->truss.count;
+    ModuleVector grip(n);
+    for (int i = 0; i < n; ++i) grip[i] = random.uniform(50.0, 600.0);
+    const Wrench force(100, -40, 25);
+    const JointVector tau = distribute_torques_by_grip(*maps, force, TensionVector::Zero(m), grip);
+    EXPECT_TRUE(wrench_by_virtual_work(p, steer, tau).isApprox(force, 1e-9));
+    const double best = weighted(wheel_forces(p, steer, tau), grip);
+    for (int step = 0; step < 10; ++step) {
+      const JointVector null_step =
+          distribute_torques(*maps, Wrench::Zero(), random_tensions(rng, m, 5.0));
+      EXPECT_GE(weighted(wheel_forces(p, steer, tau + null_step), grip), best * (1 - 1e-12));
+    }
+    // equal grips: the least Σ|f_i|², the zero-internal law
+    const JointVector even = distribute_torques_by_grip(*maps, force, TensionVector::Zero(m),
+                                                        ModuleVector::Constant(n, 300.0));
+    EXPECT_TRUE(even.isApprox(distribute_torques(*maps, force, TensionVector::Zero(m)), 1e-9));
+    // a wheel in the air carries nothing (the others still make the wrench, where they can)
+    if (n >= 4) {
+      grip[1] = 0.0;
+      const JointVector lifted =
+          distribute_torques_by_grip(*maps, force, TensionVector::Zero(m), grip);
+      EXPECT_LT(lifted.segment<2>(2).norm(), 1e-6 * lifted.norm());
+      EXPECT_TRUE(wrench_by_virtual_work(p, steer, lifted).isApprox(force, 1e-6));
+    }
+  }
+}
+
 TEST(ContactForceMaps, WheelRadiusEqualToTheOffsetMakesTheLeastTorqueTensionFree) {
   RandomRobots random(21);
   for (int trial = 0; trial < 50; ++trial) {

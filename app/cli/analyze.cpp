@@ -7,6 +7,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
+#include "app/files/world_file.hpp"
 #include "core/command_limits.hpp"
 #include "core/controllers.hpp"
 #include "core/ellipses.hpp"
@@ -18,6 +19,7 @@
 #include "core/se2.hpp"
 #include "core/units.hpp"
 #include "core/wheel_loads.hpp"
+#include "core/world.hpp"
 
 namespace omnicaster {
 
@@ -29,9 +31,33 @@ struct AnalyzeOptions {
   std::optional<double> heading_deg;
   std::string twist = "0.3,0,0";
   std::string wrench;          // FX,FY,MZ in {B}; empty: no torque distribution
-  std::string truss_tensions;  // t_1,…,t_{2N−3}: a third, commanded, distribution
+  std::string truss_tensions;  // t_1,…,t_{2N−3}: a fourth, commanded, distribution
+  std::string world = "flat";  // the floor's friction under each wheel, for the grip
   bool json = false;
 };
+
+// The physical range of an analysis's twist and wrench: far beyond any base, and far from where
+// the numbers stop being numbers.
+constexpr double kMaxSpeed = 100.0;   // |vx|, |vy| [m/s], |w| [rad/s]
+constexpr double kMaxWrench = 1.0e6;  // |Fx|, |Fy| [N], |Mz| [N m]
+
+// "a,b,c" as three numbers each within ±`bound`.
+Eigen::Vector3d parse_bounded_triple(const std::string& text, const std::string& option,
+                                     const std::string& what, double bound,
+                                     const std::string& range) {
+  const std::vector<double> v = parse_number_list(text, option);
+  if (v.size() != 3) {
+    throw InputError(option, 0, "needs " + what + " (3 numbers), got " + std::to_string(v.size()));
+  }
+  for (const double x : v) {
+    if (!(std::abs(x) <= bound)) {
+      throw InputError(
+          option, 0,
+          what + ": each must be within " + range + " (a physical range), got '" + text + "'");
+    }
+  }
+  return {v[0], v[1], v[2]};
+}
 
 // One torque law's answer for a wrench (core/README.md, Internal forces).
 struct Distribution {
@@ -54,7 +80,8 @@ struct Analysis {
   Eigen::Vector3d center_of_mass;  // (x, y) in {B}, z above the ground
   ModuleVector wheel_loads;        // static, flat ground, the sprung model [N]
   std::optional<Wrench> wrench;
-  std::vector<Distribution> distributions;  // min_torque, zero_internal[, commanded]
+  std::vector<Distribution> distributions;  // min_torque, zero_internal, grip_balanced[, commanded]
+  ModuleVector grip;                        // μ_i N_i at rest, the world's μ under each wheel [N]
   VirtualTruss truss;
   std::vector<std::string> warnings;
 };
@@ -81,12 +108,8 @@ void distribute(const AnalyzeOptions& o, Analysis& a) {
     }
     return;
   }
-  const std::vector<double> w = parse_number_list(o.wrench, "--wrench");
-  if (w.size() != 3) {
-    throw InputError("--wrench", 0,
-                     "needs FX,FY,MZ (3 numbers: N, N, N m), got " + std::to_string(w.size()));
-  }
-  a.wrench = Wrench(w[0], w[1], w[2]);
+  a.wrench =
+      parse_bounded_triple(o.wrench, "--wrench", "FX,FY,MZ", kMaxWrench, "±1e6 N (N m for MZ)");
   const int members = 2 * a.params.geometry.count - 3;
   TensionVector commanded;
   if (!o.truss_tensions.empty()) {
@@ -105,6 +128,9 @@ void distribute(const AnalyzeOptions& o, Analysis& a) {
       distribution(*maps, "min_torque", joint_torques(*a.forward_jacobian, *a.wrench)));
   a.distributions.push_back(distribution(
       *maps, "zero_internal", distribute_torques(*maps, *a.wrench, TensionVector::Zero(members))));
+  a.distributions.push_back(distribution(
+      *maps, "grip_balanced",
+      distribute_torques_by_grip(*maps, *a.wrench, TensionVector::Zero(members), a.grip)));
   if (commanded.size() == members) {
     a.distributions.push_back(
         distribution(*maps, "commanded", distribute_torques(*maps, *a.wrench, commanded)));
@@ -115,16 +141,21 @@ Analysis analyze(const AnalyzeOptions& o) {
   Analysis a;
   a.params = o.robot.load();
   a.steer = parse_steer(o.steer_deg, o.heading_deg, a.params, 0.0);
-  const std::vector<double> t = parse_number_list(o.twist, "--twist");
-  if (t.size() != 3)
-    throw InputError("--twist", 0, "needs vx,vy,w (3 numbers), got " + std::to_string(t.size()));
-  a.twist = Twist(t[0], t[1], t[2]);
+  a.twist =
+      parse_bounded_triple(o.twist, "--twist", "vx,vy,w", kMaxSpeed, "±100 m/s (rad/s for w)");
   a.inverse_jacobian = augmented_inverse_jacobian(a.params, a.steer);
   a.rates = a.inverse_jacobian * a.twist;
   a.forward_jacobian = left_pseudo_inverse(a.inverse_jacobian);
   a.task = analyze_task_space(a.params, a.steer);
   a.center_of_mass = mass_distribution(a.params, a.steer).center_of_mass;
   a.wheel_loads = wheel_loads(a.params, a.steer);
+  // the base at the world's origin, heading along x: {B} is the world there
+  const World world = load_world(o.world, {}, "--world", 0, "").world;
+  a.grip = ModuleVector(a.params.geometry.count);
+  for (int i = 0; i < a.params.geometry.count; ++i) {
+    const Eigen::Vector2d c = contact_point(module_geometry(a.params, i), a.steer[i]);
+    a.grip[i] = friction_at(world, c) * a.wheel_loads[i];
+  }
   distribute(o, a);
 
   if (!a.forward_jacobian) {
@@ -321,7 +352,11 @@ void add_analyze_command(CLI::App& app, std::ostream& out) {
   cmd->add_option("--wrench", options->wrench,
                   "also distribute the wrench FX,FY,MZ in {B} (N, N, N m) by each torque law");
   cmd->add_option("--truss-tensions", options->truss_tensions,
-                  "with --wrench: a third, commanded, distribution with these 2N-3 tensions (N)");
+                  "with --wrench: a fourth, commanded, distribution with these 2N-3 tensions (N)");
+  cmd->add_option("--world", options->world,
+                  "the floor under the base at the origin (its friction sets each wheel's grip): "
+                  "a name in assets/worlds/ or a path")
+      ->capture_default_str();
   cmd->add_flag("--json", options->json, "print one JSON object");
   cmd->callback([options, &out] {
     const Analysis a = analyze(*options);

@@ -151,10 +151,16 @@ Faults FaultOptions::parse() const {
   Faults faults;
   if (!perturb_drive.empty()) {
     const auto [module, factor] = pair(perturb_drive, "--perturb-drive", "FACTOR (e.g. 0,1.05)");
+    if (const std::string problem = drive_fault_problem(factor); !problem.empty()) {
+      throw InputError("--perturb-drive", 0, problem);
+    }
     faults.drive = DriveFault{module, factor};
   }
   if (!perturb_steer.empty()) {
     const auto [module, degrees] = pair(perturb_steer, "--perturb-steer", "DEG (e.g. 0,2)");
+    if (const std::string problem = steer_fault_problem(degrees); !problem.empty()) {
+      throw InputError("--perturb-steer", 0, problem);
+    }
     faults.steer = SteerFault{module, deg_to_rad(degrees)};
   }
   return faults;

@@ -411,6 +411,9 @@ void read_fault(const toml::node& node, ScriptEvent& event, const Locator& at) {
               name + "[0]: expected a module index from 0 to " + std::to_string(kMaxModules - 1));
     }
     const double amount = to_number(*pair->get(1), name + "[1]", at);
+    const std::string range =
+        key.str() == "drive" ? drive_fault_problem(amount) : steer_fault_problem(amount);
+    if (!range.empty()) at.fail(pair->get(1), name + "[1]: " + range);
     const int k = static_cast<int>(module->get());
     if (key.str() == "drive") {
       event.drive_fault = DriveFault{k, amount};
@@ -668,6 +671,18 @@ std::string format_demo_script(const DemoScript& script, const std::string& robo
     }
   }
   return out;
+}
+
+std::string drive_fault_problem(double factor) {
+  if (factor >= 0.0 && factor <= kMaxDriveFaultFactor) return {};
+  return "the factor must be from 0 to " + float_text(kMaxDriveFaultFactor) +
+         " (the command scaled), got " + float_text(factor);
+}
+
+std::string steer_fault_problem(double degrees) {
+  if (std::abs(degrees) <= kMaxSteerFaultDegrees) return {};
+  return "the offset must be within ±" + float_text(kMaxSteerFaultDegrees) +
+         " degrees (half a turn), got " + float_text(degrees);
 }
 
 }  // namespace omnicaster

@@ -47,6 +47,12 @@ struct Faults {
   std::optional<DriveFault> drive;
   std::optional<SteerFault> steer;
 };
+// The physical range of each: a drive command scaled by 0 to 10, a steer angle read up to half a
+// turn off. The problem with a factor or an offset [deg] outside it, for a message; empty inside.
+inline constexpr double kMaxDriveFaultFactor = 10.0;
+inline constexpr double kMaxSteerFaultDegrees = 180.0;
+std::string drive_fault_problem(double factor);
+std::string steer_fault_problem(double degrees);
 
 struct ScriptEvent {
   double t = 0;                // [s], >= 0, <= the script's duration

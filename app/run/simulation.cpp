@@ -45,12 +45,13 @@ bool changes_design(const std::vector<std::string>& set) {
 // The time over which the fault isolation averages the residuals [s].
 constexpr double kIsolationWindow = 1.0;
 
-// The controller's torques for wrench F: the zero-internal law τ = Bᵀ(W⁺F + E t_d) or the least
-// torque J_LPIᵀF with Bᵀ E t_d added; t_d is the commanded tensions less the internal-velocity
-// damping K_E ε̇ of the joints as read.
+// The controller's torques for wrench F: the zero-internal law τ = Bᵀ(W⁺F + E t_d), the
+// grip-balanced one (the same with each wheel's share weighted by its grip μ_i N_i, from the
+// wheels as measured), or the least torque J_LPIᵀF with Bᵀ E t_d added; t_d is the commanded
+// tensions less the internal-velocity damping K_E ε̇ of the joints as read.
 JointVector distributed_torques(const RobotParams& params, const ModuleVector& steer,
                                 const ContactForceMaps& maps, const Wrench& force,
-                                const JointVector& rates) {
+                                const JointVector& rates, const ModuleVector& grip) {
   const ControllerGains& c = params.controller;
   const int members = maps.truss.count;
   TensionVector tensions = TensionVector::Zero(members);
@@ -60,6 +61,9 @@ JointVector distributed_torques(const RobotParams& params, const ModuleVector& s
   if (c.internal_damping > 0) tensions -= c.internal_damping * elongation_rates(maps, rates);
   if (c.torque_distribution == TorqueDistribution::zero_internal) {
     return distribute_torques(maps, force, tensions);
+  }
+  if (c.torque_distribution == TorqueDistribution::grip_balanced) {
+    return distribute_torques_by_grip(maps, force, tensions, grip);
   }
   const auto lpi = left_pseudo_inverse(augmented_inverse_jacobian(params, steer));
   if (!lpi) throw std::runtime_error("operational space: forward kinematics undefined");
@@ -241,8 +245,10 @@ ControlStep Simulation::control(const VehicleState& s, const JointReading& readi
     if (!read_maps_) read_maps_ = contact_force_maps(params_, steer);
     const std::optional<ContactForceMaps>& maps = read_maps_;
     if (!maps) throw std::runtime_error("operational space: forward kinematics undefined");
+    // each wheel's grip, μ where it touches times its load, as the last step measured them
+    const ModuleVector grip = s.contact_friction.cwiseProduct(s.normal_force);
     const JointVector distributed =
-        distributed_torques(params_, steer, *maps, force, reading.rates);
+        distributed_torques(params_, steer, *maps, force, reading.rates, grip);
     // and the drive torques that the rolling resistance takes, on the static wheel loads
     const JointVector rolling =
         rolling_resistance_compensation(params_, steer, wheel_loads(params_, steer),

@@ -402,8 +402,10 @@ void controller_panel(const Snapshot& s, PanelCommands& commands) {
   // the torque law (operational space only) and how hard the wheels push against each other
   gain(osc, "torque law:");
   for (const TorqueDistribution d :
-       {TorqueDistribution::zero_internal, TorqueDistribution::min_torque}) {
-    ImGui::SameLine();
+       {TorqueDistribution::zero_internal, TorqueDistribution::min_torque,
+        TorqueDistribution::grip_balanced}) {
+    // two to a line after the label, so that the three fit the panel
+    if (d != TorqueDistribution::grip_balanced) ImGui::SameLine();
     const std::string name(kTorqueDistributions.name(d));
     if (ImGui::RadioButton(name.c_str(), g.torque_distribution == d) &&
         g.torque_distribution != d) {
