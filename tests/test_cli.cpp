@@ -272,7 +272,7 @@ TEST_F(Cli, DesignWithMotorsMovesTheOptimalOffset) {
   const json j = json::parse(r.out);
   const double r_wheel = 0.05, m1 = 1.0;
   const double spin = m1 * r_wheel * r_wheel / 2, yaw = m1 * r_wheel * r_wheel / 4;
-  const double drive = 30.0 * 30.0 * 2.1e-5, steer = 50.0 * 50.0 * 2.4e-6;  // paper-4.toml
+  const double drive = 30.0 * 30.0 * 2.1e-5, steer = 30.0 * 30.0 * 2.4e-6;  // paper-4.toml
   const double expected = std::sqrt((yaw + steer) / (m1 + (spin + drive) / (r_wheel * r_wheel)));
   EXPECT_NEAR(j["caster_offset"].get<double>(), expected, 1e-4);
   EXPECT_NEAR(j["worst_condition"].get<double>(), 1.0, 1e-4);
@@ -326,7 +326,7 @@ TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
   // the internal damping above half its explicit-step bound, the bound in the message
   // (paper-4's rotors add to the wheels' own inertias: 142.9 N s/m on ideal joints)
   const CliRun damping = run("analyze --robot paper-4 --set controller.internal_damping=10000");
-  expect_input_error(damping, "controller.internal_damping: must be at most 2303.9");
+  expect_input_error(damping, "controller.internal_damping: must be at most 2030.9");
   const CliRun ideal = run(
       "analyze --robot paper-4 --set motors.enabled=false --set controller.internal_damping=1000");
   expect_input_error(ideal, "controller.internal_damping: must be at most 142.9");

@@ -33,7 +33,7 @@ RobotParams robot(const std::vector<std::string>& overrides = {}) {
 // paper-4.toml's drive motor, written out
 struct DriveMotor {
   double gear = 30.0, stall = 3.0, peak = 1.0, no_load = 9500.0 * 2 * kPi / 60, rotor = 2.1e-5,
-         efficiency = 0.75, bandwidth = 10.0;
+         efficiency = 0.75, bandwidth = 8.0;
 };
 constexpr double kWheelRadius = 0.05, kWheelSpin = 1.0 * 0.05 * 0.05 / 2;
 // the whole vehicle: four module shares, four wheels with their forks and struts (1% of m1 each)
@@ -230,6 +230,63 @@ TEST(Motors, TheVelocityLoopIsStableAtEveryPhysicsRate) {
       EXPECT_LT(std::abs(step.back() - step[step.size() - tail]), 0.01);
     }
   }
+}
+
+// ---- 5. the swerve: the wheels do not fight
+
+// An asymmetric base of 264 kg (β 0/100/160/250°, a 60 kg chassis on paper-4's module shares, its
+// centre of mass 0.2 m up) on 20:1 drives and 30:1 steers with 5 Hz velocity loops, swerving
+// sideways at 0.8 m/s for 2 s, back for 2 s, then stopping, on the dry floor, default limits.
+const std::vector<std::string> kSwerveBase = {
+    "geometry.angles_deg=[0, 100, 160, 250]", "mass.chassis=60", "mass.com_height=0.2",
+    "motors.drive.gear_ratio=20",             "motors.drive.rotor_inertia=9e-6",
+    "motors.steer.gear_ratio=30",             "motors.steer.no_load_speed=5000",
+    "motors.drive.velocity_bandwidth=5",      "motors.steer.velocity_bandwidth=5"};
+const std::string kSwerve =
+    "duration = 6.0\n[[event]]\nt = 0.0\ntwist = [0.0, 0.8, 0.0]\n[[event]]\nt = 2.0\n"
+    "twist = [0.0, -0.8, 0.0]\n[[event]]\nt = 4.0\ntwist = [0.0, 0.0, 0.0]\n";
+
+RunStatistics swerve(ControllerMode mode, const std::vector<std::string>& extra) {
+  std::vector<std::string> overrides = kSwerveBase;
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  DemoScript script = parse_demo_script("robot = \"paper-4\"\n" + kSwerve, "swerve.toml",
+                                        fs::path(OMNICASTER_ASSET_DIR) / "demos");
+  script.controller = mode;
+  Simulation sim(script, overrides);
+  RunStatistics stats;
+  while (!sim.done()) {
+    sim.step();
+    stats.add(sim.last(), 4, sim.dt());
+  }
+  EXPECT_FALSE(sim.divergence()) << sim.divergence()->what;
+  return stats;
+}
+
+TEST(Motors, TheSwerveOnADryFloorHasNoFight) {
+  const RunStatistics kinematic = swerve(ControllerMode::kinematic, {});
+  EXPECT_LT(kinematic.max_internal_force, 100.0);
+  EXPECT_LT(kinematic.max_grip_use, 0.7);
+  // the same base on ideal joints, for the record
+  const RunStatistics ideal = swerve(ControllerMode::kinematic, {"motors.enabled=false"});
+  RecordProperty("kinematic_internal_force_max_N", std::to_string(kinematic.max_internal_force) +
+                                                       " (ideal joints " +
+                                                       std::to_string(ideal.max_internal_force) + ")");
+  RecordProperty("kinematic_max_grip_use", std::to_string(kinematic.max_grip_use) +
+                                               " (ideal joints " +
+                                               std::to_string(ideal.max_grip_use) + ")");
+  RecordProperty("kinematic_twist_rms_mm_s", std::to_string(kinematic.linear_rms() * 1e3));
+  double zero_internal = 0, grip_balanced = 0;
+  for (const char* law : {"zero_internal", "min_torque", "grip_balanced"}) {
+    const RunStatistics osc = swerve(ControllerMode::operational_space,
+                                     {std::string("controller.torque_distribution=") + law});
+    if (std::string(law) == "zero_internal") zero_internal = osc.max_grip_use;
+    if (std::string(law) == "grip_balanced") grip_balanced = osc.max_grip_use;
+    RecordProperty(std::string("osc_") + law,
+                   "internal force max " + std::to_string(osc.max_internal_force) +
+                       " N, max grip use " + std::to_string(osc.max_grip_use) + ", twist RMS " +
+                       std::to_string(osc.linear_rms() * 1e3) + " mm/s");
+  }
+  EXPECT_LE(grip_balanced, 0.8 * zero_internal);
 }
 
 }  // namespace

@@ -139,7 +139,10 @@ TEST(Suspension, IsStableAtEveryAllowedPhysicsRateAndExactFromOneKilohertz) {
     std::vector<std::string> overrides;
     if (!stiffness.empty())
       overrides = {"suspension.stiffness=" + stiffness, "suspension.damping=0"};
-    const RobotParams p = robot("paper-4", overrides);
+    // the springs on ideal joints (the velocity loops' own stability: test_motor_physics)
+    std::vector<std::string> ideal = overrides;
+    ideal.push_back("motors.enabled=false");
+    const RobotParams p = robot("paper-4", ideal);
     const double sag = 50.0 * kG / (stiffness.empty() ? 50.0 * kG / 0.01 : 1e6);
     for (const int rate : {100, 1000, 10000}) {
       SCOPED_TRACE("stiffness " + (stiffness.empty() ? std::string("default") : stiffness) + ", " +

@@ -60,7 +60,7 @@ TEST(Simulation, Figure8KinematicTracksWithinAMillimetrePerSecond) {
 }
 
 TEST(Simulation, Figure8KinematicWithMotorsTracksWithinFiveMillimetresPerSecond) {
-  // paper-4's motors: velocity loops of 10 Hz (drives) and 20 Hz (steers) lag the commands
+  // paper-4's motors: velocity loops of 8 Hz lag the commands
   const Outcome o = run(demo("figure8"));
   ASSERT_FALSE(o.divergence) << o.divergence->what;
   EXPECT_LE(o.stats.linear_rms(), 5e-3);
@@ -141,9 +141,9 @@ TEST(Simulation, PinnedFigure8Hashes) {
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "KINEMATIC_MOTORS")
+  EXPECT_EQ(run(kinematic).hash, "cc92eac8011f5c07")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "OSC_MOTORS")
+  EXPECT_EQ(run(osc).hash, "bdedefbfbf4667ef")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
   EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "466a703271f72089")
       << "the kinematic figure-8 on ideal joints moved";

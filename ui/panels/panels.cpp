@@ -401,16 +401,20 @@ void controller_panel(const Snapshot& s, PanelCommands& commands) {
                       l.steer_torque, l.drive_torque);
   // the torque law (operational space only) and how hard the wheels push against each other
   gain(osc, "torque law:");
-  for (const TorqueDistribution d :
-       {TorqueDistribution::zero_internal, TorqueDistribution::min_torque,
-        TorqueDistribution::grip_balanced}) {
-    // two to a line after the label, so that the three fit the panel
-    if (d != TorqueDistribution::grip_balanced) ImGui::SameLine();
-    const std::string name(kTorqueDistributions.name(d));
-    if (ImGui::RadioButton(name.c_str(), g.torque_distribution == d) &&
-        g.torque_distribution != d) {
-      commands.torque_distribution = d;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  const std::string current(kTorqueDistributions.name(g.torque_distribution));
+  if (ImGui::BeginCombo("##torque law", current.c_str())) {
+    for (const TorqueDistribution d :
+         {TorqueDistribution::zero_internal, TorqueDistribution::min_torque,
+          TorqueDistribution::grip_balanced}) {
+      const std::string name(kTorqueDistributions.name(d));
+      if (ImGui::Selectable(name.c_str(), g.torque_distribution == d) &&
+          g.torque_distribution != d) {
+        commands.torque_distribution = d;
+      }
     }
+    ImGui::EndCombo();
   }
 
   // reference versus measured twist, in {B}
