@@ -468,10 +468,71 @@ TEST_F(Cli, SimulateTelemetryColumns) {
     for (int i = 0; i < 4; ++i) expected += "," + std::string(c) + std::to_string(i);
   }
   expected += ",internal_force,suspect";
+  for (const char* c : {"motor_speed_", "current_", "power_"}) {
+    for (int j = 0; j < 8; ++j) expected += "," + std::string(c) + std::to_string(j);
+  }
   EXPECT_EQ(header, expected);
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_GT(rows, 10);
+}
+
+// The summary's duty against the telemetry: each joint's ∫ τ q̇ dt by the trapezoid rule over the
+// CSV's torque and rate columns, the motor-side figures from paper-4.toml's gears; on the
+// figure-8 and on the ramp (up and down: energy both ways).
+TEST_F(Cli, DutyEnergyIsTheTelemetrysPowerIntegral) {
+  for (const char* demo : {"figure8", "ramp"}) {
+    SCOPED_TRACE(demo);
+    const std::string script =
+        (fs::path(OMNICASTER_ASSETS_DIR) / "demos" / (std::string(demo) + ".toml")).string();
+    const fs::path csv_path = dir_ / "duty.csv";
+    const CliRun r =
+        run("simulate --script " + script + " --json --telemetry " + csv_path.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json duty = json::parse(r.out)["duty"];
+    std::istringstream csv(slurp(csv_path));
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::string> names;
+    for (std::string_view rest = line; !rest.empty();) {
+      const std::size_t comma = rest.find(',');
+      names.emplace_back(rest.substr(0, comma));
+      rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
+    }
+    const auto column = [&](const std::string& name) {
+      return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    };
+    std::vector<std::vector<double>> rows;
+    while (std::getline(csv, line)) {
+      std::vector<double> values;
+      std::istringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) values.push_back(std::stod(cell));
+      rows.push_back(values);
+    }
+    ASSERT_GT(rows.size(), 1000u);
+    for (int j = 0; j < 8; ++j) {
+      const std::string kind = j % 2 == 0 ? "drive" : "steer";
+      const std::string i = std::to_string(j / 2);
+      const std::size_t t = column("t"), tau = column(kind + "_torque_" + i),
+                        rate = column(kind + "_rate_" + i),
+                        speed = column("motor_speed_" + std::to_string(j));
+      double energy = 0, peak_speed = 0;
+      for (std::size_t k = 1; k < rows.size(); ++k) {
+        energy += 0.5 * (rows[k][tau] * rows[k][rate] + rows[k - 1][tau] * rows[k - 1][rate]) *
+                  (rows[k][t] - rows[k - 1][t]);
+        peak_speed = std::max(peak_speed, std::abs(rows[k][rate]));
+        // the motor turns G times its joint (30:1 on both in paper-4.toml)
+        EXPECT_NEAR(rows[k][speed], 30.0 * rows[k][rate] * 60 / (2 * M_PI),
+                    1e-6 * (1 + std::abs(rows[k][speed])));
+      }
+      const json& d = duty["joints"][static_cast<std::size_t>(j)];
+      EXPECT_EQ(d["joint"], kind + "_" + i);
+      EXPECT_NEAR(d["energy"].get<double>(), energy, 0.005 * std::abs(energy) + 1e-6) << kind << i;
+      EXPECT_NEAR(d["peak_speed"].get<double>(), 30.0 * peak_speed * 60 / (2 * M_PI),
+                  0.001 * d["peak_speed"].get<double>());
+    }
+    EXPECT_GT(duty["electrical_energy"].get<double>(), 0.0);
+  }
 }
 
 TEST_F(Cli, DivergenceStopsWithTimeAndQuantityAndKeepsTelemetry) {

@@ -11,10 +11,12 @@
 #include "app/cli/common.hpp"
 #include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
+#include "app/run/duty.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
 #include "app/run/stop_signals.hpp"
 #include "app/run/telemetry.hpp"
+#include "core/motors.hpp"
 #include "core/se2.hpp"
 #include "core/units.hpp"
 
@@ -65,6 +67,44 @@ std::string fault_isolation_text(const RunStatistics& acc, int modules) {
   return os.str();
 }
 
+// The summary's `duty`: per joint at its motor (README.md, Motors), then the supply's figures.
+nlohmann::json duty_json(const DutyStatistics& duty, const RobotParams& params) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (std::size_t j = 0; j < duty.joints().size(); ++j) {
+    const JointDuty& d = duty.joints()[j];
+    const bool motor = joint_motor(params, static_cast<int>(j)) != nullptr;
+    joints.push_back({{"joint", joint_name(static_cast<int>(j))},
+                      {"peak_torque", d.peak_torque},
+                      {"rms_torque", duty.rms_torque(j)},
+                      {"peak_speed", d.peak_speed * kRpmPerRadPerSecond},
+                      {"peak_power", d.peak_power},
+                      {"energy", d.energy},
+                      {"time_above_continuous", motor ? nlohmann::json(d.seconds_above_continuous)
+                                                      : nlohmann::json(nullptr)}});
+  }
+  return {{"joints", joints},
+          {"electrical_energy", duty.electrical_energy()},
+          {"peak_electrical_power", duty.peak_electrical_power()}};
+}
+
+// One line of the duty for the text summary: the busiest drive and steer.
+std::string duty_line(const DutyStatistics& duty) {
+  std::ostringstream os;
+  os << std::setprecision(3) << "motors: electrical energy " << duty.electrical_energy()
+     << " J, peak power " << duty.peak_electrical_power() << " W";
+  for (const int kind : {0, 1}) {
+    double torque = 0, rms = 0, above = 0;
+    for (std::size_t j = static_cast<std::size_t>(kind); j < duty.joints().size(); j += 2) {
+      torque = std::max(torque, duty.joints()[j].peak_torque);
+      rms = std::max(rms, duty.rms_torque(j));
+      above = std::max(above, duty.joints()[j].seconds_above_continuous);
+    }
+    os << (kind == 0 ? "; drives" : "; steers") << " peak " << torque << " N m, RMS " << rms
+       << " N m, " << above << " s above continuous";
+  }
+  return os.str();
+}
+
 void run(const Options& o, std::ostream& out) {
   if (o.telemetry_every < 1)
     throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
@@ -76,6 +116,7 @@ void run(const Options& o, std::ostream& out) {
 
   Table telemetry{telemetry_columns(n), {}};
   RunStatistics acc;
+  DutyStatistics duty;
   const StopSignals signals;
   ProgressLine progress("simulate " + std::filesystem::path(o.script).filename().string(),
                         std::lround(script.duration * script.physics_rate), "steps",
@@ -85,12 +126,13 @@ void run(const Options& o, std::ostream& out) {
     sim.step();
     if (sim.steps() % 256 == 0) progress.update(sim.steps());
     acc.add(sim.last(), sim.params().geometry.count, sim.dt());
+    duty.add(sim.last(), sim.params(), sim.dt());
     if (!o.telemetry.empty() && sim.params().geometry.count != n) {
       throw InputError(o.script, 0,
                        "--telemetry needs one module count, and a `set` changes it mid-run");
     }
     if (!o.telemetry.empty() && sim.steps() % o.telemetry_every == 0) {
-      telemetry.rows.push_back(telemetry_row(sim.last(), n));
+      telemetry.rows.push_back(telemetry_row(sim.last(), sim.params()));
     }
   }
   progress.finish();
@@ -129,6 +171,7 @@ void run(const Options& o, std::ostream& out) {
       {"max_drive_torque", acc.max_drive_torque},
       {"odometry_residual_rms", acc.residual_rms()},
       {"kinetic_energy_relative_error", acc.max_energy_error},
+      {"suspension_kinetic_energy_max", acc.max_suspension_energy},
       {"min_normal_force", json_number(acc.min_normal_force)},
       {"max_normal_force", acc.max_normal_force},
       {"max_grip_use", acc.max_grip_use},
@@ -138,6 +181,7 @@ void run(const Options& o, std::ostream& out) {
       {"torque_squared_integral", acc.torque_squared_integral},
       {"absolute_power_integral", acc.absolute_power_integral},
       {"fault_isolation", fault_isolation_json(acc, n)},
+      {"duty", duty_json(duty, sim.params())},
       {"state_hash", state_hash(sim.vehicle().state_vector())},
   };
   if (o.json) {
@@ -159,6 +203,7 @@ void run(const Options& o, std::ostream& out) {
       << " N; ∫Στ² dt " << acc.torque_squared_integral << " N²m²s, ∫Σ|τq̇| dt "
       << acc.absolute_power_integral << " J\n"
       << "  " << fault_isolation_text(acc, n) << '\n'
+      << "  " << duty_line(duty) << '\n'
       << "  state hash " << state_hash(sim.vehicle().state_vector()) << '\n';
   if (!o.telemetry.empty()) out << "wrote " << o.telemetry << '\n';
 }

@@ -44,9 +44,11 @@ void RunStatistics::add(const ControlStep& s, int modules, double dt) {
   // planar model has no term for, dominate the ratio
   if (s.model_kinetic_energy > 0.05) {
     max_energy_error =
-        std::max(max_energy_error, std::abs(s.bullet_kinetic_energy - s.model_kinetic_energy) /
+        std::max(max_energy_error, std::abs(s.planar_kinetic_energy - s.model_kinetic_energy) /
                                        s.model_kinetic_energy);
   }
+  max_suspension_energy =
+      std::max(max_suspension_energy, s.bullet_kinetic_energy - s.planar_kinetic_energy);
 }
 
 double RunStatistics::linear_rms() const {

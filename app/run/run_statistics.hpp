@@ -18,7 +18,10 @@ struct RunStatistics {
   double max_slip = 0.0;          // [m/s]
   double max_steer_torque = 0.0;  // [N m]
   double max_drive_torque = 0.0;  // [N m]
-  double max_energy_error = 0.0;  // max |KE_bullet − ½ẋᵀΛẋ| / ½ẋᵀΛẋ while moving
+  // like with like: the Bullet state's planar energy against ½ẋᵀΛẋ, max relative error while
+  // moving; and the largest energy of the suspension's own motion (vertical, roll, pitch) [J]
+  double max_energy_error = 0.0;
+  double max_suspension_energy = 0.0;
   double min_normal_force = std::numeric_limits<double>::infinity();  // over wheels and steps [N]
   double max_normal_force = 0.0;                                      // [N]
   double max_grip_use = 0.0;        // max |f| / (μ N): 1 is sliding

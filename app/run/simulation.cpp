@@ -279,6 +279,7 @@ void Simulation::step() {
   next.model_kinetic_energy =
       kinetic_energy(task_space_inertia(params_, next.state.steer), next.state.twist);
   next.bullet_kinetic_energy = vehicle_.kinetic_energy();
+  next.planar_kinetic_energy = vehicle_.planar_kinetic_energy();
   assess(next);
   last_ = std::move(next);
   check_divergence();

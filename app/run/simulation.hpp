@@ -28,8 +28,11 @@ struct ControlStep {
   JointVector rate_command;            // velocity mode (zero in torque mode)
   JointVector torque_command;          // torque mode: τ after saturation (zero in velocity mode)
   double model_kinetic_energy = 0.0;   // ½ ẋᵀ Λ_aug ẋ at the measured state
-  double bullet_kinetic_energy = 0.0;  // from the Bullet bodies
-  JointReading reading;                // what the controller and the odometry read
+  double bullet_kinetic_energy = 0.0;  // from the Bullet bodies, the rotors included
+  // its planar part (horizontal motion, yaw, the wheels' spin, the rotors): what Λ_aug models; the
+  // rest is the suspension's vertical, roll and pitch motion
+  double planar_kinetic_energy = 0.0;
+  JointReading reading;  // what the controller and the odometry read
 
   // the wheels against each other (core/README.md, Internal forces), over the fan truss; empty
   // where the contact-force maps are

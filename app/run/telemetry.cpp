@@ -3,6 +3,8 @@
 #include <limits>
 
 #include "core/internal_forces.hpp"
+#include "core/motors.hpp"
+#include "core/units.hpp"
 
 namespace omnicaster {
 
@@ -37,10 +39,16 @@ std::vector<std::string> telemetry_columns(int modules) {
     for (int i = 0; i < modules; ++i) c.push_back(name + std::to_string(i));
   }
   c.insert(c.end(), {"internal_force", "suspect"});
+  // appended with the motors: per joint (drive_0, steer_0, drive_1, …: j in core's order) the
+  // motor's speed [rpm], its current [A] and the joint's mechanical power τ q̇ [W]
+  for (const char* name : {"motor_speed_", "current_", "power_"}) {
+    for (int j = 0; j < 2 * modules; ++j) c.push_back(name + std::to_string(j));
+  }
   return c;
 }
 
-std::vector<double> telemetry_row(const ControlStep& s, int modules) {
+std::vector<double> telemetry_row(const ControlStep& s, const RobotParams& params) {
+  const int modules = params.geometry.count;
   const VehicleState& v = s.state;
   std::vector<double> row{s.t,
                           v.pose[0],
@@ -74,6 +82,13 @@ std::vector<double> telemetry_row(const ControlStep& s, int modules) {
   append(s.rate_residuals, modules);
   append(s.force_residuals, modules);
   row.insert(row.end(), {s.internal_force, s.suspect ? static_cast<double>(*s.suspect) : -1.0});
+  const JointVector torques = applied_joint_torques(v), rates = measured_joint_rates(v);
+  std::vector<MotorPoint> points;
+  for (int j = 0; j < 2 * modules; ++j)
+    points.push_back(motor_point(params, j, torques[j], rates[j]));
+  for (const MotorPoint& p : points) row.push_back(p.speed * kRpmPerRadPerSecond);
+  for (const MotorPoint& p : points) row.push_back(p.current);
+  for (const MotorPoint& p : points) row.push_back(p.mechanical_power);
   return row;
 }
 

@@ -11,7 +11,8 @@ namespace omnicaster {
 
 // The column names for a base of `modules` modules, in row order.
 std::vector<std::string> telemetry_columns(int modules);
-// One row of `step`, in the order of telemetry_columns.
-std::vector<double> telemetry_row(const ControlStep& step, int modules);
+// One row of `step` for the robot `params` as it is at that step, in the order of
+// telemetry_columns.
+std::vector<double> telemetry_row(const ControlStep& step, const RobotParams& params);
 
 }  // namespace omnicaster

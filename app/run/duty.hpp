@@ -1,0 +1,47 @@
+// The duty a run asks of the motors (README.md, Motors): per joint its peak and RMS torque, peak
+// speed and power and the energy it delivered, the time above the motor's continuous rating, and
+// the supply's electrical energy and peak power. Accumulated step by step, as the summary of
+// `simulate --json` gives it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/run/simulation.hpp"
+
+namespace omnicaster {
+
+// One joint's figures; torques and speeds at the motor (at the joint itself where it has none).
+struct JointDuty {
+  double peak_torque = 0.0;               // max |τ_m| [N m]
+  double torque_squared_seconds = 0.0;    // ∫ τ_m² dt [N² m² s]
+  double peak_speed = 0.0;                // max |ω_m| [rad/s]
+  double peak_power = 0.0;                // max |τ q̇| [W]
+  double energy = 0.0;                    // ∫ τ q̇ dt, mechanical at the joint [J]
+  double seconds_above_continuous = 0.0;  // |τ_m| above the continuous rating [s]
+};
+
+class DutyStatistics {
+ public:
+  // `params`: the robot as it is at this step (a `set` may change it).
+  void add(const ControlStep& step, const RobotParams& params, double dt);
+
+  const std::vector<JointDuty>& joints() const { return joints_; }
+  double seconds() const { return seconds_; }
+  double rms_torque(std::size_t joint) const;  // [N m at the motor]
+  // Σ over joints of ∫ P_elec dt: motoring power over η, braking power times η [J]
+  double electrical_energy() const { return electrical_energy_; }
+  // the largest total electrical power drawn at one instant [W]
+  double peak_electrical_power() const { return peak_electrical_power_; }
+
+ private:
+  std::vector<JointDuty> joints_;
+  double seconds_ = 0.0;
+  double electrical_energy_ = 0.0;
+  double peak_electrical_power_ = 0.0;
+};
+
+// "drive_0", "steer_0", "drive_1", …: joint j's name (core's joint order).
+std::string joint_name(int joint);
+
+}  // namespace omnicaster
