@@ -523,6 +523,88 @@ TEST(BadInput, NanOrInf) {
                       "geometry.angles_deg[2]: must be a finite number, got nan"));
 }
 
+// kBase with a drive motor from line 15
+std::string with_drive_motor(std::string_view from = "", std::string_view to = "") {
+  std::string motor =
+      "[motors.drive]\n"            // 15
+      "gear_ratio = 20\n"           // 16
+      "stall_torque = 1.5\n"        // 17
+      "peak_torque = 0.4\n"         // 18
+      "continuous_torque = 0.13\n"  // 19
+      "no_load_speed = 6000\n"      // 20
+      "rotor_inertia = 1e-5\n"      // 21
+      "efficiency = 0.8\n"          // 22
+      "torque_constant = 0.03\n"    // 23
+      "velocity_bandwidth = 10\n";  // 24
+  if (!from.empty()) motor = replaced(motor, from, to);
+  return std::string(kBase) + motor;
+}
+
+TEST(Motors, ParsedInSiUnits) {
+  const RobotParams p = parse(with_drive_motor());
+  ASSERT_TRUE(p.motors.drive.has_value());
+  EXPECT_FALSE(p.motors.steer.has_value());
+  EXPECT_TRUE(p.motors.enabled);
+  EXPECT_DOUBLE_EQ(p.motors.drive->gear_ratio, 20);
+  EXPECT_NEAR(p.motors.drive->no_load_speed, 6000 * 2 * M_PI / 60, 1e-12);  // rpm → rad/s
+  EXPECT_DOUBLE_EQ(p.motors.drive->rotor_inertia, 1e-5);
+  EXPECT_DOUBLE_EQ(p.motors.drive->velocity_bandwidth, 10);
+  // and by --set, into a table the file does not have
+  const RobotParams off = parse(with_drive_motor(), {"motors.enabled=false"});
+  EXPECT_FALSE(off.motors.enabled);
+  EXPECT_EQ(drive_motor(off), nullptr);
+  EXPECT_DOUBLE_EQ(parse(with_drive_motor(), {"motors.drive.gear_ratio=35"}).motors.drive->gear_ratio,
+                   35);
+}
+
+TEST(BadInput, MotorKeys) {
+  // not finite
+  EXPECT_TRUE(Refuses(with_drive_motor("gear_ratio = 20", "gear_ratio = nan"), at_line(16),
+                      "motors.drive.gear_ratio: must be a finite number, got nan"));
+  EXPECT_TRUE(Refuses(with_drive_motor("rotor_inertia = 1e-5", "rotor_inertia = inf"), at_line(21),
+                      "motors.drive.rotor_inertia: must be a finite number, got inf"));
+  // not positive: the ratio, the torques, the speed, the constant, the bandwidth
+  for (const auto& [key, line] :
+       std::vector<std::pair<std::string, int>>{{"gear_ratio", 16},
+                                                {"stall_torque", 17},
+                                                {"peak_torque", 18},
+                                                {"continuous_torque", 19},
+                                                {"torque_constant", 23},
+                                                {"velocity_bandwidth", 24}}) {
+    const std::string text = with_drive_motor();
+    const std::size_t at = text.find(key + " = ", text.find("[motors.drive]"));
+    const std::size_t end = text.find('\n', at);
+    EXPECT_TRUE(Refuses(text.substr(0, at) + key + " = 0" + text.substr(end), at_line(line),
+                        "motors.drive." + key + ": must be a finite number > 0, got 0"));
+  }
+  EXPECT_TRUE(Refuses(with_drive_motor("no_load_speed = 6000", "no_load_speed = -3000"),
+                      at_line(20),
+                      "motors.drive.no_load_speed: must be a finite number > 0 [rpm], got -3000"));
+  // η in (0, 1]
+  EXPECT_TRUE(Refuses(with_drive_motor("efficiency = 0.8", "efficiency = 1.2"), at_line(22),
+                      "motors.drive.efficiency: must be in (0, 1], got 1.2"));
+  EXPECT_TRUE(Refuses(with_drive_motor("efficiency = 0.8", "efficiency = 0"), at_line(22),
+                      "motors.drive.efficiency: must be in (0, 1], got 0"));
+  // a negative inertia
+  EXPECT_TRUE(Refuses(with_drive_motor("rotor_inertia = 1e-5", "rotor_inertia = -1e-5"),
+                      at_line(21),
+                      "motors.drive.rotor_inertia: must be a finite number >= 0, got -1e-05"));
+  // an unknown key, a missing one, a misspelt table
+  EXPECT_TRUE(Refuses(with_drive_motor("gear_ratio = 20", "gear_ration = 20"), at_line(16),
+                      "unknown key 'gear_ration' in [motors.drive] (did you mean 'gear_ratio'?)"));
+  EXPECT_TRUE(Refuses(with_drive_motor("efficiency = 0.8\n", ""), at_line(15),
+                      "missing required key 'efficiency' in [motors.drive]"));
+  EXPECT_TRUE(Refuses(with_drive_motor("[motors.drive]", "[motors.drvie]"), at_line(15),
+                      "unknown key 'drvie' in [motors] (did you mean 'drive'?)"));
+  // and from the command line
+  EXPECT_TRUE(Refuses(with_drive_motor(), {"motors.drive.efficiency=2"},
+                      at_override("motors.drive.efficiency=2"),
+                      "motors.drive.efficiency: must be in (0, 1], got 2"));
+  EXPECT_TRUE(Refuses(kBase, {"motors.steer.gear_ratio=20"},
+                      at_override("motors.steer.gear_ratio=20"),
+                      "missing required key 'stall_torque' in [motors.steer]"));
+}
+
 TEST(BadInput, AnglesListOfTheWrongLength) {
   EXPECT_TRUE(Refuses(with("[0, 90, 180, 270]", "[0, 90, 180]"), at_line(5),
                       "geometry.angles_deg: expected 4 angles (one per module, geometry.count = "

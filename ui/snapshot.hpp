@@ -82,6 +82,14 @@ struct TimeSeries {
   std::vector<std::vector<double>> drive_torque;
 };
 
+// A whole run's operating points for the duty figure: per joint (drive_0, steer_0, drive_1, …),
+// (speed [rad/s], torque [N m]) at its motor (core/motors.hpp, motor_point), and where they came
+// from (a script or a telemetry file).
+struct DutyPoints {
+  std::vector<std::vector<Eigen::Vector2d>> joints;
+  std::string source;
+};
+
 // What the 3D view draws over the robot, each switched in the view bar (the status line).
 struct ViewOverlays {
   bool loads = true;  // the contact-force arrows: normal load and friction at each contact
@@ -149,6 +157,7 @@ struct Snapshot {
   CameraView camera;
   PanelVisibility panels;
   ViewOverlays overlays;  // what the view draws over the robot (the view bar's toggles)
+  std::shared_ptr<const DutyPoints> duty;  // the duty figure's points (null elsewhere)
 };
 
 }  // namespace omnicaster

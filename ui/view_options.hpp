@@ -27,9 +27,10 @@ struct PanelVisibility {
   bool controller = true;
   bool timeseries = false;
   bool status = true;
+  bool motors = false;
 
   static constexpr PanelVisibility none() {
-    return {false, false, false, false, false, false, false, false};
+    return {false, false, false, false, false, false, false, false, false};
   }
   bool operator==(const PanelVisibility&) const = default;
 };
@@ -41,7 +42,7 @@ struct PanelName {
   bool PanelVisibility::*shown;
   const char* window;
 };
-inline constexpr std::array<PanelName, 8> kPanels = {{
+inline constexpr std::array<PanelName, 9> kPanels = {{
     {"wheels", &PanelVisibility::wheels, "Wheels"},
     {"ellipses", &PanelVisibility::ellipses, "Ellipses"},
     {"ellipsoids", &PanelVisibility::ellipsoids, "Ellipsoids"},
@@ -50,6 +51,7 @@ inline constexpr std::array<PanelName, 8> kPanels = {{
     {"controller", &PanelVisibility::controller, "Controller"},
     {"timeseries", &PanelVisibility::timeseries, "Time series"},
     {"status", &PanelVisibility::status, "Status"},
+    {"motors", &PanelVisibility::motors, "Motors"},
 }};
 
 // The panel named `name` in kPanels, or null.

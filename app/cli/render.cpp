@@ -13,10 +13,12 @@
 #include "app/files/atomic_file.hpp"
 #include "app/files/input_error.hpp"
 #include "app/files/robot_file.hpp"
+#include "app/files/telemetry_file.hpp"
 #include "app/frames/design_analyses.hpp"
 #include "app/frames/frame_writer.hpp"
 #include "app/frames/headless_renderer.hpp"
 #include "app/frames/snapshot_recorder.hpp"
+#include "app/run/duty.hpp"
 #include "app/run/stop_signals.hpp"
 #include "core/platform_kinematics.hpp"
 #include "ui/panels/figures.hpp"
@@ -174,7 +176,31 @@ struct StillOptions {
   std::string out;
   std::string size;
   std::string panels;
+  std::string script;     // the duty figure: the run to draw
+  std::string telemetry;  // the duty figure: or a run recorded earlier (of --robot's robot)
 };
+
+// The duty figure's operating points: of the script's run (the robot the script names, with
+// --set), or of a telemetry file of --robot's robot.
+std::shared_ptr<const DutyPoints> duty_points(const StillOptions& o, RobotParams& params) {
+  constexpr std::size_t kMaxPoints = 4000;  // per joint: the picture's dots, not the run's steps
+  if (o.script.empty() == o.telemetry.empty()) {
+    throw InputError("figure duty", 0,
+                     "needs the run: --script FILE, or --telemetry FILE with --robot");
+  }
+  auto points = std::make_shared<DutyPoints>();
+  if (!o.script.empty()) {
+    points->joints =
+        operating_points_of_run(load_demo_script(o.script), o.robot.overrides, kMaxPoints, params);
+    points->source = fs::path(o.script).filename().string();
+  } else {
+    params = o.robot.load();
+    points->joints =
+        operating_points_of_telemetry(load_telemetry_csv(o.telemetry), params, kMaxPoints);
+    points->source = fs::path(o.telemetry).filename().string();
+  }
+  return points;
+}
 
 }  // namespace
 
@@ -192,7 +218,8 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   r->add_option("--video", render->video, "also encode an H.264 MP4 (needs ffmpeg)");
   r->add_option(
       "--panels", render->panels,
-      "panels to show: wheels,ellipses,ellipsoids,polar,design,controller,timeseries,status");
+      "panels to show: wheels,ellipses,ellipsoids,polar,design,controller,timeseries,status,"
+      "motors");
   render->faults.add_to(*r);
   r->add_option("--world", render->world,
                 "the world instead of the script's: a name in assets/worlds/ or a path");
@@ -232,8 +259,9 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   auto kind = std::make_shared<std::string>();
   CLI::App* f = app.add_subcommand("figure",
                                    "a publication figure: fig4 (ellipses), fig5 (design map), fig6 "
-                                   "(polar), ellipsoids (Fig 4 in 3D)");
-  f->add_option("kind", *kind, "fig4, fig5, fig6 or ellipsoids")
+                                   "(polar), ellipsoids (Fig 4 in 3D), duty (a run on the motors' "
+                                   "envelopes)");
+  f->add_option("kind", *kind, "fig4, fig5, fig6, ellipsoids or duty")
       ->required()
       ->check(CLI::IsMember(names_of(kFigureKinds)));
   figure->robot.add_to(*f);
@@ -243,13 +271,27 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
       ->excludes(fsteer);
   f->add_option("--out", figure->out, "PNG file")->required();
   f->add_option("--size", figure->size, "image size WIDTHxHEIGHT")->default_str("1600x1200");
+  f->add_option("--script", figure->script, "duty: play this demo script and draw its run");
+  f->add_option("--telemetry", figure->telemetry,
+                "duty: draw this telemetry CSV (of --robot's robot) instead");
   f->callback([figure, kind, &out] {
     const Size size = parse_size(figure->size.empty() ? "1600x1200" : figure->size);
-    const RobotParams params = figure->robot.load();
-    const Snapshot snapshot =
+    const FigureKind k = *kFigureKinds.find(*kind);
+    if (k != FigureKind::duty && !(figure->script.empty() && figure->telemetry.empty())) {
+      throw InputError(figure->script.empty() ? "--telemetry" : "--script", 0,
+                       "only the duty figure draws a run");
+    }
+    RobotParams params;
+    std::shared_ptr<const DutyPoints> duty;
+    if (k == FigureKind::duty) {
+      duty = duty_points(*figure, params);
+    } else {
+      params = figure->robot.load();
+    }
+    Snapshot snapshot =
         still_snapshot(params, parse_steer(figure->steer_deg, figure->heading_deg, params, 30.0),
                        compute_design_analyses(params), ViewState{});
-    const FigureKind k = *kFigureKinds.find(*kind);
+    snapshot.duty = duty;
     HeadlessRenderer renderer(size.width, size.height);
     renderer.render_figure(k, snapshot);
     write_png(figure->out, renderer.render_figure(k, snapshot), size);

@@ -154,7 +154,12 @@ class TableReader {
     if (table_ == nullptr) at_.fail(nullptr, "missing required table [" + name_ + "]");
     const toml::node* node = table_->get(key);
     if (node == nullptr) {
-      at_.fail(node_, "missing required key " + in_quotes(key) + " in [" + name_ + "]");
+      // a table that only --set made has no line of its own: name the override that made it
+      const toml::node* where = node_;
+      for (auto&& [k, value] : *table_) {
+        if (!where->source().path && !where->source().begin) where = &value;
+      }
+      at_.fail(where, "missing required key " + in_quotes(key) + " in [" + name_ + "]");
     }
     return *node;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/files/input_error.hpp"
 #include "core/motors.hpp"
 #include "sim/vehicle.hpp"
 
@@ -39,6 +40,73 @@ double DutyStatistics::rms_torque(std::size_t joint) const {
 
 std::string joint_name(int joint) {
   return (joint % 2 == 0 ? "drive_" : "steer_") + std::to_string(joint / 2);
+}
+
+namespace {
+
+void add_points(OperatingPointSets& out, const RobotParams& params, const JointVector& torques,
+                const JointVector& rates) {
+  out.resize(static_cast<std::size_t>(torques.size()));
+  for (int j = 0; j < torques.size(); ++j) {
+    const MotorPoint p = motor_point(params, j, torques[j], rates[j]);
+    out[static_cast<std::size_t>(j)].emplace_back(p.speed, p.torque);
+  }
+}
+
+}  // namespace
+
+OperatingPointSets operating_points_of_run(const DemoScript& script,
+                                           const std::vector<std::string>& overrides,
+                                           std::size_t max_points, RobotParams& params) {
+  Simulation sim(script, overrides);
+  const long every = std::max<long>(1, sim.total_steps() / static_cast<long>(max_points));
+  OperatingPointSets out;
+  while (!sim.done()) {
+    sim.step();
+    if (sim.steps() % every != 0) continue;
+    add_points(out, sim.params(), applied_joint_torques(sim.last().state),
+               measured_joint_rates(sim.last().state));
+  }
+  if (sim.divergence()) {
+    throw std::runtime_error(script.source + ": diverged at t = " +
+                             std::to_string(sim.divergence()->t) + " s: " + sim.divergence()->what);
+  }
+  params = sim.params();
+  return out;
+}
+
+OperatingPointSets operating_points_of_telemetry(const TelemetryTable& telemetry,
+                                                 const RobotParams& params,
+                                                 std::size_t max_points) {
+  const int n = params.geometry.count;
+  // the robot's modules are the telemetry's
+  const std::string more = "drive_torque_" + std::to_string(n);
+  if (std::find(telemetry.columns.begin(), telemetry.columns.end(), more) !=
+      telemetry.columns.end()) {
+    throw InputError(telemetry.source, 1,
+                     "the telemetry has more than the robot's " + std::to_string(n) +
+                         " modules (it has a column '" + more + "')");
+  }
+  std::vector<std::size_t> torque(2 * static_cast<std::size_t>(n)), rate(torque.size());
+  for (int j = 0; j < 2 * n; ++j) {
+    const std::string kind = j % 2 == 0 ? "drive" : "steer";
+    const std::string i = std::to_string(j / 2);
+    torque[static_cast<std::size_t>(j)] =
+        telemetry.column(kind + "_torque_" + i, "the duty figure");
+    rate[static_cast<std::size_t>(j)] = telemetry.column(kind + "_rate_" + i, "the duty figure");
+  }
+  const std::size_t every = std::max<std::size_t>(1, telemetry.rows.size() / max_points);
+  OperatingPointSets out;
+  for (std::size_t k = 0; k < telemetry.rows.size(); k += every) {
+    const std::vector<double>& row = telemetry.rows[k];
+    JointVector tau(2 * n), q(2 * n);
+    for (int j = 0; j < 2 * n; ++j) {
+      tau[j] = row[torque[static_cast<std::size_t>(j)]];
+      q[j] = row[rate[static_cast<std::size_t>(j)]];
+    }
+    add_points(out, params, tau, q);
+  }
+  return out;
 }
 
 }  // namespace omnicaster

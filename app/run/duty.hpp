@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/files/telemetry_file.hpp"
 #include "app/run/simulation.hpp"
 
 namespace omnicaster {
@@ -43,5 +44,18 @@ class DutyStatistics {
 
 // "drive_0", "steer_0", "drive_1", …: joint j's name (core's joint order).
 std::string joint_name(int joint);
+
+// A run's operating points for the duty figure: per joint, (speed [rad/s], torque [N m]) at its
+// motor (core/motors.hpp, motor_point), at most `max_points` evenly over the run.
+using OperatingPointSets = std::vector<std::vector<Eigen::Vector2d>>;
+// By playing the script; `params` gets the robot as it was at the end.
+// @throws InputError as Simulation does; std::runtime_error if the run diverges.
+OperatingPointSets operating_points_of_run(const DemoScript& script,
+                                           const std::vector<std::string>& overrides,
+                                           std::size_t max_points, RobotParams& params);
+// From a telemetry file of `params`' robot (its torque and rate columns).
+// @throws InputError for a column it lacks or a module count that does not match.
+OperatingPointSets operating_points_of_telemetry(const TelemetryTable& telemetry,
+                                                 const RobotParams& params, std::size_t max_points);
 
 }  // namespace omnicaster

@@ -13,6 +13,7 @@
 #include "core/units.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"
+#include "ui/panels/motor_plot.hpp"
 #include "ui/panels/widgets.hpp"
 
 namespace omnicaster {
@@ -216,6 +217,46 @@ void ellipsoids_figure(ImDrawList* list, const draw::Theme& theme, const plot::B
   }
 }
 
+// A run's operating points on the motors' envelopes, drives and steers side by side
+void duty_figure(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame,
+                 const Snapshot& s) {
+  const float em = theme.em();
+  const RobotParams& p = s.params;
+  const auto motor_text = [](const char* kind, const Motor* m) {
+    if (m == nullptr) return std::string(kind) + ": ideal joints ([limits])";
+    return std::string(kind) + " " + format_value("%.0f", m->gear_ratio) + ":1, stall " +
+           format_value("%.3g", m->stall_torque) + " N m, peak " +
+           format_value("%.3g", m->peak_torque) + " N m, " +
+           format_value("%.0f", m->no_load_speed * kRpmPerRadPerSecond) + " rpm, η " +
+           format_value("%.2f", m->efficiency);
+  };
+  const plot::Box area =
+      titles(list, theme, frame, "Motor operating points of " + s.duty->source + " on " + p.name,
+             motor_text("drives", drive_motor(p)) + "; " + motor_text("steers", steer_motor(p)));
+  // one legend under both plots
+  const std::vector<draw::LegendEntry> legend = widgets::operating_points_legend(
+      theme, drive_motor(p) ? drive_motor(p) : steer_motor(p), p.geometry.count);
+  const ImVec2 legend_size = draw::legend_size(theme, legend, true, area.width());
+  draw::legend(list, theme, {area.centre().x - 0.5f * legend_size.x, area.max.y - legend_size.y},
+               legend, true, false, area.width());
+  for (const int kind : {0, 1}) {
+    widgets::OperatingPoints in{kind == 0 ? "drives" : "steers",
+                                joint_motor(p, kind),
+                                kind == 0 ? p.limits.drive_torque : p.limits.steer_torque,
+                                kind == 0 ? p.limits.drive_rate : p.limits.steer_rate,
+                                {},
+                                false};
+    for (std::size_t j = static_cast<std::size_t>(kind); j < s.duty->joints.size(); j += 2) {
+      in.points.push_back(s.duty->joints[j]);
+    }
+    const float half = 0.5f * area.width();
+    const plot::Box box{{area.min.x + kind * half + (kind ? 0.5f * em : 0.0f), area.min.y},
+                        {area.min.x + (kind + 1) * half - (kind ? 0.0f : 0.5f * em),
+                         area.max.y - legend_size.y - 0.8f * em}};
+    widgets::operating_points_plot(list, theme, box, in, true);
+  }
+}
+
 }  // namespace
 
 float figure_font_size(int width, int height) {
@@ -225,6 +266,9 @@ float figure_font_size(int width, int height) {
 
 void draw_figure(FigureKind kind, const Snapshot& s, int width, int height) {
   if (!s.design) throw std::invalid_argument("draw_figure: the snapshot has no design analyses");
+  if (kind == FigureKind::duty && !s.duty) {
+    throw std::invalid_argument("draw_figure: the duty figure needs the run's points");
+  }
   if (width < 1 || height < 1) {
     throw std::invalid_argument("draw_figure: bad frame size " + std::to_string(width) + "x" +
                                 std::to_string(height));
@@ -256,6 +300,9 @@ void draw_figure(FigureKind kind, const Snapshot& s, int width, int height) {
         break;
       case FigureKind::ellipsoids:
         ellipsoids_figure(list, theme, frame, s);
+        break;
+      case FigureKind::duty:
+        duty_figure(list, theme, frame, s);
         break;
     }
   }

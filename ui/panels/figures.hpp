@@ -9,13 +9,15 @@
 
 namespace omnicaster {
 
-// fig4..fig6 as in the paper; ellipsoids: Fig 4's ellipses as the full ellipsoids in 3D
-enum class FigureKind { fig4, fig5, fig6, ellipsoids };
-inline constexpr NameTable<FigureKind, 4> kFigureKinds{{{
+// fig4..fig6 as in the paper; ellipsoids: Fig 4's ellipses as the full ellipsoids in 3D; duty: a
+// run's operating points on the motors' envelopes (a motor datasheet's picture)
+enum class FigureKind { fig4, fig5, fig6, ellipsoids, duty };
+inline constexpr NameTable<FigureKind, 5> kFigureKinds{{{
     {FigureKind::fig4, "fig4"},
     {FigureKind::fig5, "fig5"},
     {FigureKind::fig6, "fig6"},
     {FigureKind::ellipsoids, "ellipsoids"},
+    {FigureKind::duty, "duty"},
 }}};
 
 inline constexpr const char* kFigureWindow = "Figure";
@@ -27,8 +29,10 @@ float figure_font_size(int width, int height);
 // Draws the figure over the whole width×height frame, inside an ImGui frame (between
 // ImguiFrame::begin_frame and end_frame), in a window named kFigureWindow. Fig 4 uses
 // `analysis`; Fig 5 `design->design_grid` and `design->optimum`; Fig 6 `design->polar_reference`
-// and `polar_current`; all use `metric` and `params` for labels.
-// @throws std::invalid_argument for a null `snapshot.design` or a non-positive size.
+// and `polar_current`; the duty figure `duty` (not null) and `params`' motors; all use `metric`
+// and `params` for labels.
+// @throws std::invalid_argument for a null `snapshot.design` (or `duty` for the duty figure) or a
+//   non-positive size.
 void draw_figure(FigureKind kind, const Snapshot& snapshot, int width, int height);
 
 }  // namespace omnicaster

@@ -13,9 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "core/motors.hpp"
 #include "core/units.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"
+#include "ui/panels/motor_plot.hpp"
 #include "ui/panels/widgets.hpp"
 
 namespace omnicaster {
@@ -577,6 +579,54 @@ void ellipsoids_panel(const Snapshot& s, const draw::Theme& theme, PanelState& s
                       {state.ellipsoid_yaw, state.ellipsoid_pitch});
 }
 
+// --- Motors --------------------------------------------------------------------------------------
+
+// Each joint's operating point on its motor's envelope, drives and steers side by side, with the
+// last few seconds as a trail (the time series' samples).
+void motors_panel(const Snapshot& s, const draw::Theme& theme) {
+  const float em = ImGui::GetFontSize();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  ImGui::Dummy(avail);
+  if (avail.x < 6.0f * em || avail.y < 5.0f * em) return;
+  const TimeSeries& ts = s.series;
+  const bool wide = avail.x > 1.6f * avail.y;
+  for (const int kind : {0, 1}) {
+    widgets::OperatingPoints in{
+        kind == 0 ? "drives" : "steers",
+        joint_motor(s.params, kind),
+        kind == 0 ? s.params.limits.drive_torque : s.params.limits.steer_torque,
+        kind == 0 ? s.params.limits.drive_rate : s.params.limits.steer_rate,
+        {},
+        true};
+    for (std::size_t i = 0; i < s.wheels.size(); ++i) {
+      const int joint =
+          kind == 0 ? drive_index(static_cast<int>(i)) : steer_index(static_cast<int>(i));
+      std::vector<Eigen::Vector2d> trail;
+      const auto& rates = kind == 0 ? ts.drive_rate : ts.steer_rate;
+      const auto& torques = kind == 0 ? ts.drive_torque : ts.steer_torque;
+      if (i < rates.size() && i < torques.size()) {
+        for (std::size_t k = 0; k < std::min(rates[i].size(), torques[i].size()); ++k) {
+          const MotorPoint p = motor_point(s.params, joint, torques[i][k], rates[i][k]);
+          trail.emplace_back(p.speed, p.torque);
+        }
+      }
+      const WheelSnapshot& w = s.wheels[i];
+      const MotorPoint now =
+          motor_point(s.params, joint, kind == 0 ? w.drive_torque : w.steer_torque,
+                      kind == 0 ? w.drive_rate : w.steer_rate);
+      trail.emplace_back(now.speed, now.torque);
+      in.points.push_back(std::move(trail));
+    }
+    const plot::Box box =
+        wide ? plot::Box{{origin.x + kind * 0.5f * avail.x, origin.y},
+                         {origin.x + (kind + 1) * 0.5f * avail.x - 0.4f * em, origin.y + avail.y}}
+             : plot::Box{{origin.x, origin.y + kind * 0.5f * avail.y},
+                         {origin.x + avail.x, origin.y + (kind + 1) * 0.5f * avail.y}};
+    widgets::operating_points_plot(ImGui::GetWindowDrawList(), theme, box, in, false);
+  }
+}
+
 // --- Status line and caption ---------------------------------------------------------------------
 
 void status_panel(const Snapshot& s, PanelCommands& commands) {
@@ -704,6 +754,8 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
         [&] { polar_panel(s, theme, state, commands, layers); });
   panel(v.design, &PanelVisibility::design, kDesignWindow, layout.design, plot_flags,
         [&] { design_panel(s, theme, state, commands, layers); });
+  panel(v.motors, &PanelVisibility::motors, kMotorsWindow, layout.motors, plot_flags,
+        [&] { motors_panel(s, theme); });
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding,
                       {ImGui::GetStyle().WindowPadding.x,
                        std::max(0.5f * (layout.status.h - ImGui::GetFrameHeight()), 0.0f)});
