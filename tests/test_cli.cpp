@@ -657,6 +657,39 @@ TEST_F(Cli, ScreenshotAndFigures) {
   expect_input_error(run("figure fig7 --robot paper-4 --out " + (dir_ / "x.png").string()), "fig7");
 }
 
+// The duty figure of a run, played or read back; what it needs, said in one line
+TEST_F(Cli, DutyFigureFromAScriptOrATelemetryFile) {
+  const fs::path script = write("short.toml",
+                                "robot = \"paper-4\"\nduration = 1.5\n[[event]]\nt = 0.0\n"
+                                "twist = [0.5, 0.2, 0.5]\n");
+  const fs::path png = dir_ / "duty.png";
+  ASSERT_EQ(run("figure duty --script " + script.string() + " --size 800x600 --out " + png.string())
+                .exit_code,
+            0);
+  EXPECT_TRUE(is_png(png));
+  const fs::path csv = dir_ / "short.csv";
+  ASSERT_EQ(run("simulate --script " + script.string() + " --telemetry " + csv.string()).exit_code,
+            0);
+  const fs::path png2 = dir_ / "duty2.png";
+  const CliRun r = run("figure duty --telemetry " + csv.string() +
+                       " --robot paper-4 --size 800x600 --out " + png2.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(is_png(png2));
+  // no run, a run for another figure, the wrong robot, a file without the columns
+  expect_input_error(run("figure duty --robot paper-4 --out " + png.string()), "--script FILE");
+  expect_input_error(run("figure fig4 --script " + script.string() + " --out " + png.string()),
+                     "only the duty figure");
+  expect_input_error(
+      run("figure duty --telemetry " + csv.string() + " --robot paper-3 --out " + png.string()),
+      "more than the robot's 3 modules");
+  const fs::path bad = write("bad.csv", "t,x\n0,1\n");
+  expect_input_error(run("figure duty --telemetry " + bad.string() + " --out " + png.string()),
+                     bad.string() + ":1: no column 'drive_torque_0'");
+  const fs::path junk = write("junk.csv", "t,x\n0,1\n0.1,abc\n");
+  expect_input_error(run("figure duty --telemetry " + junk.string() + " --out " + png.string()),
+                     junk.string() + ":3: column 'x': not a number: 'abc'");
+}
+
 // ---- SIGINT and SIGTERM stop a long run cleanly
 
 // The binary started in the background with its output in `dir`; signal() and wait() follow.

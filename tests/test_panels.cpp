@@ -25,6 +25,7 @@
 #include "ui/imgui_frame.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/figures.hpp"
+#include "ui/panels/motor_plot.hpp"
 #include "ui/panels/panels.hpp"
 #include "ui/panels/plot_geometry.hpp"
 #include "ui/png_encoder.hpp"
@@ -746,6 +747,55 @@ TEST(Panels, SameSnapshotSameBytes) {
       EXPECT_TRUE(figures[k] == figures[0]) << kFigureKinds.name(kind) << " frame " << k;
     }
   }
+}
+
+// The duty figure: its envelope's corners where the datasheet puts them, the run's points drawn
+// (the frame differs from one without them), and no figure without its points.
+TEST(Panels, DutyFigureDrawsTheEnvelopeAndTheRun) {
+  Motor m;
+  m.gear_ratio = 30;
+  m.stall_torque = 3.0;
+  m.peak_torque = 1.0;
+  m.no_load_speed = 9000 * kPi / 30;  // 9000 rpm
+  m.efficiency = 0.8;
+  const auto lines = widgets::envelope_lines(m, 12000.0);
+  ASSERT_EQ(lines.size(), 4u);
+  const std::vector<Eigen::Vector2d>& forward = lines[0];
+  // from the braking limit (η² peak at the motor) at rest, up to the current limit, flat to the
+  // knee at 6000 rpm (3 (1 − ω/9000) = 1), down the stall line to the no-load speed
+  EXPECT_NEAR(forward.front().y(), -0.64, 1e-12);
+  EXPECT_NEAR(forward[1].y(), 1.0, 1e-12);
+  EXPECT_NEAR(forward.back().x(), 9000.0, 1e-9);
+  EXPECT_NEAR(forward.back().y(), 0.0, 1e-12);
+  for (const Eigen::Vector2d& p : forward) {
+    const double expected = p.x() > 6000.0 ? 3.0 * (1.0 - p.x() / 9000.0) : 1.0;
+    if (p.x() > 0.0) {
+      EXPECT_NEAR(p.y(), expected, 1e-9) << p.x() << " rpm";
+    }
+  }
+  EXPECT_NEAR(lines[1].back().x(), 12000.0, 1e-12);  // braking, out to the plot's edge
+  EXPECT_NEAR(lines[2].back().x(), -9000.0, 1e-9);   // driving backwards
+
+  OsmesaContext gl(800, 600);
+  ImguiFrame ui(kDejaVuSansPath, figure_font_size(800, 600));
+  Snapshot s = paper_snapshot();
+  s.params.motors.drive = m;
+  EXPECT_THROW(draw_figure(FigureKind::duty, s, 800, 600), std::invalid_argument);
+  auto empty = std::make_shared<DutyPoints>();
+  empty->joints.resize(8);
+  empty->source = "test";
+  auto run = std::make_shared<DutyPoints>(*empty);
+  for (int k = 0; k < 200; ++k) {
+    run->joints[0].emplace_back(0.5 * m.no_load_speed * k / 200.0, 0.8 * std::sin(0.1 * k));
+  }
+  s.duty = empty;
+  render_figure(gl, ui, FigureKind::duty, s);
+  render_figure(gl, ui, FigureKind::duty, s);
+  const std::vector<unsigned char> without = gl.read_rgb();
+  s.duty = run;
+  render_figure(gl, ui, FigureKind::duty, s);
+  EXPECT_TRUE(shown(kFigureWindow));
+  EXPECT_FALSE(gl.read_rgb() == without);
 }
 
 // --- timings and the PNGs to look at
