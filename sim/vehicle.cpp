@@ -404,50 +404,51 @@ void Vehicle::set_motion(const Pose2& pose, const ModuleVector& steer, const Twi
 }
 
 double Vehicle::kinetic_energy() const {
-  const btMultiBody& body = *world_->body;
-  const LinkVelocities v = link_velocities(body);
-  // local frames are principal: ½ m |v|² + ½ Σ I_k ω_k²
-  auto body_energy = [](double mass, const btVector3& inertia, const btVector3& vel,
-                        const btVector3& omega) {
-    return 0.5 * mass * vel.length2() +
-           0.5 * (inertia.x() * omega.x() * omega.x() + inertia.y() * omega.y() * omega.y() +
-                  inertia.z() * omega.z() * omega.z());
-  };
-  double energy = body_energy(body.getBaseMass(), body.getBaseInertia(), v.vel[0], v.omega[0]);
-  for (int k = 0; k < body.getNumLinks(); ++k) {
-    energy +=
-        body_energy(body.getLinkMass(k), body.getLinkInertia(k), v.vel[k + 1], v.omega[k + 1]);
-  }
-  if (world_->armature) energy += world_->armature->kinetic_energy();
-  return energy;
+  return kinetic_energies().total;
 }
 
 double Vehicle::planar_kinetic_energy() const {
+  return kinetic_energies().planar;
+}
+
+KineticEnergies Vehicle::kinetic_energies() const {
   const sim_detail::BulletWorld& w = *world_;
   const btMultiBody& body = *w.body;
   const LinkVelocities v = link_velocities(body);
-  // body k's (−1: the chassis) horizontal motion and its turning about the world's vertical, and
-  // for a wheel its spin about the axle (its local y): the motions the plane model has
-  auto planar_energy = [&](int k, double mass, const btVector3& inertia, bool wheel) {
-    const btVector3 vel = body.localDirToWorld(k, v.vel[k + 1]);
-    const btVector3 omega = body.localDirToWorld(k, v.omega[k + 1]);
+  KineticEnergies out;
+  // body k (−1: the chassis): local frames are principal, ½ m |v|² + ½ Σ I_k ω_k²; its planar
+  // part is its horizontal motion and its turning about the world's vertical, and for a wheel its
+  // spin about the axle (its local y): the motions the plane model has
+  const auto add = [&](int k, double mass, const btVector3& inertia, bool wheel) {
+    const btVector3& vel_local = v.vel[k + 1];
+    const btVector3& omega_local = v.omega[k + 1];
+    const auto rotational = [&](const btVector3& o) {
+      return 0.5 * (inertia.x() * o.x() * o.x() + inertia.y() * o.y() * o.y() +
+                    inertia.z() * o.z() * o.z());
+    };
+    out.total += 0.5 * mass * vel_local.length2() + rotational(omega_local);
+    const btVector3 vel = body.localDirToWorld(k, vel_local);
+    const btVector3 omega = body.localDirToWorld(k, omega_local);
     btVector3 turning(0, 0, omega.z());
     if (wheel) {
       const btVector3 axle = body.localDirToWorld(k, btVector3(0, 1, 0));
       turning += axle * omega.dot(axle);
     }
-    const btVector3 local = body.worldDirToLocal(k, turning);
-    return 0.5 * mass * (vel.x() * vel.x() + vel.y() * vel.y()) +
-           0.5 * (inertia.x() * local.x() * local.x() + inertia.y() * local.y() * local.y() +
-                  inertia.z() * local.z() * local.z());
+    out.planar += 0.5 * mass * (vel.x() * vel.x() + vel.y() * vel.y()) +
+                  rotational(body.worldDirToLocal(k, turning));
   };
-  double energy = planar_energy(-1, body.getBaseMass(), body.getBaseInertia(), false);
+  add(-1, body.getBaseMass(), body.getBaseInertia(), false);
   for (int k = 0; k < body.getNumLinks(); ++k) {
     const bool wheel = k % w.layout.per_module() == w.layout.per_module() - 1;
-    energy += planar_energy(k, body.getLinkMass(k), body.getLinkInertia(k), wheel);
+    add(k, body.getLinkMass(k), body.getLinkInertia(k), wheel);
   }
-  if (w.armature) energy += w.armature->kinetic_energy();
-  return energy;
+  // the steer motors' rotors (the drives' turn in their wheels)
+  if (w.armature) {
+    const double rotors = w.armature->kinetic_energy();
+    out.total += rotors;
+    out.planar += rotors;
+  }
+  return out;
 }
 
 std::vector<double> Vehicle::state_vector() const {

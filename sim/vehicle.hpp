@@ -59,6 +59,11 @@ struct VehicleState {
 JointVector measured_joint_rates(const VehicleState& state);
 JointVector applied_joint_torques(const VehicleState& state);
 
+struct KineticEnergies {
+  double total = 0.0;   // [J]
+  double planar = 0.0;  // [J]
+};
+
 class Vehicle {
  public:
   // The base at rest at `start` (x, y, θ of {B}) in `world`, all steer angles φ_i = 0, wheels on
@@ -94,6 +99,8 @@ class Vehicle {
   // spin about their axles, the rotors [J]. The rest (kinetic_energy() less this) is the
   // suspension's: vertical motion, roll and pitch.
   double planar_kinetic_energy() const;
+  // Both in one pass.
+  KineticEnergies kinetic_energies() const;
   // Every state double: base position (3), orientation quaternion (4), base linear and angular
   // velocity (3 + 3, world frame), joint positions and joint velocities, Bullet order.
   std::vector<double> state_vector() const;

@@ -39,6 +39,7 @@ void add_links(BulletWorld& w, const RobotParams& params, const VehicleMasses& m
   const double r = params.geometry.wheel_radius;
   const LinkLayout& layout = w.layout;
   const SuspensionSpring spring = resolve_suspension(params);
+  const double drive_rotor = resolve_module_inertia(params).drive_rotor_inertia;
   w.body = std::make_unique<btMultiBody>(layout.per_module() * n, masses.base_mass,
                                          bt(masses.base_inertia), /*fixedBase=*/false,
                                          /*canSleep=*/false);
@@ -64,8 +65,11 @@ void add_links(BulletWorld& w, const RobotParams& params, const VehicleMasses& m
                           btQuaternion(btVector3(0, 0, 1), -g.beta), btVector3(0, 0, 1), fork_pivot,
                           btVector3(0, 0, 0), true);
     // wheel frame = fork frame at ρ = 0; spin about +u⊥ rolls the centre along +u at r ρ̇.
-    // the centre trails the steer axis by the caster_offset b: S_i − b u
-    w.body->setupRevolute(layout.wheel(i), masses.wheel_mass, bt(masses.wheel_inertia),
+    // the centre trails the steer axis by the caster_offset b: S_i − b u. The drive motor's rotor,
+    // G² J reflected, spins with the wheel about its axle: in the wheel's own inertia it is the
+    // armature exactly while the axle is level (sim/README.md, Motors)
+    w.body->setupRevolute(layout.wheel(i), masses.wheel_mass,
+                          bt(masses.wheel_inertia + Eigen::Vector3d(0, drive_rotor, 0)),
                           layout.steer(i), btQuaternion::getIdentity(), btVector3(0, 1, 0),
                           btVector3(-b, 0, 0), btVector3(0, 0, 0), true);
   }
@@ -142,15 +146,16 @@ void add_constraints(BulletWorld& w, const RobotParams& params) {
   }
 }
 
-// the rotors of the motors, G² J on each drive and steer coordinate, for the solver to apply
+// the steer motors' rotors, G² J on each steer coordinate, for the solver to apply (the drives'
+// are in their wheels, add_links)
 void add_armature(BulletWorld& w, const RobotParams& params) {
   const ModuleInertia m = resolve_module_inertia(params);
-  if (m.drive_rotor_inertia == 0.0 && m.steer_rotor_inertia == 0.0) return;
+  if (m.steer_rotor_inertia == 0.0) return;
   std::vector<int> links;
   std::vector<double> inertias;
-  for (int j = 0; j < 2 * params.geometry.count; ++j) {
-    links.push_back(w.layout.joint(j));
-    inertias.push_back(j % 2 == 0 ? m.drive_rotor_inertia : m.steer_rotor_inertia);
+  for (int i = 0; i < params.geometry.count; ++i) {
+    links.push_back(w.layout.steer(i));
+    inertias.push_back(m.steer_rotor_inertia);
   }
   w.armature = std::make_unique<JointArmature>(w.body.get(), links, inertias);
   w.solver->set_armature(w.armature.get());

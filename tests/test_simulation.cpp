@@ -141,9 +141,9 @@ TEST(Simulation, PinnedFigure8Hashes) {
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "cc92eac8011f5c07")
+  EXPECT_EQ(run(kinematic).hash, "7aa688acc0557547")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "bdedefbfbf4667ef")
+  EXPECT_EQ(run(osc).hash, "4fae8bef526d38ea")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
   EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "466a703271f72089")
       << "the kinematic figure-8 on ideal joints moved";

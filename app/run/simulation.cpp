@@ -278,8 +278,9 @@ void Simulation::step() {
   next.odometry = odometry_;
   next.model_kinetic_energy =
       kinetic_energy(task_space_inertia(params_, next.state.steer), next.state.twist);
-  next.bullet_kinetic_energy = vehicle_.kinetic_energy();
-  next.planar_kinetic_energy = vehicle_.planar_kinetic_energy();
+  const KineticEnergies energies = vehicle_.kinetic_energies();
+  next.bullet_kinetic_energy = energies.total;
+  next.planar_kinetic_energy = energies.planar;
   assess(next);
   last_ = std::move(next);
   check_divergence();
