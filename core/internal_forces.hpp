@@ -90,7 +90,8 @@ double internal_force_norm(const ContactForceMaps& maps, const ContactForces& fo
 // kinematic error.
 TensionVector elongation_rates(const ContactForceMaps& maps, const JointVector& joint_rates);
 
-// λ_max(A⁻¹ Bᵀ E Eᵀ B) [1/kg] with A = diag(I_spin, I_yaw) per module: how fast internal-velocity
+// λ_max(A⁻¹ Bᵀ E Eᵀ B) [1/kg] with A = diag(I_spin + G²J_drive, I_yaw + G²J_steer) per module
+// (the rotors included where there are motors): how fast internal-velocity
 // damping t_d = −K_E ε̇ acts on slipping wheels. Explicit steps are stable while
 // K_E · dt · λ < 2. Empty where the maps are.
 std::optional<double> internal_damping_rate(const RobotParams& params, const ModuleVector& steer);
