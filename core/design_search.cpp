@@ -129,4 +129,10 @@ OptimalLine optimal_line(const RobotParams& params, Interval caster_offset, Inte
   return line;
 }
 
+bool disc_wheel_threshold(const RobotParams& params) {
+  const ModuleInertia m = resolve_module_inertia(params);
+  return !params.mass.wheel_spin_inertia && !params.mass.wheel_yaw_inertia &&
+         m.drive_rotor_inertia == 0.0 && m.steer_rotor_inertia == 0.0;
+}
+
 }  // namespace omnicaster

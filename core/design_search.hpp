@@ -39,6 +39,10 @@ DesignSearchResult design_search(const RobotParams& params, Interval caster_offs
                                  int grid_points = 41,
                                  double heading_step = std::numbers::pi / 360.0);
 
+// Whether the best offset follows b = r/√6 (core/README.md, Analyses): the wheels' inertias are the
+// disc defaults, which grow with r², and no motor's rotor (a fixed G² J) weighs on the joints.
+bool disc_wheel_threshold(const RobotParams& params);
+
 // With the wheel radius free as well, the optimum is not one design: for the disc wheels of the
 // mass model every design on b = r/√6 has worst κ = 1 (core/README.md, Analyses), and a 2-D
 // search returns whichever it meets last. The best b for each of `samples` radii across

@@ -33,6 +33,12 @@ std::string robot_line(const RobotParams& p, bool with_wheel) {
   }
   s += ", m1 = " + format_value("%.3g", p.mass.wheel) +
        " kg, m2 = " + format_value("%.3g", p.mass.module) + " kg";
+  // the motors' rotors weigh on the joints (README.md, Motors)
+  const ModuleInertia m = resolve_module_inertia(p);
+  if (m.drive_rotor_inertia > 0.0 || m.steer_rotor_inertia > 0.0) {
+    s += ", rotors G²J " + format_value("%.3g", 1000.0 * m.drive_rotor_inertia) + " (drive), " +
+         format_value("%.3g", 1000.0 * m.steer_rotor_inertia) + " (steer) g m²";
+  }
   return s;
 }
 
@@ -158,7 +164,7 @@ void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
       .curve_label = widgets::optimal_curve_label(d, false),
       .current_label = "current: r = " + format_value("%.1f", g.wheel_radius * 1000) +
                        " mm, b = " + format_value("%.1f", g.caster_offset * 1000) + " mm",
-      .disc_threshold = !s.params.mass.wheel_spin_inertia && !s.params.mass.wheel_yaw_inertia,
+      .disc_threshold = disc_wheel_threshold(s.params),
       .contour_threes = true,
       .smooth = true,
       .colour_label = "κ  (log scale of κ − 1)"};

@@ -336,20 +336,19 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
   }
   const Geometry& g = s.params.geometry;
   const DesignCandidate& o = d.best_for_radius;
-  const widgets::DesignMapInput in{
-      .map = &map,
-      .current = Eigen::Vector2d(g.caster_offset, g.wheel_radius),
-      .optimum = o,
-      .optimum_label = "best b",
-      .optimal_curve = widgets::optimal_curve_points(d),
-      .optimal_is_line = d.optimal_ratio.has_value(),
-      .curve_label = widgets::optimal_curve_label(d, true),
-      .current_label = "current",
-      .disc_threshold = !s.params.mass.wheel_spin_inertia && !s.params.mass.wheel_yaw_inertia,
-      .contour_threes = false,
-      .smooth = true,
-      .colour_label = "κ",
-      .compact = true};
+  const widgets::DesignMapInput in{.map = &map,
+                                   .current = Eigen::Vector2d(g.caster_offset, g.wheel_radius),
+                                   .optimum = o,
+                                   .optimum_label = "best b",
+                                   .optimal_curve = widgets::optimal_curve_points(d),
+                                   .optimal_is_line = d.optimal_ratio.has_value(),
+                                   .curve_label = widgets::optimal_curve_label(d, true),
+                                   .current_label = "current",
+                                   .disc_threshold = disc_wheel_threshold(s.params),
+                                   .contour_threes = false,
+                                   .smooth = true,
+                                   .colour_label = "κ",
+                                   .compact = true};
   const plot::Box box = plot_box_above_a_line();
   const widgets::LegendAt legend = legend_side(box);
   ImDrawList* list = ImGui::GetWindowDrawList();
