@@ -237,11 +237,15 @@ TEST(Motors, TheVelocityLoopIsStableAtEveryPhysicsRate) {
 // An asymmetric base of 264 kg (β 0/100/160/250°, a 60 kg chassis on paper-4's module shares, its
 // centre of mass 0.2 m up) on 20:1 drives and 30:1 steers with 5 Hz velocity loops, swerving
 // sideways at 0.8 m/s for 2 s, back for 2 s, then stopping, on the dry floor, default limits.
-const std::vector<std::string> kSwerveBase = {
-    "geometry.angles_deg=[0, 100, 160, 250]", "mass.chassis=60", "mass.com_height=0.2",
-    "motors.drive.gear_ratio=20",             "motors.drive.rotor_inertia=9e-6",
-    "motors.steer.gear_ratio=30",             "motors.steer.no_load_speed=5000",
-    "motors.drive.velocity_bandwidth=5",      "motors.steer.velocity_bandwidth=5"};
+const std::vector<std::string> kSwerveBase = {"geometry.angles_deg=[0, 100, 160, 250]",
+                                              "mass.chassis=60",
+                                              "mass.com_height=0.2",
+                                              "motors.drive.gear_ratio=20",
+                                              "motors.drive.rotor_inertia=9e-6",
+                                              "motors.steer.gear_ratio=30",
+                                              "motors.steer.no_load_speed=5000",
+                                              "motors.drive.velocity_bandwidth=5",
+                                              "motors.steer.velocity_bandwidth=5"};
 const std::string kSwerve =
     "duration = 6.0\n[[event]]\nt = 0.0\ntwist = [0.0, 0.8, 0.0]\n[[event]]\nt = 2.0\n"
     "twist = [0.0, -0.8, 0.0]\n[[event]]\nt = 4.0\ntwist = [0.0, 0.0, 0.0]\n";
@@ -268,9 +272,9 @@ TEST(Motors, TheSwerveOnADryFloorHasNoFight) {
   EXPECT_LT(kinematic.max_grip_use, 0.7);
   // the same base on ideal joints, for the record
   const RunStatistics ideal = swerve(ControllerMode::kinematic, {"motors.enabled=false"});
-  RecordProperty("kinematic_internal_force_max_N", std::to_string(kinematic.max_internal_force) +
-                                                       " (ideal joints " +
-                                                       std::to_string(ideal.max_internal_force) + ")");
+  RecordProperty("kinematic_internal_force_max_N",
+                 std::to_string(kinematic.max_internal_force) + " (ideal joints " +
+                     std::to_string(ideal.max_internal_force) + ")");
   RecordProperty("kinematic_max_grip_use", std::to_string(kinematic.max_grip_use) +
                                                " (ideal joints " +
                                                std::to_string(ideal.max_grip_use) + ")");

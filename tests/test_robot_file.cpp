@@ -553,8 +553,8 @@ TEST(Motors, ParsedInSiUnits) {
   const RobotParams off = parse(with_drive_motor(), {"motors.enabled=false"});
   EXPECT_FALSE(off.motors.enabled);
   EXPECT_EQ(drive_motor(off), nullptr);
-  EXPECT_DOUBLE_EQ(parse(with_drive_motor(), {"motors.drive.gear_ratio=35"}).motors.drive->gear_ratio,
-                   35);
+  EXPECT_DOUBLE_EQ(
+      parse(with_drive_motor(), {"motors.drive.gear_ratio=35"}).motors.drive->gear_ratio, 35);
 }
 
 TEST(BadInput, MotorKeys) {
