@@ -29,6 +29,7 @@ packages=(
   liburdfdom-dev                    # export tests: urdfdom parses the URDF
   liburdfdom-tools                  # export tests: check_urdf on every shipped robot's URDF
   libqhull-dev                      # MuJoCo's CMake package asks for qhull's
+  libglpk-dev                       # capacity tests: GLPK's linear programs check the sets
 )
 jobs=$(nproc)
 

@@ -25,6 +25,11 @@ omnicaster_test(test_core
           test_internal_forces.cpp test_fault_isolation.cpp test_ellipsoids.cpp test_motors.cpp
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
+# the capacity sets against GLPK, the independent solver (tests only)
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+omnicaster_test(test_capacity SOURCES test_capacity.cpp LIBS omnicaster_core ${GLPK_LIBRARY})
+target_include_directories(test_capacity PRIVATE ${GLPK_INCLUDE_DIR})
 omnicaster_test(test_vehicle SOURCES test_vehicle.cpp LIBS omnicaster_sim)
 omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_files)
 omnicaster_test(test_demo_script SOURCES test_demo_script.cpp LIBS omnicaster_files)

@@ -1,0 +1,332 @@
+// The capacity sets (core/capacity) against an independent solver and against the theory: each
+// extent against GLPK's linear programs (the box of joint torques exactly; the friction discs as
+// inscribed and circumscribed 256-gons, which bracket it within 7.5e-5), the contact forces that
+// reach it inside the limits, random points of the sets never beyond it, the identity J⁻ᵀ Bᵀ f = W
+// f, and the unit-limit ellipsoids inside the polytopes as far as the theory says.
+#include <glpk.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/capacity.hpp"
+#include "core/internal_forces.hpp"
+#include "core/platform_kinematics.hpp"
+#include "core/wheel_loads.hpp"
+#include "robots_for_tests.hpp"
+
+namespace omnicaster {
+namespace {
+
+using testing::deg;
+using testing::kPi;
+using testing::paper_robot;
+using testing::RandomRobots;
+
+// ---- the independent solver: GLPK on the same sets, written out from the problem's limits
+
+// max t subject to t·D in the set; the discs as K-gons, inscribed (a lower bound) or
+// circumscribed (an upper bound); the actuators' box exactly.
+double glpk_extent(const RobotParams& p, const ModuleVector& steer, const CapacityLimits& lim,
+                   ForceSet set, const Wrench& D, int sides, bool circumscribed) {
+  const int n = p.geometry.count;
+  const auto maps = contact_force_maps(p, steer);
+  const InverseJacobian jinv = augmented_inverse_jacobian(p, steer);
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MAX);
+  const int cols = 2 * n + 1;  // f (or τ for the actuators), then t
+  glp_add_cols(lp, cols);
+  for (int c = 1; c < cols; ++c) glp_set_col_bnds(lp, c, GLP_FR, 0, 0);
+  glp_set_col_bnds(lp, cols, GLP_LO, 0, 0);
+  glp_set_obj_coef(lp, cols, 1.0);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0};
+  const auto put = [&](int row, int col, double v) {
+    ia.push_back(row), ja.push_back(col), ar.push_back(v);
+  };
+  glp_add_rows(lp, 3);
+  for (int k = 0; k < 3; ++k) {
+    glp_set_row_bnds(lp, k + 1, GLP_FX, 0, 0);
+    put(k + 1, cols, -D[k]);
+  }
+  if (set == ForceSet::actuators) {
+    // J⁻ᵀ τ = t D with the torques in their box
+    for (int j = 0; j < 2 * n; ++j) {
+      for (int k = 0; k < 3; ++k) put(k + 1, j + 1, jinv(j, k));
+      glp_set_col_bnds(lp, j + 1, GLP_DB, lim.torque_lower[j], lim.torque_upper[j]);
+    }
+  } else {
+    // W f = t D
+    for (int j = 0; j < 2 * n; ++j) {
+      for (int k = 0; k < 3; ++k) put(k + 1, j + 1, maps->W(k, j));
+    }
+    for (int i = 0; i < n; ++i) {
+      const double c = lim.grip[i] / (circumscribed ? std::cos(kPi / sides) : 1.0);
+      for (int s = 0; s < sides; ++s) {
+        const int row = glp_add_rows(lp, 1);
+        const double a = 2 * kPi * s / sides;
+        put(row, 2 * i + 1, std::cos(a));
+        put(row, 2 * i + 2, std::sin(a));
+        glp_set_row_bnds(lp, row, GLP_UP, 0, c * std::cos(kPi / sides));
+      }
+      if (set == ForceSet::achievable) {
+        // τ_i = B_iᵀ f_i in its box
+        const Eigen::Matrix2d& B = maps->B[static_cast<std::size_t>(i)];
+        for (int q = 0; q < 2; ++q) {
+          const int row = glp_add_rows(lp, 1);
+          put(row, 2 * i + 1, B(0, q));
+          put(row, 2 * i + 2, B(1, q));
+          glp_set_row_bnds(lp, row, GLP_DB, lim.torque_lower[2 * i + q],
+                           lim.torque_upper[2 * i + q]);
+        }
+      }
+    }
+  }
+  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  glp_simplex(lp, &parm);
+  const double t = glp_get_status(lp) == GLP_OPT ? glp_get_obj_val(lp) : -1.0;
+  glp_delete_prob(lp);
+  return t;
+}
+
+// A random configuration: a random robot (with motors half the time), steering, grip, and a
+// twist for asymmetric envelopes half the time.
+struct Case {
+  RobotParams params;
+  ModuleVector steer;
+  CapacityLimits limits;
+};
+
+Case random_case(RandomRobots& random, int trial) {
+  Case c;
+  c.params = trial % 2 ? random.with_motors(random.robot()) : random.robot();
+  const int n = c.params.geometry.count;
+  for (;;) {
+    c.steer = random.steer(n);
+    if (left_pseudo_inverse(augmented_inverse_jacobian(c.params, c.steer))) break;
+  }
+  ModuleVector grip(n);
+  for (int i = 0; i < n; ++i) grip[i] = random.uniform(0.0, 600.0);
+  const Twist twist = trial % 4 >= 2 ? Twist(random.twist() * 0.3) : Twist::Zero();
+  c.limits = capacity_limits(c.params, c.steer, twist, grip);
+  return c;
+}
+
+Wrench random_direction(RandomRobots& random) {
+  Wrench d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-0.3, 0.3));
+  return d.normalized();
+}
+
+// ---- the identity the sets rest on
+
+TEST(Capacity, JointTorquesAndContactForcesMakeTheSameWrench) {
+  RandomRobots random(41);
+  for (int trial = 0; trial < 200; ++trial) {
+    const RobotParams p = random.robot();
+    const ModuleVector steer = random.steer(p.geometry.count);
+    const auto maps = contact_force_maps(p, steer);
+    if (!maps) continue;
+    ContactForces f(2 * p.geometry.count);
+    for (int k = 0; k < f.size(); ++k) f[k] = random.uniform(-100, 100);
+    // J⁻ᵀ (Bᵀ f) = (B J⁻¹)ᵀ f = W f, since the no-slip constraint is B J⁻¹ = Wᵀ
+    const Wrench by_torques =
+        augmented_inverse_jacobian(p, steer).transpose() * joint_torques_of(*maps, f);
+    EXPECT_TRUE(by_torques.isApprox(maps->W * f, 1e-12)) << trial;
+  }
+}
+
+// ---- each set's extent against GLPK, and the forces that reach it
+
+TEST(Capacity, ExtentsAgreeWithLinearProgramsAndAreReachedInsideTheLimits) {
+  RandomRobots random(42);
+  double worst_actuators = 0, worst_disc = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const Case c = random_case(random, trial);
+    const auto problem = capacity_problem(c.params, c.steer, c.limits);
+    ASSERT_TRUE(problem);
+    const auto maps = contact_force_maps(c.params, c.steer);
+    for (int k = 0; k < 3; ++k) {
+      const Wrench D = random_direction(random);
+      // the actuators: the box exactly
+      const double act = wrench_extent(*problem, ForceSet::actuators, D);
+      const double act_lp =
+          glpk_extent(c.params, c.steer, c.limits, ForceSet::actuators, D, 0, false);
+      EXPECT_NEAR(act, act_lp, 1e-7 * (1 + act_lp)) << trial;
+      worst_actuators = std::max(worst_actuators, std::abs(act - act_lp) / (1 + act_lp));
+      for (const ForceSet set : {ForceSet::grip, ForceSet::achievable}) {
+        const WrenchExtent e = wrench_extent_with_forces(*problem, set, D);
+        const double inner = glpk_extent(c.params, c.steer, c.limits, set, D, 256, false);
+        const double outer = glpk_extent(c.params, c.steer, c.limits, set, D, 256, true);
+        EXPECT_GE(e.extent, inner - 1e-6 * (1 + inner)) << kForceSets.name(set) << " " << trial;
+        EXPECT_LE(e.extent, outer + 1e-6 * (1 + outer)) << kForceSets.name(set) << " " << trial;
+        worst_disc = std::max(worst_disc, (outer - inner) / (1 + outer));
+        // the forces: inside every disc and the torque box, and making e.extent · D
+        const JointVector tau = joint_torques_of(*maps, e.forces);
+        for (int i = 0; i < c.params.geometry.count; ++i) {
+          EXPECT_LE(e.forces.segment<2>(2 * i).norm(), c.limits.grip[i] * (1 + 1e-9) + 1e-9);
+          if (set == ForceSet::achievable) {
+            for (const int j : {2 * i, 2 * i + 1}) {
+              EXPECT_GE(tau[j], c.limits.torque_lower[j] - 1e-9 * (1 + std::abs(tau[j])));
+              EXPECT_LE(tau[j], c.limits.torque_upper[j] + 1e-9 * (1 + std::abs(tau[j])));
+            }
+          }
+        }
+        EXPECT_TRUE((maps->W * e.forces).isApprox(e.extent * D, 1e-7) || e.extent < 1e-9)
+            << kForceSets.name(set) << " " << trial;
+      }
+    }
+  }
+  RecordProperty("worst_actuator_gap_to_glpk", std::to_string(worst_actuators));
+  RecordProperty("widest_256gon_bracket", std::to_string(worst_disc));
+}
+
+// the achievable set with discs too large to matter is the actuators' zonotope, exactly
+TEST(Capacity, HugeDiscsMakeTheAchievableSetTheActuators) {
+  RandomRobots random(43);
+  for (int trial = 0; trial < 100; ++trial) {
+    Case c = random_case(random, trial);
+    c.limits.grip.setConstant(1e9);
+    const auto problem = capacity_problem(c.params, c.steer, c.limits);
+    const Wrench D = random_direction(random);
+    const double act = wrench_extent(*problem, ForceSet::actuators, D);
+    EXPECT_NEAR(wrench_extent(*problem, ForceSet::achievable, D), act, 1e-9 * (1 + act)) << trial;
+  }
+}
+
+// random points of the joint box (and of the discs) never lie beyond the extent along their own
+// direction
+TEST(Capacity, RandomPointsOfTheLimitsNeverGoBeyondTheExtent) {
+  RandomRobots random(44);
+  std::mt19937 rng(45);
+  std::uniform_real_distribution<> unit(0.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Case c = random_case(random, trial);
+    const auto problem = capacity_problem(c.params, c.steer, c.limits);
+    const auto maps = contact_force_maps(c.params, c.steer);
+    const int n = c.params.geometry.count;
+    const InverseJacobian jinv = augmented_inverse_jacobian(c.params, c.steer);
+    for (int k = 0; k < 5000; ++k, ++checked) {
+      JointVector tau(2 * n);
+      for (int j = 0; j < 2 * n; ++j) {
+        tau[j] = c.limits.torque_lower[j] +
+                 unit(rng) * (c.limits.torque_upper[j] - c.limits.torque_lower[j]);
+      }
+      const Wrench F = jinv.transpose() * tau;
+      if (F.norm() == 0.0) continue;
+      // the extent along F is in units of F: F itself is in the set, so it is at least 1
+      ASSERT_GE(wrench_extent(*problem, ForceSet::actuators, F), 1.0 - 1e-9);
+      // and its acceleration
+      const TwistRate a = problem->task_space_inertia.ldlt().solve(F);
+      ASSERT_GE(acceleration_extent(*problem, ForceSet::actuators, a), 1.0 - 1e-9);
+      if (k % 50 != 0) continue;  // the disc sets are slower: every 50th point
+      ContactForces f(2 * n);
+      for (int i = 0; i < n; ++i) {
+        const double angle = 2 * kPi * unit(rng), radius = c.limits.grip[i] * std::sqrt(unit(rng));
+        f.segment<2>(2 * i) = radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      }
+      const Wrench G = maps->W * f;
+      if (G.norm() > 0.0) {
+        ASSERT_GE(wrench_extent(*problem, ForceSet::grip, G), 1.0 - 1e-9);
+      }
+    }
+  }
+  EXPECT_GE(checked, 100000);
+}
+
+// ---- the ellipsoids of unit limits inside the polytopes of unit limits
+
+TEST(Capacity, UnitEllipsoidsLieInsideTheUnitPolytopesAsTheTheorySays) {
+  RandomRobots random(46);
+  for (int trial = 0; trial < 50; ++trial) {
+    const RobotParams p = random.robot();
+    const int n = p.geometry.count;
+    const ModuleVector steer = random.steer(n);
+    const InverseJacobian jinv = augmented_inverse_jacobian(p, steer);
+    if (!left_pseudo_inverse(jinv)) continue;
+    CapacityLimits unit{JointVector::Ones(2 * n), -JointVector::Ones(2 * n),
+                        JointVector::Ones(2 * n), ModuleVector::Ones(n)};
+    const auto problem = capacity_problem(p, steer, unit);
+    // the maneuverability ellipsoid ‖J⁻¹ ẋ‖₂ ≤ 1 in the velocity polytope ‖J⁻¹ ẋ‖∞ ≤ 1: along d
+    // their extents are 1/‖J⁻¹d‖₂ and 1/‖J⁻¹d‖∞, whose ratio is at most 1
+    // the wrench ellipsoid {J⁻ᵀ τ : ‖τ‖₂ ≤ 1} in the zonotope {J⁻ᵀ τ : ‖τ‖∞ ≤ 1}: their support
+    // functions along n are ‖J⁻¹n‖₂ and ‖J⁻¹n‖₁
+    const Eigen::Matrix3d gram = jinv.transpose() * jinv;
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector3d d = random_direction(random);
+      const JointVector q = jinv * d;
+      EXPECT_NEAR(velocity_extent(*problem, d), 1.0 / q.cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_GE(velocity_extent(*problem, d), 1.0 / q.norm() - 1e-12);
+      const double ellipsoid = 1.0 / std::sqrt(d.dot(gram.inverse() * d));
+      EXPECT_GE(wrench_extent(*problem, ForceSet::actuators, d), ellipsoid * (1 - 1e-12));
+    }
+    // where they touch: the polytope's facet |q̇_j| = 1 is reached by the ellipsoid exactly when
+    // joint j's leverage P_jj = (J⁻¹ (J⁻ᵀJ⁻¹)⁻¹ J⁻ᵀ)_jj is 1; the ellipsoid's furthest |q̇_j| is
+    // √P_jj, found here by sampling its surface
+    const Eigen::MatrixXd P = jinv * gram.inverse() * jinv.transpose();
+    const Eigen::LLT<Eigen::Matrix3d> chol(gram);
+    for (int j = 0; j < 2 * n; ++j) {
+      double furthest = 0;
+      for (int s = 0; s < 4000; ++s) {
+        // a point on the ellipsoid ẋᵀ G ẋ = 1: ẋ = L⁻ᵀ w, |w| = 1
+        const Eigen::Vector3d w = random_direction(random);
+        const Eigen::Vector3d x = chol.matrixU().solve(w);
+        furthest = std::max(furthest, std::abs((jinv * x)[j]));
+      }
+      EXPECT_LE(furthest, std::sqrt(P(j, j)) + 1e-12);
+      EXPECT_NEAR(furthest, std::sqrt(P(j, j)), 0.02 * std::sqrt(P(j, j)));
+      EXPECT_LE(P(j, j), 1.0 + 1e-12);
+    }
+  }
+  // every wheel parallel: sideways all four steers share the motion alike, so the ellipsoid
+  // reaches 1/√4 of the polytope; along the wheels, the four drives
+  const RobotParams p = paper_robot();
+  ModuleVector parallel(4);
+  for (int i = 0; i < 4; ++i) parallel[i] = -p.geometry.beta[static_cast<std::size_t>(i)];
+  const CapacityLimits unit{JointVector::Ones(8), -JointVector::Ones(8), JointVector::Ones(8),
+                            ModuleVector::Ones(4)};
+  const auto problem = capacity_problem(p, parallel, unit);
+  const InverseJacobian jinv = augmented_inverse_jacobian(p, parallel);
+  for (const Eigen::Vector3d d : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
+    EXPECT_NEAR(velocity_extent(*problem, d) * (jinv * d).norm(), 2.0, 1e-12);
+  }
+}
+
+// ---- spot values: paper-4 as the paper has it (ideal joints, [limits] 30 N m and 12/40 rad/s),
+// μ 0.9 and the static loads: every wheel along ψ = 0, and radial
+
+TEST(Capacity, SpotValuesForPaper4) {
+  const RobotParams p = paper_robot();
+  struct Spot {
+    bool parallel;
+    double direction_deg, velocity, actuators, acceleration_actuators;
+  };
+  for (const Spot s :
+       {Spot{true, 0, 2.000, 2400.0, 11.650}, Spot{true, 90, 0.240, 6000.0, 29.091},
+        Spot{true, 30, 0.480, 2771.3, 13.453}, Spot{false, 0, 0.240, 4200.0, 20.376}}) {
+    ModuleVector steer(4);
+    for (int i = 0; i < 4; ++i)
+      steer[i] = s.parallel ? -p.geometry.beta[static_cast<std::size_t>(i)] : 0.0;
+    const ModuleVector loads = wheel_loads(p, steer);
+    const auto problem =
+        capacity_problem(p, steer, capacity_limits(p, steer, Twist::Zero(), 0.9 * loads));
+    const Eigen::Vector3d d(std::cos(deg(s.direction_deg)), std::sin(deg(s.direction_deg)), 0.0);
+    EXPECT_NEAR(velocity_extent(*problem, d), s.velocity, 5e-4);
+    EXPECT_NEAR(wrench_extent(*problem, ForceSet::actuators, d), s.actuators, 0.05);
+    EXPECT_NEAR(acceleration_extent(*problem, ForceSet::actuators, d), s.acceleration_actuators,
+                5e-4);
+    // grip-limited everywhere: every wheel's disc full, the sum of the loads times μ
+    EXPECT_NEAR(wrench_extent(*problem, ForceSet::grip, d), 0.9 * loads.sum(), 1e-5 * loads.sum());
+    EXPECT_NEAR(wrench_extent(*problem, ForceSet::achievable, d), 0.9 * loads.sum(),
+                1e-5 * loads.sum());
+  }
+}
+
+}  // namespace
+}  // namespace omnicaster
