@@ -397,4 +397,29 @@ double max_slope(const RobotParams& params, const ModuleVector& steer, const Mod
   return lo;
 }
 
+std::vector<double> every_ten_degrees() {
+  std::vector<double> out;
+  for (int k = 0; k < 36; ++k) out.push_back(k * 10.0 * 3.141592653589793 / 180.0);
+  return out;
+}
+
+std::optional<CapacityReport> capacity_report(const RobotParams& params, const ModuleVector& steer,
+                                              const Twist& twist, const ModuleVector& friction,
+                                              const std::vector<double>& directions,
+                                              const std::vector<double>& headings) {
+  const ModuleVector grip = friction.cwiseProduct(wheel_loads(params, steer));
+  const auto problem = capacity_problem(params, steer, capacity_limits(params, steer, twist, grip));
+  if (!problem) return std::nullopt;
+  CapacityReport r;
+  r.sets = capacity(*problem, directions);
+  r.velocity = isotropic(r.sets.velocity.radial, directions);
+  for (std::size_t k = 0; k < 3; ++k) {
+    r.wrench[k] = isotropic(r.sets.wrench[k].radial, directions);
+    r.acceleration[k] = isotropic(r.sets.acceleration[k].radial, directions);
+  }
+  r.slope_headings = headings;
+  for (const double heading : headings) r.slopes.push_back(max_slope(params, steer, friction, heading));
+  return r;
+}
+
 }  // namespace omnicaster

@@ -107,6 +107,25 @@ struct Isotropic {
 };
 Isotropic isotropic(const std::vector<double>& radial, const std::vector<double>& directions);
 
+// Everything `analyze --capacity` reports for a base at `steer` moving at `twist` (zero: at rest) on
+// a level floor whose friction under wheel i is friction_i: the grip from the static loads, the
+// sets along `directions` and yaw, each radial list's worst direction, and the steepest slope
+// along each of `headings`. Empty where forward kinematics is undefined.
+struct CapacityReport {
+  Capacity sets;
+  Isotropic velocity;
+  std::array<Isotropic, 3> wrench;        // by ForceSet
+  std::array<Isotropic, 3> acceleration;  // by ForceSet
+  std::vector<double> slope_headings;     // [rad]
+  std::vector<double> slopes;             // [rad]
+};
+std::optional<CapacityReport> capacity_report(const RobotParams& params, const ModuleVector& steer,
+                                              const Twist& twist, const ModuleVector& friction,
+                                              const std::vector<double>& directions,
+                                              const std::vector<double>& headings);
+// 0, 10, …, 350° in radians: the report's directions and headings.
+std::vector<double> every_ten_degrees();
+
 // The steepest slope [rad] the base can hold, and so start up, heading up it along `heading` (in
 // {B}) at `steer`: the loads on the slope (core/wheel_loads), each wheel's friction `friction`,
 // the joints at rest; the achievable wrenches must contain the one that holds the weight's

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/capacity_report.hpp"
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "app/files/world_file.hpp"
@@ -33,6 +34,8 @@ struct AnalyzeOptions {
   std::string wrench;          // FX,FY,MZ in {B}; empty: no torque distribution
   std::string truss_tensions;  // t_1,…,t_{2N−3}: a fourth, commanded, distribution
   std::string world = "flat";  // the floor's friction under each wheel, for the grip
+  bool capacity = false;       // also the capacity sets (at rest unless --twist is given)
+  bool twist_given = false;
   bool json = false;
 };
 
@@ -82,6 +85,7 @@ struct Analysis {
   std::optional<Wrench> wrench;
   std::vector<Distribution> distributions;  // min_torque, zero_internal, grip_balanced[, commanded]
   ModuleVector grip;                        // μ_i N_i at rest, the world's μ under each wheel [N]
+  std::optional<CapacityReport> capacity;   // with --capacity
   VirtualTruss truss;
   std::vector<std::string> warnings;
 };
@@ -152,11 +156,17 @@ Analysis analyze(const AnalyzeOptions& o) {
   // the base at the world's origin, heading along x: {B} is the world there
   const World world = load_world(o.world, {}, "--world", 0, "").world;
   a.grip = ModuleVector(a.params.geometry.count);
+  ModuleVector friction(a.params.geometry.count);
   for (int i = 0; i < a.params.geometry.count; ++i) {
     const Eigen::Vector2d c = contact_point(module_geometry(a.params, i), a.steer[i]);
-    a.grip[i] = friction_at(world, c) * a.wheel_loads[i];
+    friction[i] = friction_at(world, c);
+    a.grip[i] = friction[i] * a.wheel_loads[i];
   }
   distribute(o, a);
+  if (o.capacity) {
+    a.capacity = capacity_report(a.params, a.steer, o.twist_given ? a.twist : Twist::Zero(),
+                                 friction, every_ten_degrees(), every_ten_degrees());
+  }
 
   if (!a.forward_jacobian) {
     a.warnings.push_back("forward kinematics undefined: the contact points coincide (spread " +
@@ -238,6 +248,7 @@ nlohmann::json to_json(const Analysis& a) {
     out["torque_distribution"] = a.distributions.empty() ? json(nullptr) : laws;
     out["truss_members"] = members;
   }
+  if (a.capacity) out["capacity"] = capacity_json(*a.capacity);
   out["warnings"] = a.warnings;
   return out;
 }
@@ -332,6 +343,7 @@ void print_table(std::ostream& out, const Analysis& a) {
   for (int i = 0; i < g.count; ++i) out << ' ' << fixed(a.wheel_loads[i], 5);
   out << '\n';
   print_distributions(out, a);
+  if (a.capacity) print_capacity(out, *a.capacity);
   for (const std::string& w : a.warnings) out << "warning: " << w << '\n';
 }
 
@@ -347,8 +359,8 @@ void add_analyze_command(CLI::App& app, std::ostream& out) {
   cmd->add_option("--heading-deg", options->heading_deg,
                   "all wheels along the common heading ψ (degrees)")
       ->excludes(steer);
-  cmd->add_option("--twist", options->twist, "twist vx,vy,w in {B} (m/s, m/s, rad/s)")
-      ->capture_default_str();
+  auto* twist = cmd->add_option("--twist", options->twist, "twist vx,vy,w in {B} (m/s, m/s, rad/s)")
+                    ->capture_default_str();
   cmd->add_option("--wrench", options->wrench,
                   "also distribute the wrench FX,FY,MZ in {B} (N, N, N m) by each torque law");
   cmd->add_option("--truss-tensions", options->truss_tensions,
@@ -357,8 +369,12 @@ void add_analyze_command(CLI::App& app, std::ostream& out) {
                   "the floor under the base at the origin (its friction sets each wheel's grip): "
                   "a name in assets/worlds/ or a path")
       ->capture_default_str();
+  cmd->add_flag("--capacity", options->capacity,
+                "also the velocity, wrench and acceleration sets under the motors' limits and the "
+                "wheels' grip (at rest, or at --twist when it is given), and the steepest slope");
   cmd->add_flag("--json", options->json, "print one JSON object");
-  cmd->callback([options, &out] {
+  cmd->callback([options, twist, &out] {
+    options->twist_given = twist->count() > 0;
     const Analysis a = analyze(*options);
     if (options->json) {
       out << to_json(a).dump(2) << '\n';
