@@ -1,8 +1,10 @@
 #include "core/capacity.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Geometry>
 
@@ -85,9 +87,11 @@ struct Support {
   ContactForces forces;
 };
 
-Support support(const CapacityProblem& p, ForceSet set, const Eigen::Vector3d& n) {
+// `with_forces` false leaves out the forces (the ray cast asks for them only at the end).
+Support support(const CapacityProblem& p, ForceSet set, const Eigen::Vector3d& n,
+                bool with_forces = true) {
   Support out;
-  out.forces = ContactForces::Zero(2 * p.modules);
+  if (with_forces) out.forces = ContactForces::Zero(2 * p.modules);
   for (int i = 0; i < p.modules; ++i) {
     const Eigen::Vector2d& C = p.contact[static_cast<std::size_t>(i)];
     const Eigen::Vector2d& u = p.heading[static_cast<std::size_t>(i)];
@@ -97,7 +101,7 @@ Support support(const CapacityProblem& p, ForceSet set, const Eigen::Vector3d& n
     Eigen::Vector2d f_local;
     out.value += wheel_support(p, set, i, local, f_local);
     const Eigen::Vector2d f = f_local.x() * u + f_local.y() * perpendicular(u);
-    out.forces.segment<2>(2 * i) = f;
+    if (with_forces) out.forces.segment<2>(2 * i) = f;
     out.wrench += Eigen::Vector3d(f.x(), f.y(), (C.x() * f.y() - C.y() * f.x()) / p.length);
   }
   return out;
@@ -191,11 +195,97 @@ Evaluation combine(const Bracket<Evaluation>& b) {
   return out;
 }
 
+// The extent along the unit direction d (scaled space) of a set with discs by casting the ray
+// t d against the set through its support points (Minkowski portal refinement): a triangle of
+// support points that the ray crosses, replaced vertex by vertex by the support point along its
+// normal until that point lies on its plane. The crossing is a convex combination of support
+// points, so a point of the set (a lower bound with its forces); the supporting plane through
+// the last support point bounds the set (an upper bound). Empty when the origin is not inside the
+// set, or the bounds have not met to kRayTolerance in kRaySteps: the caller then falls back on
+// the dual.
+constexpr double kRayTolerance = 1e-9;
+constexpr int kRaySteps = 200;
+
+struct SupportPoint {
+  Eigen::Vector3d x;  // the point
+  Eigen::Vector3d n;  // the direction it supports, to find its forces again
+};
+
+std::optional<WrenchExtent> ray_cast_extent(const CapacityProblem& p, ForceSet set,
+                                            const Eigen::Vector3d& d) {
+  const auto at = [&](const Eigen::Vector3d& n) {
+    return SupportPoint{support(p, set, n, false).wrench, n};
+  };
+  const auto forces_at = [&](const SupportPoint& v) { return support(p, set, v.n).forces; };
+  // whether d is in the cone of a, b (the ray passes on the inner side of the plane through 0, a,
+  // b)
+  const auto side = [&](const SupportPoint& a, const SupportPoint& b) {
+    return d.dot(a.x.cross(b.x));
+  };
+  // portal discovery: v[0], v[1], v[2] with d in their cone, in that cyclic order
+  SupportPoint b = at(d);
+  const double along = b.x.dot(d);
+  if (!(along > 0.0)) return std::nullopt;
+  if (b.x.cross(d).norm() <= 1e-14 * b.x.norm()) return WrenchExtent{along, forces_at(b)};
+  SupportPoint a = at(b.x.cross(d));
+  if (!(side(a, b) > 0.0)) return std::nullopt;
+  std::array<SupportPoint, 3> v{a, b, a};
+  bool found = false;
+  for (int k = 0; k < kRaySteps && !found; ++k) {
+    SupportPoint c = at(v[0].x.cross(v[1].x));
+    if (side(v[1], c) < 0.0) {
+      v[0] = std::move(c);
+    } else if (side(c, v[0]) < 0.0) {
+      v[1] = std::move(c);
+    } else {
+      v[2] = std::move(c);
+      found = true;
+    }
+  }
+  if (!found) return std::nullopt;
+  // portal refinement
+  for (int k = 0; k < kRaySteps; ++k) {
+    Eigen::Vector3d n = (v[1].x - v[0].x).cross(v[2].x - v[0].x);
+    if (n.dot(d) < 0.0) n = -n;
+    const double length = n.norm();
+    if (!(length > 0.0)) return std::nullopt;
+    n /= length;
+    const double facing = n.dot(d);
+    if (!(facing > 0.0)) return std::nullopt;
+    SupportPoint next = at(n);
+    const double lower = n.dot(v[0].x) / facing, upper = n.dot(next.x) / facing;
+    if (upper - lower <= kRayTolerance * upper) {
+      // t d = Σ λ_k v_k: the cone's coefficients μ (d = Σ μ_k v_k), normalised
+      Eigen::Matrix3d V;
+      V << v[0].x, v[1].x, v[2].x;
+      const Eigen::Vector3d mu = V.fullPivLu().solve(d);
+      const double total = mu.sum();
+      if (!(total > 0.0) || !(mu.minCoeff() >= -1e-9 * total)) return std::nullopt;
+      const Eigen::Vector3d lambda = mu.cwiseMax(0.0) / mu.cwiseMax(0.0).sum();
+      ContactForces forces =
+          lambda[0] * forces_at(v[0]) + lambda[1] * forces_at(v[1]) + lambda[2] * forces_at(v[2]);
+      return WrenchExtent{std::min(1.0 / total, upper), std::move(forces)};
+    }
+    // the one of the three triangles with `next` whose cone holds d
+    double best_margin = -kInfinity;
+    int replaced = -1;
+    for (int r = 0; r < 3; ++r) {
+      std::array<const SupportPoint*, 3> t{&v[0], &v[1], &v[2]};
+      t[static_cast<std::size_t>(r)] = &next;
+      const double margin = std::min({side(*t[0], *t[1]), side(*t[1], *t[2]), side(*t[2], *t[0])});
+      if (margin > best_margin) best_margin = margin, replaced = r;
+    }
+    v[static_cast<std::size_t>(replaced)] = std::move(next);
+  }
+  return std::nullopt;
+}
+
 constexpr double kRootTolerance = 1e-13;
 
 // The extent along the unit direction d (scaled space) of a set with discs: t = min over
 // n = d + a e1 + c e2 of H(n), by an inner crossing in c for each a and an outer one in a.
 WrenchExtent disc_set_extent(const CapacityProblem& p, ForceSet set, const Eigen::Vector3d& d) {
+  if (std::optional<WrenchExtent> cast = ray_cast_extent(p, set, d)) return std::move(*cast);
   // an orthonormal basis of the plane normal to d
   Eigen::Vector3d e1 = d.unitOrthogonal();
   const Eigen::Vector3d e2 = d.cross(e1);
@@ -353,7 +443,7 @@ Isotropic isotropic(const std::vector<double>& radial, const std::vector<double>
 }
 
 double max_slope(const RobotParams& params, const ModuleVector& steer, const ModuleVector& friction,
-                 double heading) {
+                 double heading, double guess) {
   const int n = params.geometry.count;
   expect(friction.size() == n, "one friction per module");
   const MassDistribution mass = mass_distribution(params, steer);
@@ -369,29 +459,60 @@ double max_slope(const RobotParams& params, const ModuleVector& steer, const Mod
   };
   // margin(α) > 0 while the base holds: the achievable extent along the holding wrench beyond
   // m g sin α, and no wheel off the ground
+  // the joints' limits and the maps do not change with α, only the grip
+  std::optional<CapacityProblem> problem = capacity_problem(
+      params, steer, capacity_limits(params, steer, Twist::Zero(), ModuleVector::Zero(n)));
+  if (!problem) return 0.0;
   const auto margin = [&](double alpha) {
     const ModuleVector N = loads(alpha);
     if (N.minCoeff() < 0.0) return N.minCoeff();
-    const CapacityLimits limits =
-        capacity_limits(params, steer, Twist::Zero(), friction.cwiseProduct(N));
-    const auto problem = capacity_problem(params, steer, limits);
-    if (!problem) return -1.0;
+    for (int i = 0; i < n; ++i) {
+      problem->limits.grip[i] = friction[i] * N[i];
+      problem->corners[static_cast<std::size_t>(i)] =
+          clipped_disc_corners(problem->limits.grip[i], problem->box[static_cast<std::size_t>(i)]);
+    }
     return wrench_extent(*problem, ForceSet::achievable, hold) -
            mass.total_mass * kGravity * std::sin(alpha);
   };
-  // the margin falls from its value on the level; bisection with regula falsi to 1e-6 rad
-  double lo = 0.0, hi = 0.5 * 3.141592653589793 - 1e-6;
-  double mlo = margin(lo), mhi = margin(hi);
-  if (!(mlo > 0.0)) return 0.0;
-  if (mhi > 0.0) return hi;
+  // the margin falls from its value on the level; a guess brackets it in two evaluations, then
+  // regula falsi with the Illinois rule to 1e-7 rad
+  constexpr double kSteepest = 0.5 * 3.141592653589793 - 1e-6, kWindow = 0.01;
+  double lo = 0.0, hi = kSteepest, mlo = 0.0, mhi = 0.0;
+  bool bracketed = false;
+  if (guess > kWindow && guess < kSteepest - kWindow) {
+    lo = guess - 0.5 * kWindow, hi = guess + 0.5 * kWindow;
+    mlo = margin(lo);
+    if (mlo > 0.0) {
+      mhi = margin(hi);
+      bracketed = !(mhi > 0.0);
+      if (!bracketed) lo = hi, mlo = mhi, hi = kSteepest;
+    } else {
+      hi = lo, mhi = mlo, lo = 0.0;
+    }
+  }
+  if (!bracketed) {
+    if (lo == 0.0) {
+      mlo = margin(0.0);
+      if (!(mlo > 0.0)) return 0.0;
+    }
+    if (hi == kSteepest) {
+      mhi = margin(kSteepest);
+      if (mhi > 0.0) return kSteepest;
+    }
+  }
+  int side = 0;
   for (int k = 0; k < 100 && hi - lo > 1e-7; ++k) {
     double mid = (mlo * hi - mhi * lo) / (mlo - mhi);
-    if (!(mid > lo && mid < hi) || k % 3 == 2) mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
     const double m = margin(mid);
     if (m > 0.0) {
       lo = mid, mlo = m;
+      if (side == 1) mhi *= 0.5;
+      side = 1;
     } else {
       hi = mid, mhi = m;
+      if (side == -1) mlo *= 0.5;
+      side = -1;
     }
   }
   return lo;
@@ -418,7 +539,11 @@ std::optional<CapacityReport> capacity_report(const RobotParams& params, const M
     r.acceleration[k] = isotropic(r.sets.acceleration[k].radial, directions);
   }
   r.slope_headings = headings;
-  for (const double heading : headings) r.slopes.push_back(max_slope(params, steer, friction, heading));
+  double guess = -1.0;  // each heading's slope brackets the next's
+  for (const double heading : headings) {
+    r.slopes.push_back(max_slope(params, steer, friction, heading, guess));
+    guess = r.slopes.back();
+  }
   return r;
 }
 

@@ -107,8 +107,8 @@ struct Isotropic {
 };
 Isotropic isotropic(const std::vector<double>& radial, const std::vector<double>& directions);
 
-// Everything `analyze --capacity` reports for a base at `steer` moving at `twist` (zero: at rest) on
-// a level floor whose friction under wheel i is friction_i: the grip from the static loads, the
+// Everything `analyze --capacity` reports for a base at `steer` moving at `twist` (zero: at rest)
+// on a level floor whose friction under wheel i is friction_i: the grip from the static loads, the
 // sets along `directions` and yaw, each radial list's worst direction, and the steepest slope
 // along each of `headings`. Empty where forward kinematics is undefined.
 struct CapacityReport {
@@ -129,8 +129,9 @@ std::vector<double> every_ten_degrees();
 // The steepest slope [rad] the base can hold, and so start up, heading up it along `heading` (in
 // {B}) at `steer`: the loads on the slope (core/wheel_loads), each wheel's friction `friction`,
 // the joints at rest; the achievable wrenches must contain the one that holds the weight's
-// in-plane part, and no wheel may lift. Found to 1e-6 rad.
+// in-plane part, and no wheel may lift. Found to 1e-6 rad; a `guess` near the answer (the
+// neighbouring heading's) saves most of the search, a wrong one only costs two evaluations.
 double max_slope(const RobotParams& params, const ModuleVector& steer, const ModuleVector& friction,
-                 double heading);
+                 double heading, double guess = -1.0);
 
 }  // namespace omnicaster

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/check.hpp"
+#include "core/golden_section.hpp"
 
 namespace omnicaster {
 
@@ -22,29 +23,6 @@ DesignCandidate worst_over_headings(const RobotParams& params, InertiaMetric met
   }
   return worst;
 }
-
-namespace {
-
-// Minimise f on [lo, hi] by golden-section search; f need only be unimodal near the optimum.
-template <typename F>
-double golden_section(F&& f, double lo, double hi, int iterations = 40) {
-  const double inv_phi = (std::sqrt(5.0) - 1.0) / 2.0;
-  double a = lo, b = hi;
-  double c = b - inv_phi * (b - a), d = a + inv_phi * (b - a);
-  double fc = f(c), fd = f(d);
-  for (int k = 0; k < iterations; ++k) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc;
-      c = b - inv_phi * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd;
-      d = a + inv_phi * (b - a), fd = f(d);
-    }
-  }
-  return 0.5 * (a + b);
-}
-
-}  // namespace
 
 DesignSearchResult design_search(const RobotParams& params, Interval caster_offset,
                                  std::optional<Interval> wheel_radius, InertiaMetric metric,

@@ -13,7 +13,9 @@
 #include <Eigen/Dense>
 
 #include "core/capacity.hpp"
+#include "core/capacity_sweeps.hpp"
 #include "core/internal_forces.hpp"
+#include "core/mass_distribution.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/wheel_loads.hpp"
 #include "robots_for_tests.hpp"
@@ -296,6 +298,108 @@ TEST(Capacity, UnitEllipsoidsLieInsideTheUnitPolytopesAsTheTheorySays) {
   for (const Eigen::Vector3d d : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
     EXPECT_NEAR(velocity_extent(*problem, d) * (jinv * d).norm(), 2.0, 1e-12);
   }
+}
+
+// ---- the steepest slope
+
+// With torques too large to matter every wheel can push μ N_i uphill, and those pushes, in
+// proportion to the loads, have no moment about the centre of mass: the slope is atan μ at every
+// heading (while no wheel lifts).
+TEST(Capacity, SteepestSlopeWithAmpleTorquesIsTheFrictionAngle) {
+  RobotParams p = paper_robot();
+  p.limits.drive_torque = p.limits.steer_torque = 1e6;
+  for (const double mu : {0.3, 0.9}) {
+    for (const double heading : {0.0, deg(30), deg(135), deg(260)}) {
+      const ModuleVector steer = parallel_steer(p, heading + 0.4);
+      EXPECT_NEAR(max_slope(p, steer, ModuleVector::Constant(4, mu), heading), std::atan(mu), 1e-6)
+          << mu << ' ' << heading;
+    }
+  }
+}
+
+// With the paper's 30 N m limits (and with motors) the slope is where GLPK's achievable set, the
+// discs inscribed, still holds the weight just below it and, circumscribed, no longer does just
+// above it, or where a wheel lifts; a guess from anywhere gives the same answer.
+TEST(Capacity, SteepestSlopeIsWhereTheLinearProgramStopsHoldingTheWeight) {
+  RandomRobots random(7);
+  for (int trial = 0; trial < 8; ++trial) {
+    SCOPED_TRACE(trial);
+    RobotParams p = paper_robot(3 + trial % 3);
+    if (trial % 2) p = random.with_motors(p);
+    const int n = p.geometry.count;
+    const ModuleVector steer = random.steer(n);
+    const double heading = random.uniform(-kPi, kPi), mu = random.uniform(0.3, 1.0);
+    const ModuleVector friction = ModuleVector::Constant(n, mu);
+    const double alpha = max_slope(p, steer, friction, heading);
+    EXPECT_NEAR(max_slope(p, steer, friction, heading, alpha + 0.003), alpha, 1e-6);
+    EXPECT_NEAR(max_slope(p, steer, friction, heading, 0.2), alpha, 1e-6);
+    if (alpha <= 0.0) continue;
+    const MassDistribution mass = mass_distribution(p, steer);
+    const Eigen::Vector3d G = mass.center_of_mass;
+    const Eigen::Vector2d u(std::cos(heading), std::sin(heading));
+    // at α: the loads, and how far along the holding wrench the LP's set reaches beyond the weight
+    const auto holds = [&](double a, bool circumscribed) {
+      const Eigen::Vector3d gravity =
+          -kGravity * Eigen::Vector3d(std::sin(a) * u.x(), std::sin(a) * u.y(), std::cos(a));
+      const ModuleVector loads = wheel_loads(p, steer, Eigen::Vector2d::Zero(), gravity);
+      if (loads.minCoeff() < 0.0) return -1.0;
+      const CapacityLimits lim =
+          capacity_limits(p, steer, Twist::Zero(), friction.cwiseProduct(loads));
+      const Wrench hold(u.x(), u.y(), G.x() * u.y() - G.y() * u.x());
+      return glpk_extent(p, steer, lim, ForceSet::achievable, hold, 256, circumscribed) -
+             mass.total_mass * kGravity * std::sin(a);
+    };
+    EXPECT_GT(holds(alpha - 1e-4, false), 0.0);
+    EXPECT_LT(holds(alpha + 1e-4, true), 0.0);
+  }
+}
+
+// ---- over designs (core/capacity_sweeps)
+
+// The isotropic acceleration is the least extent over directions: no direction of a fine fan
+// below it, and the direction it names reaches it.
+TEST(Capacity, IsotropicAccelerationIsTheLeastOverDirections) {
+  RandomRobots random(11);
+  for (int trial = 0; trial < 12; ++trial) {
+    SCOPED_TRACE(trial);
+    const RobotParams p = trial % 2 ? random.with_motors(random.robot()) : random.robot();
+    const ModuleVector steer = random.steer(p.geometry.count);
+    const double mu = random.uniform(0.3, 1.0);
+    const auto problem = capacity_problem(
+        p, steer, capacity_limits(p, steer, Twist::Zero(), mu * wheel_loads(p, steer)));
+    if (!problem) continue;
+    for (const ForceSet set : {ForceSet::actuators, ForceSet::grip, ForceSet::achievable}) {
+      const Isotropic iso = isotropic_acceleration(p, steer, mu, set);
+      const auto extent = [&](double theta) {
+        return acceleration_extent(*problem, set, TwistRate(std::cos(theta), std::sin(theta), 0));
+      };
+      double least = 1e300;
+      for (int k = 0; k < 3600; ++k) least = std::min(least, extent(2 * kPi * k / 3600));
+      EXPECT_LE(iso.value, least * (1 + 1e-9));
+      EXPECT_GE(iso.value, least * (1 - 1e-4));
+      EXPECT_NEAR(extent(iso.direction), iso.value, 1e-9 * iso.value);
+    }
+  }
+}
+
+// With ideal joints (30 N m) and disc wheels the grip limits the paper base's worst direction
+// from b = r/√6 on: below it the lateral inertia (the forks swinging at v / b) is the larger, and
+// the worst acceleration falls with b; above it the rolling direction is the worst, whatever b.
+TEST(Capacity, WithIdealJointsTheWorstAccelerationIsFlatFromROverSqrt6) {
+  const RobotParams p = paper_robot(3);
+  const double r = p.geometry.wheel_radius, threshold = r / std::sqrt(6.0);
+  const AccelerationSearchResult result =
+      acceleration_design_search(p, {0.002, 0.1}, std::nullopt, 0.9, 11);
+  ASSERT_TRUE(result.plateau);
+  EXPECT_NEAR(result.plateau->lo, threshold, 1e-5);
+  EXPECT_GT(result.plateau->hi, 2.0 * threshold);
+  const double top = result.best.worst_acceleration;
+  const auto at = [&](double b) {
+    return worst_acceleration_over_headings(with_wheel(p, r, b), 0.9, kPi / 36).worst_acceleration;
+  };
+  EXPECT_NEAR(at(1.2 * threshold), top, 1e-6 * top);
+  EXPECT_LT(at(0.8 * threshold), top * (1 - 1e-3));
+  EXPECT_LT(at(0.5 * threshold), at(0.8 * threshold));
 }
 
 // ---- spot values: paper-4 as the paper has it (ideal joints, [limits] 30 N m and 12/40 rad/s),

@@ -205,6 +205,60 @@ TEST_F(Cli, AnalyzeDistributesAWrenchByEachLaw) {
   }
 }
 
+// `analyze --capacity`: the documented keys, 36 directions, every number finite, the isotropic
+// figure the minimum of its list, and the achievable set inside both the actuators' and the grip's.
+TEST_F(Cli, AnalyzeCapacityJsonHasTheDocumentedKeysAndIsConsistent) {
+  for (const char* args : {"--robot paper-4 --steer-deg 0,0,0,0", "--robot xr4000 --heading-deg 30",
+                           "--robot paper-4 --heading-deg 10 --twist 0.3,0.1,0.2"}) {
+    SCOPED_TRACE(args);
+    const CliRun r = run(std::string("analyze ") + args + " --capacity --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find("inf"), std::string::npos);
+    EXPECT_EQ(r.out.find("NaN"), std::string::npos);
+    const json c = json::parse(r.out)["capacity"];
+    std::set<std::string> keys;
+    for (const auto& [k, v] : c.items()) keys.insert(k);
+    EXPECT_EQ(keys, (std::set<std::string>{"directions_deg", "velocity", "wrench", "acceleration",
+                                           "isotropic", "max_slope_deg"}));
+    ASSERT_EQ(c["directions_deg"].size(), 36u);
+    EXPECT_DOUBLE_EQ(c["directions_deg"][35].get<double>(), 350.0);
+    const auto check_list = [](const json& list, const json& iso) {
+      ASSERT_EQ(list.size(), 36u);
+      double lowest = 1e300;
+      int at = -1;
+      for (int k = 0; k < 36; ++k) {
+        ASSERT_TRUE(list[k].is_number());
+        EXPECT_GE(list[k].get<double>(), 0.0);
+        if (list[k].get<double>() < lowest) lowest = list[k].get<double>(), at = k;
+      }
+      EXPECT_DOUBLE_EQ(iso["value"].get<double>(), lowest);
+      EXPECT_DOUBLE_EQ(iso["direction_deg"].get<double>(), 10.0 * at);
+    };
+    check_list(c["velocity"]["radial"], c["isotropic"]["velocity"]);
+    EXPECT_GT(c["velocity"]["yaw_rate"].get<double>(), 0.0);
+    for (const char* quantity : {"wrench", "acceleration"}) {
+      SCOPED_TRACE(quantity);
+      for (const char* set : {"actuators", "grip", "achievable"}) {
+        check_list(c[quantity][set]["radial"], c["isotropic"][quantity][set]);
+        EXPECT_GT(c[quantity][set]["yaw"].get<double>(), 0.0);
+      }
+      for (int k = 0; k < 36; ++k) {
+        const double ach = c[quantity]["achievable"]["radial"][k].get<double>();
+        EXPECT_LE(ach, c[quantity]["actuators"]["radial"][k].get<double>() * (1 + 1e-9));
+        EXPECT_LE(ach, c[quantity]["grip"]["radial"][k].get<double>() * (1 + 1e-9));
+      }
+    }
+    ASSERT_EQ(c["max_slope_deg"]["headings_deg"].size(), 36u);
+    for (const json& s : c["max_slope_deg"]["slope_deg"]) {
+      EXPECT_GT(s.get<double>(), 0.0);
+      EXPECT_LT(s.get<double>(), 90.0);
+    }
+  }
+  const CliRun text = run("analyze --robot paper-4 --capacity");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("capacity"), std::string::npos);
+}
+
 TEST_F(Cli, ReadableTableByDefault) {
   const CliRun r = run("analyze --robot xr4000");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -231,6 +285,61 @@ TEST_F(Cli, PolarSweepCsvAndJson) {
   // N = 4 on the axes: the paper metric is lowest at the diagonals
   const auto& cond = table["cond_paper"];
   EXPECT_LT(cond[9].get<double>(), cond[0].get<double>());  // 45° < 0°
+}
+
+// `sweep polar --metric capacity`: its columns, and the achievable figure never above the
+// actuators' or the grip's
+TEST_F(Cli, CapacityPolarSweep) {
+  const CliRun r =
+      run("sweep polar --robot paper-4 --metric capacity --counts 3,4 --step-deg 10 "
+          "--json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json t = json::parse(r.out);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : t.items()) keys.insert(k);
+  EXPECT_EQ(keys, (std::set<std::string>{"count", "heading_deg", "accel_actuators", "accel_grip",
+                                         "accel_achievable", "achievable_direction_deg"}));
+  ASSERT_EQ(t["count"].size(), 72u);
+  for (std::size_t k = 0; k < 72; ++k) {
+    const double ach = t["accel_achievable"][k].get<double>();
+    EXPECT_GT(ach, 0.0);
+    EXPECT_LE(ach, t["accel_actuators"][k].get<double>() * (1 + 1e-9));
+    EXPECT_LE(ach, t["accel_grip"][k].get<double>() * (1 + 1e-9));
+  }
+  expect_input_error(run("sweep polar --robot paper-4 --metric capacty"), "--metric");
+  expect_input_error(run("sweep polar --robot paper-4 --metric capacity --friction 0"),
+                     "--friction");
+}
+
+// `design --objective acceleration` for paper-4 on its motors: an offset inside the range that
+// beats b = r/√6 and the robot as built, and is a local optimum (the worst over headings of the
+// polar sweep, a separate command, is lower 1.5 mm either side).
+TEST_F(Cli, DesignForAccelerationBeatsROverSqrt6OnPaper4sMotors) {
+  const CliRun r =
+      run("design --robot paper-4 --objective acceleration --offset-range 0.002:0.1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  const double b = j["caster_offset"].get<double>(), best = j["worst_acceleration"].get<double>();
+  EXPECT_GT(b, 0.003);
+  EXPECT_LT(b, 0.099);
+  EXPECT_DOUBLE_EQ(j["at_r_over_sqrt6"]["caster_offset"].get<double>(), 0.05 / std::sqrt(6.0));
+  EXPECT_GT(best, 1.2 * j["at_r_over_sqrt6"]["worst_acceleration"].get<double>());
+  EXPECT_GT(best, j["as_built"]["worst_acceleration"].get<double>());
+  EXPECT_TRUE(j["plateau"].is_null());
+  for (const double db : {-0.0015, 0.0015}) {
+    const CliRun s =
+        run("sweep polar --robot paper-4 --metric capacity --counts 4 --step-deg 5 "
+            "--json --set geometry.caster_offset=" +
+            std::to_string(b + db));
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    const json table = json::parse(s.out);
+    double worst = 1e300;
+    for (const json& a : table["accel_achievable"]) worst = std::min(worst, a.get<double>());
+    EXPECT_LT(worst, best) << db;
+  }
+  RecordProperty("caster_offset_for_acceleration", std::to_string(b));
+  expect_input_error(run("design --robot paper-4 --objective speed --offset-range 0.002:0.1"),
+                     "--objective");
 }
 
 TEST_F(Cli, DesignSweepCsv) {

@@ -4,8 +4,8 @@
 #include <memory>
 #include <sstream>
 
-#include "app/cli/commands.hpp"
 #include "app/cli/capacity_report.hpp"
+#include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "app/files/world_file.hpp"
@@ -85,7 +85,8 @@ struct Analysis {
   std::optional<Wrench> wrench;
   std::vector<Distribution> distributions;  // min_torque, zero_internal, grip_balanced[, commanded]
   ModuleVector grip;                        // μ_i N_i at rest, the world's μ under each wheel [N]
-  std::optional<CapacityReport> capacity;   // with --capacity
+  bool capacity_requested = false;
+  std::optional<CapacityReport> capacity;  // with --capacity; none where J_LPI is undefined
   VirtualTruss truss;
   std::vector<std::string> warnings;
 };
@@ -163,6 +164,7 @@ Analysis analyze(const AnalyzeOptions& o) {
     a.grip[i] = friction[i] * a.wheel_loads[i];
   }
   distribute(o, a);
+  a.capacity_requested = o.capacity;
   if (o.capacity) {
     a.capacity = capacity_report(a.params, a.steer, o.twist_given ? a.twist : Twist::Zero(),
                                  friction, every_ten_degrees(), every_ten_degrees());
@@ -248,7 +250,8 @@ nlohmann::json to_json(const Analysis& a) {
     out["torque_distribution"] = a.distributions.empty() ? json(nullptr) : laws;
     out["truss_members"] = members;
   }
-  if (a.capacity) out["capacity"] = capacity_json(*a.capacity);
+  if (a.capacity_requested)
+    out["capacity"] = a.capacity ? capacity_json(*a.capacity) : json(nullptr);
   out["warnings"] = a.warnings;
   return out;
 }

@@ -56,21 +56,24 @@ nlohmann::json capacity_json(const CapacityReport& r) {
   return {
       {"directions_deg", degrees(r.sets.directions)},
       {"velocity",
-       {{"radial", numbers(r.sets.velocity.radial)}, {"yaw_rate", json_number(r.sets.velocity.yaw)}}},
+       {{"radial", numbers(r.sets.velocity.radial)},
+        {"yaw_rate", json_number(r.sets.velocity.yaw)}}},
       {"wrench", by_set(r.sets.wrench, "yaw")},
       {"acceleration", by_set(r.sets.acceleration, "yaw")},
       {"isotropic",
        {{"velocity", isotropic_json(r.velocity)},
         {"wrench", isotropic_by_set(r.wrench)},
         {"acceleration", isotropic_by_set(r.acceleration)}}},
-      {"max_slope_deg", {{"headings_deg", degrees(r.slope_headings)}, {"slope_deg", degrees(r.slopes)}}},
+      {"max_slope_deg",
+       {{"headings_deg", degrees(r.slope_headings)}, {"slope_deg", degrees(r.slopes)}}},
   };
 }
 
 void print_capacity(std::ostream& out, const CapacityReport& r) {
   const std::vector<double>& dirs = r.sets.directions;
   out << "\ncapacity (largest extent along each planar direction, ω, moment or α zero):\n"
-      << "  direction°   v [m/s]   F act [N]  F grip [N]   F ach [N]  a act [m/s²]  a grip  a ach\n";
+      << "  direction°   v [m/s]   F act [N]  F grip [N]   F ach [N]  a act [m/s²]  a grip  a "
+         "ach\n";
   for (std::size_t k = 0; k < dirs.size(); k += 3) {
     const auto at = [&](const std::array<Extents, 3>& s, ForceSet set) {
       return s[static_cast<std::size_t>(set)].radial[k];
@@ -90,8 +93,9 @@ void print_capacity(std::ostream& out, const CapacityReport& r) {
       << " N m achievable, "
       << number(r.sets.acceleration[static_cast<std::size_t>(ForceSet::achievable)].yaw)
       << " rad/s² achievable\n"
-      << "  isotropic: " << number(r.velocity.value) << " m/s (at " << number(rad_to_deg(r.velocity.direction))
-      << "°), achievable " << number(worst.value) << " m/s² (at " << number(rad_to_deg(worst.direction)) << "°)\n";
+      << "  isotropic: " << number(r.velocity.value) << " m/s (at "
+      << number(rad_to_deg(r.velocity.direction)) << "°), achievable " << number(worst.value)
+      << " m/s² (at " << number(rad_to_deg(worst.direction)) << "°)\n";
   double lo = 90, hi = 0, at_lo = 0;
   for (std::size_t k = 0; k < r.slopes.size(); ++k) {
     const double s = rad_to_deg(r.slopes[k]);

@@ -1,11 +1,14 @@
 // omnicaster design: the caster offset (and wheel radius) minimising the worst condition number
 // over all headings (the paper's stated aim, core/README.md, Analyses).
+#include <cmath>
 #include <iomanip>
 #include <memory>
+#include <numbers>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
+#include "core/capacity_sweeps.hpp"
 #include "core/design_search.hpp"
 #include "core/units.hpp"
 
@@ -18,6 +21,8 @@ struct Options {
   std::string offset_range;
   std::string radius_range;
   std::string metric = "paper";
+  std::string objective = "condition";  // or acceleration
+  double friction = 0.9;                // μ of the level floor, for the acceleration objective
   bool json = false;
 };
 
@@ -44,11 +49,78 @@ void print_grid(std::ostream& out, const std::vector<DesignCandidate>& table) {
   }
 }
 
+nlohmann::json acceleration_json(const AccelerationCandidate& c) {
+  return {{"caster_offset", c.caster_offset},
+          {"wheel_radius", c.wheel_radius},
+          {"worst_acceleration", json_number(c.worst_acceleration)},
+          {"worst_heading_deg", rad_to_deg(c.worst_heading)}};
+}
+
+// The design maximising the least achievable acceleration over planar directions and headings
+// (core/capacity_sweeps.hpp), beside b = r/√6, the ideal-joint optimum of the paper's metric.
+void run_acceleration(const Options& o, const RobotParams& params, Interval offset,
+                      std::optional<Interval> radius, std::ostream& out) {
+  if (!(o.friction > 0 && o.friction <= 10)) {
+    throw InputError("--friction", 0, "must be in (0, 10]");
+  }
+  const AccelerationSearchResult result =
+      acceleration_design_search(params, offset, radius, o.friction, radius ? 11 : 21);
+  const double r = result.best.wheel_radius;
+  const AccelerationCandidate reference = worst_acceleration_over_headings(
+      with_wheel(params, r, r / std::sqrt(6.0)), o.friction, std::numbers::pi / 36);
+  const AccelerationCandidate own =
+      worst_acceleration_over_headings(params, o.friction, std::numbers::pi / 36);
+  if (o.json) {
+    nlohmann::json table = nlohmann::json::array();
+    for (const AccelerationCandidate& c : result.table) table.push_back(acceleration_json(c));
+    nlohmann::json summary = acceleration_json(result.best);
+    summary["objective"] = "acceleration";
+    summary["friction"] = o.friction;
+    summary["at_r_over_sqrt6"] = acceleration_json(reference);
+    summary["as_built"] = acceleration_json(own);
+    summary["plateau"] = result.plateau ? nlohmann::json({result.plateau->lo, result.plateau->hi})
+                                        : nlohmann::json(nullptr);
+    summary["table"] = table;
+    out << summary.dump(2) << '\n';
+    return;
+  }
+  out << std::setprecision(6) << "best design for " << params.name
+      << " (objective acceleration: the least achievable acceleration over directions and "
+         "headings, at rest, μ = "
+      << o.friction << "):\n"
+      << "  caster_offset b = " << result.best.caster_offset
+      << " m, wheel_radius r = " << result.best.wheel_radius << " m: worst "
+      << result.best.worst_acceleration << " m/s² at ψ = " << rad_to_deg(result.best.worst_heading)
+      << "°\n";
+  if (result.plateau) {
+    out << "  every b from " << result.plateau->lo << " to " << result.plateau->hi
+        << " m reaches it (within " << kPlateauTolerance
+        << "): the grip limits the worst direction, not a motor\n";
+  }
+  out << "  b = r/√6 = " << reference.caster_offset << " m: worst " << reference.worst_acceleration
+      << " m/s²\n"
+      << "  as built, b = " << own.caster_offset << " m, r = " << own.wheel_radius << " m: worst "
+      << own.worst_acceleration << " m/s²\n";
+  const std::size_t every = result.table.size() > 41 ? 40 : 1;
+  out << "grid (" << result.table.size() << " designs" << (every > 1 ? ", every 40th" : "")
+      << "):\n       b [m]       r [m]   worst a [m/s²]\n";
+  for (std::size_t k = 0; k < result.table.size(); k += every) {
+    const AccelerationCandidate& c = result.table[k];
+    out << std::setw(12) << c.caster_offset << std::setw(12) << c.wheel_radius << std::setw(15)
+        << c.worst_acceleration << '\n';
+  }
+}
+
 void run(const Options& o, std::ostream& out) {
   const RobotParams params = o.robot.load();
   const Interval offset = parse_interval(o.offset_range, "--offset-range");
   std::optional<Interval> radius;
   if (!o.radius_range.empty()) radius = parse_interval(o.radius_range, "--radius-range");
+  if (o.objective == "acceleration") return run_acceleration(o, params, offset, radius, out);
+  if (o.objective != "condition") {
+    throw InputError("--objective", 0,
+                     "expected condition or acceleration, got '" + o.objective + "'");
+  }
   const InertiaMetric metric = parse_metric(o.metric);
   // the best b for this robot's own r; with r free, also the best b across the radius range,
   // which is a line b = ratio · r when the optimum is not one design (core/README.md, Analyses)
@@ -114,6 +186,13 @@ void add_design_command(CLI::App& app, std::ostream& out) {
   cmd->add_option("--radius-range", options->radius_range,
                   "also search the wheel radius in lo:hi (m)");
   cmd->add_option("--metric", options->metric, "inertia metric: paper, locked or free")
+      ->capture_default_str();
+  cmd->add_option("--objective", options->objective,
+                  "condition (the least worst condition number) or acceleration (the largest "
+                  "least achievable acceleration, under the motors and the grip)")
+      ->capture_default_str();
+  cmd->add_option("--friction", options->friction,
+                  "μ of the level floor, for --objective acceleration")
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "print one JSON object");
   cmd->callback([options, &out] { run(*options, out); });

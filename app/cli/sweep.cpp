@@ -8,6 +8,7 @@
 #include "app/cli/common.hpp"
 #include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
+#include "core/capacity_sweeps.hpp"
 #include "core/sweeps.hpp"
 #include "core/units.hpp"
 
@@ -41,6 +42,8 @@ struct PolarOptions {
   RobotOptions robot;
   std::string counts = "3,4,5";
   double step_deg = 1.0;
+  std::string metric = "condition";  // or capacity: the isotropic accelerations
+  double friction = 0.9;             // μ of the level floor, for --metric capacity
   SweepOutput output;
 };
 
@@ -69,11 +72,49 @@ std::vector<int> parse_counts(const std::string& text, const RobotParams& params
   return counts;
 }
 
+// The least achievable acceleration over planar directions against ψ, with the actuators' and the
+// grip's alone (core/capacity_sweeps.hpp).
+void run_capacity_polar(const PolarOptions& o, const RobotParams& params,
+                        const std::vector<int>& counts, std::ostream& out) {
+  if (!(o.friction > 0 && o.friction <= 10)) {
+    throw InputError("--friction", 0, "must be in (0, 10]");
+  }
+  const std::vector<CapacityPolarSample> samples =
+      capacity_polar_sweep(params, counts, deg_to_rad(o.step_deg), o.friction);
+  Table table{{"count", "heading_deg", "accel_actuators", "accel_grip", "accel_achievable",
+               "achievable_direction_deg"},
+              {}};
+  for (const CapacityPolarSample& s : samples) {
+    table.rows.push_back({double(s.count), rad_to_deg(s.heading), s.actuators.value, s.grip.value,
+                          s.achievable.value, rad_to_deg(s.achievable.direction)});
+  }
+  o.output.emit(table, out, [&](std::ostream& os) {
+    os << "isotropic achievable acceleration [m/s²] over the common heading ψ (" << params.name
+       << ", μ = " << o.friction << ", at rest)\n"
+       << "  N   least (at ψ°)          most (at ψ°)\n";
+    for (const int n : counts) {
+      auto first =
+          std::find_if(samples.begin(), samples.end(), [&](auto& s) { return s.count == n; });
+      auto last = std::find_if(first, samples.end(), [&](auto& s) { return s.count != n; });
+      const auto [lo, hi] = std::minmax_element(
+          first, last, [](auto& a, auto& b) { return a.achievable.value < b.achievable.value; });
+      os << std::setprecision(6) << std::setw(3) << n << "   " << std::setw(10)
+         << lo->achievable.value << " (" << std::setw(5) << rad_to_deg(lo->heading) << ")   "
+         << std::setw(10) << hi->achievable.value << " (" << std::setw(5) << rad_to_deg(hi->heading)
+         << ")\n";
+    }
+  });
+}
+
 void run_polar(const PolarOptions& o, std::ostream& out) {
   const RobotParams params = o.robot.load();
   const std::vector<int> counts = parse_counts(o.counts, params);
   if (!(o.step_deg > 0 && o.step_deg <= 90)) {
     throw InputError("--step-deg", 0, "must be in (0, 90] degrees");
+  }
+  if (o.metric == "capacity") return run_capacity_polar(o, params, counts, out);
+  if (o.metric != "condition") {
+    throw InputError("--metric", 0, "expected condition or capacity, got '" + o.metric + "'");
   }
   const std::vector<PolarSample> samples = polar_sweep(params, counts, deg_to_rad(o.step_deg));
   Table table{
@@ -151,11 +192,17 @@ void add_sweep_command(CLI::App& app, std::ostream& out) {
 
   auto polar = std::make_shared<PolarOptions>();
   CLI::App* p = sweep->add_subcommand(
-      "polar", "condition numbers versus common heading ψ for several N (Fig 6)");
+      "polar", "condition numbers (or capacity) versus common heading ψ for several N (Fig 6)");
   polar->robot.add_to(*p);
   p->add_option("--counts", polar->counts, "module counts, each in polar symmetry")
       ->capture_default_str();
   p->add_option("--step-deg", polar->step_deg, "heading step (degrees)")->capture_default_str();
+  p->add_option("--metric", polar->metric,
+                "condition (the condition numbers) or capacity (the least achievable "
+                "acceleration over directions, at rest, under the motors and the grip)")
+      ->capture_default_str();
+  p->add_option("--friction", polar->friction, "μ of the level floor, for --metric capacity")
+      ->capture_default_str();
   polar->output.add_to(*p);
   p->callback([polar, &out] { run_polar(*polar, out); });
 
