@@ -329,20 +329,26 @@ Eigen::Vector3d scaled(const CapacityProblem& p, const Wrench& w) {
 
 }  // namespace
 
-CapacityLimits capacity_limits(const RobotParams& params, const ModuleVector& steer,
-                               const Twist& twist, const ModuleVector& grip) {
+CapacityLimits capacity_limits_at(const RobotParams& params, const JointVector& joint_speeds,
+                                  const ModuleVector& grip) {
   const int n = params.geometry.count;
-  expect(steer.size() == n && grip.size() == n, "one steer angle and one grip per module");
-  const JointVector speeds = inverse_kinematics(params, steer, twist);
+  expect(joint_speeds.size() == 2 * n && grip.size() == n,
+         "one speed per joint, one grip per module");
   CapacityLimits out{JointVector(2 * n), JointVector(2 * n), JointVector(2 * n), grip};
   for (int j = 0; j < 2 * n; ++j) {
     out.rate[j] = joint_top_speed(params, j);
-    const TorqueBounds b = joint_torque_bounds(params, j, speeds[j]);
+    const TorqueBounds b = joint_torque_bounds(params, j, joint_speeds[j]);
     out.torque_lower[j] = std::min(b.lower, 0.0);
     out.torque_upper[j] = std::max(b.upper, 0.0);
   }
   for (int i = 0; i < n; ++i) out.grip[i] = std::max(out.grip[i], 0.0);
   return out;
+}
+
+CapacityLimits capacity_limits(const RobotParams& params, const ModuleVector& steer,
+                               const Twist& twist, const ModuleVector& grip) {
+  expect(steer.size() == params.geometry.count, "one steer angle per module");
+  return capacity_limits_at(params, inverse_kinematics(params, steer, twist), grip);
 }
 
 std::optional<CapacityProblem> capacity_problem(const RobotParams& params,
@@ -414,6 +420,44 @@ double velocity_extent(const CapacityProblem& p, const Twist& direction) {
 double acceleration_extent(const CapacityProblem& p, ForceSet set, const TwistRate& direction) {
   // Λ⁻¹ F = t a  ⇔  F = t Λ a
   return wrench_extent(p, set, p.task_space_inertia * direction);
+}
+
+bool within_capacity(const CapacityProblem& p, const ContactForceMaps& maps,
+                     const JointVector& torques) {
+  expect(torques.size() == 2 * p.modules, "one torque per joint");
+  constexpr double kSlack = 1e-9;
+  for (int j = 0; j < torques.size(); ++j) {
+    const double scale = 1.0 + std::max(-p.limits.torque_lower[j], p.limits.torque_upper[j]);
+    if (torques[j] < p.limits.torque_lower[j] - kSlack * scale ||
+        torques[j] > p.limits.torque_upper[j] + kSlack * scale) {
+      return false;
+    }
+  }
+  const ContactForces f = contact_forces(maps, torques);
+  for (int i = 0; i < p.modules; ++i) {
+    if (f.segment<2>(2 * i).norm() > p.limits.grip[i] * (1.0 + kSlack) + kSlack) return false;
+  }
+  return true;
+}
+
+JointVector saturate_to_capacity(const CapacityProblem& p, const ContactForceMaps& maps,
+                                 const Wrench& force, const JointVector& torques) {
+  expect(torques.size() == 2 * p.modules, "one torque per joint");
+  if (within_capacity(p, maps, torques)) return torques;
+  if (!force.allFinite() || force.isZero(0.0)) return JointVector::Zero(2 * p.modules);
+  const WrenchExtent e = wrench_extent_with_forces(p, ForceSet::achievable, force);
+  // both make s · force: the extent's forces (inside; the set is convex and holds 0), and the law's
+  const double s = std::min(1.0, e.extent);
+  const JointVector inside =
+      joint_torques_of(maps, (e.extent > 1.0 ? 1.0 / e.extent : 1.0) * e.forces);
+  const JointVector law = s * torques;
+  if (!law.allFinite()) return inside;
+  double lo = 0.0, hi = 1.0;  // the fraction of the law's: lo fits
+  for (int k = 0; k < 20; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (within_capacity(p, maps, inside + mid * (law - inside)) ? lo : hi) = mid;
+  }
+  return inside + lo * (law - inside);
 }
 
 Capacity capacity(const CapacityProblem& p, const std::vector<double>& directions) {

@@ -30,6 +30,9 @@ struct CapacityLimits {
 // [limits] rate and torque; `grip` is given (μ_i N_i).
 CapacityLimits capacity_limits(const RobotParams& params, const ModuleVector& steer,
                                const Twist& twist, const ModuleVector& grip);
+// The same at the joint speeds q̇ (2N) themselves: the envelopes where the joints are turning.
+CapacityLimits capacity_limits_at(const RobotParams& params, const JointVector& joint_speeds,
+                                  const ModuleVector& grip);
 
 // Which set of wrenches: what the joint torques can make through massless wheels (a zonotope,
 // F = J_aug⁻ᵀ τ), what the friction discs allow (F = W f, |f_i| ≤ μ_i N_i), or both at once.
@@ -86,6 +89,17 @@ double velocity_extent(const CapacityProblem& problem, const Twist& direction);
 // Λ_aug · direction.
 double acceleration_extent(const CapacityProblem& problem, ForceSet set,
                            const TwistRate& direction);
+
+// The torque law's saturation (core/README.md, Capacity). Whether the joint torques τ keep every
+// joint inside its limits and every wheel's contact force (B⁻ᵀ τ) inside its disc, to 1e-9:
+bool within_capacity(const CapacityProblem& problem, const ContactForceMaps& maps,
+                     const JointVector& torques);
+// A law's torques τ that make `force` (through massless wheels), kept when they fit; else the
+// torques that make the largest wrench along `force` the achievable set holds, s = min(1, t*)
+// times it: the extent's forces, scaled to s · force, blended toward the law's (scaled by s) by
+// the largest fraction (to 1e-6) that stays inside the limits.
+JointVector saturate_to_capacity(const CapacityProblem& problem, const ContactForceMaps& maps,
+                                 const Wrench& force, const JointVector& torques);
 
 // Each set's extent along the planar directions θ_k (ω, the moment or α zero) and along yaw.
 struct Extents {

@@ -39,6 +39,7 @@ omnicaster_test(test_physics SOURCES test_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_faults SOURCES test_faults.cpp LIBS omnicaster_run)
 omnicaster_test(test_truss_physics SOURCES test_truss_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_motor_physics SOURCES test_motor_physics.cpp LIBS omnicaster_run)
+omnicaster_test(test_capacity_physics SOURCES test_capacity_physics.cpp LIBS omnicaster_run)
 
 # the URDF and MJCF exports, parsed by urdfdom (and check_urdf) and loaded by MuJoCo, and checked
 # against the Bullet model with MuJoCo as the independent engine. MuJoCo and urdfdom are linked

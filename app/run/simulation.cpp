@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "app/files/input_error.hpp"
+#include "core/capacity.hpp"
 #include "core/command_limits.hpp"
 #include "core/controllers.hpp"
 #include "core/fault_isolation.hpp"
@@ -63,7 +64,11 @@ JointVector distributed_torques(const RobotParams& params, const ModuleVector& s
     return distribute_torques(maps, force, tensions);
   }
   if (c.torque_distribution == TorqueDistribution::grip_balanced) {
-    return distribute_torques_by_grip(maps, force, tensions, grip);
+    const JointVector torques = distribute_torques_by_grip(maps, force, tensions, grip);
+    // beyond a joint's envelope (at the speeds as read) or a wheel's grip: the largest wrench
+    // along F that both allow, with the forces that make it (core/README.md, Capacity)
+    const auto problem = capacity_problem(params, steer, capacity_limits_at(params, rates, grip));
+    return problem ? saturate_to_capacity(*problem, maps, force, torques) : torques;
   }
   const auto lpi = left_pseudo_inverse(augmented_inverse_jacobian(params, steer));
   if (!lpi) throw std::runtime_error("operational space: forward kinematics undefined");
