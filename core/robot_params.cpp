@@ -149,11 +149,12 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
                               number_text(c.internal_damping)});
     }
   }
-  for (const auto& [motor, table] : {std::pair{&params.motors.drive, "motors.drive"},
-                                     std::pair{&params.motors.steer, "motors.steer"}}) {
-    if (!*motor) continue;
-    const Motor& mo = **motor;
-    const auto key = [table](const char* k) { return std::string(table) + "." + k; };
+  for (const auto& entry : {std::pair{&params.motors.drive, "motors.drive"},
+                            std::pair{&params.motors.steer, "motors.steer"}}) {
+    if (!*entry.first) continue;
+    const Motor& mo = **entry.first;
+    const std::string table = entry.second;  // a name, not the binding: clang captures no bindings
+    const auto key = [&table](const char* k) { return table + "." + k; };
     positive(mo.gear_ratio, key("gear_ratio"));
     positive(mo.stall_torque, key("stall_torque"));
     positive(mo.peak_torque, key("peak_torque"));
