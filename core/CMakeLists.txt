@@ -22,6 +22,7 @@ set(OMNICASTER_CORE_SOURCES
   fault_isolation.cpp
   motors.cpp
   joint_servo.cpp
+  polytope.cpp
   capacity.cpp
   capacity_sweeps.cpp
 )

@@ -460,6 +460,41 @@ JointVector saturate_to_capacity(const CapacityProblem& p, const ContactForceMap
   return inside + lo * (law - inside);
 }
 
+std::vector<HalfSpace> velocity_halfspaces(const CapacityProblem& p, double length) {
+  expect(length > 0.0, "a positive length");
+  const Eigen::Vector3d unscale(1.0, 1.0, 1.0 / length);  // ẋ = S⁻¹ y
+  std::vector<HalfSpace> out;
+  for (int j = 0; j < p.inverse_jacobian.rows(); ++j) {
+    const Eigen::Vector3d n = p.inverse_jacobian.row(j).transpose().cwiseProduct(unscale);
+    if (n.isZero(0.0)) continue;
+    out.push_back({n, p.limits.rate[j]});
+    out.push_back({-n, p.limits.rate[j]});
+  }
+  return out;
+}
+
+std::vector<HalfSpace> actuator_acceleration_halfspaces(const CapacityProblem& p, double length) {
+  expect(length > 0.0, "a positive length");
+  // the zonotope's generators and centre in y = S Λ⁻¹ F, F = S_w (scaled wrench)
+  const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, length).asDiagonal();
+  const Eigen::Matrix3d S_w = Eigen::Vector3d(1.0, 1.0, p.length).asDiagonal();
+  const Eigen::Matrix3d map = S * p.task_space_inertia.ldlt().solve(S_w);
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints> g = map * p.generators;
+  const Eigen::Vector3d c = map * p.centre;
+  std::vector<HalfSpace> out;
+  for (int a = 0; a < g.cols(); ++a) {
+    for (int b = a + 1; b < g.cols(); ++b) {
+      const Eigen::Vector3d n = g.col(a).cross(g.col(b));
+      if (!(n.norm() > 1e-12 * g.col(a).norm() * g.col(b).norm())) continue;
+      double spread = 0.0;
+      for (int k = 0; k < g.cols(); ++k) spread += std::abs(n.dot(g.col(k)));
+      out.push_back({n, n.dot(c) + spread});
+      out.push_back({-n, -n.dot(c) + spread});
+    }
+  }
+  return out;
+}
+
 Capacity capacity(const CapacityProblem& p, const std::vector<double>& directions) {
   Capacity out;
   out.directions = directions;

@@ -13,6 +13,7 @@
 
 #include "core/internal_forces.hpp"
 #include "core/name_table.hpp"
+#include "core/polytope.hpp"
 #include "core/types.hpp"
 
 namespace omnicaster {
@@ -100,6 +101,14 @@ bool within_capacity(const CapacityProblem& problem, const ContactForceMaps& map
 // the largest fraction (to 1e-6) that stays inside the limits.
 JointVector saturate_to_capacity(const CapacityProblem& problem, const ContactForceMaps& maps,
                                  const Wrench& force, const JointVector& torques);
+
+// Two sets as polytopes for drawing, in the coordinates (x, y, L × rotation) with L = `length`:
+// the velocity set V (a pair of planes per joint), and the actuators' accelerations Λ_aug⁻¹ F_act
+// (a zonotope: a pair of planes per pair of its generators). Their offsets are ≤ 0 where the
+// origin is not inside (a joint's limit at 0).
+std::vector<HalfSpace> velocity_halfspaces(const CapacityProblem& problem, double length);
+std::vector<HalfSpace> actuator_acceleration_halfspaces(const CapacityProblem& problem,
+                                                        double length);
 
 // Each set's extent along the planar directions θ_k (ω, the moment or α zero) and along yaw.
 struct Extents {

@@ -354,6 +354,87 @@ TEST(Capacity, SteepestSlopeIsWhereTheLinearProgramStopsHoldingTheWeight) {
   }
 }
 
+// ---- the sets as polytopes, for drawing (core/polytope)
+
+TEST(Polytope, ACubeWithARedundantAndARepeatedPlaneHasSixSquareFaces) {
+  std::vector<HalfSpace> h;
+  for (int k = 0; k < 3; ++k) {
+    h.push_back({Eigen::Vector3d::Unit(k), 1.0});
+    h.push_back({-2.0 * Eigen::Vector3d::Unit(k), 2.0});
+  }
+  h.push_back({Eigen::Vector3d(1, 1, 1), 5.0});  // touches nothing
+  h.push_back({Eigen::Vector3d(1, 1, 0), 2.0});  // an edge only
+  h.push_back({Eigen::Vector3d::UnitX(), 1.0});  // again
+  const std::vector<PolytopeFace> faces = polytope_faces(h);
+  ASSERT_EQ(faces.size(), 6u);
+  double area = 0;
+  for (const PolytopeFace& f : faces) {
+    ASSERT_EQ(f.corners.size(), 4u);
+    for (const Eigen::Vector3d& c : f.corners) {
+      EXPECT_NEAR(c.cwiseAbs().maxCoeff(), 1.0, 1e-12);
+      EXPECT_NEAR(c.dot(f.normal), 1.0, 1e-12);
+    }
+    for (std::size_t i = 1; i + 1 < f.corners.size(); ++i) {  // counter-clockwise from outside
+      area += 0.5 * (f.corners[i] - f.corners[0]).cross(f.corners[i + 1] - f.corners[0]).dot(f.normal);
+    }
+  }
+  EXPECT_NEAR(area, 24.0, 1e-9);
+  EXPECT_NEAR(inscribed_ellipsoid_scale(h, Eigen::Matrix3d::Identity()), 1.0, 1e-12);
+}
+
+// Every corner of the drawn velocity and acceleration polytopes is on the set's boundary (its
+// extent along its own direction is 1), the faces close up (V − E + F = 2), the zonotope of m
+// generators in general position has m(m − 1) faces, and the inscribed ellipsoid touches.
+TEST(Polytope, TheDrawnSetsHaveTheirCornersOnTheBoundary) {
+  RandomRobots random(5);
+  for (int trial = 0; trial < 10; ++trial) {
+    SCOPED_TRACE(trial);
+    const Case c = random_case(random, trial);
+    const auto problem = capacity_problem(c.params, c.steer, c.limits);
+    ASSERT_TRUE(problem);
+    const double L = c.params.geometry.base_radius;
+    const Eigen::Vector3d unscale(1.0, 1.0, 1.0 / L);
+    for (const bool velocity : {true, false}) {
+      SCOPED_TRACE(velocity ? "velocity" : "acceleration");
+      const std::vector<HalfSpace> h = velocity ? velocity_halfspaces(*problem, L)
+                                                : actuator_acceleration_halfspaces(*problem, L);
+      const std::vector<PolytopeFace> faces = polytope_faces(h);
+      ASSERT_GE(faces.size(), 4u);
+      std::vector<Eigen::Vector3d> vertices;
+      std::size_t edges = 0;
+      for (const PolytopeFace& f : faces) {
+        edges += f.corners.size();
+        for (const Eigen::Vector3d& y : f.corners) {
+          const Eigen::Vector3d x = y.cwiseProduct(unscale);
+          const double t = velocity ? velocity_extent(*problem, x)
+                                    : acceleration_extent(*problem, ForceSet::actuators, x);
+          EXPECT_NEAR(t, 1.0, 1e-7);
+          bool known = false;
+          for (const Eigen::Vector3d& v : vertices) known |= (v - y).norm() < 1e-9 * y.norm();
+          if (!known) vertices.push_back(y);
+        }
+      }
+      EXPECT_EQ(static_cast<long>(vertices.size()) - static_cast<long>(edges / 2) +
+                    static_cast<long>(faces.size()),
+                2);
+      if (!velocity) {
+        const long m = 2 * c.params.geometry.count;
+        EXPECT_EQ(static_cast<long>(faces.size()), m * (m - 1));
+      }
+      // the largest copy of a shape inside touches one of the planes
+      const Eigen::Matrix3d Q = Eigen::Matrix3d::Identity() + 0.3 * Eigen::Matrix3d::Ones();
+      const double scale = inscribed_ellipsoid_scale(h, Q);
+      double tightest = 1e300;
+      for (const HalfSpace& p : h) {
+        const double support = scale * std::sqrt(p.normal.dot(Q.inverse() * p.normal));
+        EXPECT_LE(support, p.offset * (1 + 1e-12));
+        tightest = std::min(tightest, p.offset - support);
+      }
+      EXPECT_NEAR(tightest, 0.0, 1e-9);
+    }
+  }
+}
+
 // ---- over designs (core/capacity_sweeps)
 
 // The isotropic acceleration is the least extent over directions: no direction of a fine fan
