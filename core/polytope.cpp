@@ -69,9 +69,10 @@ std::vector<PolytopeFace> polytope_faces(const std::vector<HalfSpace>& halfspace
         if (j == k) continue;
         polygon = clip(polygon, unit[j], tolerance);
       }
-      const bool inside = std::all_of(polygon.begin(), polygon.end(), [&](const Eigen::Vector3d& p) {
-        return (p - centre).lpNorm<Eigen::Infinity>() < 0.5 * size;
-      });
+      const bool inside =
+          std::all_of(polygon.begin(), polygon.end(), [&](const Eigen::Vector3d& p) {
+            return (p - centre).lpNorm<Eigen::Infinity>() < 0.5 * size;
+          });
       if (inside) break;
     }
     // drop repeated corners; fewer than three, or no area: an edge or a corner, not a face

@@ -375,7 +375,8 @@ TEST(Polytope, ACubeWithARedundantAndARepeatedPlaneHasSixSquareFaces) {
       EXPECT_NEAR(c.dot(f.normal), 1.0, 1e-12);
     }
     for (std::size_t i = 1; i + 1 < f.corners.size(); ++i) {  // counter-clockwise from outside
-      area += 0.5 * (f.corners[i] - f.corners[0]).cross(f.corners[i + 1] - f.corners[0]).dot(f.normal);
+      area +=
+          0.5 * (f.corners[i] - f.corners[0]).cross(f.corners[i + 1] - f.corners[0]).dot(f.normal);
     }
   }
   EXPECT_NEAR(area, 24.0, 1e-9);

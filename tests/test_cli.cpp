@@ -756,7 +756,7 @@ TEST_F(Cli, ScreenshotAndFigures) {
                        (dir_ / "s.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(is_png(dir_ / "s.png"));
-  for (const char* fig : {"fig4", "fig5", "fig6"}) {
+  for (const char* fig : {"fig4", "fig5", "fig6", "ellipsoids", "capacity"}) {
     const fs::path out = dir_ / (std::string(fig) + ".png");
     const CliRun f =
         run(std::string("figure ") + fig + " --robot paper-4 --size 800x600 --out " + out.string());

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/capacity.hpp"
 #include "core/platform_dynamics.hpp"
 #include "core/platform_kinematics.hpp"
 #include "robots_for_tests.hpp"
@@ -94,6 +95,48 @@ TEST(EllipsoidPlot, SideViewShowsTheSectionFlatAndTheSupportOfTheSurface) {
     EXPECT_GE(across, 0.97 * std::sqrt(q_inv(1, 1)));
     EXPECT_LE(up, std::sqrt(q_inv(2, 2)) * (1 + 1e-9));
     EXPECT_GE(up, 0.97 * std::sqrt(q_inv(2, 2)));
+  }
+}
+
+// With the capacity polytope around it (ui/panels/ellipsoid_plot, Ellipsoids panel): the polytope
+// is fitted to the box, its faces split into those turned away and those facing the viewer, and
+// the ellipsoid drawn is the largest copy inside: its support along every face's normal within
+// the face's plane, touching one.
+TEST(EllipsoidPlot, WithAPolytopeTheEllipsoidIsTheLargestCopyInside) {
+  testing::RandomRobots random(23);
+  const EllipsoidView view{-0.9, 0.55};
+  for (int k = 0; k < 6; ++k) {
+    const RobotParams p = k % 2 ? random.with_motors(random.robot()) : random.robot();
+    const ModuleVector steer = random.steer(p.geometry.count);
+    const double L = p.geometry.base_radius;
+    const auto problem = capacity_problem(
+        p, steer,
+        capacity_limits(p, steer, Twist::Zero(), ModuleVector::Constant(p.geometry.count, 300.0)));
+    if (!problem) continue;
+    const Ellipsoid e = maneuverability_ellipsoid(augmented_inverse_jacobian(p, steer), L);
+    const std::vector<PolytopeFace> faces = polytope_faces(velocity_halfspaces(*problem, L));
+    const EllipsoidPicture pic =
+        widgets::ellipsoid_picture(e, section_at_zero_rate(e), view, kBox, 0.0, &faces);
+    EXPECT_EQ(pic.polytope_back.size() + pic.polytope_front.size(), faces.size());
+    double reach = 0.0;
+    for (const PolytopeFace& f : faces) {
+      for (const Eigen::Vector3d& c : f.corners) reach = std::max(reach, c.norm());
+    }
+    EXPECT_NEAR(pic.pixels_per_unit * reach, 0.42 * 300.0, 1e-6);
+    // the drawn ellipsoid: semi-axes c/√λ; its support along n is c √(nᵀ Q⁻¹ n)
+    const double c = pic.ellipsoid_scale;
+    double tightest = 1e300;
+    for (const PolytopeFace& f : faces) {
+      const double support = c * std::sqrt(f.normal.dot(e.shape.inverse() * f.normal));
+      const double offset = f.normal.dot(f.corners.front());
+      EXPECT_LE(support, offset * (1 + 1e-9));
+      tightest = std::min(tightest, offset - support);
+    }
+    EXPECT_NEAR(tightest, 0.0, 1e-9 * reach);
+    const Eigen::Vector3d end = c * e.semi_axes[0] * e.directions.col(0);
+    const ImVec2 tip = widgets::project(view, pic.centre, pic.pixels_per_unit, end);
+    EXPECT_NEAR(pic.axes[0][1].x, tip.x, 1e-3);
+    EXPECT_NEAR(pic.axes[0][1].y, tip.y, 1e-3);
   }
 }
 

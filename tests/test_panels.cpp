@@ -714,6 +714,66 @@ TEST(Panels, CachedLayersMatchTheDirectDrawingAndAreRedrawnOnlyWhenTheirDataChan
 // --- (4) determinism
 // ------------------------------------------------------------------------------
 
+// The Capacity panel at its layout place, drawing the sets of the snapshot's state (core's
+// extents, every 5°) and moving only its marks when the commanded acceleration moves.
+TEST(Panels, CapacityPanelDrawsTheSetsAndMarksTheCommandedAcceleration) {
+  OsmesaContext gl(kWidth, kHeight);
+  ImguiFrame ui;
+  Snapshot s = paper_snapshot();
+  s.panels = PanelVisibility::none();
+  s.panels.capacity = s.panels.status = true;
+  ModuleVector steer(4), loads(4);
+  for (int i = 0; i < 4; ++i) steer[i] = s.wheels[static_cast<std::size_t>(i)].steer;
+  for (int i = 0; i < 4; ++i) loads[i] = s.wheels[static_cast<std::size_t>(i)].normal_force;
+  const auto problem = capacity_problem(
+      s.params, steer, capacity_limits(s.params, steer, Twist::Zero(), 0.9 * loads));
+  ASSERT_TRUE(problem);
+  auto c = std::make_shared<CapacitySnapshot>();
+  c->length = s.params.geometry.base_radius;
+  for (int k = 0; k < 72; ++k) {
+    const double theta = deg(5.0 * k);
+    c->directions.push_back(theta);
+    for (const ForceSet set : {ForceSet::actuators, ForceSet::grip, ForceSet::achievable}) {
+      c->radial[static_cast<std::size_t>(set)].push_back(
+          acceleration_extent(*problem, set, TwistRate(std::cos(theta), std::sin(theta), 0)));
+    }
+  }
+  c->commanded = {2.0, 1.0};
+  s.capacity = c;
+  PanelState state;
+  render(gl, ui, s, state);
+  const std::vector<unsigned char> a = frame_of(gl, ui, s, state, nullptr);
+  const PanelLayout layout = panel_layout(s.panels, 4, kWidth, kHeight, ImGui::GetFontSize());
+  const ImGuiWindow* w = ImGui::FindWindowByName(kCapacityWindow);
+  ASSERT_NE(w, nullptr);
+  EXPECT_TRUE(shown(kCapacityWindow));
+  EXPECT_FLOAT_EQ(w->Pos.x, layout.capacity.x);
+  EXPECT_FLOAT_EQ(w->Size.y, layout.capacity.h);
+  // the commanded mark moved: the frame changes, inside the panel only
+  auto moved = std::make_shared<CapacitySnapshot>(*c);
+  moved->commanded = {-2.0, -1.0};
+  Snapshot t = s;
+  t.capacity = moved;
+  const std::vector<unsigned char> b = frame_of(gl, ui, t, state, nullptr);
+  long changed = 0, outside = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::size_t k = 3 * (static_cast<std::size_t>(y) * kWidth + x);
+      if (a[k] == b[k] && a[k + 1] == b[k + 1] && a[k + 2] == b[k + 2]) continue;
+      ++changed;
+      const PanelRect& r = layout.capacity;
+      if (!(x >= r.x && x < r.x + r.w && y >= r.y && y < r.y + r.h)) ++outside;
+    }
+  }
+  EXPECT_GT(changed, 50);
+  EXPECT_EQ(outside, 0);
+  // without the sets (forward kinematics undefined) the window says so
+  Snapshot none = s;
+  none.capacity = nullptr;
+  render(gl, ui, none, state);
+  EXPECT_TRUE(shown(kCapacityWindow));
+}
+
 TEST(Panels, SameSnapshotSameBytes) {
   OsmesaContext gl(kWidth, kHeight);
   Snapshot s = paper_snapshot();

@@ -12,8 +12,11 @@
 
 #include <Eigen/Core>
 
+#include "core/capacity.hpp"
+#include "core/capacity_sweeps.hpp"
 #include "core/design_search.hpp"
 #include "core/ellipses.hpp"
+#include "core/polytope.hpp"
 #include "core/robot_params.hpp"
 #include "core/sweeps.hpp"
 #include "core/types.hpp"
@@ -90,6 +93,22 @@ struct DutyPoints {
   std::string source;
 };
 
+// What the base can do where it stands (core/capacity.hpp), at the measured steer angles, the
+// joints' envelopes at their speeds and each wheel's grip μ N as measured; built by app/ while
+// the Ellipsoids or the Capacity panel is shown.
+struct CapacitySnapshot {
+  double length = 0;  // L of the polytopes' angular axis [m]
+  // the velocity set in (vx, vy, L ω), and the actuators' accelerations in (ax, ay, L α); empty
+  // where the origin is on its edge (a joint's limit at 0)
+  std::vector<PolytopeFace> velocity;
+  std::vector<PolytopeFace> acceleration;
+  // the largest acceleration along each planar direction (α = 0), by ForceSet [m/s²]
+  std::vector<double> directions;  // θ_k in {B} [rad]
+  std::array<std::vector<double>, 3> radial;
+  Eigen::Vector2d commanded = Eigen::Vector2d::Zero();  // the reference's ẍ_d (x, y) in {B}
+  Eigen::Vector2d measured = Eigen::Vector2d::Zero();   // the base's, over the last 10 ms
+};
+
 // What the 3D view draws over the robot, each switched in the view bar (the status line).
 struct ViewOverlays {
   bool loads = true;  // the contact-force arrows: normal load and friction at each contact
@@ -153,6 +172,10 @@ struct Snapshot {
                               // mean wheel heading at rest [rad]
 
   TimeSeries series;
+  std::shared_ptr<const CapacitySnapshot> capacity;  // null: not computed or undefined
+  // the capacity figure's sweep: N = 3, 4, 5 in polar symmetry, then the robot itself (its own
+  // count, `count` = 0), every wheel along ψ (null elsewhere)
+  std::shared_ptr<const std::vector<CapacityPolarSample>> capacity_polar;
 
   CameraView camera;
   PanelVisibility panels;

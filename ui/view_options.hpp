@@ -28,9 +28,10 @@ struct PanelVisibility {
   bool timeseries = false;
   bool status = true;
   bool motors = false;
+  bool capacity = false;
 
   static constexpr PanelVisibility none() {
-    return {false, false, false, false, false, false, false, false, false};
+    return {false, false, false, false, false, false, false, false, false, false};
   }
   bool operator==(const PanelVisibility&) const = default;
 };
@@ -42,7 +43,7 @@ struct PanelName {
   bool PanelVisibility::*shown;
   const char* window;
 };
-inline constexpr std::array<PanelName, 9> kPanels = {{
+inline constexpr std::array<PanelName, 10> kPanels = {{
     {"wheels", &PanelVisibility::wheels, "Wheels"},
     {"ellipses", &PanelVisibility::ellipses, "Ellipses"},
     {"ellipsoids", &PanelVisibility::ellipsoids, "Ellipsoids"},
@@ -52,6 +53,7 @@ inline constexpr std::array<PanelName, 9> kPanels = {{
     {"timeseries", &PanelVisibility::timeseries, "Time series"},
     {"status", &PanelVisibility::status, "Status"},
     {"motors", &PanelVisibility::motors, "Motors"},
+    {"capacity", &PanelVisibility::capacity, "Capacity"},
 }};
 
 // The panel named `name` in kPanels, or null.

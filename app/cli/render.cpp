@@ -14,6 +14,7 @@
 #include "app/files/input_error.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/telemetry_file.hpp"
+#include "app/frames/capacity_snapshot.hpp"
 #include "app/frames/design_analyses.hpp"
 #include "app/frames/frame_writer.hpp"
 #include "app/frames/headless_renderer.hpp"
@@ -219,7 +220,7 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   r->add_option(
       "--panels", render->panels,
       "panels to show: wheels,ellipses,ellipsoids,polar,design,controller,timeseries,status,"
-      "motors");
+      "motors,capacity");
   render->faults.add_to(*r);
   r->add_option("--world", render->world,
                 "the world instead of the script's: a name in assets/worlds/ or a path");
@@ -260,8 +261,8 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   CLI::App* f = app.add_subcommand("figure",
                                    "a publication figure: fig4 (ellipses), fig5 (design map), fig6 "
                                    "(polar), ellipsoids (Fig 4 in 3D), duty (a run on the motors' "
-                                   "envelopes)");
-  f->add_option("kind", *kind, "fig4, fig5, fig6, ellipsoids or duty")
+                                   "envelopes), capacity (what the base can do, Fig 6's form)");
+  f->add_option("kind", *kind, "fig4, fig5, fig6, ellipsoids, duty or capacity")
       ->required()
       ->check(CLI::IsMember(names_of(kFigureKinds)));
   figure->robot.add_to(*f);
@@ -288,10 +289,17 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
     } else {
       params = figure->robot.load();
     }
+    // the ellipsoids and capacity figures draw the capacity sets too
+    ViewState view;
+    view.panels.ellipsoids = view.panels.capacity =
+        k == FigureKind::ellipsoids || k == FigureKind::capacity;
     Snapshot snapshot =
         still_snapshot(params, parse_steer(figure->steer_deg, figure->heading_deg, params, 30.0),
-                       compute_design_analyses(params), ViewState{});
+                       compute_design_analyses(params), view);
     snapshot.duty = duty;
+    if (k == FigureKind::capacity) {
+      snapshot.capacity_polar = capacity_figure_sweep(params, snapshot.world->ground.friction);
+    }
     HeadlessRenderer renderer(size.width, size.height);
     renderer.render_figure(k, snapshot);
     write_png(figure->out, renderer.render_figure(k, snapshot), size);

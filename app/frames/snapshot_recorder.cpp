@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/frames/capacity_snapshot.hpp"
 #include "core/ellipses.hpp"
 #include "core/fault_isolation.hpp"
 #include "core/internal_forces.hpp"
@@ -78,6 +79,11 @@ Snapshot still_snapshot(const RobotParams& params, const ModuleVector& steer,
     s.wheels.push_back(w);
   }
   s.analysis = analyze_task_space(params, steer);
+  if (view.panels.ellipsoids || view.panels.capacity) {
+    // at rest on the default floor
+    s.capacity = capacity_snapshot(params, steer, JointVector::Zero(2 * params.geometry.count),
+                                   s.world->ground.friction * loads);
+  }
   s.metric = view.metric;
   double sx = 0, sy = 0;
   for (const WheelSnapshot& w : s.wheels)
@@ -191,6 +197,29 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
   s.trail_truth = trail_truth_;
   s.trail_odometry = trail_odometry_;
   s.analysis = analyze_task_space(params, v.steer);
+  if (view.panels.ellipsoids || view.panels.capacity) {
+    const int n = params.geometry.count;
+    JointVector speeds(2 * n);
+    for (int i = 0; i < n; ++i) {
+      speeds[drive_index(i)] = v.drive_rate[i];
+      speeds[steer_index(i)] = v.steer_rate[i];
+    }
+    auto capacity =
+        capacity_snapshot(params, v.steer, speeds, v.contact_friction.cwiseProduct(v.normal_force));
+    if (capacity) {
+      auto c = std::make_shared<CapacitySnapshot>(*capacity);
+      c->commanded = step.reference.acceleration.head<2>();
+      // the base's acceleration over the time series' last two samples (10 ms apart)
+      const TimeSeries& ts = series_;
+      if (ts.t.size() >= 2 && ts.t.back() > ts.t[ts.t.size() - 2]) {
+        const std::size_t a = ts.t.size() - 2, b = ts.t.size() - 1;
+        const double dt = ts.t[b] - ts.t[a];
+        c->measured = {(ts.twist[0][b] - ts.twist[0][a]) / dt,
+                       (ts.twist[1][b] - ts.twist[1][a]) / dt};
+      }
+      s.capacity = std::move(c);
+    }
+  }
   s.metric = view.metric;
   s.common_heading = common_heading(step, params);
   s.series = series_;

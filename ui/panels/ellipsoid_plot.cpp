@@ -39,17 +39,44 @@ ImVec2 project(const EllipsoidView& view, ImVec2 centre, double scale, const Eig
           centre.y - static_cast<float>(scale * x.dot(b.up))};
 }
 
-EllipsoidPicture ellipsoid_picture(const Ellipsoid& e, const Ellipse& section,
+EllipsoidPicture ellipsoid_picture(const Ellipsoid& original, const Ellipse& original_section,
                                    const EllipsoidView& view, const plot::Box& box,
-                                   double pixels_per_unit) {
+                                   double pixels_per_unit,
+                                   const std::vector<PolytopeFace>* polytope) {
   EllipsoidPicture pic;
   pic.centre = box.centre();
-  const double fit = 0.42 * std::min(box.width(), box.height()) / e.semi_axes[0];
+  Ellipsoid e = original;
+  Ellipse section = original_section;
+  double reach = e.semi_axes[0];
+  const bool with_polytope = polytope != nullptr && !polytope->empty();
+  if (with_polytope) {
+    std::vector<HalfSpace> halfspaces;
+    reach = 0.0;
+    for (const PolytopeFace& f : *polytope) {
+      halfspaces.push_back({f.normal, f.normal.dot(f.corners.front())});
+      for (const Eigen::Vector3d& c : f.corners) reach = std::max(reach, c.norm());
+    }
+    pic.ellipsoid_scale = inscribed_ellipsoid_scale(halfspaces, e.shape);
+    e.shape /= pic.ellipsoid_scale * pic.ellipsoid_scale;
+    e.semi_axes *= pic.ellipsoid_scale;
+    section.semi_axes *= pic.ellipsoid_scale;
+  }
+  const double fit = 0.42 * std::min(box.width(), box.height()) / reach;
   pic.pixels_per_unit = pixels_per_unit > 0.0 ? pixels_per_unit : fit;
   const double scale = pic.pixels_per_unit;
   const Basis b = basis(view);
   // a light from the upper left, in front
   const Eigen::Vector3d light = (0.5 * b.toward + 0.6 * b.up - 0.45 * b.right).normalized();
+  if (with_polytope) {
+    for (const PolytopeFace& f : *polytope) {
+      EllipsoidPicture::Face face;
+      for (const Eigen::Vector3d& c : f.corners)
+        face.corners.push_back(project(view, pic.centre, scale, c));
+      face.lighting = static_cast<float>(std::abs(f.normal.dot(light)));
+      (f.normal.dot(b.toward) > 0.0 ? pic.polytope_front : pic.polytope_back)
+          .push_back(std::move(face));
+    }
+  }
   const Eigen::Matrix3d to_surface = e.directions * e.semi_axes.asDiagonal();
   const auto point = [&](int ring, int segment) {
     const double theta = std::numbers::pi * ring / kRings;
@@ -89,9 +116,8 @@ EllipsoidPicture ellipsoid_picture(const Ellipsoid& e, const Ellipse& section,
         Eigen::Vector2d(section.semi_axes[0] * std::cos(t), section.semi_axes[1] * std::sin(t));
     pic.section.push_back(project(view, pic.centre, scale, Eigen::Vector3d(v.x(), v.y(), 0.0)));
   }
-  const double reach = 1.15 * e.semi_axes[0];
   for (int k = 0; k < 3; ++k) {
-    pic.frame_axes[k] = project(view, pic.centre, scale, reach * Eigen::Vector3d::Unit(k));
+    pic.frame_axes[k] = project(view, pic.centre, scale, 1.15 * reach * Eigen::Vector3d::Unit(k));
   }
   return pic;
 }
@@ -105,10 +131,12 @@ void ellipsoid_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box&
                  draw::Align::centre, draw::Align::start, 0.85f);
   const plot::Box area{{box.min.x, title.max.y + 0.2f * em}, box.max};
   if (area.height() < 2.0f * em || area.width() < 2.0f * em) return;
-  const EllipsoidPicture pic = ellipsoid_picture(*in.ellipsoid, in.section, in.view, area);
+  const EllipsoidPicture pic =
+      ellipsoid_picture(*in.ellipsoid, in.section, in.view, area, 0.0, in.polytope);
   list->PushClipRect(area.min, area.max, true);
   // the frame axes behind everything: vx, vy, L ω from the centre
-  const char* names[3] = {"vx", "vy", in.rate_axis.c_str()};
+  const char* names[3] = {in.planar_axes[0].c_str(), in.planar_axes[1].c_str(),
+                          in.rate_axis.c_str()};
   for (int k = 0; k < 3; ++k) {
     list->AddLine(pic.centre, pic.frame_axes[k], theme.axis, theme.thin);
     const ImVec2 d{pic.frame_axes[k].x - pic.centre.x, pic.frame_axes[k].y - pic.centre.y};
@@ -122,6 +150,22 @@ void ellipsoid_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box&
   // the surface without ImGui's anti-aliased fringes, which would show every seam between
   // translucent triangles
   const ImDrawListFlags flags = list->Flags;
+  // the polytope's faces: those turned away behind the ellipsoid, the others over it, faint
+  // fills with their edges
+  const ImU32 edge = draw::with_alpha(theme.text, 0.55f);
+  const auto faces = [&](const std::vector<EllipsoidPicture::Face>& set, float alpha) {
+    list->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+    for (const EllipsoidPicture::Face& f : set) {
+      list->AddConvexPolyFilled(f.corners.data(), static_cast<int>(f.corners.size()),
+                                shaded(theme.text_dim, f.lighting, alpha));
+    }
+    list->Flags = flags;
+    for (const EllipsoidPicture::Face& f : set) {
+      list->AddPolyline(f.corners.data(), static_cast<int>(f.corners.size()), edge,
+                        ImDrawFlags_Closed, theme.thin);
+    }
+  };
+  faces(pic.polytope_back, 0.10f);
   list->Flags &= ~ImDrawListFlags_AntiAliasedFill;
   for (const EllipsoidPicture::Triangle& t : pic.surface) {
     list->AddTriangleFilled(t.corners[0], t.corners[1], t.corners[2],
@@ -131,6 +175,7 @@ void ellipsoid_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box&
   for (const auto& axis : pic.axes) list->AddLine(axis[0], axis[1], theme.text, theme.line);
   list->AddPolyline(pic.section.data(), static_cast<int>(pic.section.size()),
                     theme.series[kSectionSeries], ImDrawFlags_Closed, 1.5f * theme.line);
+  faces(pic.polytope_front, 0.14f);
   list->PopClipRect();
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/ellipsoids.hpp"
+#include "core/polytope.hpp"
 #include "ui/panels/draw.hpp"
 
 namespace omnicaster::widgets {
@@ -34,16 +35,28 @@ struct EllipsoidPicture {
   std::array<ImVec2, 3> frame_axes;           // the tips of the vx, vy and L ω axes
   ImVec2 centre;
   double pixels_per_unit;  // the drawing scale [px per unit of the semi-axes]
+  // with a polytope: its faces, behind the ellipsoid and in front of it, and the factor c the
+  // ellipsoid was scaled by (the largest copy inside the polytope, xᵀ Q x = c²; 1 without)
+  struct Face {
+    std::vector<ImVec2> corners;
+    float lighting;
+  };
+  std::vector<Face> polytope_back;
+  std::vector<Face> polytope_front;
+  double ellipsoid_scale = 1.0;
 };
 
 // Pixels of a point x = (vx, vy, L ω) for this view, centre and scale.
 ImVec2 project(const EllipsoidView& view, ImVec2 centre, double scale, const Eigen::Vector3d& x);
 
 // The picture of `e` (and of its ω = 0 `section`) fitted into `box` (the largest semi-axis 0.42
-// of the box's smaller side, or `pixels_per_unit` when positive).
+// of the box's smaller side, or `pixels_per_unit` when positive). With a `polytope` (its faces in
+// the same coordinates) the polytope is fitted instead, and the ellipsoid drawn as its largest
+// copy inside it, at the same scale.
 EllipsoidPicture ellipsoid_picture(const Ellipsoid& e, const Ellipse& section,
                                    const EllipsoidView& view, const plot::Box& box,
-                                   double pixels_per_unit = 0.0);
+                                   double pixels_per_unit = 0.0,
+                                   const std::vector<PolytopeFace>* polytope = nullptr);
 
 // the section's colour: the theme's orange (Okabe–Ito)
 inline constexpr int kSectionSeries = 1;
@@ -54,7 +67,10 @@ struct EllipsoidPlotInput {
   ImU32 colour = 0;
   std::string title;      // above the plot
   std::string rate_axis;  // the label of the L ω axis, with L
+  std::array<std::string, 2> planar_axes{"vx", "vy"};
   EllipsoidView view;
+  // the set around it (translucent faces), the ellipsoid its largest copy inside; null: alone
+  const std::vector<PolytopeFace>* polytope = nullptr;
 };
 // Draws the picture into `box`: the frame axes (vx, vy, L ω), the surface, the principal axes
 // and the section over it, the title at the top.

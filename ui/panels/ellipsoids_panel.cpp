@@ -7,13 +7,35 @@
 
 namespace omnicaster {
 
+namespace {
+
+// The faces for the angular axis scaled by `to` instead of `from`: y₃ times to / from, the normals
+// turned alike.
+std::vector<PolytopeFace> rescaled(const std::vector<PolytopeFace>& faces, double from, double to) {
+  const Eigen::Vector3d stretch(1.0, 1.0, to / from), squeeze(1.0, 1.0, from / to);
+  std::vector<PolytopeFace> out;
+  for (const PolytopeFace& f : faces) {
+    PolytopeFace g;
+    for (const Eigen::Vector3d& c : f.corners) g.corners.push_back(c.cwiseProduct(stretch));
+    g.normal = f.normal.cwiseProduct(squeeze).normalized();
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace
+
 SnapshotEllipsoids snapshot_ellipsoids(const Snapshot& s, double length) {
   const double l = length > 0.0 ? length : s.params.geometry.base_radius;
   ModuleVector steer(static_cast<Eigen::Index>(s.wheels.size()));
   for (std::size_t i = 0; i < s.wheels.size(); ++i) {
     steer[static_cast<Eigen::Index>(i)] = s.wheels[i].steer;
   }
-  SnapshotEllipsoids out{l, true, {}, {}, {}, {}};
+  SnapshotEllipsoids out{l, true, {}, {}, {}, {}, {}, {}};
+  if (s.capacity && s.capacity->length > 0.0) {
+    out.velocity_set = rescaled(s.capacity->velocity, s.capacity->length, l);
+    out.acceleration_set = rescaled(s.capacity->acceleration, s.capacity->length, l);
+  }
   try {
     out.inertia = inertia_ellipsoid(s.analysis.inertias.task_space, l);
     out.maneuverability = maneuverability_ellipsoid(augmented_inverse_jacobian(s.params, steer), l);
@@ -52,8 +74,19 @@ void draw_ellipsoid_pair(ImDrawList* list, const draw::Theme& theme, const plot:
     in.ellipsoid = inertia ? &e.inertia : &e.maneuverability;
     in.section = inertia ? e.inertia_section : e.maneuverability_section;
     in.colour = theme.series[inertia ? 0 : 2];
-    in.title = inertia ? "inertia: ẋᵀ Λ ẋ = 1" : "maneuverability: |q̇| = 1";
+    const std::vector<PolytopeFace>& set = inertia ? e.acceleration_set : e.velocity_set;
+    if (!set.empty()) in.polytope = &set;
+    in.title = set.empty() ? (inertia ? "inertia: ẋᵀ Λ ẋ = 1" : "maneuverability: |q̇| = 1")
+               : compact ? (inertia ? "inertia, in the ẍ set" : "maneuverability, in the ẋ set")
+                         : (inertia ? "inertia ẋᵀ Λ ẋ = c² in the motors' accelerations"
+                                    : "maneuverability |q̇| = c in the velocity set");
     in.rate_axis = rate_axis;
+    if (inertia && !set.empty()) {
+      // the polytope is of accelerations: the axes are
+      in.planar_axes = {"ax", "ay"};
+      in.rate_axis =
+          compact ? "L α" : "L α, L = " + format_value("%.0f", 1000.0 * e.length) + " mm";
+    }
     in.view = view;
     widgets::ellipsoid_plot(list, theme, plot_box, in);
     // the scaled ellipsoid's κ beside the planar one it is compared with

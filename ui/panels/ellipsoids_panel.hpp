@@ -20,6 +20,10 @@ struct SnapshotEllipsoids {
   Ellipsoid maneuverability;
   Ellipse inertia_section;
   Ellipse maneuverability_section;
+  // the snapshot's capacity polytopes at this L (empty without): the velocity set around the
+  // maneuverability ellipsoid, the actuators' accelerations around the inertia ellipsoid
+  std::vector<PolytopeFace> velocity_set;
+  std::vector<PolytopeFace> acceleration_set;
 };
 SnapshotEllipsoids snapshot_ellipsoids(const Snapshot& s, double length = 0.0);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/units.hpp"
+#include "ui/panels/capacity_plot.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"
 #include "ui/panels/motor_plot.hpp"
@@ -206,7 +207,8 @@ void ellipsoids_figure(ImDrawList* list, const draw::Theme& theme, const plot::B
       robot_line(s.params, true) + "; L = h = " + format_value("%.0f", 1000.0 * e.length) +
           " mm; measured steer angles, ψ = " + format_value("%.0f", rad_to_deg(s.common_heading)) +
           "°");
-  const float notes_h = 5.0f * em;
+  const bool sets = !e.velocity_set.empty() || !e.acceleration_set.empty();
+  const float notes_h = (sets ? 6.25f : 5.0f) * em;
   draw_ellipsoid_pair(list, theme, {area.min, {area.max.x, area.max.y - notes_h}}, s, e,
                       widgets::EllipsoidView{});
   float y = area.max.y - notes_h + 0.6f * em;
@@ -216,7 +218,12 @@ void ellipsoids_figure(ImDrawList* list, const draw::Theme& theme, const plot::B
         std::string("maneuverability Q = S⁻¹ J⁻ᵀ J⁻¹ S⁻¹ (the twists |q̇| = 1 reaches). "
                     "κ ellipsoid: of Λ scaled (λ ratio) and of J⁻¹ scaled (σ ratio)."),
         std::string("Orange: the ω = 0 section. Maneuverability: Fig 4's ellipse itself. Inertia: "
-                    "the locked Λv's ellipse (Fig 4 draws it with semi-axes 1/λ, here 1/√λ).")}) {
+                    "the locked Λv's ellipse (Fig 4 draws it with semi-axes 1/λ, here 1/√λ)."),
+        std::string(sets ? "Grey: the twists the joints' rate limits allow, and the accelerations "
+                           "Λ_aug⁻¹ J⁻ᵀ τ of torques in the motors' envelopes; each ellipsoid "
+                           "scaled by c to the largest copy inside."
+                         : "")}) {
+    if (note.empty()) continue;
     draw::text(list, theme, {area.min.x, y}, note, theme.text_dim, draw::Align::start,
                draw::Align::start, 0.8f);
     y += 1.25f * em;
@@ -263,6 +270,90 @@ void duty_figure(ImDrawList* list, const draw::Theme& theme, const plot::Box& fr
   }
 }
 
+// Fig 6's form for what the base can do: the least achievable acceleration over directions against
+// the common heading ψ for N = 3, 4, 5 and the robot itself; beside it, every direction's at the
+// snapshot's steering
+void capacity_figure(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame,
+                     const Snapshot& s) {
+  const float em = theme.em();
+  const std::vector<CapacityPolarSample>& sweep = *s.capacity_polar;
+  const plot::Box area =
+      titles(list, theme, frame,
+             "What the base can do: the least planar acceleration over directions (α = 0) versus ψ",
+             robot_line(s.params, true) +
+                 "; at rest, μ = " + format_value("%.2g", s.world->ground.friction) +
+                 ", the motors' envelopes and the grip");
+  // the sweep's curves: one per count, the robot's own dashed
+  std::vector<int> counts;
+  for (const CapacityPolarSample& p : sweep) {
+    if (counts.empty() || counts.back() != p.count) counts.push_back(p.count);
+  }
+  std::vector<std::vector<double>> angles(counts.size()), values(counts.size());
+  for (const CapacityPolarSample& p : sweep) {
+    const auto k =
+        static_cast<std::size_t>(std::find(counts.begin(), counts.end(), p.count) - counts.begin());
+    angles[k].push_back(p.heading);
+    values[k].push_back(p.achievable.value);
+  }
+  widgets::LinearPolarInput left;
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    const bool own = counts[k] == 0;
+    left.series.push_back({angles[k], values[k], own ? theme.highlight : theme.series[k], own,
+                           false,
+                           own ? "this robot (N = " + std::to_string(s.params.geometry.count) + ")"
+                               : "N = " + std::to_string(counts[k])});
+  }
+  left.unit = "m/s²";
+  left.title = "isotropic achievable acceleration against ψ (every wheel along ψ)";
+  const float gap = 1.0f * em;
+  const float half = 0.5f * (area.width() - gap);
+  const float notes_h = 2.6f * em;
+  const plot::Box left_box{area.min, {area.min.x + half, area.max.y - notes_h}};
+  const plot::Box right_box{{area.min.x + half + gap, area.min.y},
+                            {area.max.x, area.max.y - notes_h}};
+  widgets::linear_polar_plot(list, theme, left_box, left, true);
+  if (s.capacity) {
+    const CapacitySnapshot& c = *s.capacity;
+    widgets::CapacityPlotInput right;
+    right.directions = c.directions;
+    for (std::size_t k = 0; k < 3; ++k) right.radial[k] = c.radial[k];
+    // the wheels' headings: one ψ when they are parallel, else the steer angles
+    bool parallel = true;
+    std::string steer;
+    for (const WheelSnapshot& w : s.wheels) {
+      parallel = parallel && std::abs(std::remainder(w.beta + w.steer - s.common_heading,
+                                                     2.0 * std::numbers::pi)) < 1e-6;
+      steer += (steer.empty() ? "" : ", ") + format_value("%.0f", rad_to_deg(w.steer));
+    }
+    right.title =
+        "each direction θ in {B}, " +
+        (parallel
+             ? "every wheel along ψ = " + format_value("%.0f", rad_to_deg(s.common_heading)) + "°"
+             : "steer φ = (" + steer + ")°");
+    widgets::capacity_plot(list, theme, right_box, right, true);
+  }
+  // a note when every curve is one circle
+  double lo = 1e300, hi = 0.0;
+  for (const CapacityPolarSample& p : sweep) {
+    lo = std::min(lo, p.achievable.value), hi = std::max(hi, p.achievable.value);
+  }
+  const std::string same =
+      hi - lo <= 1e-3 * hi
+          ? "Every curve is the circle " + format_value("%.3g", hi) +
+                " m/s²: with the wheels parallel the weakest direction keeps its place relative "
+                "to them, whatever ψ and N. "
+          : std::string();
+  float y = area.max.y - notes_h + 0.5f * em;
+  for (const std::string& note :
+       {same + "Each N has the robot's own modules.",
+        std::string("Right: the extents along θ of J⁻ᵀτ (τ in the envelopes), of W f (|f_i| ≤ μ "
+                    "N_i) and of both at once, through Λ_aug⁻¹.")}) {
+    draw::text(list, theme, {area.min.x, y}, note, theme.text_dim, draw::Align::start,
+               draw::Align::start, 0.8f);
+    y += 1.2f * em;
+  }
+}
+
 }  // namespace
 
 float figure_font_size(int width, int height) {
@@ -274,6 +365,9 @@ void draw_figure(FigureKind kind, const Snapshot& s, int width, int height) {
   if (!s.design) throw std::invalid_argument("draw_figure: the snapshot has no design analyses");
   if (kind == FigureKind::duty && !s.duty) {
     throw std::invalid_argument("draw_figure: the duty figure needs the run's points");
+  }
+  if (kind == FigureKind::capacity && !s.capacity_polar) {
+    throw std::invalid_argument("draw_figure: the capacity figure needs its sweep");
   }
   if (width < 1 || height < 1) {
     throw std::invalid_argument("draw_figure: bad frame size " + std::to_string(width) + "x" +
@@ -309,6 +403,9 @@ void draw_figure(FigureKind kind, const Snapshot& s, int width, int height) {
         break;
       case FigureKind::duty:
         duty_figure(list, theme, frame, s);
+        break;
+      case FigureKind::capacity:
+        capacity_figure(list, theme, frame, s);
         break;
     }
   }

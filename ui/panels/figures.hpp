@@ -10,14 +10,16 @@
 namespace omnicaster {
 
 // fig4..fig6 as in the paper; ellipsoids: Fig 4's ellipses as the full ellipsoids in 3D; duty: a
-// run's operating points on the motors' envelopes (a motor datasheet's picture)
-enum class FigureKind { fig4, fig5, fig6, ellipsoids, duty };
-inline constexpr NameTable<FigureKind, 5> kFigureKinds{{{
+// run's operating points on the motors' envelopes (a motor datasheet's picture); capacity: Fig 6's
+// form for the isotropic achievable acceleration, beside the accelerations at the given steering
+enum class FigureKind { fig4, fig5, fig6, ellipsoids, duty, capacity };
+inline constexpr NameTable<FigureKind, 6> kFigureKinds{{{
     {FigureKind::fig4, "fig4"},
     {FigureKind::fig5, "fig5"},
     {FigureKind::fig6, "fig6"},
     {FigureKind::ellipsoids, "ellipsoids"},
     {FigureKind::duty, "duty"},
+    {FigureKind::capacity, "capacity"},
 }}};
 
 inline constexpr const char* kFigureWindow = "Figure";
@@ -29,9 +31,11 @@ float figure_font_size(int width, int height);
 // Draws the figure over the whole width×height frame, inside an ImGui frame (between
 // ImguiFrame::begin_frame and end_frame), in a window named kFigureWindow. Fig 4 uses
 // `analysis`; Fig 5 `design->design_grid` and `design->optimum`; Fig 6 `design->polar_reference`
-// and `polar_current`; the duty figure `duty` (not null) and `params`' motors; all use `metric`
+// and `polar_current`; the duty figure `duty` (not null) and `params`' motors; the capacity figure
+// `capacity_polar` (not null) and `capacity`; all use `metric`
 // and `params` for labels.
-// @throws std::invalid_argument for a null `snapshot.design` (or `duty` for the duty figure) or a
+// @throws std::invalid_argument for a null `snapshot.design` (or `duty` for the duty figure,
+//   `capacity_polar` for the capacity figure) or a
 //   non-positive size.
 void draw_figure(FigureKind kind, const Snapshot& snapshot, int width, int height);
 

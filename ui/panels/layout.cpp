@@ -74,6 +74,7 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   if (visible.design) side.push_back({&out.design, 12.5f, 1.0f});
   if (visible.timeseries) side.push_back({&out.timeseries, 12.5f, 1.0f});
   if (visible.motors) side.push_back({&out.motors, 12.5f, 1.0f});
+  if (visible.capacity) side.push_back({&out.capacity, 12.5f, 1.1f});
   const int columns = static_cast<int>((side.size() + 2) / 3);
   const float column_w = columns == 0
                              ? 0.0f

@@ -15,6 +15,7 @@
 
 #include "core/motors.hpp"
 #include "core/units.hpp"
+#include "ui/panels/capacity_plot.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"
 #include "ui/panels/motor_plot.hpp"
@@ -626,6 +627,38 @@ void motors_panel(const Snapshot& s, const draw::Theme& theme) {
   }
 }
 
+// --- Capacity ------------------------------------------------------------------------------------
+
+// The largest planar acceleration along each direction under the motors, the grip and both, at
+// the measured state, with the commanded and the measured acceleration.
+void capacity_panel(const Snapshot& s, const draw::Theme& theme) {
+  const float em = ImGui::GetFontSize();
+  if (!s.capacity) {
+    ImGui::TextDisabled("undefined here: the contact points coincide");
+    return;
+  }
+  const CapacitySnapshot& c = *s.capacity;
+  const std::vector<double>& achievable = c.radial[static_cast<std::size_t>(ForceSet::achievable)];
+  if (!achievable.empty()) {
+    const auto least = std::min_element(achievable.begin(), achievable.end());
+    ImGui::Text(
+        "isotropic %s m/s² (at %s°)", format_value("%.2f", *least).c_str(),
+        format_value("%.0f",
+                     rad_to_deg(c.directions[static_cast<std::size_t>(least - achievable.begin())]))
+            .c_str());
+  }
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  ImGui::Dummy(avail);
+  if (avail.x < 5.0f * em || avail.y < 5.0f * em) return;
+  widgets::CapacityPlotInput in;
+  in.directions = c.directions;
+  for (std::size_t k = 0; k < 3; ++k) in.radial[k] = c.radial[k];
+  in.commanded = c.commanded;
+  in.measured = c.measured;
+  widgets::capacity_plot(ImGui::GetWindowDrawList(), theme, box_of(origin, avail), in, true);
+}
+
 // --- Status line and caption ---------------------------------------------------------------------
 
 void status_panel(const Snapshot& s, PanelCommands& commands) {
@@ -755,6 +788,8 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
         [&] { design_panel(s, theme, state, commands, layers); });
   panel(v.motors, &PanelVisibility::motors, kMotorsWindow, layout.motors, plot_flags,
         [&] { motors_panel(s, theme); });
+  panel(v.capacity, &PanelVisibility::capacity, kCapacityWindow, layout.capacity, plot_flags,
+        [&] { capacity_panel(s, theme); });
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding,
                       {ImGui::GetStyle().WindowPadding.x,
                        std::max(0.5f * (layout.status.h - ImGui::GetFrameHeight()), 0.0f)});
