@@ -44,7 +44,7 @@ struct AccelerationSearchResult {
   AccelerationCandidate best;
   std::vector<AccelerationCandidate> table;  // the coarse grid that seeded the refinement, r-major
   // With r fixed: the offsets that all reach the best figure within kPlateauTolerance, when the
-  // optimum is a range rather than one b (the grip, not a motor, limits the worst direction), its
+  // optimum is a range rather than one b (the worst direction's limit does not depend on b), its
   // ends found to 1e-6 of the interval.
   std::optional<Interval> plateau;
 };

@@ -95,7 +95,7 @@ void run_acceleration(const Options& o, const RobotParams& params, Interval offs
   if (result.plateau) {
     out << "  every b from " << result.plateau->lo << " to " << result.plateau->hi
         << " m reaches it (within " << kPlateauTolerance
-        << "): the grip limits the worst direction, not a motor\n";
+        << "): the worst direction is then one whose limit b does not change\n";
   }
   out << "  b = r/√6 = " << reference.caster_offset << " m: worst " << reference.worst_acceleration
       << " m/s²\n"
