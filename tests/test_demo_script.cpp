@@ -817,7 +817,7 @@ TEST(BadScript, UnknownNames) {
   EXPECT_TRUE(Refuses(
       with("\"polar\"]", "\"map\"]"), 17,
       "panels[1]: unknown panel 'map' (expected 'wheels', 'ellipses', 'ellipsoids', 'polar', "
-      "'design', 'controller', 'timeseries', 'status' or 'motors')"));
+      "'design', 'controller', 'timeseries', 'status', 'motors' or 'capacity')"));
   EXPECT_TRUE(
       Refuses(with("\"polar\"]", "\"wheels\"]"), 17, "panels[1]: 'wheels' is listed twice"));
 }
