@@ -422,40 +422,40 @@ double acceleration_extent(const CapacityProblem& p, ForceSet set, const TwistRa
   return wrench_extent(p, set, p.task_space_inertia * direction);
 }
 
-bool within_capacity(const CapacityProblem& p, const ContactForceMaps& maps,
-                     const JointVector& torques) {
+double capacity_scale(const CapacityProblem& p, const ContactForceMaps& maps,
+                      const JointVector& torques) {
   expect(torques.size() == 2 * p.modules, "one torque per joint");
-  constexpr double kSlack = 1e-9;
+  if (!torques.allFinite()) return 0.0;
+  double s = 1.0;
   for (int j = 0; j < torques.size(); ++j) {
-    const double scale = 1.0 + std::max(-p.limits.torque_lower[j], p.limits.torque_upper[j]);
-    if (torques[j] < p.limits.torque_lower[j] - kSlack * scale ||
-        torques[j] > p.limits.torque_upper[j] + kSlack * scale) {
-      return false;
-    }
+    if (torques[j] > 0.0) s = std::min(s, p.limits.torque_upper[j] / torques[j]);
+    if (torques[j] < 0.0) s = std::min(s, p.limits.torque_lower[j] / torques[j]);
   }
   const ContactForces f = contact_forces(maps, torques);
   for (int i = 0; i < p.modules; ++i) {
-    if (f.segment<2>(2 * i).norm() > p.limits.grip[i] * (1.0 + kSlack) + kSlack) return false;
+    const double force = f.segment<2>(2 * i).norm();
+    if (force > 0.0) s = std::min(s, p.limits.grip[i] / force);
   }
-  return true;
+  return std::max(s, 0.0);
 }
 
 JointVector saturate_to_capacity(const CapacityProblem& p, const ContactForceMaps& maps,
-                                 const Wrench& force, const JointVector& torques) {
-  expect(torques.size() == 2 * p.modules, "one torque per joint");
-  if (within_capacity(p, maps, torques)) return torques;
-  if (!force.allFinite() || force.isZero(0.0)) return JointVector::Zero(2 * p.modules);
+                                 const Wrench& force, const JointVector& torques, double margin) {
+  expect(margin >= 0.0 && margin < 1.0, "a margin in [0, 1)");
+  const double scale = capacity_scale(p, maps, torques);
+  if (scale >= 1.0) return torques;
+  if (!force.allFinite() || force.isZero(0.0)) return scale * torques;
   const WrenchExtent e = wrench_extent_with_forces(p, ForceSet::achievable, force);
-  // both make s · force: the extent's forces (inside; the set is convex and holds 0), and the law's
-  const double s = std::min(1.0, e.extent);
-  const JointVector inside =
-      joint_torques_of(maps, (e.extent > 1.0 ? 1.0 / e.extent : 1.0) * e.forces);
-  const JointVector law = s * torques;
-  if (!law.allFinite()) return inside;
+  const double target = (1.0 - margin) * std::min(1.0, e.extent);  // of `force`
+  if (scale >= target || !(e.extent > 0.0)) return scale * torques;
+  // both make target · force: the extent's forces scaled down (inside: the set is convex and
+  // holds 0), and the law's torques scaled alike (outside)
+  const JointVector inside = joint_torques_of(maps, (target / e.extent) * e.forces);
+  const JointVector law = target * torques;
   double lo = 0.0, hi = 1.0;  // the fraction of the law's: lo fits
   for (int k = 0; k < 20; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (within_capacity(p, maps, inside + mid * (law - inside)) ? lo : hi) = mid;
+    (capacity_scale(p, maps, inside + mid * (law - inside)) >= 1.0 ? lo : hi) = mid;
   }
   return inside + lo * (law - inside);
 }

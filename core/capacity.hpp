@@ -91,16 +91,19 @@ double velocity_extent(const CapacityProblem& problem, const Twist& direction);
 double acceleration_extent(const CapacityProblem& problem, ForceSet set,
                            const TwistRate& direction);
 
-// The torque law's saturation (core/README.md, Capacity). Whether the joint torques τ keep every
-// joint inside its limits and every wheel's contact force (B⁻ᵀ τ) inside its disc, to 1e-9:
-bool within_capacity(const CapacityProblem& problem, const ContactForceMaps& maps,
-                     const JointVector& torques);
+// The torque law's saturation (core/README.md, Capacity).
+// The largest s in [0, 1] with s τ inside the limits: every joint in its box, every wheel's force
+// B⁻ᵀ(s τ) in its disc. Scaling a law's torques by it keeps the direction of their wrench and the
+// law's share among the wheels.
+double capacity_scale(const CapacityProblem& problem, const ContactForceMaps& maps,
+                      const JointVector& torques);
 // A law's torques τ that make `force` (through massless wheels), kept when they fit; else the
-// torques that make the largest wrench along `force` the achievable set holds, s = min(1, t*)
-// times it: the extent's forces, scaled to s · force, blended toward the law's (scaled by s) by
-// the largest fraction (to 1e-6) that stays inside the limits.
+// torques of a wrench along `force` as large as the limits allow less `margin` (a fraction):
+// τ scaled when that reaches it, else the extent's forces scaled to it, blended toward the law's
+// by the largest fraction (to 1e-6) that stays inside. The margin leaves the law room to keep its
+// balance among the wheels where the set is all but a point.
 JointVector saturate_to_capacity(const CapacityProblem& problem, const ContactForceMaps& maps,
-                                 const Wrench& force, const JointVector& torques);
+                                 const Wrench& force, const JointVector& torques, double margin);
 
 // Two sets as polytopes for drawing, in the coordinates (x, y, L × rotation) with L = `length`:
 // the velocity set V (a pair of planes per joint), and the actuators' accelerations Λ_aug⁻¹ F_act

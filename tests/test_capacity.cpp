@@ -354,6 +354,82 @@ TEST(Capacity, SteepestSlopeIsWhereTheLinearProgramStopsHoldingTheWeight) {
   }
 }
 
+// ---- the grip-balanced law's saturation
+
+// capacity_scale is the largest fraction of a torque vector inside the limits: at it every joint
+// and every disc holds (checked here from the limits and B⁻ᵀ directly), a hair beyond it one does
+// not, and torques inside already are not scaled.
+TEST(Capacity, TheSaturationScaleIsTheLargestFractionInsideTheLimits) {
+  RandomRobots random(13);
+  for (int trial = 0; trial < 40; ++trial) {
+    SCOPED_TRACE(trial);
+    const Case c = random_case(random, trial);
+    const auto problem = capacity_problem(c.params, c.steer, c.limits);
+    const auto maps = contact_force_maps(c.params, c.steer);
+    ASSERT_TRUE(problem && maps);
+    const int n = c.params.geometry.count;
+    const auto inside = [&](const JointVector& tau) {
+      for (int j = 0; j < 2 * n; ++j) {
+        if (tau[j] > c.limits.torque_upper[j] * (1 + 1e-12) + 1e-12 ||
+            tau[j] < c.limits.torque_lower[j] * (1 + 1e-12) - 1e-12) {
+          return false;
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Matrix2d& B = maps->B[static_cast<std::size_t>(i)];
+        const Eigen::Vector2d f = B.transpose().inverse() * tau.segment<2>(2 * i);
+        if (f.norm() > c.limits.grip[i] * (1 + 1e-12) + 1e-12) return false;
+      }
+      return true;
+    };
+    JointVector tau(2 * n);
+    for (int j = 0; j < 2 * n; ++j) tau[j] = random.uniform(-60, 60);
+    const double s = capacity_scale(*problem, *maps, tau);
+    EXPECT_TRUE(inside(s * tau));
+    if (s < 1.0) {
+      // (0 where a joint's limit is 0 on the side τ pushes)
+      EXPECT_FALSE(inside((s > 0.0 ? s * (1 + 1e-6) : 1e-6) * tau));
+    } else {
+      EXPECT_TRUE(inside(tau));
+    }
+    if (s > 0.0) {
+      EXPECT_DOUBLE_EQ(capacity_scale(*problem, *maps, 1e-9 * s * tau), 1.0);
+    }
+  }
+}
+
+// saturate_to_capacity: torques that fit are kept; others give torques inside the limits whose
+// wrench is along the demand and at least (1 − margin) of the largest the set holds along it (or
+// the law's own scaled back, when that is more).
+TEST(Capacity, TheSaturationStaysInsideAlongTheDemandNearTheCapacity) {
+  RandomRobots random(19);
+  for (int trial = 0; trial < 40; ++trial) {
+    SCOPED_TRACE(trial);
+    const Case c = random_case(random, trial);
+    const auto problem = capacity_problem(c.params, c.steer, c.limits);
+    const auto maps = contact_force_maps(c.params, c.steer);
+    ASSERT_TRUE(problem && maps);
+    const int n = c.params.geometry.count;
+    const Wrench F = random.uniform(500, 8000) * random_direction(random);
+    // a law's torques for F: the grip-balanced one with random grips
+    ModuleVector grip(n);
+    for (int i = 0; i < n; ++i) grip[i] = random.uniform(50, 600);
+    const JointVector law =
+        distribute_torques_by_grip(*maps, F, TensionVector::Zero(2 * n - 3), grip);
+    const JointVector tau = saturate_to_capacity(*problem, *maps, F, law, 0.05);
+    EXPECT_GE(capacity_scale(*problem, *maps, tau), 1.0 - 1e-9);
+    const Wrench made = maps->W * contact_forces(*maps, tau);
+    const double along = made.dot(F) / F.squaredNorm();
+    EXPECT_LT((made - along * F).norm(), 1e-6 * F.norm());
+    const double extent = wrench_extent(*problem, ForceSet::achievable, F);
+    EXPECT_GE(along, 0.95 * std::min(1.0, extent) * (1 - 1e-6));
+    EXPECT_LE(along, std::min(1.0, extent) * (1 + 1e-6));
+    if (capacity_scale(*problem, *maps, law) >= 1.0) {
+      EXPECT_TRUE(tau == law);
+    }
+  }
+}
+
 // ---- the sets as polytopes, for drawing (core/polytope)
 
 TEST(Polytope, ACubeWithARedundantAndARepeatedPlaneHasSixSquareFaces) {

@@ -292,10 +292,9 @@ TEST(Motors, TheSwerveOnADryFloorHasNoFight) {
   }
   // Every law's peak is at 2.86 s, where the reference cuts the twist as a caster's steer rate
   // meets its limit and the demand goes beyond what the base can do for some 30 ms; there
-  // grip_balanced saturates to the capacity (the largest wrench along the demand that the motors
-  // and the grip allow), the others are clipped joint by joint, so the margin is the capacity's,
-  // not the balance's (0.766 against 0.869; 0.689 when grip_balanced was clipped too).
-  EXPECT_LE(grip_balanced, 0.9 * zero_internal);
+  // grip_balanced saturates to 95% of its capacity (core/capacity.hpp), the margin that lets it
+  // keep its balance (saturating to the capacity itself peaks at 0.766).
+  EXPECT_LE(grip_balanced, 0.8 * zero_internal);
 }
 
 }  // namespace

@@ -43,6 +43,9 @@ bool changes_design(const std::vector<std::string>& set) {
   });
 }
 
+// How far below the capacity the grip-balanced law saturates (core/capacity.hpp).
+constexpr double kCapacityMargin = 0.05;
+
 // The time over which the fault isolation averages the residuals [s].
 constexpr double kIsolationWindow = 1.0;
 
@@ -65,10 +68,11 @@ JointVector distributed_torques(const RobotParams& params, const ModuleVector& s
   }
   if (c.torque_distribution == TorqueDistribution::grip_balanced) {
     const JointVector torques = distribute_torques_by_grip(maps, force, tensions, grip);
-    // beyond a joint's envelope (at the speeds as read) or a wheel's grip: the largest wrench
-    // along F that both allow, with the forces that make it (core/README.md, Capacity)
+    // beyond a joint's envelope (at the speeds as read) or a wheel's grip: scaled back inside
+    // both, the wrench's direction and the grip's shares kept (core/README.md, Capacity)
     const auto problem = capacity_problem(params, steer, capacity_limits_at(params, rates, grip));
-    return problem ? saturate_to_capacity(*problem, maps, force, torques) : torques;
+    return problem ? saturate_to_capacity(*problem, maps, force, torques, kCapacityMargin)
+                   : torques;
   }
   const auto lpi = left_pseudo_inverse(augmented_inverse_jacobian(params, steer));
   if (!lpi) throw std::runtime_error("operational space: forward kinematics undefined");
