@@ -12,6 +12,7 @@ if(OMNICASTER_UI)
   add_subdirectory(frames)
   add_subdirectory(session)
   add_subdirectory(window)
+  add_subdirectory(reports)
   add_subdirectory(cli)
 
   add_executable(omnicaster main.cpp)

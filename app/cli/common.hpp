@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/files/demo_script.hpp"
+#include "app/reports/json_output.hpp"
 #include "core/design_search.hpp"
 #include "core/name_table.hpp"
 #include "core/robot_params.hpp"
@@ -65,34 +66,6 @@ std::vector<std::string> names_of(const NameTable<Enum, N>& table) {
   const auto names = table.names();
   return {names.begin(), names.end()};
 }
-
-// JSON helpers: matrices as lists of rows; non-finite numbers as null.
-nlohmann::json json_number(double value);
-template <typename Derived>
-nlohmann::json json_rows(const Eigen::MatrixBase<Derived>& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(json_number(m(i, j)));
-    rows.push_back(row);
-  }
-  return rows;
-}
-template <typename Derived>
-nlohmann::json json_vector(const Eigen::MatrixBase<Derived>& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(json_number(v[i]));
-  return out;
-}
-
-// A table of named numeric columns, written as CSV or as JSON arrays per column.
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-
-  std::string csv() const;
-  nlohmann::json json_columns() const;
-};
 
 // Writes `content` to `path` atomically; "-" means standard output.
 void write_output(const std::string& path, const std::string& content, std::ostream& out);

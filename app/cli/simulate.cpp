@@ -11,12 +11,8 @@
 #include "app/cli/common.hpp"
 #include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
-#include "app/run/duty.hpp"
-#include "app/run/run_statistics.hpp"
-#include "app/run/simulation.hpp"
+#include "app/reports/scripted_run.hpp"
 #include "app/run/stop_signals.hpp"
-#include "app/run/telemetry.hpp"
-#include "core/motors.hpp"
 #include "core/se2.hpp"
 #include "core/units.hpp"
 
@@ -35,24 +31,6 @@ struct Options {
   bool json = false;
 };
 
-// the whole run's leave-one-out residuals and their suspect; N < 3 cannot isolate
-nlohmann::json fault_isolation_json(const RunStatistics& acc, int modules) {
-  const auto rms = acc.isolation_rms();
-  const auto suspect = acc.suspect();
-  const auto list = [](const ModuleVector& v) { return std::vector<double>(v.begin(), v.end()); };
-  nlohmann::json out = {{"suspect", suspect ? nlohmann::json(*suspect) : nlohmann::json(nullptr)}};
-  if (rms) {
-    out["residuals"] = {{"rates", list(rms->rate_rms)},
-                        {"rates_all_modules", rms->rate_full_rms},
-                        {"internal_forces", list(rms->force_rms)},
-                        {"internal_force_all_modules", rms->force_full_rms}};
-  } else {
-    out["residuals"] = nullptr;
-  }
-  if (modules < 3) out["note"] = "isolation needs three modules or more";
-  return out;
-}
-
 // one line on who is at fault, for the terminal
 std::string fault_isolation_text(const RunStatistics& acc, int modules) {
   const auto rms = acc.isolation_rms();
@@ -65,26 +43,6 @@ std::string fault_isolation_text(const RunStatistics& acc, int modules) {
   for (const double f : rms->force_rms) os << ' ' << f;
   os << " N: " << (suspect ? "suspect module " + std::to_string(*suspect) : "no suspect");
   return os.str();
-}
-
-// The summary's `duty`: per joint at its motor (README.md, Motors), then the supply's figures.
-nlohmann::json duty_json(const DutyStatistics& duty, const RobotParams& params) {
-  nlohmann::json joints = nlohmann::json::array();
-  for (std::size_t j = 0; j < duty.joints().size(); ++j) {
-    const JointDuty& d = duty.joints()[j];
-    const bool motor = joint_motor(params, static_cast<int>(j)) != nullptr;
-    joints.push_back({{"joint", joint_name(static_cast<int>(j))},
-                      {"peak_torque", d.peak_torque},
-                      {"rms_torque", duty.rms_torque(j)},
-                      {"peak_speed", d.peak_speed * kRpmPerRadPerSecond},
-                      {"peak_power", d.peak_power},
-                      {"energy", d.energy},
-                      {"time_above_continuous", motor ? nlohmann::json(d.seconds_above_continuous)
-                                                      : nlohmann::json(nullptr)}});
-  }
-  return {{"joints", joints},
-          {"electrical_energy", duty.electrical_energy()},
-          {"peak_electrical_power", duty.peak_electrical_power()}};
 }
 
 // One line of the duty for the text summary: the busiest drive and steer.
@@ -111,35 +69,24 @@ void run(const Options& o, std::ostream& out) {
   DemoScript script = load_demo_script(o.script);
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
   if (!o.world.empty()) use_world(script, o.world);
-  Simulation sim(script, o.overrides, o.faults.parse());
+  ScriptedRun run(script, o.overrides, o.faults.parse(),
+                  o.telemetry.empty() ? 0 : o.telemetry_every);
+  const Simulation& sim = run.simulation();
   const int n = sim.params().geometry.count;
-
-  Table telemetry{telemetry_columns(n), {}};
-  RunStatistics acc;
-  DutyStatistics duty;
   const StopSignals signals;
   ProgressLine progress("simulate " + std::filesystem::path(o.script).filename().string(),
                         std::lround(script.duration * script.physics_rate), "steps",
                         !o.json && ProgressLine::stderr_is_terminal(), std::cerr);
   const auto start = std::chrono::steady_clock::now();
   while (!sim.done() && signals.received() == 0) {
-    sim.step();
+    run.step();
     if (sim.steps() % 256 == 0) progress.update(sim.steps());
-    acc.add(sim.last(), sim.params().geometry.count, sim.dt());
-    duty.add(sim.last(), sim.params(), sim.dt());
-    if (!o.telemetry.empty() && sim.params().geometry.count != n) {
-      throw InputError(o.script, 0,
-                       "--telemetry needs one module count, and a `set` changes it mid-run");
-    }
-    if (!o.telemetry.empty() && sim.steps() % o.telemetry_every == 0) {
-      telemetry.rows.push_back(telemetry_row(sim.last(), sim.params()));
-    }
   }
   progress.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // the telemetry written so far is kept and valid, also after a divergence
-  if (!o.telemetry.empty()) write_output(o.telemetry, telemetry.csv(), out);
+  if (!o.telemetry.empty()) write_output(o.telemetry, run.telemetry().csv(), out);
   if (const int signal = signals.received()) {
     std::ostringstream where;
     where << "at t = " << sim.time() << " s of " << script.duration << " s"
@@ -152,38 +99,11 @@ void run(const Options& o, std::ostream& out) {
     throw std::runtime_error(o.script + ": " + msg.str());
   }
 
+  const RunStatistics& acc = run.statistics();
+  const DutyStatistics& duty = run.duty();
   const ControlStep& last = sim.last();
   const Pose2 pose = last.state.pose, odom = last.odometry.pose;
-  const nlohmann::json summary = {
-      {"sim_seconds", last.t},
-      {"steps", acc.steps},
-      {"wall_seconds", wall},
-      {"real_time_factor", last.t / wall},
-      {"twist_rms_error", {{"linear", acc.linear_rms()}, {"angular", acc.angular_rms()}}},
-      {"final_pose", json_vector(pose)},
-      {"final_reference_pose", json_vector(last.reference.pose)},
-      {"final_odometry_pose", json_vector(odom)},
-      {"odometry_error",
-       {{"position", (pose - odom).head<2>().norm()},
-        {"heading", std::abs(wrap_angle(pose[2] - odom[2]))}}},
-      {"max_slip_speed", acc.max_slip},
-      {"max_steer_torque", acc.max_steer_torque},
-      {"max_drive_torque", acc.max_drive_torque},
-      {"odometry_residual_rms", acc.residual_rms()},
-      {"kinetic_energy_relative_error", acc.max_energy_error},
-      {"suspension_kinetic_energy_max", acc.max_suspension_energy},
-      {"min_normal_force", json_number(acc.min_normal_force)},
-      {"max_normal_force", acc.max_normal_force},
-      {"max_grip_use", acc.max_grip_use},
-      {"wheel_lift_seconds", acc.wheel_lift_seconds},
-      {"internal_force_rms", acc.internal_force_rms()},
-      {"internal_force_max", acc.max_internal_force},
-      {"torque_squared_integral", acc.torque_squared_integral},
-      {"absolute_power_integral", acc.absolute_power_integral},
-      {"fault_isolation", fault_isolation_json(acc, n)},
-      {"duty", duty_json(duty, sim.params())},
-      {"state_hash", state_hash(sim.vehicle().state_vector())},
-  };
+  const nlohmann::json summary = run.summary(wall);
   if (o.json) {
     out << summary.dump(2) << '\n';
     return;

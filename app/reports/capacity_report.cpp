@@ -1,10 +1,10 @@
-#include "app/cli/capacity_report.hpp"
+#include "app/reports/capacity_report.hpp"
 
 #include <iomanip>
 #include <ostream>
 #include <sstream>
 
-#include "app/cli/common.hpp"
+#include "app/reports/json_output.hpp"
 #include "core/units.hpp"
 
 namespace omnicaster {
