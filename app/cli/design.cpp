@@ -3,11 +3,11 @@
 #include <cmath>
 #include <iomanip>
 #include <memory>
-#include <numbers>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
+#include "app/reports/design_report.hpp"
 #include "core/capacity_sweeps.hpp"
 #include "core/design_search.hpp"
 #include "core/units.hpp"
@@ -31,13 +31,6 @@ InertiaMetric parse_metric(const std::string& text) {
   throw InputError("--metric", 0, "expected paper, locked or free, got '" + text + "'");
 }
 
-nlohmann::json candidate_json(const DesignCandidate& c) {
-  return {{"caster_offset", c.caster_offset},
-          {"wheel_radius", c.wheel_radius},
-          {"worst_condition", json_number(c.worst_condition)},
-          {"worst_heading_deg", rad_to_deg(c.worst_heading)}};
-}
-
 void print_grid(std::ostream& out, const std::vector<DesignCandidate>& table) {
   const std::size_t every = table.size() > 41 ? 40 : 5;
   out << "grid (" << table.size() << " designs), every " << every
@@ -49,13 +42,6 @@ void print_grid(std::ostream& out, const std::vector<DesignCandidate>& table) {
   }
 }
 
-nlohmann::json acceleration_json(const AccelerationCandidate& c) {
-  return {{"caster_offset", c.caster_offset},
-          {"wheel_radius", c.wheel_radius},
-          {"worst_acceleration", json_number(c.worst_acceleration)},
-          {"worst_heading_deg", rad_to_deg(c.worst_heading)}};
-}
-
 // The design maximising the least achievable acceleration over planar directions and headings
 // (core/capacity_sweeps.hpp), beside b = r/√6, the ideal-joint optimum of the paper's metric.
 void run_acceleration(const Options& o, const RobotParams& params, Interval offset,
@@ -63,25 +49,12 @@ void run_acceleration(const Options& o, const RobotParams& params, Interval offs
   if (!(o.friction > 0 && o.friction <= 10)) {
     throw InputError("--friction", 0, "must be in (0, 10]");
   }
-  const AccelerationSearchResult result =
-      acceleration_design_search(params, offset, radius, o.friction, radius ? 11 : 21);
-  const double r = result.best.wheel_radius;
-  const AccelerationCandidate reference = worst_acceleration_over_headings(
-      with_wheel(params, r, r / std::sqrt(6.0)), o.friction, std::numbers::pi / 36);
-  const AccelerationCandidate own =
-      worst_acceleration_over_headings(params, o.friction, std::numbers::pi / 36);
+  const AccelerationDesign design = acceleration_design(params, offset, radius, o.friction);
+  const AccelerationSearchResult& result = design.result;
+  const AccelerationCandidate& reference = design.at_r_over_sqrt6;
+  const AccelerationCandidate& own = design.as_built;
   if (o.json) {
-    nlohmann::json table = nlohmann::json::array();
-    for (const AccelerationCandidate& c : result.table) table.push_back(acceleration_json(c));
-    nlohmann::json summary = acceleration_json(result.best);
-    summary["objective"] = "acceleration";
-    summary["friction"] = o.friction;
-    summary["at_r_over_sqrt6"] = acceleration_json(reference);
-    summary["as_built"] = acceleration_json(own);
-    summary["plateau"] = result.plateau ? nlohmann::json({result.plateau->lo, result.plateau->hi})
-                                        : nlohmann::json(nullptr);
-    summary["table"] = table;
-    out << summary.dump(2) << '\n';
+    out << design_json(design).dump(2) << '\n';
     return;
   }
   out << std::setprecision(6) << "best design for " << params.name
@@ -122,36 +95,14 @@ void run(const Options& o, std::ostream& out) {
                      "expected condition or acceleration, got '" + o.objective + "'");
   }
   const InertiaMetric metric = parse_metric(o.metric);
-  // the best b for this robot's own r; with r free, also the best b across the radius range,
-  // which is a line b = ratio · r when the optimum is not one design (core/README.md, Analyses)
-  const DesignSearchResult result = design_search(params, offset, std::nullopt, metric);
-  std::optional<OptimalLine> line;
-  std::optional<DesignSearchResult> over_both;  // a 2-D search, when the optimum is one design
-  if (radius) {
-    line = optimal_line(params, offset, *radius, metric);
-    if (!line->radius) over_both = design_search(params, offset, radius, metric, 21);
-  }
-
+  const ConditionDesign design = condition_design(params, offset, radius, metric);
   if (o.json) {
-    nlohmann::json table = nlohmann::json::array();
-    for (const DesignCandidate& c : result.table) table.push_back(candidate_json(c));
-    nlohmann::json summary = {{"caster_offset", result.best.caster_offset},
-                              {"wheel_radius", result.best.wheel_radius},
-                              {"worst_condition", json_number(result.best.worst_condition)},
-                              {"metric", kInertiaMetrics.name(metric)},
-                              {"table", table}};
-    if (line) {
-      nlohmann::json samples = nlohmann::json::array();
-      for (const DesignCandidate& c : line->samples) samples.push_back(candidate_json(c));
-      summary["line"] = samples;
-      summary["optimal_ratio"] = line->ratio ? nlohmann::json(*line->ratio) : nullptr;
-      summary["radius_range"] = line->radius ? nlohmann::json({line->radius->lo, line->radius->hi})
-                                             : nlohmann::json(nullptr);
-      summary["best_over_both"] = over_both ? candidate_json(over_both->best) : nullptr;
-    }
-    out << summary.dump(2) << '\n';
+    out << design_json(design).dump(2) << '\n';
     return;
   }
+  const DesignSearchResult& result = design.result;
+  const std::optional<OptimalLine>& line = design.line;
+  const std::optional<DesignSearchResult>& over_both = design.over_both;
   out << std::setprecision(6) << "best design for " << params.name << " (metric "
       << kInertiaMetrics.name(metric) << ", worst case over headings):\n";
   if (line && line->ratio) {

@@ -30,21 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-PanelVisibility parse_panels(const std::string& text) {
-  PanelVisibility shown = PanelVisibility::none();
-  std::istringstream names(text == "none" ? "" : text);
-  for (std::string name; std::getline(names, name, ',');) {
-    const PanelName* panel = find_panel(name);
-    if (panel == nullptr) {
-      std::string known;
-      for (const PanelName& p : kPanels) known += std::string(p.name) + ", ";
-      throw InputError("--panels", 0, "unknown panel '" + name + "' (known: " + known + "or none)");
-    }
-    shown.*panel->shown = true;
-  }
-  return shown;
-}
-
 // The output directory, created if needed. @throws std::runtime_error (exit 1) if it cannot be.
 void prepare_dir(const fs::path& dir) {
   std::error_code ec;
@@ -85,7 +70,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   if (o.fps < 1 || o.fps > 240)
     throw InputError("--fps", 0, "must be a whole number from 1 to 240");
   std::optional<PanelVisibility> panels;
-  if (!o.panels.empty()) panels = parse_panels(o.panels);
+  if (!o.panels.empty()) panels = parse_panels(o.panels, "--panels");
   DemoScript script = load_demo_script(o.script);
   if (!o.world.empty()) use_world(script, o.world);
   if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
@@ -245,7 +230,7 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
     ViewState view;
     view.status_note = "headless (OSMesa)";
     view.caption = params.name;
-    if (!still->panels.empty()) view.panels = parse_panels(still->panels);
+    if (!still->panels.empty()) view.panels = parse_panels(still->panels, "--panels");
     const Snapshot snapshot =
         still_snapshot(params, parse_steer(still->steer_deg, still->heading_deg, params, 30.0),
                        compute_design_analyses(params), view);

@@ -8,6 +8,7 @@
 #include "app/cli/common.hpp"
 #include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
+#include "app/reports/design_report.hpp"
 #include "core/capacity_sweeps.hpp"
 #include "core/sweeps.hpp"
 #include "core/units.hpp"
@@ -81,13 +82,7 @@ void run_capacity_polar(const PolarOptions& o, const RobotParams& params,
   }
   const std::vector<CapacityPolarSample> samples =
       capacity_polar_sweep(params, counts, deg_to_rad(o.step_deg), o.friction);
-  Table table{{"count", "heading_deg", "accel_actuators", "accel_grip", "accel_achievable",
-               "achievable_direction_deg"},
-              {}};
-  for (const CapacityPolarSample& s : samples) {
-    table.rows.push_back({double(s.count), rad_to_deg(s.heading), s.actuators.value, s.grip.value,
-                          s.achievable.value, rad_to_deg(s.achievable.direction)});
-  }
+  const Table table = capacity_polar_table(samples);
   o.output.emit(table, out, [&](std::ostream& os) {
     os << "isotropic achievable acceleration [m/s²] over the common heading ψ (" << params.name
        << ", μ = " << o.friction << ", at rest)\n"
@@ -117,13 +112,7 @@ void run_polar(const PolarOptions& o, std::ostream& out) {
     throw InputError("--metric", 0, "expected condition or capacity, got '" + o.metric + "'");
   }
   const std::vector<PolarSample> samples = polar_sweep(params, counts, deg_to_rad(o.step_deg));
-  Table table{
-      {"count", "heading_deg", "cond_paper", "cond_locked", "cond_free", "cond_maneuverability"},
-      {}};
-  for (const PolarSample& s : samples) {
-    table.rows.push_back({double(s.count), rad_to_deg(s.heading), s.cond.inertia_paper,
-                          s.cond.inertia_locked, s.cond.inertia_free, s.cond.maneuverability});
-  }
+  const Table table = polar_table(samples);
   o.output.emit(table, out, [&](std::ostream& os) {
     os << "condition number of the inertia ellipse over the common heading ψ (" << params.name
        << ")\n";

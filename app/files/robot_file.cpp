@@ -1,5 +1,7 @@
 #include "app/files/robot_file.hpp"
 
+#include <sstream>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -537,6 +539,17 @@ RobotParams parse_robot_toml(std::string_view text, const std::string& source_na
   RobotParams params = to_params(root, at);
   check_params(params, root, at);
   return params;
+}
+
+std::string robot_toml_with_overrides(std::string_view text, const std::string& source_name,
+                                      const std::vector<std::string>& overrides) {
+  (void)parse_robot_toml(text, source_name, overrides);  // the same checks
+  const Locator at(source_name);
+  toml::table root = parse_document(text, source_name);
+  for (const std::string& override_text : overrides) apply_override(root, override_text, at);
+  std::ostringstream out;
+  out << root << '\n';
+  return out.str();
 }
 
 std::string read_robot_text(const std::filesystem::path& path) {

@@ -28,6 +28,11 @@ namespace omnicaster {
 [[nodiscard]] RobotParams parse_robot_toml(std::string_view text, const std::string& source_name,
                                            const std::vector<std::string>& overrides = {});
 
+// The robot file `text` with `overrides` applied, as TOML text that parses to the same robot
+// (comments are not kept). @throws InputError as parse_robot_toml().
+[[nodiscard]] std::string robot_toml_with_overrides(std::string_view text,
+                                                    const std::string& source_name,
+                                                    const std::vector<std::string>& overrides);
 // The text of the robot file at `path`, for parse_robot_toml(text, path.string(), ...).
 // @throws InputError naming the file when it cannot be read.
 [[nodiscard]] std::string read_robot_text(const std::filesystem::path& path);

@@ -1,5 +1,9 @@
 #include "app/frames/snapshot_recorder.hpp"
 
+#include <sstream>
+
+#include "app/files/input_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -227,6 +231,21 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
   s.panels = view.panels;
   s.overlays = view.overlays;
   return s;
+}
+
+PanelVisibility parse_panels(const std::string& text, const std::string& option) {
+  PanelVisibility shown = PanelVisibility::none();
+  std::istringstream names(text == "none" ? "" : text);
+  for (std::string name; std::getline(names, name, ',');) {
+    const PanelName* panel = find_panel(name);
+    if (panel == nullptr) {
+      std::string known;
+      for (const PanelName& p : kPanels) known += std::string(p.name) + ", ";
+      throw InputError(option, 0, "unknown panel '" + name + "' (known: " + known + "or none)");
+    }
+    shown.*panel->shown = true;
+  }
+  return shown;
 }
 
 }  // namespace omnicaster

@@ -20,6 +20,10 @@ struct ViewState {
   ViewOverlays overlays;
 };
 
+// "name,name,..." (kPanels) or "none": exactly those panels shown.
+// @throws InputError naming `option` for an unknown panel.
+PanelVisibility parse_panels(const std::string& text, const std::string& option);
+
 // Applies a script event's view fields (camera, panels, caption) to the view.
 void apply_view_event(const ScriptEvent& event, ViewState& view);
 
