@@ -18,6 +18,17 @@ option(OMNICASTER_BENCHMARKS "Build the Google Benchmark target omnicaster_bench
 # OFF: the model alone (core, sim, and the files and runs of app/), with Eigen, Bullet, toml++ and
 # the test libraries; no ImGui, OSMesa, SDL2, PNG or glad.
 option(OMNICASTER_UI "Build the front end, the platform and the omnicaster program" ON)
+# The Python package (pybind11): with the front end (it renders frames), not under the
+# sanitizers (the interpreter would need their runtime preloaded) or the fuzzers.
+if(OMNICASTER_UI AND NOT OMNICASTER_SANITIZE AND NOT OMNICASTER_FUZZ)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(OMNICASTER_PYTHON "Build the Python package (build/python/omnicaster)" ${python_default})
+if(OMNICASTER_PYTHON AND NOT OMNICASTER_UI)
+  message(FATAL_ERROR "OMNICASTER_PYTHON needs OMNICASTER_UI (the package renders frames)")
+endif()
 
 if(OMNICASTER_SANITIZE)
   # -O1: AddressSanitizer's advice for tolerable speed (the physics tests run ~3x faster than at
@@ -31,6 +42,18 @@ endif()
 # contraction (a*b+c fused into one rounding) would make results depend on the instructions the
 # compiler picks, so it is off everywhere (it matters only where FMA exists, e.g. -march=native).
 add_compile_options(-ffp-contract=off)
+
+if(OMNICASTER_PYTHON)
+  # Debian's interpreter, the one python3-numpy, -pybind11 and -distributed are built for (not
+  # one that a version manager put first on PATH)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  # every static library ends up in the Python module, a shared object
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)

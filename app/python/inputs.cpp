@@ -1,7 +1,7 @@
 #include "app/python/inputs.hpp"
 
-#include <pybind11/stl.h>
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>
 
 #include <sstream>
 
@@ -22,7 +22,7 @@ std::string toml_value(const py::handle& value, const std::string& key) {
         !py::isinstance<py::tuple>(value) && !py::isinstance<py::array>(value)) {
       // Python's repr is the shortest text that reads back to the same double; inf and nan
       // reach the robot file's own check of non-finite numbers
-      return py::repr(py::float_(value)).cast<std::string>();
+      return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
     }
   }
   if (py::isinstance<py::str>(value)) {
@@ -75,8 +75,8 @@ std::vector<std::string> override_list(const py::handle& overrides) {
 
 namespace {
 
-Robot load_robot(const std::string& name_or_path, const py::handle& overrides) {
-  Robot r;
+RobotInput load_robot(const std::string& name_or_path, const py::handle& overrides) {
+  RobotInput r;
   r.path = resolve_robot_path(name_or_path);
   r.text = read_robot_text(r.path);
   r.overrides = override_list(overrides);
@@ -110,7 +110,8 @@ py::dict robot_fields(const RobotParams& p) {
   geometry["count"] = g.count;
   geometry["base_radius"] = g.base_radius;
   std::vector<double> beta_deg;
-  for (int i = 0; i < g.count; ++i) beta_deg.push_back(rad_to_deg(g.beta[static_cast<std::size_t>(i)]));
+  for (int i = 0; i < g.count; ++i)
+    beta_deg.push_back(rad_to_deg(g.beta[static_cast<std::size_t>(i)]));
   geometry["angles_deg"] = py::array(py::cast(beta_deg));
   geometry["wheel_radius"] = g.wheel_radius;
   geometry["caster_offset"] = g.caster_offset;
@@ -124,7 +125,8 @@ py::dict robot_fields(const RobotParams& p) {
   mass["module_yaw_inertia"] = maybe(m.module_yaw_inertia);
   mass["chassis"] = m.chassis;
   mass["chassis_yaw_inertia"] = m.chassis_yaw_inertia;
-  mass["chassis_offset"] = py::array(py::cast(std::vector<double>(m.chassis_offset.begin(), m.chassis_offset.end())));
+  mass["chassis_offset"] =
+      py::array(py::cast(std::vector<double>(m.chassis_offset.begin(), m.chassis_offset.end())));
   mass["com_height"] = maybe(m.com_height);
   const Limits& l = p.limits;
   py::dict limits;
@@ -171,80 +173,100 @@ py::dict robot_fields(const RobotParams& p) {
   return out;
 }
 
-Script script_from_text(const std::string& text, const std::string& name,
-                        const std::string& directory) {
+ScriptInput script_from_text(const std::string& text, const std::string& name,
+                             const std::string& directory) {
   return {parse_demo_script(text, name, directory)};
 }
 
 }  // namespace
 
 void bind_inputs(py::module_& m) {
-  py::class_<Robot>(m, "Robot", "A robot file with overrides (read-only: with_overrides gives another)")
+  py::class_<RobotInput>(m, "Robot",
+                         "A robot file with overrides (read-only: with_overrides gives another)")
       .def_static("load", &load_robot, py::arg("path_or_name"), py::arg("overrides") = py::none(),
                   "A robot file, or a name in assets/robots/, with overrides "
                   "{\"section.key\": value} applied and checked as --set does")
-      .def("with_overrides",
-           [](const Robot& r, const py::handle& more) {
-             Robot out = r;
-             for (std::string& o : override_list(more)) out.overrides.push_back(std::move(o));
-             out.params = parse_robot_toml(out.text, out.path.string(), out.overrides);
-             return out;
-           },
-           py::arg("overrides"))
-      .def_property_readonly("name", [](const Robot& r) { return r.params.name; })
-      .def_property_readonly("count", [](const Robot& r) { return r.params.geometry.count; })
-      .def_property_readonly("path", [](const Robot& r) { return r.path.string(); })
-      .def_property_readonly("overrides", [](const Robot& r) { return r.overrides; })
-      .def_property_readonly("fields", [](const Robot& r) { return robot_fields(r.params); })
+      .def(
+          "with_overrides",
+          [](const RobotInput& r, const py::handle& more) {
+            RobotInput out = r;
+            for (std::string& o : override_list(more)) out.overrides.push_back(std::move(o));
+            out.params = parse_robot_toml(out.text, out.path.string(), out.overrides);
+            return out;
+          },
+          py::arg("overrides"))
+      .def_property_readonly("name", [](const RobotInput& r) { return r.params.name; })
+      .def_property_readonly("count", [](const RobotInput& r) { return r.params.geometry.count; })
+      .def_property_readonly("path", [](const RobotInput& r) { return r.path.string(); })
+      .def_property_readonly("overrides", [](const RobotInput& r) { return r.overrides; })
+      .def_property_readonly("fields", [](const RobotInput& r) { return robot_fields(r.params); })
       .def("__getattr__",
-           [](const Robot& r, const std::string& table) -> py::object {
+           [](const RobotInput& r, const std::string& table) -> py::object {
              py::dict fields = robot_fields(r.params);
-             if (!fields.contains(table)) throw py::attribute_error("Robot has no field '" + table + "'");
+             if (!fields.contains(table))
+               throw py::attribute_error("Robot has no field '" + table + "'");
              return fields[py::str(table)];
            })
-      .def("to_toml", [](const Robot& r) { return robot_toml_with_overrides(r.text, r.path.string(), r.overrides); },
-           "The robot file with its overrides applied, as TOML text that loads to the same robot")
-      .def("__repr__", [](const Robot& r) {
-        return "<omnicaster.Robot " + r.params.name + " (" + r.path.filename().string() + ", " +
-               std::to_string(r.overrides.size()) + " overrides)>";
+      .def(
+          "to_toml",
+          [](const RobotInput& r) {
+            return robot_toml_with_overrides(r.text, r.path.string(), r.overrides);
+          },
+          "The robot file with its overrides applied, as TOML text that loads to the same robot")
+      .def("__repr__", [](const RobotInput& r) {
+        return "<omnicaster.Robot " + r.params.name + " (" + r.path.filename().string() +
+               ", " + std::to_string(r.overrides.size()) + " overrides)>";
       });
 
-  py::class_<World>(m, "World", "A world file: the floor, its friction and obstacles")
-      .def_static("load",
-                  [](const std::string& name_or_path) {
-                    return World{name_or_path, load_world(name_or_path, {}, "world", 0, "")};
-                  },
-                  py::arg("name_or_path"), "\"flat\", a name in assets/worlds/, or a path")
-      .def_property_readonly("name", [](const World& w) { return w.file.world.name; })
-      .def_property_readonly("friction", [](const World& w) { return w.file.world.ground.friction; })
-      .def_property_readonly("obstacles", [](const World& w) { return w.file.world.obstacles.size(); })
-      .def("__repr__", [](const World& w) { return "<omnicaster.World " + w.file.world.name + ">"; });
+  py::class_<WorldInput>(m, "World", "A world file: the floor, its friction and obstacles")
+      .def_static(
+          "load",
+          [](const std::string& name_or_path) {
+            return WorldInput{name_or_path, load_world(name_or_path, {}, "world", 0, "")};
+          },
+          py::arg("name_or_path"), "\"flat\", a name in assets/worlds/, or a path")
+      .def_property_readonly("name", [](const WorldInput& w) { return w.file.world.name; })
+      .def_property_readonly("friction",
+                             [](const WorldInput& w) { return w.file.world.ground.friction; })
+      .def_property_readonly("obstacles",
+                             [](const WorldInput& w) { return w.file.world.obstacles.size(); })
+      .def("__repr__",
+           [](const WorldInput& w) { return "<omnicaster.World " + w.file.world.name + ">"; });
 
-  py::class_<Script>(m, "Script", "A demo script: a robot, a duration and timed events")
-      .def_static("load", [](const std::string& path) { return Script{load_demo_script(path)}; },
-                  py::arg("path"))
+  py::class_<ScriptInput>(m, "Script", "A demo script: a robot, a duration and timed events")
+      .def_static(
+          "load", [](const std::string& path) { return ScriptInput{load_demo_script(path)}; },
+          py::arg("path"))
       .def_static("parse", &script_from_text, py::arg("text"), py::arg("name") = "<python>",
                   py::arg("directory") = ".",
                   "A script from TOML text (a relative robot path is taken from `directory`)")
-      .def_property_readonly("source", [](const Script& s) { return s.script.source; })
-      .def_property_readonly("robot_path", [](const Script& s) { return s.script.robot_path.string(); })
-      .def_property_readonly("world", [](const Script& s) { return s.script.world_name; })
-      .def_property_readonly("duration", [](const Script& s) { return s.script.duration; })
-      .def_property_readonly("physics_rate", [](const Script& s) { return s.script.physics_rate; })
-      .def_property_readonly("controller", [](const Script& s) {
-        return std::string(kControllerModes.name(s.script.controller));
-      })
-      .def_property_readonly("event_times", [](const Script& s) {
-        std::vector<double> t;
-        for (const ScriptEvent& e : s.script.events) t.push_back(e.t);
-        return t;
-      })
-      .def("to_toml", [](const Script& s) {
-        return format_demo_script(s.script, s.script.robot_path.string());
-      }, "The script as TOML text that parses back to the same script")
-      .def("__repr__", [](const Script& s) {
-        return "<omnicaster.Script " + s.script.source + " (" + std::to_string(s.script.duration) +
-               " s, " + std::to_string(s.script.events.size()) + " events)>";
+      .def_property_readonly("source", [](const ScriptInput& s) { return s.script.source; })
+      .def_property_readonly("robot_path",
+                             [](const ScriptInput& s) { return s.script.robot_path.string(); })
+      .def_property_readonly("world", [](const ScriptInput& s) { return s.script.world_name; })
+      .def_property_readonly("duration", [](const ScriptInput& s) { return s.script.duration; })
+      .def_property_readonly("physics_rate",
+                             [](const ScriptInput& s) { return s.script.physics_rate; })
+      .def_property_readonly("controller",
+                             [](const ScriptInput& s) {
+                               return std::string(kControllerModes.name(s.script.controller));
+                             })
+      .def_property_readonly("event_times",
+                             [](const ScriptInput& s) {
+                               std::vector<double> t;
+                               for (const ScriptEvent& e : s.script.events) t.push_back(e.t);
+                               return t;
+                             })
+      .def(
+          "to_toml",
+          [](const ScriptInput& s) {
+            return format_demo_script(s.script, s.script.robot_path.string());
+          },
+          "The script as TOML text that parses back to the same script")
+      .def("__repr__", [](const ScriptInput& s) {
+        return "<omnicaster.Script " + s.script.source + " (" +
+               std::to_string(s.script.duration) + " s, " + std::to_string(s.script.events.size()) +
+               " events)>";
       });
 }
 

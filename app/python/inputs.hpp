@@ -15,19 +15,19 @@
 namespace omnicaster::python {
 
 // A robot file with its overrides applied, and where it came from (a Simulation runs it).
-struct Robot {
+struct RobotInput {
   std::filesystem::path path;
   std::string text;                    // the file's text as read
   std::vector<std::string> overrides;  // "section.key=value", in order
   RobotParams params;
 };
 
-struct World {
+struct WorldInput {
   std::string name_or_path;  // as given: Simulation puts the script in it by this
   WorldFile file;
 };
 
-struct Script {
+struct ScriptInput {
   DemoScript script;
 };
 

@@ -11,7 +11,9 @@ namespace py = pybind11;
 
 namespace {
 
-bool is_number_or_null(const nlohmann::json& v) { return v.is_number() || v.is_null(); }
+bool is_number_or_null(const nlohmann::json& v) {
+  return v.is_number() || v.is_null();
+}
 
 double number_of(const nlohmann::json& v) {
   return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
@@ -102,7 +104,7 @@ py::object to_python(const nlohmann::json& value) {
     case nlohmann::json::value_t::object: {
       py::dict out;
       for (const auto& [key, item] : value.items()) out[py::str(key)] = to_python(item);
-      return std::move(out);
+      return out;
     }
     case nlohmann::json::value_t::array: {
       if (const auto shape = numeric_shape(value)) {
@@ -111,7 +113,7 @@ py::object to_python(const nlohmann::json& value) {
       }
       py::list out;
       for (const auto& item : value) out.append(to_python(item));
-      return std::move(out);
+      return out;
     }
     default:
       return py::none();

@@ -209,6 +209,29 @@ void Simulation::append_event(const ScriptEvent& event) {
   resolve_set(script_.events.back());
 }
 
+void Simulation::insert_event_now(ScriptEvent event) {
+  event.t = time();
+  check_faults(event);
+  // after the events due at this step, before the later ones
+  std::size_t at = next_event_;
+  while (at < script_.events.size() && script_.events[at].t <= event.t + 0.5 * dt_) ++at;
+  const auto where = script_.events.insert(script_.events.begin() + static_cast<std::ptrdiff_t>(at),
+                                           std::move(event));
+  try {
+    resolve_all_sets();
+  } catch (...) {
+    script_.events.erase(where);
+    resolve_all_sets();
+    throw;
+  }
+}
+
+void Simulation::resolve_all_sets() {
+  overrides_ = initial_overrides(script_, cli_overrides_);
+  resolved_sets_.clear();
+  for (const ScriptEvent& e : script_.events) resolve_set(e);
+}
+
 void Simulation::drop_events_after(double t) {
   std::size_t keep = next_event_;
   while (keep < script_.events.size() && script_.events[keep].t <= t) ++keep;

@@ -81,6 +81,11 @@ class Simulation {
   // @throws std::invalid_argument for an event in the past; InputError for a `set` that does
   //   not load (check it first: DriveSession::edit_design does).
   void append_event(const ScriptEvent& event);
+  // Adds an event now (its t is set to time()): it applies at the next step, after the events
+  // due then and before the later ones, whose `set`s are resolved again on top of it.
+  // @throws InputError for a `set` that does not load or a fault on a module the robot lacks
+  //   (the run is then unchanged).
+  void insert_event_now(ScriptEvent event);
   // Drops the events after time t (taking over a replay at t = time()): those not yet applied
   // whose t is later, so that a recording that keeps the events up to t replays the same run.
   void drop_events_after(double t);
@@ -106,6 +111,7 @@ class Simulation {
     bool changes_design;  // more than [limits] and [controller]: the vehicle is rebuilt
   };
   void resolve_set(const ScriptEvent& event);
+  void resolve_all_sets();  // every event's `set` again, in order, from the initial overrides
   void apply_events();
   void rebuild(const Pose2& at);
   // Advances the reference and commands the vehicle from the joints as read.
