@@ -18,7 +18,9 @@ file(GLOB_RECURSE OMNICASTER_PY_SOURCES CONFIGURE_DEPENDS
 set(copied "")
 foreach(f ${OMNICASTER_PY_SOURCES})
   set(out ${PROJECT_BINARY_DIR}/python/omnicaster/${f})
+  get_filename_component(dir ${out} DIRECTORY)
   add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/omnicaster/${f} ${out}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/omnicaster/${f})
   list(APPEND copied ${out})

@@ -73,7 +73,8 @@ DemoScript script_argument(const py::handle& script) {
 class PySimulation {
  public:
   PySimulation(const py::handle& script, const py::handle& robot, const py::handle& world,
-               const py::handle& overrides, const py::handle& faults, int telemetry_every)
+               const py::handle& overrides, const py::handle& faults, const py::handle& controller,
+               int telemetry_every)
       : script_(script_argument(script)) {
     if (telemetry_every < 0) throw InputError("telemetry_every", 0, "must be 0 (none) or more");
     std::vector<std::string> all;
@@ -91,6 +92,15 @@ class PySimulation {
       use_world(script_, py::isinstance<WorldInput>(world)
                              ? world.cast<const WorldInput&>().name_or_path
                              : py::str(world).cast<std::string>());
+    }
+    if (!controller.is_none()) {
+      const std::string mode = py::str(controller).cast<std::string>();
+      const auto m = kControllerModes.find(mode);
+      if (!m) {
+        throw InputError("controller", 0,
+                         "expected kinematic or operational_space, got '" + mode + "'");
+      }
+      script_.controller = *m;
     }
     Faults initial;
     read_faults(faults, initial.drive, initial.steer);
@@ -258,13 +268,15 @@ void bind_simulation(py::module_& m) {
   py::class_<PySimulation>(m, "Simulation",
                            "A demo script played on the Bullet vehicle, stepped from Python")
       .def(py::init<const py::handle&, const py::handle&, const py::handle&, const py::handle&,
-                    const py::handle&, int>(),
+                    const py::handle&, const py::handle&, int>(),
            py::arg("script"), py::kw_only(), py::arg("robot") = py::none(),
            py::arg("world") = py::none(), py::arg("overrides") = py::none(),
-           py::arg("faults") = py::none(), py::arg("telemetry_every") = 1,
+           py::arg("faults") = py::none(), py::arg("controller") = py::none(),
+           py::arg("telemetry_every") = 1,
            "The script (a Script or a path) with, in place of its own, `robot` (a Robot or a "
            "name) and `world`; `overrides` {\"section.key\": value} on top; `faults` "
-           "{\"drive\": (module, factor), \"steer\": (module, deg)} from t = 0; a telemetry row "
+           "{\"drive\": (module, factor), \"steer\": (module, deg)} from t = 0; `controller` the "
+           "initial mode instead of the script's; a telemetry row "
            "every `telemetry_every` steps (0: none)")
       .def("step", &PySimulation::step, py::arg("n") = 1,
            "Up to n physics steps (fewer at the script's end); returns the number taken. Raises "

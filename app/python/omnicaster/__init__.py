@@ -61,9 +61,9 @@ def internal_forces(robot, wrench, *, truss_tensions=None, world="flat", **steer
                    **steer)["torque_distribution"]
 
 
-def simulate(script, *, robot=None, world=None, overrides=None, faults=None):
+def simulate(script, *, robot=None, world=None, overrides=None, faults=None, controller=None):
     """Plays `script` to its end and returns the summary (the keys of `simulate --json`)."""
     sim = Simulation(script, robot=robot, world=world, overrides=overrides, faults=faults,
-                     telemetry_every=0)
+                     controller=controller, telemetry_every=0)
     sim.run()
     return sim.summary()

@@ -1,0 +1,217 @@
+"""A study plan (app/python/README.md, Studies): a TOML file naming a robot, scripts, optional
+worlds and faults, and a [grid] of overrides (every combination is run) or a [random] sample of
+them. Expanded into runs, each keyed by a hash of its inputs."""
+
+import hashlib
+import itertools
+import json
+import math
+import os
+import re
+import tomllib
+
+import numpy as np
+
+TOP_KEYS = ("robot", "scripts", "worlds", "faults", "grid", "random", "plot")
+FAULT_KEYS = ("drive", "steer")
+
+
+class PlanError(ValueError):
+    """A plan that cannot be run: "<file>:<line>: <message>"."""
+
+
+def _line_of(text, key):
+    """The line where `key` is given (as `key =` or a `[key]` header), else 0."""
+    pattern = re.compile(r'^\s*(\[\s*)?("?)' + re.escape(key) + r'\2\s*(=|\])')
+    for number, line in enumerate(text.splitlines(), 1):
+        if pattern.match(line):
+            return number
+    return 0
+
+
+class _Where:
+    def __init__(self, source, text):
+        self.source, self.text = source, text
+
+    def error(self, key, message):
+        line = (_line_of(self.text, key) or _line_of(self.text, key.split(".")[-1])) if key else 0
+        return PlanError(f"{self.source}:{line}: {message}" if line else
+                         f"{self.source}: {message}")
+
+
+def _flatten(table, prefix=""):
+    """[grid] keys as written ("geometry.caster_offset" = [...]) or as nested tables."""
+    out = {}
+    for k, v in table.items():
+        name = f"{prefix}{k}"
+        if isinstance(v, dict):
+            out.update(_flatten(v, name + "."))
+        else:
+            out[name] = v
+    return out
+
+
+def _resolve(name, folder, base):
+    """A bare name means the shipped asset; a path is taken from the plan's folder."""
+    if "/" not in name and not name.endswith(".toml"):
+        return name if folder is None else os.path.join(base, folder, name + ".toml")
+    return name if os.path.isabs(name) else os.path.normpath(os.path.join(base, name))
+
+
+def run_id(inputs):
+    """A run's key: a hash of what it runs (the plan's names and values, not resolved paths)."""
+    text = json.dumps(inputs, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def fault_text(fault):
+    """A fault table as a cell: "drive=0,1.05;steer=1,2" ("" for none)."""
+    return ";".join(f"{k}={','.join(repr(x) for x in fault[k])}" for k in FAULT_KEYS if k in fault)
+
+
+class Plan:
+    def __init__(self, source, text, data, base):
+        where = _Where(source, text)
+        self.source = source
+        self._where = where
+        for key in data:
+            if key not in TOP_KEYS:
+                raise where.error(key, f"unknown key '{key}' (known: {', '.join(TOP_KEYS)})")
+        if "robot" not in data or not isinstance(data["robot"], str):
+            raise where.error("robot", "needs `robot`, a robot name or a path")
+        scripts = data.get("scripts")
+        if not isinstance(scripts, list) or not scripts or not all(isinstance(s, str) for s in scripts):
+            raise where.error("scripts", "needs `scripts`, a list of demo scripts (names or paths)")
+        worlds = data.get("worlds", [None])
+        if not isinstance(worlds, list) or not worlds or not all(
+                w is None or isinstance(w, str) for w in worlds):
+            raise where.error("worlds", "`worlds` is a list of world names or paths")
+        faults = data.get("faults", [{}])
+        if not isinstance(faults, list) or not faults or not all(isinstance(f, dict) for f in faults):
+            raise where.error("faults", "`faults` is a list of tables such as {drive = [0, 1.05]}")
+        for f in faults:
+            for k, v in f.items():
+                if k not in FAULT_KEYS:
+                    raise where.error("faults", f"unknown fault '{k}' (known: drive, steer)")
+                if not (isinstance(v, list) and len(v) == 2 and all(
+                        isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
+                    raise where.error("faults", f"fault {k} is [MODULE, AMOUNT], got {v!r}")
+        if "grid" in data and "random" in data:
+            raise where.error("random", "give [grid] or [random], not both")
+        self.robot = data["robot"]
+        self.scripts = scripts
+        self.worlds = worlds
+        self.faults = faults
+        self.base = base
+        self.keys, self.combinations = self._overrides(data, where)
+        plot = data.get("plot")
+        if plot is not None and not (isinstance(plot, list) and len(plot) == 2 and
+                                     all(isinstance(p, str) for p in plot)):
+            raise where.error("plot", "`plot` is [X, Y], two column names of results.csv")
+        self.plot = plot
+
+    def _overrides(self, data, where):
+        if "grid" in data:
+            grid = _flatten(data["grid"])
+            if not grid:
+                raise where.error("grid", "[grid] needs at least one key with a list of values")
+            for k, values in grid.items():
+                if not isinstance(values, list) or not values:
+                    raise where.error(k, f"grid key '{k}' needs a non-empty list of values")
+            keys = list(grid)
+            return keys, [dict(zip(keys, c)) for c in itertools.product(*grid.values())]
+        if "random" in data:
+            spec = dict(data["random"])
+            samples, seed = spec.pop("samples", None), spec.pop("seed", 0)
+            if not isinstance(samples, int) or isinstance(samples, bool) or not 1 <= samples <= 1_000_000:
+                raise where.error("samples", "[random] needs `samples`, a whole number from 1")
+            if not isinstance(seed, int) or isinstance(seed, bool):
+                raise where.error("seed", "[random] `seed` is a whole number")
+            ranges = _flatten(spec)
+            if not ranges:
+                raise where.error("random", "[random] needs at least one key with [lo, hi]")
+            for k, r in ranges.items():
+                if not (isinstance(r, list) and len(r) == 2 and all(
+                        isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                        for x in r) and r[0] <= r[1]):
+                    raise where.error(k, f"random key '{k}' needs [lo, hi] with lo <= hi")
+            rng = np.random.default_rng(seed)
+            keys = list(ranges)
+            rows = []
+            for _ in range(samples):
+                row = {}
+                for k in keys:
+                    lo, hi = ranges[k]
+                    if isinstance(lo, int) and isinstance(hi, int):
+                        row[k] = int(rng.integers(lo, hi + 1))
+                    else:
+                        row[k] = float(rng.uniform(lo, hi))
+                rows.append(row)
+            return keys, rows
+        return [], [{}]
+
+    def check(self, omnicaster, asset_dir):
+        """What every run shares is checked once, up front: the robot, each script and world
+        loads, and each override key is one the robot file knows (with its first value; a bad
+        value of a known key is that run's error, recorded in its row)."""
+        try:
+            omnicaster.Robot.load(self.robot_path())
+        except ValueError as e:
+            raise self._where.error("robot", f"robot: {e}") from None
+        for script in self.scripts:
+            try:
+                omnicaster.Script.load(_resolve(script, os.path.join(asset_dir, "demos"), self.base))
+            except ValueError as e:
+                raise self._where.error("scripts", f"scripts: {e}") from None
+        for world in self.worlds:
+            try:
+                if world is not None:
+                    omnicaster.World.load(_resolve(world, None, self.base))
+            except ValueError as e:
+                raise self._where.error("worlds", f"worlds: {e}") from None
+        for k in self.keys:
+            try:
+                omnicaster.Robot.load(self.robot_path(), {k: self.combinations[0][k]})
+            except ValueError as e:
+                if "unknown" in str(e) or "expected section.key" in str(e):
+                    raise self._where.error(k, f"key '{k}': {e}") from None
+
+    def robot_path(self):
+        return _resolve(self.robot, None, self.base)
+
+    def runs(self, asset_dir):
+        """Every run, in plan order: its columns (the plan's names and values) and the inputs the
+        worker needs (paths resolved)."""
+        out = []
+        for script, world, fault, overrides in itertools.product(
+                self.scripts, self.worlds, self.faults, self.combinations):
+            columns = {"robot": self.robot, "script": script, "world": world or "",
+                       "fault": fault_text(fault), **overrides}
+            inputs = {"robot": self.robot, "script": script, "world": world, "fault": fault,
+                      "overrides": overrides}
+            spec = {"robot": self.robot_path(),
+                    "script": _resolve(script, os.path.join(asset_dir, "demos"), self.base),
+                    "world": None if world is None else _resolve(world, None, self.base),
+                    "fault": fault, "overrides": overrides}
+            out.append({"run_id": run_id(inputs), "columns": columns, "spec": spec})
+        return out
+
+
+def load_plan(path):
+    """Reads and checks the plan at `path`. @raises PlanError naming the file, line and field."""
+    try:
+        with open(path, "rb") as f:
+            raw = f.read()
+    except OSError as e:
+        raise PlanError(f"{path}: cannot read the plan: {e.strerror}") from None
+    text = raw.decode("utf-8", errors="replace")
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise PlanError(f"{path}: {e}") from None
+    return Plan(str(path), text, data, os.path.dirname(os.path.abspath(path)))
+
+
+def plan_from_dict(data, base=None):
+    """A plan given as a dict (the TOML's keys), paths taken from `base` (default: cwd)."""
+    return Plan("<plan>", "", data, base or os.getcwd())

@@ -1,0 +1,117 @@
+"""results.csv: one row per run, appended and flushed as each run ends, so that nothing done is
+lost; read back for --resume; put in plan order (atomically) when the study completes."""
+
+import csv
+import os
+import tempfile
+
+
+def cell(value):
+    """A value as its CSV text: numbers exactly (repr), None as empty."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+class Results:
+    def __init__(self, path, columns):
+        self.path = path
+        self.columns = columns
+        self._file = None
+
+    def read(self):
+        """The rows already there, by run_id (a row cut short by a crash is dropped).
+        @raises ValueError when the file's columns are not this plan's."""
+        if not os.path.exists(self.path):
+            return {}
+        with open(self.path, newline="") as f:
+            reader = csv.reader(f)
+            header = next(reader, None)
+            if header is None:
+                return {}
+            if header != self.columns:
+                raise ValueError(f"{self.path}: its columns are not this plan's (a different plan "
+                                 "wrote it): use another --out, or remove it")
+            rows = {}
+            for fields in reader:
+                if len(fields) == len(self.columns) and fields[0]:
+                    rows[fields[0]] = fields
+        return rows
+
+    def open(self, keep):
+        """Starts the file again with the rows to keep (complete ones), then appends."""
+        self._rewrite([keep[k] for k in keep])
+        self._file = open(self.path, "a", newline="")
+        self._writer = csv.writer(self._file)
+
+    def append(self, row):
+        fields = [cell(row.get(c)) for c in self.columns]
+        self._writer.writerow(fields)
+        self._file.flush()
+        os.fsync(self._file.fileno())
+        return fields
+
+    def close(self):
+        if self._file:
+            self._file.close()
+            self._file = None
+
+    def finish(self, order):
+        """The rows in plan order (`order`: run ids), written to a temporary file then renamed."""
+        rows = self.read()
+        self._rewrite([rows[k] for k in order if k in rows])
+
+    def _rewrite(self, rows):
+        folder = os.path.dirname(os.path.abspath(self.path))
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".results-", suffix=".csv")
+        try:
+            with os.fdopen(fd, "w", newline="") as f:
+                writer = csv.writer(f)
+                writer.writerow(self.columns)
+                writer.writerows(rows)
+            os.replace(tmp, self.path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+
+
+def plot(path, rows, columns, x, y, series):
+    """A scatter of column y over column x, one series per value of the `series` columns."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    for name in (x, y):
+        if name not in columns:
+            raise ValueError(f"plot: no column '{name}' in results.csv")
+    ix, iy = columns.index(x), columns.index(y)
+    groups = {}
+    for fields in rows:
+        try:
+            px, py = float(fields[ix]), float(fields[iy])
+        except ValueError:
+            continue  # a failed run, or a column that is not a number
+        label = ", ".join(fields[columns.index(s)] for s in series if fields[columns.index(s)])
+        groups.setdefault(label, []).append((px, py))
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+    for label, points in sorted(groups.items()):
+        points.sort()
+        ax.plot([p[0] for p in points], [p[1] for p in points], "o", ms=4, label=label or None)
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.grid(alpha=0.3)
+    if any(groups):
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".plot-", suffix=".png")
+    os.close(fd)
+    fig.savefig(tmp)
+    plt.close(fig)
+    os.replace(tmp, path)
