@@ -7,6 +7,7 @@
 add_subdirectory(files)
 add_subdirectory(run)
 add_subdirectory(export)
+add_subdirectory(install)
 if(OMNICASTER_UI)
   add_subdirectory(platform)
   add_subdirectory(frames)

@@ -30,5 +30,6 @@ list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)
 
 add_library(omnicaster_core STATIC ${OMNICASTER_CORE_SOURCES})
-target_include_directories(omnicaster_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(omnicaster_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:include/omnicaster>)
 target_link_libraries(omnicaster_core PUBLIC Eigen3::Eigen PRIVATE omnicaster_warnings)

@@ -5,5 +5,6 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 add_library(omnicaster_sim STATIC vehicle_masses.cpp joint_constraint.cpp suspension_constraint.cpp
             world_builder.cpp
             vehicle_builder.cpp vehicle.cpp vehicle_solver.cpp joint_armature.cpp)
-target_include_directories(omnicaster_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(omnicaster_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:include/omnicaster>)
 target_link_libraries(omnicaster_sim PUBLIC omnicaster_core PRIVATE PkgConfig::BULLET omnicaster_warnings)

@@ -116,3 +116,30 @@ if(NOT OMNICASTER_SANITIZE)
                    ${CMAKE_CURRENT_BINARY_DIR}/drive_under_xvfb)
   set_tests_properties(drive_under_xvfb PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 endif()
+
+# the installed package: `cmake --install` into a scratch prefix, a consumer of its CMake package
+# built and run, the Python package imported from the prefix (not with the sanitizers: the
+# consumer would need their flags)
+if(NOT OMNICASTER_SANITIZE AND NOT OMNICASTER_FUZZ)
+  if(OMNICASTER_PYTHON)
+    set(consumer_python ${Python_EXECUTABLE})
+  else()
+    set(consumer_python python3)
+  endif()
+  add_test(NAME installed_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/installed_package ${consumer_python})
+  set_tests_properties(installed_package PROPERTIES TIMEOUT 300)
+endif()
+
+# the Python package (pytest): analyze, Simulation and the studies against the command line
+if(OMNICASTER_PYTHON)
+  foreach(part analyze simulation study bad_input)
+    add_test(NAME python_${part}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     -W ignore::DeprecationWarning ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_${part} PROPERTIES TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMNICASTER_BIN=$<TARGET_FILE:omnicaster>")
+  endforeach()
+endif()

@@ -12,12 +12,13 @@ namespace py = pybind11;
 
 namespace {
 
+// As numpy prints it: (3,) or (2, 2).
 std::string shape_text(const py::array& a) {
   std::string out = "(";
   for (py::ssize_t k = 0; k < a.ndim(); ++k) {
-    out += std::to_string(a.shape(k)) + (a.ndim() == 1 || k + 1 < a.ndim() ? "," : "");
+    out += (k ? ", " : "") + std::to_string(a.shape(k));
   }
-  return out + ")";
+  return out + (a.ndim() == 1 ? ",)" : ")");
 }
 
 }  // namespace
