@@ -8,7 +8,8 @@
 #                            no ImGui, OSMesa, SDL2) in build-model/ and run its tests
 #   ./run.sh fuzz [SECONDS]  build the libFuzzer targets with clang and run each (default 60 s)
 #   ./run.sh bench           build and run the benchmarks (median of 5, JSON in out/bench.json;
-#                            the figure-8 on Bullet and MuJoCo in out/bench_mujoco.json)
+#                            the figure-8 on Bullet and MuJoCo in out/bench_mujoco.json; the
+#                            Python package's stepping and studies in out/bench_python.json)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -30,6 +31,11 @@ packages=(
   liburdfdom-tools                  # export tests: check_urdf on every shipped robot's URDF
   libqhull-dev                      # MuJoCo's CMake package asks for qhull's
   libglpk-dev                       # capacity tests: GLPK's linear programs check the sets
+  python3-dev python3-pybind11      # the Python package: the interpreter's headers, pybind11
+  python3-numpy                     # the package's arrays
+  python3-distributed               # studies on a Dask cluster
+  python3-matplotlib python3-tqdm   # a study's plot and progress bar
+  python3-pytest                    # the package's tests
 )
 jobs=$(nproc)
 
@@ -98,6 +104,7 @@ case "${1:-}" in
     taskset -c 0 build/tests/omnicaster_bench_mujoco --benchmark_repetitions=5 \
       --benchmark_report_aggregates_only=true --benchmark_out=out/bench_mujoco.json \
       --benchmark_out_format=json
+    /usr/bin/python3 tests/python/bench_python.py build out/bench_python.json
     ;;
   *)
     build build -DCMAKE_BUILD_TYPE=Release
