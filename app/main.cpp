@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add_design_command(app, std::cout);
   add_simulate_command(app, std::cout);
   add_export_command(app, std::cout);
+  add_calibrate_command(app, std::cout);
   add_render_commands(app, std::cout);
   add_drive_command(app, std::cout);
   // a dead ffmpeg must be an error from fwrite, not a silent SIGPIPE

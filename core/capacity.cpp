@@ -364,9 +364,9 @@ std::optional<CapacityProblem> capacity_problem(const RobotParams& params,
   if (!left_pseudo_inverse(p.inverse_jacobian)) return std::nullopt;
   p.task_space_inertia = task_space_inertia(params, steer);
   p.limits = limits;
-  const double r = params.geometry.wheel_radius, b = params.geometry.caster_offset;
   for (int i = 0; i < n; ++i) {
     const ModuleGeometry g = module_geometry(params, i);
+    const double r = g.wheel_radius, b = g.caster_offset;
     const double psi = heading(g, steer[i]);
     p.contact.push_back(contact_point(g, steer[i]));
     p.heading.emplace_back(std::cos(psi), std::sin(psi));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/mass_distribution.hpp"
+#include "core/module_kinematics.hpp"
 #include "core/platform_kinematics.hpp"
 #include "core/se2.hpp"
 
@@ -41,8 +42,8 @@ JointVector rolling_resistance_compensation(const RobotParams& params, const Mod
                                             double coefficient) {
   const JointVector rates = inverse_kinematics(params, steer, reference_twist);
   JointVector torques = JointVector::Zero(rates.size());
-  const double r = params.geometry.wheel_radius;
   for (int i = 0; i < params.geometry.count; ++i) {
+    const double r = module_geometry(params, i).wheel_radius;
     torques[drive_index(i)] =
         coefficient * loads[i] * r * std::tanh(rates[drive_index(i)] / kResistanceRate);
   }

@@ -5,6 +5,7 @@
 
 #include "core/check.hpp"
 #include "core/mass_distribution.hpp"
+#include "core/module_kinematics.hpp"
 
 namespace omnicaster {
 
@@ -12,8 +13,9 @@ double loaded_joint_inertia(const RobotParams& params, int joint, bool on_ground
   const ModuleInertia m = resolve_module_inertia(params);
   const int n = params.geometry.count;
   const double total_mass = mass_distribution(params, ModuleVector::Zero(n)).total_mass;
-  const double r = params.geometry.wheel_radius;
-  const double b = params.geometry.caster_offset;
+  const ModuleGeometry g = module_geometry(params, joint / 2);
+  const double r = g.wheel_radius;
+  const double b = g.caster_offset;
   if (joint % 2 == 0) {
     const double own = m.wheel_spin_inertia + m.drive_rotor_inertia;
     return on_ground ? own + total_mass * r * r / n : own;

@@ -42,8 +42,9 @@ MassDistribution mass_distribution(const RobotParams& params, const ModuleVector
     const ModuleGeometry g = module_geometry(params, i);
     const Eigen::Vector2d wheel = contact_point(g, steer[i]);
     const Eigen::Vector2d axis = steer_axis(g);
-    moment += out.wheel_mass * Eigen::Vector3d(wheel.x(), wheel.y(), r) +
-              (out.fork_mass + out.strut_mass) * Eigen::Vector3d(axis.x(), axis.y(), r);
+    moment +=
+        out.wheel_mass * Eigen::Vector3d(wheel.x(), wheel.y(), g.wheel_radius) +
+        (out.fork_mass + out.strut_mass) * Eigen::Vector3d(axis.x(), axis.y(), g.wheel_radius);
   }
   out.center_of_mass =
       out.total_mass > 0.0 ? Eigen::Vector3d(moment / out.total_mass) : Eigen::Vector3d::Zero();

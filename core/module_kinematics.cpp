@@ -9,9 +9,14 @@ namespace omnicaster {
 ModuleGeometry module_geometry(const RobotParams& params, int module) {
   expect(module >= 0 && module < params.geometry.count, "module index out of range");
   const Geometry& g = params.geometry;
-  expect(g.wheel_radius > 0.0 && g.caster_offset > 0.0,
+  // the module as built: its own h, r and b where the robot file gives them
+  const ModuleOverride& o = g.modules[static_cast<std::size_t>(module)];
+  const ModuleGeometry out{
+      g.beta[static_cast<std::size_t>(module)], o.base_radius.value_or(g.base_radius),
+      o.wheel_radius.value_or(g.wheel_radius), o.caster_offset.value_or(g.caster_offset)};
+  expect(out.wheel_radius > 0.0 && out.caster_offset > 0.0,
          "needs r > 0 and b > 0 (validate the robot)");
-  return {g.beta[static_cast<std::size_t>(module)], g.base_radius, g.wheel_radius, g.caster_offset};
+  return out;
 }
 
 Eigen::Vector2d steer_axis(const ModuleGeometry& g) {

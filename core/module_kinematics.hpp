@@ -18,6 +18,7 @@ struct ModuleGeometry {
   double caster_offset;  // b [m]
 };
 
+// Module `module`'s geometry: the nominal h, r, b with the module's own overrides (as built).
 ModuleGeometry module_geometry(const RobotParams& params, int module);
 
 // ψ_i = β_i + φ_i, the rolling direction in {B}.

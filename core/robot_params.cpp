@@ -1,6 +1,7 @@
 #include "core/robot_params.hpp"
 
 #include "core/internal_forces.hpp"
+#include "core/module_kinematics.hpp"
 #include "core/number_text.hpp"
 #include "core/units.hpp"
 
@@ -83,6 +84,13 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
   for (int i = 0; i < g.count && i < kMaxModules; ++i) {
     need(std::isfinite(g.beta[static_cast<std::size_t>(i)]), "geometry.angles_deg",
          "angle " + std::to_string(i) + " is not a finite number");
+    const ModuleOverride& o = g.modules[static_cast<std::size_t>(i)];
+    const std::string at = "module[" + std::to_string(i) + "].";
+    if (o.base_radius) positive(*o.base_radius, at + "radius");
+    if (o.wheel_radius) positive(*o.wheel_radius, at + "wheel_radius");
+    if (o.caster_offset) positive(*o.caster_offset, at + "caster_offset");
+    need(std::isfinite(o.steer_offset) && std::abs(o.steer_offset) <= std::numbers::pi,
+         at + "steer_offset_deg", "must be a finite angle within ±180°");
   }
 
   const MassModel& m = params.mass;
@@ -175,13 +183,12 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
 
   // overlapping wheels: each wheel sweeps a disc of radius b + r about its steer axis
   if (problems.empty()) {
-    const double reach = g.caster_offset + g.wheel_radius;
     for (int i = 0; i < g.count; ++i) {
       for (int j = i + 1; j < g.count; ++j) {
-        const double bi = g.beta[static_cast<std::size_t>(i)];
-        const double bj = g.beta[static_cast<std::size_t>(j)];
-        const double dist =
-            g.base_radius * std::hypot(std::cos(bi) - std::cos(bj), std::sin(bi) - std::sin(bj));
+        const ModuleGeometry mi = module_geometry(params, i), mj = module_geometry(params, j);
+        const double dist = (steer_axis(mi) - steer_axis(mj)).norm();
+        const double reach =
+            0.5 * (mi.caster_offset + mi.wheel_radius + mj.caster_offset + mj.wheel_radius);
         if (dist < 2.0 * reach) {
           problems.push_back(
               {"geometry.angles_deg", "modules " + std::to_string(i) + " and " + std::to_string(j) +

@@ -15,6 +15,19 @@ namespace omnicaster {
 inline constexpr int kMinModules = 2;
 inline constexpr int kMaxModules = 8;
 
+// One module as built, where it departs from the drawing (a robot file's [[module]] table; its
+// angle_deg goes straight into Geometry::beta). Unset entries take the nominal geometry's value.
+// They change where the module is and how its wheel rolls; the mass model keeps the nominal r
+// (core/README.md, The base as built).
+struct ModuleOverride {
+  std::optional<double> base_radius;    // h_i [m] (the file's `radius`)
+  std::optional<double> wheel_radius;   // r_i [m]
+  std::optional<double> caster_offset;  // b_i [m]
+  double steer_offset = 0.0;  // [rad] the steer encoder's zero error: the joint reads φ + offset
+                              // (the file's steer_offset_deg)
+  bool operator==(const ModuleOverride&) const = default;
+};
+
 // Where the modules sit and what they are made of.
 struct Geometry {
   int count = 4;                           // N, number of caster modules
@@ -22,6 +35,7 @@ struct Geometry {
   std::array<double, kMaxModules> beta{};  // β_i [rad], angle of steer axis i; first `count` used
   double wheel_radius = 0.05;              // r [m]
   double caster_offset = 0.02;             // b [m], steer axis to contact point (trailing)
+  std::array<ModuleOverride, kMaxModules> modules{};  // per module as built; first `count` used
 };
 
 // The mass model of core/README.md, Mass model. Optional entries fall back to the documented

@@ -60,7 +60,7 @@ struct BulletWorld {
   std::unique_ptr<btCollisionObject> ground;
   std::vector<std::unique_ptr<btCollisionShape>> obstacle_shapes;
   std::vector<std::unique_ptr<btCollisionObject>> obstacles;
-  std::unique_ptr<btSphereShape> wheel_shape;
+  std::vector<std::unique_ptr<btSphereShape>> wheel_shapes;  // one per wheel (r_i as built)
   std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btMultiBody> body;
   // the motors' rotors on their joints (none without motors), applied by the solver

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/controllers.hpp"
+#include "core/module_kinematics.hpp"
 #include "core/motors.hpp"
 #include "core/se2.hpp"
 #include "core/suspension.hpp"
@@ -259,9 +260,9 @@ void Vehicle::step() {
   // control it is Coulomb friction on the drive joint, solved implicitly by the idle drive motor
   // (a target of 0 with the resistance as its bound); under velocity control the motor holds the
   // rate, so the resistance is a torque it works against, smoothed through zero speed.
-  const double resistance = w.world.ground.rolling_resistance * params_.geometry.wheel_radius;
   for (int i = 0; i < params_.geometry.count; ++i) {
-    const double torque = resistance * last_normal_[i];
+    const double torque = w.world.ground.rolling_resistance *
+                          module_geometry(params_, i).wheel_radius * last_normal_[i];
     if (mode_ == ActuationMode::torque) {
       w.motors[static_cast<std::size_t>(drive_index(i))]->set_target(0.0, torque * dt_);
     } else {
@@ -349,8 +350,8 @@ VehicleState Vehicle::state() const {
   const LinkVelocities v = link_velocities(body);
   s.slip_speed.resize(n);
   s.wheel_centre.resize(3, n);
-  const double r = params_.geometry.wheel_radius;
   for (int i = 0; i < n; ++i) {
+    const double r = module_geometry(params_, i).wheel_radius;
     const int k = layout.wheel(i);
     const btVector3 centre =
         w.wheel_colliders[static_cast<std::size_t>(i)]->getWorldTransform().getOrigin();

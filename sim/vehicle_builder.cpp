@@ -35,8 +35,6 @@ btVector3 bt(const Eigen::Vector3d& v) {
 // chassis base, then per module the strut (with the suspension), the fork and the wheel
 void add_links(BulletWorld& w, const RobotParams& params, const VehicleMasses& masses) {
   const int n = params.geometry.count;
-  const double b = params.geometry.caster_offset;
-  const double r = params.geometry.wheel_radius;
   const LinkLayout& layout = w.layout;
   const SuspensionSpring spring = resolve_suspension(params);
   const double drive_rotor = resolve_module_inertia(params).drive_rotor_inertia;
@@ -44,7 +42,8 @@ void add_links(BulletWorld& w, const RobotParams& params, const VehicleMasses& m
                                          bt(masses.base_inertia), /*fixedBase=*/false,
                                          /*canSleep=*/false);
   for (int i = 0; i < n; ++i) {
-    const ModuleGeometry g = module_geometry(params, i);
+    const ModuleGeometry g = module_geometry(params, i);  // as built: its own h, r, b
+    const double b = g.caster_offset, r = g.wheel_radius;
     // the steer axis from the chassis's centre of mass; at rest the wheel centre is at height r
     const Eigen::Vector2d p_ComS = steer_axis(g) - masses.base_com.head<2>();
     const double down = r - masses.base_com.z();  // to the wheel centres' height at rest
@@ -84,13 +83,14 @@ void add_links(BulletWorld& w, const RobotParams& params, const VehicleMasses& m
   }
 }
 
-// a sphere of radius r per wheel: one contact point, free contact twist
+// a sphere of radius r_i per wheel: one contact point, free contact twist
 void add_wheel_colliders(BulletWorld& w, const RobotParams& params) {
   const int n = params.geometry.count;
-  w.wheel_shape = std::make_unique<btSphereShape>(params.geometry.wheel_radius);
   for (int i = 0; i < n; ++i) {
+    w.wheel_shapes.push_back(
+        std::make_unique<btSphereShape>(module_geometry(params, i).wheel_radius));
     auto collider = std::make_unique<btMultiBodyLinkCollider>(w.body.get(), w.layout.wheel(i));
-    collider->setCollisionShape(w.wheel_shape.get());
+    collider->setCollisionShape(w.wheel_shapes.back().get());
     collider->setFriction(1.0);  // the contact's μ is set per point from the world
     collider->setRollingFriction(0.0);
     collider->setSpinningFriction(0.0);

@@ -37,6 +37,7 @@ omnicaster_test(test_world_file SOURCES test_world_file.cpp LIBS omnicaster_file
 omnicaster_test(test_simulation SOURCES test_simulation.cpp LIBS omnicaster_run)
 omnicaster_test(test_physics SOURCES test_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_faults SOURCES test_faults.cpp LIBS omnicaster_run)
+omnicaster_test(test_plant SOURCES test_plant.cpp LIBS omnicaster_run)
 omnicaster_test(test_truss_physics SOURCES test_truss_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_motor_physics SOURCES test_motor_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_capacity_physics SOURCES test_capacity_physics.cpp LIBS omnicaster_run)
@@ -64,6 +65,11 @@ if(OMNICASTER_BENCHMARKS)
   target_link_libraries(omnicaster_bench PRIVATE omnicaster_sim omnicaster_run benchmark::benchmark
                                                  omnicaster_warnings)
   target_compile_definitions(omnicaster_bench PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+  if(TARGET omnicaster_reports)
+    # `calibrate` on 60 s of 1 kHz telemetry
+    target_sources(omnicaster_bench PRIVATE bench_calibration.cpp)
+    target_link_libraries(omnicaster_bench PRIVATE omnicaster_reports)
+  endif()
   # the figure-8 on Bullet and on MuJoCo side by side (README.md, Export)
   add_executable(omnicaster_bench_mujoco bench_mujoco.cpp)
   target_link_libraries(omnicaster_bench_mujoco PRIVATE omnicaster_export omnicaster_run
@@ -94,6 +100,8 @@ target_compile_definitions(test_cli PRIVATE
   OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(test_cli omnicaster)
 omnicaster_test(test_progress_line SOURCES test_progress_line.cpp LIBS omnicaster_cli)
+# calibration: core's fit, and plants with errors in every module recovered on the Bullet vehicle
+omnicaster_test(test_calibration SOURCES test_calibration.cpp LIBS omnicaster_reports)
 
 # headless rendering end to end: OSMesa, GL 3.3, ImGui, PNG
 find_package(PNG REQUIRED)

@@ -580,6 +580,9 @@ TEST_F(Cli, SimulateTelemetryColumns) {
   for (const char* c : {"motor_speed_", "current_", "power_"}) {
     for (int j = 0; j < 8; ++j) expected += "," + std::string(c) + std::to_string(j);
   }
+  for (const char* c : {"drive_encoder_", "steer_encoder_"}) {
+    for (int i = 0; i < 4; ++i) expected += "," + std::string(c) + std::to_string(i);
+  }
   EXPECT_EQ(header, expected);
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
@@ -928,3 +931,48 @@ TEST_F(Cli, SignalDuringSimulateKeepsAValidTelemetry) {
 }
 
 }  // namespace
+
+namespace omnicaster {
+namespace {
+
+// calibrate: a telemetry file without the columns it needs, one of another robot, too few rows:
+// one line naming the file, exit 2; and --write gives a robot file with [[module]] tables
+TEST_F(Cli, CalibrateRefusesBadTelemetryAndWritesCorrections) {
+  const std::string script = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/spin.toml").string();
+  const fs::path csv = dir_ / "spin.csv";
+  ASSERT_EQ(run("simulate --script " + script + " --telemetry " + csv.string()).exit_code, 0);
+  const std::string text = slurp(csv);
+  // without the steer encoders: the first line of the file, the column named
+  const fs::path old_csv = write("old.csv", "t,x,y,theta\n0,0,0,0\n0.001,0,0,0\n");
+  expect_input_error(run("calibrate --robot paper-4 --telemetry " + old_csv.string()),
+                     old_csv.string() + ":");
+  expect_input_error(run("calibrate --robot paper-4 --telemetry " + old_csv.string()),
+                     "steer_encoder_0");
+  expect_input_error(run("calibrate --robot paper-3 --telemetry " + csv.string()),
+                     "the telemetry has 4 modules (steer_encoder_i columns), the robot 3");
+  const std::size_t cut = [&] {
+    std::size_t at = 0;
+    for (int line = 0; line < 101; ++line) at = text.find('\n', at) + 1;
+    return at;
+  }();
+  const fs::path short_csv = write("short.csv", text.substr(0, cut));
+  expect_input_error(run("calibrate --robot paper-4 --telemetry " + short_csv.string()),
+                     "too few rows for a calibration: 100, it takes at least 200");
+  const fs::path out = dir_ / "calibrated.toml";
+  const CliRun ok = run("calibrate --robot paper-4 --json --telemetry " + csv.string() +
+                        " --write " + out.string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const nlohmann::json j = nlohmann::json::parse(ok.out);
+  ASSERT_EQ(j["modules"].size(), 4u);
+  for (const char* key :
+       {"angle_deg", "radius", "wheel_radius", "caster_offset", "steer_offset_deg"}) {
+    EXPECT_TRUE(j["modules"][0].contains(key)) << key;
+  }
+  EXPECT_TRUE(j["residual"].contains("before") && j["residual"].contains("after"));
+  const std::string written = slurp(out);
+  EXPECT_NE(written.find("[[module]]"), std::string::npos);
+  ASSERT_EQ(run("analyze --robot " + out.string()).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace omnicaster

@@ -347,9 +347,9 @@ TEST(ShippedDemos, AllLoad) {
     EXPECT_TRUE(file_text(path).starts_with("# " + path.stem().string() + ": "));
   }
   EXPECT_EQ(names,
-            (std::set<std::string>{"figure8", "internal-forces", "lateral", "osc-vs-kinematic",
-                                   "ramp", "small-offset", "spin", "square", "steer-fault",
-                                   "threshold", "tour", "waypoints", "wet-floor"}));
+            (std::set<std::string>{"calibration", "figure8", "internal-forces", "lateral",
+                                   "osc-vs-kinematic", "ramp", "small-offset", "spin", "square",
+                                   "steer-fault", "threshold", "tour", "waypoints", "wet-floor"}));
 }
 
 // Every twist within the robot's limits, and the motion ends with a zero twist.
@@ -675,9 +675,10 @@ TEST(BadScript, UnknownKeyWithSuggestion) {
 }
 
 TEST(BadScript, UnknownKeyWithoutANearOne) {
-  EXPECT_TRUE(Refuses(with("physics_rate = 500", "colour = 3"), 3,
-                      "unknown key 'colour' (known keys: robot, world, duration, physics_rate, "
-                      "controller, event)"));
+  EXPECT_TRUE(
+      Refuses(with("physics_rate = 500", "colour = 3"), 3,
+              "unknown key 'colour' (known keys: robot, plant, world, duration, physics_rate, "
+              "controller, event)"));
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "speed = 3"), 12,
                       "unknown key 'speed' in [[event]] (known keys: t, twist, frame, waypoint, "
                       "controller, set, reset, camera, panels, screenshot, caption, fault)"));

@@ -1,6 +1,7 @@
 // Robot files (README.md, Robot files): the shipped files, --set overrides, and every bad input
 // refused with its message and line. Each bad case is the valid kBase with one thing changed.
 #include "app/files/robot_file.hpp"
+#include "core/module_kinematics.hpp"
 #include "input_checks_for_tests.hpp"
 
 #include <gtest/gtest.h>
@@ -727,6 +728,69 @@ TEST(LoadRobotFile, ErrorsNameThePath) {
     EXPECT_EQ(e.line(), 7);
   }
   std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace omnicaster
+
+// ---- [[module]]: the base as built
+
+namespace omnicaster {
+namespace {
+
+// kBase followed by [[module]] tables (their first line is 15)
+std::string with_modules(std::string_view tables) {
+  return std::string(kBase) + std::string(tables);
+}
+
+TEST(RobotFile, ModuleTablesOverrideEachModuleAsBuilt) {
+  const RobotParams p =
+      parse(with_modules("[[module]]\n"                        // 15
+                         "steer_offset_deg = 1.5\n"            // 16
+                         "[[module]]\n"                        // 17
+                         "angle_deg = 91.5\nradius = 0.328\n"  // 18, 19
+                         "wheel_radius = 0.049\ncaster_offset = 0.023\n"));
+  EXPECT_DOUBLE_EQ(p.geometry.modules[0].steer_offset, 1.5 * kPi / 180);
+  EXPECT_FALSE(p.geometry.modules[0].wheel_radius.has_value());
+  EXPECT_DOUBLE_EQ(p.geometry.beta[1], 91.5 * kPi / 180);
+  EXPECT_DOUBLE_EQ(*p.geometry.modules[1].base_radius, 0.328);
+  const ModuleGeometry g1 = module_geometry(p, 1), g2 = module_geometry(p, 2);
+  EXPECT_DOUBLE_EQ(g1.base_radius, 0.328);
+  EXPECT_DOUBLE_EQ(g1.wheel_radius, 0.049);
+  EXPECT_DOUBLE_EQ(g1.caster_offset, 0.023);
+  // the modules without a table keep the drawing
+  EXPECT_DOUBLE_EQ(g2.base_radius, 0.325);
+  EXPECT_DOUBLE_EQ(g2.wheel_radius, 0.05);
+  EXPECT_DOUBLE_EQ(g2.caster_offset, 0.02);
+  EXPECT_DOUBLE_EQ(p.geometry.beta[2], kPi);
+  // tables that restate the drawing change nothing
+  const RobotParams same = parse(with_modules(
+      "[[module]]\nradius = 0.325\nwheel_radius = 0.05\ncaster_offset = 0.02\nangle_deg = 0\n"));
+  const RobotParams plain = parse(kBase);
+  for (int i = 0; i < 4; ++i) {
+    const ModuleGeometry a = module_geometry(same, i), b = module_geometry(plain, i);
+    EXPECT_EQ(a.beta, b.beta);
+    EXPECT_EQ(a.base_radius, b.base_radius);
+    EXPECT_EQ(a.wheel_radius, b.wheel_radius);
+    EXPECT_EQ(a.caster_offset, b.caster_offset);
+  }
+}
+
+TEST(RobotFile, RefusesBadModuleTables) {
+  EXPECT_TRUE(Refuses(with_modules("[[module]]\nwheel_radios = 0.05\n"), at_line(16),
+                      "unknown key 'wheel_radios' in [[module]] (did you mean 'wheel_radius'?)"));
+  EXPECT_TRUE(Refuses(with_modules("[[module]]\ncaster_offset = -0.001\n"), at_line(16),
+                      "module[0].caster_offset: must be > 0, got -0.001"));
+  EXPECT_TRUE(Refuses(with_modules("[[module]]\nsteer_offset_deg = 200\n"), at_line(16),
+                      "module[0].steer_offset_deg: must be within ±180°, got 200"));
+  EXPECT_TRUE(Refuses(with_modules("[[module]]\nradius = nan\n"), at_line(16),
+                      "module[0].radius:", Match::prefix));
+  EXPECT_TRUE(Refuses(with_modules("[[module]]\n[[module]]\n[[module]]\n[[module]]\n[[module]]\n"),
+                      at_line(15),
+                      "module: 5 [[module]] tables, but the robot has 4 modules (geometry.count)"));
+  EXPECT_TRUE(Refuses("module = 3\n" + std::string(kBase), at_line(1),
+                      "module: expected [[module]] tables, one per module in index order, got ",
+                      Match::prefix));
 }
 
 }  // namespace

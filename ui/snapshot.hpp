@@ -50,6 +50,10 @@ struct WheelSnapshot {
   // wheels, whichever this wheel explains more of) that leaving this wheel out removes, over the
   // last second: 0 for a wheel that agrees with the rest, near 1 for the one at fault
   double fault_share = 0;
+  // the calibration's residual now: how far the joints as read are from rolling without slip at
+  // the base's twist, with the robot file's geometry for this module, ‖(e_along, e_across)‖
+  // (core/calibration.hpp) [m/s]; NaN where the reading lacks the encoders' angles
+  double no_slip_residual = std::numeric_limits<double>::quiet_NaN();
 };
 
 // A member of the virtual truss between two contact points (core/README.md, Internal forces).

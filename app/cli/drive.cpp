@@ -17,6 +17,8 @@ void add_drive_command(CLI::App& app, std::ostream& out) {
   d->add_option("--set", o->overrides, "override a robot-file key: section.key=value")->take_all();
   d->add_option("--world", o->world,
                 "the world: a name in assets/worlds/ or a path (default flat)");
+  d->add_option("--plant", o->plant,
+                "the base as built (a robot file Bullet builds; the controller uses --robot)");
   d->add_option("--record", o->record, "record the session as a demo script (TOML)");
   d->add_option("--replay", o->replay, "play a demo script; keys or the pad take over");
   d->add_option("--out", o->out, "folder for F12 screenshots and Ctrl+R recordings")

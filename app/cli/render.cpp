@@ -55,6 +55,7 @@ struct RenderOptions {
   std::string video;
   std::string panels;
   std::string world;
+  std::string plant;  // the base as built, when it is not the script's robot
   FaultOptions faults;
   bool json = false;
 };
@@ -73,6 +74,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   if (!o.panels.empty()) panels = parse_panels(o.panels, "--panels");
   DemoScript script = load_demo_script(o.script);
   if (!o.world.empty()) use_world(script, o.world);
+  if (!o.plant.empty()) use_plant(script, o.plant);
   if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
   const fs::path dir = o.out;
   prepare_dir(dir);
@@ -207,6 +209,9 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
       "panels to show: wheels,ellipses,ellipsoids,polar,design,controller,timeseries,status,"
       "motors,capacity");
   render->faults.add_to(*r);
+  r->add_option("--plant", render->plant,
+                "the base as built: Bullet builds this robot file while the controller, odometry "
+                "and analyses use the script's robot");
   r->add_option("--world", render->world,
                 "the world instead of the script's: a name in assets/worlds/ or a path");
   r->add_flag("--json", render->json, "print a JSON summary");

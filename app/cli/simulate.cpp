@@ -28,6 +28,7 @@ struct Options {
   FaultOptions faults;
   std::string controller;
   std::string world;
+  std::string plant;  // the base as built, when it is not the script's robot
   bool json = false;
 };
 
@@ -69,6 +70,7 @@ void run(const Options& o, std::ostream& out) {
   DemoScript script = load_demo_script(o.script);
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
   if (!o.world.empty()) use_world(script, o.world);
+  if (!o.plant.empty()) use_plant(script, o.plant);
   ScriptedRun run(script, o.overrides, o.faults.parse(),
                   o.telemetry.empty() ? 0 : o.telemetry_every);
   const Simulation& sim = run.simulation();
@@ -144,6 +146,9 @@ void add_simulate_command(CLI::App& app, std::ostream& out) {
   options->faults.add_to(*cmd);
   cmd->add_option("--controller", options->controller, "start in this mode instead of the script's")
       ->check(CLI::IsMember(names_of(kControllerModes)));
+  cmd->add_option("--plant", options->plant,
+                  "the base as built: Bullet builds this robot file while the controller, odometry "
+                  "and analyses use the script's robot");
   cmd->add_option("--world", options->world,
                   "the world instead of the script's: a name in assets/worlds/ or a path");
   cmd->add_flag("--json", options->json, "print the summary as JSON");

@@ -25,7 +25,8 @@ ExportLayout export_layout(const RobotParams& params) {
   for (int i = 0; i < out.count; ++i) {
     const ModuleGeometry g = module_geometry(params, i);
     const Eigen::Vector2d s = steer_axis(g);
-    out.modules.push_back({g.beta, Eigen::Vector3d(s.x(), s.y(), 0.0)});
+    out.modules.push_back({g.beta, Eigen::Vector3d(s.x(), s.y(), g.wheel_radius - out.wheel_radius),
+                           g.wheel_radius, g.caster_offset});
   }
   return out;
 }

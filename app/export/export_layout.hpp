@@ -30,8 +30,11 @@ inline constexpr NameTable<ExportFormat, 2> kExportFormats{{{
 }}};
 
 struct ExportModule {
-  double beta;                  // β_i: the steer frame's yaw at φ = 0 (x along the radial)
-  Eigen::Vector3d steer_joint;  // the steer joint at rest in the chassis frame: (S_i, 0) [m]
+  double beta;  // β_i: the steer frame's yaw at φ = 0 (x along the radial)
+  // the steer joint at rest in the chassis frame: (S_i, r_i − r) [m], at the wheel centre's height
+  Eigen::Vector3d steer_joint;
+  double wheel_radius;   // r_i [m] (the module as built; r without an override)
+  double caster_offset;  // b_i [m]: the wheel centre is at −b_i along the steer frame's x
 };
 
 struct ExportLayout {

@@ -143,7 +143,7 @@ void header(std::ostream& out, const ExportLayout& l, const World& world) {
 void module(std::ostream& out, const ExportLayout& l, int i) {
   const VehicleMasses& m = l.masses;
   const ExportModule& e = l.modules[static_cast<std::size_t>(i)];
-  const double r = l.wheel_radius;
+  const double r = e.wheel_radius;
   const V3 zero = V3::Zero();
   const Q identity = Q::Identity();
   std::string in = "      ";
@@ -169,11 +169,11 @@ void module(std::ostream& out, const ExportLayout& l, int i) {
       << " type=\"hinge\" axis=\"0 0 1\" limited=\"false\"" << armature(l.steer_armature) << "/>\n";
   inertial(out, in, m.fork_mass, zero, m.fork_inertia);
   out << in
-      << visual("cylinder", pair_text(0.1 * r, 0.5 * l.caster_offset + 0.1 * r),
-                V3(-0.5 * l.caster_offset, 0, 0.5 * r), about(V3::UnitY(), 0.5 * std::numbers::pi))
+      << visual("cylinder", pair_text(0.1 * r, 0.5 * e.caster_offset + 0.1 * r),
+                V3(-0.5 * e.caster_offset, 0, 0.5 * r), about(V3::UnitY(), 0.5 * std::numbers::pi))
       << "\n";
   out << in << "<body" << attr("name", module_name("wheel", i))
-      << attr("pos", vector_text(V3(-l.caster_offset, 0, 0))) << ">\n";
+      << attr("pos", vector_text(V3(-e.caster_offset, 0, 0))) << ">\n";
   const std::string wheel_in = in + "  ";
   out << wheel_in << "<joint" << attr("name", module_name("wheel", i))
       << " type=\"hinge\" axis=\"0 1 0\" limited=\"false\"" << armature(l.drive_armature) << "/>\n";

@@ -78,7 +78,7 @@ void header(std::ostream& out, const ExportLayout& l) {
 void module(std::ostream& out, const ExportLayout& l, int i) {
   const VehicleMasses& m = l.masses;
   const ExportModule& e = l.modules[static_cast<std::size_t>(i)];
-  const double r = l.wheel_radius;
+  const double r = e.wheel_radius;
   const V3 zero = V3::Zero();
   const V3 z(0, 0, 1);
   std::string parent = "chassis";
@@ -102,8 +102,8 @@ void module(std::ostream& out, const ExportLayout& l, int i) {
   const std::string steer = module_name("steer", i);
   out << "  <link name=\"" << steer << "\">\n";
   inertial(out, m.fork_mass, zero, m.fork_inertia);
-  cylinder_visual(out, V3(-0.5 * l.caster_offset, 0, 0.5 * r), V3(0, 0.5 * std::numbers::pi, 0),
-                  0.1 * r, l.caster_offset + 0.2 * r);
+  cylinder_visual(out, V3(-0.5 * e.caster_offset, 0, 0.5 * r), V3(0, 0.5 * std::numbers::pi, 0),
+                  0.1 * r, e.caster_offset + 0.2 * r);
   out << "  </link>\n";
   joint(out, steer, "continuous", parent, steer_at, V3(0, 0, e.beta), z);
   out << "    <limit" << attr("effort", l.limits.steer_torque)
@@ -115,7 +115,7 @@ void module(std::ostream& out, const ExportLayout& l, int i) {
   cylinder_visual(out, zero, V3(0.5 * std::numbers::pi, 0, 0), r, wheel_visual_width(l));
   out << "    <collision>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <geometry><sphere"
       << attr("radius", r) << "/></geometry>\n    </collision>\n  </link>\n";
-  joint(out, wheel, "continuous", steer, V3(-l.caster_offset, 0, 0), zero, V3(0, 1, 0));
+  joint(out, wheel, "continuous", steer, V3(-e.caster_offset, 0, 0), zero, V3(0, 1, 0));
   out << "    <limit" << attr("effort", l.limits.drive_torque)
       << attr("velocity", l.limits.drive_rate) << "/>\n  </joint>\n";
 }

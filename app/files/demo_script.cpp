@@ -26,8 +26,8 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema (documented in assets/demos/tour.toml)
 
-constexpr std::array<std::string_view, 6> kTopLevelKeys = {"robot",        "world",      "duration",
-                                                           "physics_rate", "controller", "event"};
+constexpr std::array<std::string_view, 7> kTopLevelKeys = {
+    "robot", "plant", "world", "duration", "physics_rate", "controller", "event"};
 constexpr std::array<std::string_view, 12> kEventKeys = {
     "t",     "twist",  "frame",  "waypoint",   "controller", "set",
     "reset", "camera", "panels", "screenshot", "caption",    "fault"};
@@ -220,18 +220,18 @@ std::optional<std::string> screenshot_problem(const std::string& name) {
 // The robot file named by the script exists and is a file (a device such as /dev/zero would
 // never finish reading); its own problems are load_robot_file()'s.
 void check_robot_exists(const std::string& robot, const std::filesystem::path& path,
-                        const toml::node& node, const Locator& at) {
+                        const toml::node& node, const Locator& at, const std::string& key) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if (std::filesystem::exists(status)) {
     if (std::filesystem::is_regular_file(status)) return;
-    at.fail(&node, "robot: " + in_quotes(path.string()) + " is not a file");
+    at.fail(&node, key + ": " + in_quotes(path.string()) + " is not a file");
   }
-  if (!is_asset_name(robot)) at.fail(&node, "robot: no robot file " + in_quotes(path.string()));
+  if (!is_asset_name(robot)) at.fail(&node, key + ": no robot file " + in_quotes(path.string()));
   // a bare name: suggest one of the shipped robots
   const std::vector<std::string> names = asset_names(path.parent_path());
   const std::vector<std::string_view> known(names.begin(), names.end());
-  at.fail(&node, "robot: unknown robot " + in_quotes(robot) +
+  at.fail(&node, key + ": unknown robot " + in_quotes(robot) +
                      did_you_mean_or(robot, known, " (known robots: " + join(known) + ")"));
 }
 
@@ -580,9 +580,16 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
   const toml::node* mode = root.get("controller");
   if (mode != nullptr)
     script.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
-  check_robot_exists(robot, script.robot_path, *robot_node, at);
+  check_robot_exists(robot, script.robot_path, *robot_node, at, "robot");
   script.robot_text = read_robot_text(script.robot_path);
   const RobotParams params = script_robot(script, {});
+  // the base as built, when it is not what the robot file says
+  if (const toml::node* plant_node = root.get("plant")) {
+    const std::string& plant = string_of(*plant_node, "plant", at);
+    const std::filesystem::path path = resolve_robot_path(plant, script_dir);
+    check_robot_exists(plant, path, *plant_node, at, "plant");
+    use_plant_file(script, path, source_name, line_of(*plant_node), "plant");
+  }
   if (mode == nullptr) script.controller = params.controller.mode;
   // the world, which must load and leave the start pose clear
   const toml::node* world_node = root.get("world");
@@ -606,6 +613,34 @@ RobotParams script_robot(const DemoScript& script, const std::vector<std::string
   return parse_robot_toml(script.robot_text, script.robot_path.string(), overrides);
 }
 
+void use_plant_file(DemoScript& script, const std::filesystem::path& path,
+                    const std::string& source, int line, const std::string& field) {
+  script.plant_path = std::filesystem::absolute(path).lexically_normal();
+  script.plant_text = read_robot_text(script.plant_path);
+  const RobotParams plant = script_plant(script, {});
+  const int modules = script_robot(script, {}).geometry.count;
+  if (plant.geometry.count != modules) {
+    throw InputError(source, line,
+                     field + ": the plant " + script.plant_path.string() + " has " +
+                         std::to_string(plant.geometry.count) + " modules, the robot " +
+                         std::to_string(modules) + " (one base, two descriptions)");
+  }
+}
+
+void use_plant(DemoScript& script, const std::string& name_or_path) {
+  const std::filesystem::path path = resolve_robot_path(name_or_path);
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError("--plant", 0, "no robot file " + path.string());
+  }
+  use_plant_file(script, path, "--plant", 0, "--plant");
+  check_start_clear(script.world, script_plant(script, {}));
+}
+
+RobotParams script_plant(const DemoScript& script, const std::vector<std::string>& overrides) {
+  if (script.plant_text.empty()) return script_robot(script, overrides);
+  return parse_robot_toml(script.plant_text, script.plant_path.string(), overrides);
+}
+
 void use_world(DemoScript& script, const std::string& name_or_path) {
   script.world = load_world(name_or_path, {}, "--world", 0, "");
   const bool is_path =
@@ -623,6 +658,8 @@ DemoScript load_demo_script(const std::filesystem::path& path) {
 std::string format_demo_script(const DemoScript& script, const std::string& robot_field) {
   std::string out;
   out += "robot = " + toml_string(robot_field) + "\n";
+  if (!script.plant_text.empty())
+    out += "plant = " + toml_string(script.plant_path.string()) + "\n";
   if (script.world_name != "flat") out += "world = " + toml_string(script.world_name) + "\n";
   out += "duration = " + float_text(script.duration) + "\n";
   out += "physics_rate = " + std::to_string(script.physics_rate) + "\n";

@@ -80,6 +80,11 @@ struct DemoScript {
   // The robot file's text as it was when the script was loaded: a run resolves every `set`
   // from it, never from the file again, so editing the file cannot change a run or a replay.
   std::string robot_text;
+  // The base as built (the script's `plant`, or --plant), when it is not the robot file: Bullet
+  // builds the vehicle from it while the controller, the odometry and the analyses use the robot.
+  // Empty: the robot is the plant.
+  std::filesystem::path plant_path;
+  std::string plant_text;
   // The world, as the script names it ("flat", a name in assets/worlds/, or a path) and as read
   // when the script loaded.
   std::string world_name = "flat";
@@ -114,6 +119,18 @@ struct DemoScript {
 // @throws InputError as parse_robot_toml(), naming the robot file.
 [[nodiscard]] RobotParams script_robot(const DemoScript& script,
                                        const std::vector<std::string>& overrides);
+
+// The plant with `overrides`: the script's robot when it names no plant.
+// @throws InputError as parse_robot_toml(), naming the plant's file.
+[[nodiscard]] RobotParams script_plant(const DemoScript& script,
+                                       const std::vector<std::string>& overrides);
+// Drives the plant `name_or_path` (a robot name or file, the command line's --plant) in place of
+// the robot. @throws InputError naming --plant for a file that does not exist or load, or whose
+// module count differs from the robot's.
+void use_plant(DemoScript& script, const std::string& name_or_path);
+// The same for a resolved path; `source`, `line` and `field` name where it was given.
+void use_plant_file(DemoScript& script, const std::filesystem::path& path,
+                    const std::string& source, int line, const std::string& field);
 
 // Puts the script in the world `name_or_path` (the command line's --world), checked as the
 // script's own `world` key is.

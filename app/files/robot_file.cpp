@@ -27,8 +27,12 @@ using namespace toml_helpers;  // the parsers' shared helpers
 constexpr std::array<std::string_view, 9> kTableNames = {
     "geometry", "mass",   "limits",       "controller",  "suspension",
     "sensors",  "motors", "motors.drive", "motors.steer"};
-constexpr std::array<std::string_view, 8> kTopLevelKeys = {
-    "name", "geometry", "mass", "limits", "controller", "suspension", "sensors", "motors"};
+constexpr std::array<std::string_view, 9> kTopLevelKeys = {"name",    "geometry",   "mass",
+                                                           "limits",  "controller", "suspension",
+                                                           "sensors", "motors",     "module"};
+// [[module]]: one table per module, in index order, for the base as built
+constexpr std::array<std::string_view, 5> kModuleKeys = {"angle_deg", "radius", "wheel_radius",
+                                                         "caster_offset", "steer_offset_deg"};
 constexpr std::array<std::string_view, 5> kGeometryKeys = {"count", "radius", "angles_deg",
                                                            "wheel_radius", "caster_offset"};
 constexpr std::array<std::string_view, 10> kMassKeys = {"wheel",
@@ -418,10 +422,65 @@ Motors read_motors(const toml::table& root, const Locator& at) {
   return m;
 }
 
+// [[module]] tables, in index order: each module as built (README.md, Robot files). An angle
+// replaces the module's β; the rest are kept as overrides of the nominal h, r, b.
+void read_modules(const toml::table& root, const Locator& at, Geometry& g) {
+  const toml::node* node = root.get("module");
+  // with a count out of range there is nothing to match (validate() reports the count)
+  if (node == nullptr || g.count < kMinModules || g.count > kMaxModules) return;
+  const toml::array* list = node->as_array();
+  if (list == nullptr || !list->is_array_of_tables()) {
+    at.fail(node, "module: expected [[module]] tables, one per module in index order, got " +
+                      type_name(*node));
+  }
+  if (static_cast<int>(list->size()) > g.count) {
+    at.fail(node, "module: " + std::to_string(list->size()) +
+                      " [[module]] tables, but the robot has " + std::to_string(g.count) +
+                      " modules (geometry.count)");
+  }
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::table& t = *list->get(i)->as_table();
+    const std::string name = "module[" + std::to_string(i) + "]";
+    ModuleOverride& o = g.modules[i];
+    for (auto&& [key, value] : t) {
+      const std::string k(key.str());
+      if (!contains(kModuleKeys, k)) {
+        std::string message = "unknown key " + in_quotes(k) + " in [[module]]";
+        if (const auto near = nearest(k, kModuleKeys)) {
+          message += " (did you mean '" + std::string(*near) + "'?)";
+        } else {
+          message += " (known keys: " + join(kModuleKeys) + ")";
+        }
+        at.fail(&value, message);
+      }
+      const double v = to_number(value, name + "." + k, at);
+      const auto positive = [&](std::optional<double>& field) {
+        if (!(v > 0.0)) at.fail(&value, name + "." + k + ": must be > 0, got " + exact_text(v));
+        field = v;
+      };
+      if (k == "angle_deg") {
+        g.beta[i] = v * kRadiansPerDegree;
+      } else if (k == "radius") {
+        positive(o.base_radius);
+      } else if (k == "wheel_radius") {
+        positive(o.wheel_radius);
+      } else if (k == "caster_offset") {
+        positive(o.caster_offset);
+      } else {
+        if (!(std::abs(v) <= 180.0)) {
+          at.fail(&value, name + ".steer_offset_deg: must be within ±180°, got " + exact_text(v));
+        }
+        o.steer_offset = v * kRadiansPerDegree;
+      }
+    }
+  }
+}
+
 RobotParams to_params(const toml::table& root, const Locator& at) {
   RobotParams params;
   params.name = read_name(root, at);
   params.geometry = read_geometry(TableReader(root, "geometry", at));
+  read_modules(root, at, params.geometry);
   params.mass = read_mass(TableReader(root, "mass", at));
   params.limits = read_limits(TableReader(root, "limits", at));
   params.controller = read_controller(TableReader(root, "controller", at));

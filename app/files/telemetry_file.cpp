@@ -1,5 +1,6 @@
 #include "app/files/telemetry_file.hpp"
 
+#include <charconv>
 #include <fstream>
 #include <sstream>
 
@@ -59,13 +60,15 @@ TelemetryTable parse_telemetry_csv(std::string_view text, const std::string& sou
     std::vector<double> row;
     row.reserve(cells.size());
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      // strtod (not from_chars) so that "nan" and "inf", which the telemetry writes, read back
-      const std::string cell(cells[k]);
-      char* stop = nullptr;
-      const double v = std::strtod(cell.c_str(), &stop);
-      if (cell.empty() || stop != cell.c_str() + cell.size()) {
-        throw InputError(source, line_number,
-                         "column '" + t.columns[k] + "': not a number: '" + cell + "'");
+      // from_chars reads "nan" and "inf", which the telemetry writes, as strtod does (a leading
+      // '+' aside), without a copy or the locale
+      double v = 0.0;
+      const std::string_view cell = cells[k];
+      const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || error != std::errc() || end != cell.data() + cell.size()) {
+        throw InputError(
+            source, line_number,
+            "column '" + t.columns[k] + "': not a number: '" + std::string(cell) + "'");
       }
       row.push_back(v);
     }

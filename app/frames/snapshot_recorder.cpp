@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "app/frames/capacity_snapshot.hpp"
+#include "core/calibration.hpp"
 #include "core/ellipses.hpp"
 #include "core/fault_isolation.hpp"
 #include "core/internal_forces.hpp"
@@ -187,6 +188,16 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
     w.slip = v.slip_speed[i];
     w.in_contact = v.in_contact[static_cast<std::size_t>(i)];
     w.fault_share = fault_share(step.isolation, i);
+    if (step.reading.angles.size() == 2 * params.geometry.count) {
+      const ModuleParameters believed =
+          module_parameters(module_geometry(params, i),
+                            params.geometry.modules[static_cast<std::size_t>(i)].steer_offset);
+      w.no_slip_residual =
+          calibration_residual(
+              believed, {v.twist, step.reading.angles[steer_index(i)],
+                         step.reading.rates[drive_index(i)], step.reading.rates[steer_index(i)]})
+              .norm();
+    }
     s.wheels.push_back(w);
   }
   if (step.tensions.size() > 0) {

@@ -74,7 +74,7 @@ class PySimulation {
  public:
   PySimulation(const py::handle& script, const py::handle& robot, const py::handle& world,
                const py::handle& overrides, const py::handle& faults, const py::handle& controller,
-               int telemetry_every)
+               const py::handle& plant, int telemetry_every)
       : script_(script_argument(script)) {
     if (telemetry_every < 0) throw InputError("telemetry_every", 0, "must be 0 (none) or more");
     std::vector<std::string> all;
@@ -101,6 +101,11 @@ class PySimulation {
                          "expected kinematic or operational_space, got '" + mode + "'");
       }
       script_.controller = *m;
+    }
+    if (!plant.is_none()) {
+      use_plant(script_, py::isinstance<RobotInput>(plant)
+                             ? plant.cast<const RobotInput&>().path.string()
+                             : py::str(plant).cast<std::string>());
     }
     Faults initial;
     read_faults(faults, initial.drive, initial.steer);
@@ -268,15 +273,16 @@ void bind_simulation(py::module_& m) {
   py::class_<PySimulation>(m, "Simulation",
                            "A demo script played on the Bullet vehicle, stepped from Python")
       .def(py::init<const py::handle&, const py::handle&, const py::handle&, const py::handle&,
-                    const py::handle&, const py::handle&, int>(),
+                    const py::handle&, const py::handle&, const py::handle&, int>(),
            py::arg("script"), py::kw_only(), py::arg("robot") = py::none(),
            py::arg("world") = py::none(), py::arg("overrides") = py::none(),
            py::arg("faults") = py::none(), py::arg("controller") = py::none(),
-           py::arg("telemetry_every") = 1,
+           py::arg("plant") = py::none(), py::arg("telemetry_every") = 1,
            "The script (a Script or a path) with, in place of its own, `robot` (a Robot or a "
            "name) and `world`; `overrides` {\"section.key\": value} on top; `faults` "
            "{\"drive\": (module, factor), \"steer\": (module, deg)} from t = 0; `controller` the "
-           "initial mode instead of the script's; a telemetry row "
+           "initial mode instead of the script's; `plant` the base as built (a Robot's file or a "
+           "name: Bullet builds it, the controller uses the robot); a telemetry row "
            "every `telemetry_every` steps (0: none)")
       .def("step", &PySimulation::step, py::arg("n") = 1,
            "Up to n physics steps (fewer at the script's end); returns the number taken. Raises "

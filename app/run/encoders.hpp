@@ -13,20 +13,28 @@ namespace omnicaster {
 struct JointReading {
   ModuleVector steer;  // φ_i as read [rad]
   JointVector rates;   // (ρ̇_1, φ̇_1, …) as read [rad/s]
+  // (ρ_1, φ_1, …) as the encoders count them, the plant's steer zero errors in, before the
+  // robot file's correction and any fault [rad]: what a calibration reads
+  JointVector angles;
 };
 
 // Ideal encoders (0 counts) pass the physics' angles and rates through. With counts per
 // revolution, each angle is rounded to a count and each rate is the change of the count over the
 // step, as a real encoder read at the control rate gives them (the first read, with nothing to
-// difference, gives the physics' rates).
+// difference, gives the physics' rates). A steer encoder zeroed off by the plant's
+// steer_offset_i counts φ_i + steer_offset_i; the controller takes the robot file's
+// steer_offset_i off what it reads (the two cancel when the file describes the plant).
 class Encoders {
  public:
-  Encoders(const Sensors& sensors, int modules);
+  // `sensors` and `plant` of the base as built, `model` the robot the controller believes.
+  Encoders(const Sensors& sensors, const Geometry& plant, const Geometry& model);
 
   JointReading read(const VehicleState& state, const std::optional<SteerFault>& fault, double dt);
 
  private:
   Sensors sensors_;
+  ModuleVector zero_error_;  // the plant's steer encoder zero errors [rad]
+  ModuleVector correction_;  // what the controller takes off [rad]
   JointVector last_angles_;  // the counted angles of the last read (drive, steer per module)
   bool primed_ = false;
 };

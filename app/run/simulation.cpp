@@ -90,11 +90,12 @@ Simulation::Simulation(const DemoScript& script, const std::vector<std::string>&
       overrides_(initial_overrides(script, overrides)),
       faults_(faults),
       params_(script_robot(script, overrides_)),
+      plant_(script_plant(script, overrides_)),
       dt_(1.0 / script.physics_rate),
       total_steps_(std::lround(script.duration * script.physics_rate)),
-      vehicle_(params_, script_.world.world, Pose2::Zero(), dt_),
+      vehicle_(plant_, script_.world.world, Pose2::Zero(), dt_),
       mode_(script.controller),
-      encoders_(params_.sensors, params_.geometry.count),
+      encoders_(plant_.sensors, plant_.geometry, params_.geometry),
       airborne_since_(static_cast<std::size_t>(params_.geometry.count), -1.0) {
   const int n = params_.geometry.count;
   const auto check = [n](std::optional<int> module, const char* option) {
@@ -144,7 +145,8 @@ void Simulation::resolve_set(const ScriptEvent& e) {
   std::optional<ResolvedSet> resolved;
   if (!e.set.empty() && e.t > 0.0) {
     overrides_.insert(overrides_.end(), e.set.begin(), e.set.end());
-    resolved = ResolvedSet{script_robot(script_, overrides_), changes_design(e.set)};
+    resolved = ResolvedSet{script_robot(script_, overrides_), script_plant(script_, overrides_),
+                           changes_design(e.set)};
   }
   resolved_sets_.push_back(std::move(resolved));
 }
@@ -164,9 +166,12 @@ void Simulation::apply_events() {
     // a mid-run `set`, resolved when the run was built (no file is read here)
     if (set && set->changes_design) {
       params_ = set->params;
+      plant_ = set->plant;
     } else if (set) {
       params_.limits = set->params.limits;
       params_.controller = set->params.controller;
+      plant_.limits = set->plant.limits;
+      plant_.controller = set->plant.controller;
     }
     if (e.reset) {
       rebuild(Pose2::Zero());
@@ -177,7 +182,7 @@ void Simulation::apply_events() {
 }
 
 void Simulation::rebuild(const Pose2& at) {
-  vehicle_ = Vehicle(params_, script_.world.world, at, dt_);
+  vehicle_ = Vehicle(plant_, script_.world.world, at, dt_);
   const int n = params_.geometry.count;
   airborne_since_.assign(static_cast<std::size_t>(n), -1.0);
   odometry_ = OdometryEstimate{};
@@ -185,7 +190,7 @@ void Simulation::rebuild(const Pose2& at) {
   odometry_.module_residual = ModuleVector::Zero(n);
   reference_ = Reference{};
   reference_.pose = at;
-  encoders_ = Encoders(params_.sensors, n);
+  encoders_ = Encoders(plant_.sensors, plant_.geometry, params_.geometry);
   isolation_mean_square_ = IsolationEvidence{};
   read_maps_.reset();
   candidate_.reset();

@@ -96,6 +96,7 @@ class Simulation {
 
   const ControlStep& last() const { return last_; }
   const RobotParams& params() const { return params_; }
+  const RobotParams& plant() const { return plant_; }  // the base as built
   const Vehicle& vehicle() const { return vehicle_; }
   const DemoScript& script() const { return script_; }
   double dt() const { return dt_; }
@@ -108,6 +109,7 @@ class Simulation {
   // reads a file (editing the robot file cannot change a run).
   struct ResolvedSet {
     RobotParams params;
+    RobotParams plant;    // the same overrides on the plant's file
     bool changes_design;  // more than [limits] and [controller]: the vehicle is rebuilt
   };
   void resolve_set(const ScriptEvent& event);
@@ -126,7 +128,8 @@ class Simulation {
   std::vector<std::string> overrides_;  // the command line's, then every `set` so far
   std::vector<std::optional<ResolvedSet>> resolved_sets_;  // per event of script_
   Faults faults_;
-  RobotParams params_;
+  RobotParams params_;  // what the controller, the odometry and the analyses believe
+  RobotParams plant_;   // what Bullet builds: the script's plant, else the same robot
   double dt_;
   long total_steps_;
   Vehicle vehicle_;

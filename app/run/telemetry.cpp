@@ -44,6 +44,11 @@ std::vector<std::string> telemetry_columns(int modules) {
   for (const char* name : {"motor_speed_", "current_", "power_"}) {
     for (int j = 0; j < 2 * modules; ++j) c.push_back(name + std::to_string(j));
   }
+  // appended with the calibration: per module the encoders' counts as angles, the drive's
+  // (not wrapped) and the steer's (the plant's zero error in) [rad]
+  for (const char* name : {"drive_encoder_", "steer_encoder_"}) {
+    for (int i = 0; i < modules; ++i) c.push_back(name + std::to_string(i));
+  }
   return c;
 }
 
@@ -89,6 +94,16 @@ std::vector<double> telemetry_row(const ControlStep& s, const RobotParams& param
   for (const MotorPoint& p : points) row.push_back(p.speed * kRpmPerRadPerSecond);
   for (const MotorPoint& p : points) row.push_back(p.current);
   for (const MotorPoint& p : points) row.push_back(p.mechanical_power);
+  append(s.reading.angles.size() == 2 * modules
+             ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2>>(
+                   s.reading.angles.data(), modules))
+             : Eigen::VectorXd(),
+         modules);
+  append(s.reading.angles.size() == 2 * modules
+             ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2>>(
+                   s.reading.angles.data() + 1, modules))
+             : Eigen::VectorXd(),
+         modules);
   return row;
 }
 

@@ -28,7 +28,7 @@ void put_overrides_first(DemoScript& script, const std::vector<std::string>& ove
 }  // namespace
 
 DriveSession::DriveSession(const std::string& robot, const std::vector<std::string>& overrides,
-                           const std::string& world, int physics_rate)
+                           const std::string& world, int physics_rate, const std::string& plant)
     : robot_field_(recorded_robot(robot)), cli_overrides_(overrides) {
   script_.source = "(drive)";
   script_.robot_path = resolve_robot_path(robot);
@@ -37,6 +37,7 @@ DriveSession::DriveSession(const std::string& robot, const std::vector<std::stri
   script_.physics_rate = physics_rate;
   script_.controller = script_robot(script_, overrides).controller.mode;
   use_world(script_, world);
+  if (!plant.empty()) use_plant(script_, plant);
   put_overrides_first(script_, overrides);
   sim_ = std::make_unique<Simulation>(script_, std::vector<std::string>{});
   sim_->run_open_ended();

@@ -24,9 +24,11 @@ class DriveSession {
  public:
   // Driving `robot` (a name in assets/robots or a path) with command-line overrides in `world`
   // (a name in assets/worlds or a path); both are what a recording names.
+  // `plant`: the base as built, when it is not `robot` (empty: the robot).
   // @throws InputError for a bad robot file or override.
   DriveSession(const std::string& robot, const std::vector<std::string>& overrides,
-               const std::string& world = "flat", int physics_rate = 1000);
+               const std::string& world = "flat", int physics_rate = 1000,
+               const std::string& plant = "");
   // Replaying `script`: its events play until take_over() or its end.
   // @throws InputError as Simulation.
   DriveSession(const DemoScript& script, const std::vector<std::string>& overrides);

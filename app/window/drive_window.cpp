@@ -105,10 +105,12 @@ struct FrameClock {
 
 std::unique_ptr<DriveSession> open_session(const DriveWindowOptions& o) {
   if (o.replay.empty()) {
-    return std::make_unique<DriveSession>(o.robot, o.overrides, o.world.empty() ? "flat" : o.world);
+    return std::make_unique<DriveSession>(o.robot, o.overrides, o.world.empty() ? "flat" : o.world,
+                                          1000, o.plant);
   }
   DemoScript script = load_demo_script(o.replay);
   if (!o.world.empty()) use_world(script, o.world);
+  if (!o.plant.empty()) use_plant(script, o.plant);
   return std::make_unique<DriveSession>(script, o.overrides);
 }
 

@@ -14,6 +14,7 @@ struct DriveWindowOptions {
   std::vector<std::string> overrides;  // robot-file overrides, section.key=value
   std::string world;                   // a name in assets/worlds/ or a path; empty: flat or the
                                        // replay's own
+  std::string plant;                   // the base as built, when it is not `robot` (empty: robot)
   std::string record;                  // record the session from its start to this file
   std::string replay;                  // play this demo script; input takes it over
   std::string out = "out/drive";       // F12 screenshots and Ctrl+R recordings

@@ -105,3 +105,15 @@ def test_render_frame_equals_the_pngs(cli, tmp_path):
         frames += 1
     assert frames == 13
     assert got.std() > 10  # a picture, not a blank
+
+
+def test_a_plant_from_python_is_the_command_lines_plant(cli_json, tmp_path):
+    text = open(os.path.join(ASSETS, "robots", "paper-4.toml")).read()
+    plant = tmp_path / "as-built.toml"
+    plant.write_text(text + "\n[[module]]\nwheel_radius = 0.049\n[[module]]\nsteer_offset_deg = 1.5\n")
+    script = os.path.join(DATA, "short.toml")
+    expected = cli_json("simulate", "--script", script, "--plant", str(plant), "--json")
+    sim = oc.Simulation(script, plant=str(plant), telemetry_every=0)
+    sim.run()
+    assert sim.summary()["state_hash"] == expected["state_hash"]
+    assert expected["state_hash"] != oc.simulate(script)["state_hash"]

@@ -123,22 +123,23 @@ ImU32 module_colour(const draw::Theme& theme, int module) {
 
 // One line per module: its number and dial, the steer angle, each rate's command beside its
 // measurement, the torques, the contact (load, slip, grip use), the spring and the module's
-// share of the fault-isolation residual (the wheel it names circled and marked in red).
+// share of the fault-isolation residual (the wheel it names circled and marked in red) and its
+// calibration residual.
 void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
   const float em = ImGui::GetFontSize();
   const bool torque_mode = s.mode == ControllerMode::operational_space;
   const bool isolation = s.wheels.size() >= 3;  // leave-one-out needs three modules or more
-  constexpr int kColumns = 13;  // β is the module's label's, constant: not a column
+  constexpr int kColumns = 14;  // β is the module's label's, constant: not a column
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit |
                                 ImGuiTableFlags_ScrollY;
   if (!ImGui::BeginTable("wheels", kColumns, flags, ImGui::GetContentRegionAvail())) return;
   const char* headers[kColumns] = {
-      "module",     "φ\n[°]",         "φ̇ cmd\n[rad/s]", "φ̇\n[rad/s]",  "ρ̇ cmd\n[rad/s]",
-      "ρ̇\n[rad/s]", "τ steer\n[N m]", "τ drive\n[N m]", "normal\n[N]", "slip\n[mm/s]",
-      "grip\n[%]",  "spring\n[mm]",   "fault\n[%]"};
+      "module",     "φ\n[°]",         "φ̇ cmd\n[rad/s]", "φ̇\n[rad/s]",     "ρ̇ cmd\n[rad/s]",
+      "ρ̇\n[rad/s]", "τ steer\n[N m]", "τ drive\n[N m]", "normal\n[N]",    "slip\n[mm/s]",
+      "grip\n[%]",  "spring\n[mm]",   "fault\n[%]",     "no-slip\n[mm/s]"};
   const float widths[kColumns] = {3.6f, 3.2f, 3.2f, 3.0f, 3.2f, 3.0f, 2.9f,
-                                  2.9f, 3.2f, 3.1f, 2.4f, 2.9f, 2.8f};
+                                  2.9f, 3.2f, 3.1f, 2.4f, 2.9f, 2.8f, 3.4f};
   ImGui::TableSetupScrollFreeze(0, 1);
   for (int c = 0; c < kColumns; ++c) {
     ImGui::TableSetupColumn(headers[c], ImGuiTableColumnFlags_WidthFixed, widths[c] * em);
@@ -188,6 +189,10 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
     cell(w.in_contact ? format_value("%.0f", 100.0 * w.grip_use) : "—", !w.in_contact, sliding);
     cell(format_value("%.1f", w.suspension * 1000.0));
     cell(isolation ? format_value("%.0f", 100.0 * w.fault_share) : "—", !isolation, suspect);
+    // the module's calibration residual: a few mm/s of creep when the file describes the base
+    cell(
+        std::isfinite(w.no_slip_residual) ? format_value("%.1f", w.no_slip_residual * 1000.0) : "—",
+        !std::isfinite(w.no_slip_residual));
   }
   ImGui::EndTable();
 }

@@ -71,8 +71,9 @@ def _dask(todo, client):
         client.cancel([f for f in futures if not f.done()])
 
 
-def run(plan, out, *, workers=None, client=None, scheduler=None, resume=False, progress=True):
-    """Runs the plan (a path, a Plan or a dict) into `out`/results.csv and returns its rows (dicts
+def run(plan, out="out/study", *, workers=None, client=None, scheduler=None, resume=False, progress=True):
+    """Runs the plan (a path, a Plan or a dict) into `out`/results.csv (and `out`/plot.png) and
+    returns its rows (dicts
     of column → text) in plan order. `workers`: processes of a local pool (1: in this process;
     default: the machine's cores); `client` (a distributed.Client) or `scheduler` (its address):
     on a Dask cluster instead. `resume`: keep the rows already in results.csv and run the rest.

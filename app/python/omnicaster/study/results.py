@@ -105,6 +105,7 @@ def plot(path, rows, columns, x, y, series):
         ax.plot([p[0] for p in points], [p[1] for p in points], "o", ms=4, label=label or None)
     ax.set_xlabel(x)
     ax.set_ylabel(y)
+    ax.set_title(f"{sum(len(p) for p in groups.values())} runs", fontsize=10)
     ax.grid(alpha=0.3)
     if any(groups):
         ax.legend(fontsize=8)

@@ -1,0 +1,48 @@
+// `calibrate`'s report (README.md, Calibration): the telemetry of a drive (the joint encoders and
+// the pose reference) turned into per-module samples, each module calibrated (core/calibration),
+// and the estimates as JSON, as a table, and as a robot file with [[module]] corrections.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/files/telemetry_file.hpp"
+#include "core/calibration.hpp"
+#include "core/robot_params.hpp"
+
+namespace omnicaster {
+
+// The fewest telemetry rows a calibration takes.
+inline constexpr std::size_t kMinCalibrationRows = 200;
+// Rates and the twist are differenced over windows of this length [s], one sample per window.
+inline constexpr double kCalibrationWindow = 0.02;
+
+struct CalibrationReport {
+  std::string robot;  // the believed robot's name
+  std::vector<ModuleCalibration> modules;
+  std::size_t samples = 0;       // per module
+  double residual_before = 0.0;  // RMS over every module [m/s]
+  double residual_after = 0.0;
+};
+
+// Per module, the samples of `telemetry`: the encoders' angles (drive_encoder_i,
+// steer_encoder_i) and the pose reference (t, x, y, theta) differenced over each window.
+// @throws InputError naming the file for a missing column, a module count other than the
+//   robot's, too few rows, or a time column that does not increase.
+std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable& telemetry,
+                                                           int modules);
+
+CalibrationReport calibrate(const RobotParams& believed, const TelemetryTable& telemetry);
+
+nlohmann::json calibration_json(const CalibrationReport& report);
+void print_calibration(std::ostream& out, const CalibrationReport& report);
+
+// The robot file `text` with one [[module]] table per module: the estimates where the drive saw
+// them, else what `believed` already had. @throws InputError as parse_robot_toml() (it reads back).
+std::string calibrated_robot_toml(const std::string& text, const std::string& source,
+                                  const RobotParams& believed, const CalibrationReport& report);
+
+}  // namespace omnicaster
