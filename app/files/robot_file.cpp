@@ -454,8 +454,9 @@ void read_modules(const toml::table& root, const Locator& at, Geometry& g) {
         at.fail(&value, message);
       }
       const double v = to_number(value, name + "." + k, at);
+      const toml::node* where = &value;  // (clang cannot capture a structured binding)
       const auto positive = [&](std::optional<double>& field) {
-        if (!(v > 0.0)) at.fail(&value, name + "." + k + ": must be > 0, got " + exact_text(v));
+        if (!(v > 0.0)) at.fail(where, name + "." + k + ": must be > 0, got " + exact_text(v));
         field = v;
       };
       if (k == "angle_deg") {
