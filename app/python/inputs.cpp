@@ -214,8 +214,8 @@ void bind_inputs(py::module_& m) {
           },
           "The robot file with its overrides applied, as TOML text that loads to the same robot")
       .def("__repr__", [](const RobotInput& r) {
-        return "<omnicaster.Robot " + r.params.name + " (" + r.path.filename().string() +
-               ", " + std::to_string(r.overrides.size()) + " overrides)>";
+        return "<omnicaster.Robot " + r.params.name + " (" + r.path.filename().string() + ", " +
+               std::to_string(r.overrides.size()) + " overrides)>";
       });
 
   py::class_<WorldInput>(m, "World", "A world file: the floor, its friction and obstacles")
@@ -264,9 +264,8 @@ void bind_inputs(py::module_& m) {
           },
           "The script as TOML text that parses back to the same script")
       .def("__repr__", [](const ScriptInput& s) {
-        return "<omnicaster.Script " + s.script.source + " (" +
-               std::to_string(s.script.duration) + " s, " + std::to_string(s.script.events.size()) +
-               " events)>";
+        return "<omnicaster.Script " + s.script.source + " (" + std::to_string(s.script.duration) +
+               " s, " + std::to_string(s.script.events.size()) + " events)>";
       });
 }
 
