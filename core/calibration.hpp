@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -37,15 +38,15 @@ using ModuleParameters = std::array<double, kCalibrationParameters>;
 
 // What a drive must pin each parameter to for it to count as seen: a standard deviation above
 // this is "not observable" (the drive did not move the module in a way that reveals it).
-inline constexpr ModuleParameters kObservableStd = {0.5 * 3.14159265358979 / 180.0, 0.002, 0.002,
-                                                    0.002, 0.5 * 3.14159265358979 / 180.0};
+inline constexpr ModuleParameters kObservableStd = {0.5 * std::numbers::pi / 180.0, 0.002, 0.002,
+                                                    0.002, 0.5 * std::numbers::pi / 180.0};
 
 // What the no-slip model itself cannot know, as a standard deviation added in quadrature to the
 // statistical one (a "type B" uncertainty): the contacts' creep while a caster turns against its
 // scrub, which makes b look about 0.2% short, and the springs' sag and tilt under load. Measured
 // on the simulated plants of tests/test_calibration.cpp (README.md, Calibration).
-inline constexpr ModuleParameters kModelUncertainty = {0.01 * 3.14159265358979 / 180.0, 3e-5, 1e-5,
-                                                       3e-5, 0.01 * 3.14159265358979 / 180.0};
+inline constexpr ModuleParameters kModelUncertainty = {0.01 * std::numbers::pi / 180.0, 3e-5, 1e-5,
+                                                       3e-5, 0.01 * std::numbers::pi / 180.0};
 
 struct ModuleCalibration {
   ModuleParameters estimate{};  // the unobservable ones keep their starting value

@@ -17,6 +17,7 @@
 #include "core/calibration.hpp"
 #include "core/module_kinematics.hpp"
 #include "core/units.hpp"
+#include "files_for_tests.hpp"
 
 namespace omnicaster {
 namespace {
@@ -24,10 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return testing_files::file_text(path);
 }
 
 const fs::path kAssets = OMNICASTER_ASSET_DIR;

@@ -12,6 +12,7 @@
 #include "app/run/simulation.hpp"
 #include "core/module_kinematics.hpp"
 #include "core/units.hpp"
+#include "files_for_tests.hpp"
 
 namespace omnicaster {
 namespace {
@@ -19,10 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return testing_files::file_text(path);
 }
 
 // paper-4 with `tables` appended, written where a script can name it

@@ -26,12 +26,6 @@ double in_file_units(int j, double value) {
   return (j == 0 || j == 4) ? rad_to_deg(value) : value;
 }
 
-double rms_of(const std::vector<double>& squares, std::size_t count) {
-  double sum = 0.0;
-  for (const double s : squares) sum += s;
-  return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
-}
-
 }  // namespace
 
 std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable& telemetry,
@@ -109,20 +103,17 @@ CalibrationReport calibrate(const RobotParams& believed, const TelemetryTable& t
   CalibrationReport report;
   report.robot = believed.name;
   report.samples = samples.front().size();
-  std::vector<double> before, after;
+  double before = 0.0, after = 0.0;  // Σ over modules of the mean squares (equal counts)
   for (int i = 0; i < n; ++i) {
     const ModuleParameters start =
         module_parameters(module_geometry(believed, i),
                           believed.geometry.modules[static_cast<std::size_t>(i)].steer_offset);
     report.modules.push_back(calibrate_module(start, samples[static_cast<std::size_t>(i)]));
-    const double count = 2.0 * static_cast<double>(report.samples);
-    before.push_back(report.modules.back().residual_before * report.modules.back().residual_before *
-                     count);
-    after.push_back(report.modules.back().residual_after * report.modules.back().residual_after *
-                    count);
+    before += report.modules.back().residual_before * report.modules.back().residual_before;
+    after += report.modules.back().residual_after * report.modules.back().residual_after;
   }
-  report.residual_before = rms_of(before, 2 * report.samples * static_cast<std::size_t>(n));
-  report.residual_after = rms_of(after, 2 * report.samples * static_cast<std::size_t>(n));
+  report.residual_before = std::sqrt(before / n);
+  report.residual_after = std::sqrt(after / n);
   return report;
 }
 

@@ -122,7 +122,7 @@ Simulation::Simulation(const DemoScript& script, const std::vector<std::string>&
   last_.reading = encoders_.read(last_.state, faults_.steer, dt_);
   odometry_.module_residual = ModuleVector::Zero(params_.geometry.count);
   last_.odometry = odometry_;
-  for (const ScriptEvent& e : script_.events) resolve_set(e);
+  resolve_all_sets();
 }
 
 void Simulation::check_faults(const ScriptEvent& e) const {
