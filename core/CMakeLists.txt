@@ -1,31 +1,32 @@
 # core: the paper's mathematics. Eigen and the standard library only (core/README.md).
 set(OMNICASTER_CORE_SOURCES
-  robot_params.cpp
-  module_kinematics.cpp
-  platform_kinematics.cpp
-  se2.cpp
-  module_dynamics.cpp
-  platform_dynamics.cpp
-  ellipses.cpp
-  ellipsoids.cpp
-  sweeps.cpp
-  design_search.cpp
-  command_limits.cpp
-  controllers.cpp
-  odometry.cpp
-  reference.cpp
-  mass_distribution.cpp
-  suspension.cpp
-  wheel_loads.cpp
-  world.cpp
-  internal_forces.cpp
-  fault_isolation.cpp
-  motors.cpp
-  joint_servo.cpp
-  polytope.cpp
-  capacity.cpp
-  capacity_sweeps.cpp
-  calibration.cpp
+  math/polytope.cpp
+  math/se2.cpp
+  model/module_geometry.cpp
+  model/robot_params.cpp
+  model/world.cpp
+  kinematics/module_kinematics.cpp
+  kinematics/platform_kinematics.cpp
+  dynamics/internal_forces.cpp
+  dynamics/mass_distribution.cpp
+  dynamics/module_dynamics.cpp
+  dynamics/motors.cpp
+  dynamics/platform_dynamics.cpp
+  dynamics/suspension.cpp
+  dynamics/wheel_loads.cpp
+  analyses/capacity.cpp
+  analyses/capacity_sweeps.cpp
+  analyses/design_search.cpp
+  analyses/ellipses.cpp
+  analyses/ellipsoids.cpp
+  analyses/sweeps.cpp
+  control/controllers.cpp
+  control/joint_servo.cpp
+  estimation/calibration.cpp
+  estimation/fault_isolation.cpp
+  estimation/odometry.cpp
+  planning/command_limits.cpp
+  planning/reference.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)

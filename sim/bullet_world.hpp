@@ -12,8 +12,9 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
-#include "core/types.hpp"
-#include "core/world.hpp"
+#include "core/base/types.hpp"
+#include "core/model/robot_params.hpp"
+#include "core/model/world.hpp"
 #include "sim/joint_armature.hpp"
 #include "sim/joint_constraint.hpp"
 #include "sim/suspension_constraint.hpp"

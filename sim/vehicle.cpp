@@ -6,11 +6,11 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/controllers.hpp"
-#include "core/module_kinematics.hpp"
-#include "core/motors.hpp"
-#include "core/se2.hpp"
-#include "core/suspension.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/motors.hpp"
+#include "core/dynamics/suspension.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "core/math/se2.hpp"
 #include "sim/bullet_world.hpp"
 
 namespace omnicaster {
@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kSettleSeconds = 0.3;  // on the suspension, every joint held, before t = 0
 // under velocity control the rolling resistance reaches 76% of c_rr N r at kResistanceRate (as
-// the controller's compensation, core/controllers.hpp), so that it changes sign smoothly
+// the controller's compensation, core/control/controllers.hpp), so that it changes sign smoothly
 
 Eigen::Vector3d eig(const btVector3& v) {
   return {v.x(), v.y(), v.z()};
@@ -36,10 +36,10 @@ struct LinkVelocities {
 };
 
 // The torques a joint with a motor may apply over the coming step, from its envelope at its speed
-// q̇ (core/motors.hpp). Where the stall line binds, the driving bound is taken at the speed the
-// joint would reach by the step's end driven along that line (its inertia I, solved implicitly):
-// explicitly, the line is a damper of rate G² η τ_stall / (ω₀ I) per second, which a step of a
-// light joint in the air could overshoot at a coarse physics rate.
+// q̇ (core/dynamics/motors.hpp). Where the stall line binds, the driving bound is taken at the speed
+// the joint would reach by the step's end driven along that line (its inertia I, solved
+// implicitly): explicitly, the line is a damper of rate G² η τ_stall / (ω₀ I) per second, which a
+// step of a light joint in the air could overshoot at a coarse physics rate.
 TorqueBounds step_torque_bounds(const RobotParams& params, int joint, double speed, double inertia,
                                 double dt) {
   const Motor& m = *joint_motor(params, joint);

@@ -7,9 +7,10 @@
 #include <memory>
 #include <vector>
 
-#include "core/joint_servo.hpp"
-#include "core/types.hpp"
-#include "core/world.hpp"
+#include "core/base/types.hpp"
+#include "core/control/joint_servo.hpp"
+#include "core/model/robot_params.hpp"
+#include "core/model/world.hpp"
 #include "sim/vehicle_masses.hpp"
 
 namespace omnicaster {
@@ -20,8 +21,8 @@ struct BulletWorld;
 
 // Velocity mode: one joint motor per joint tracks a rate, within its torque limit: rigidly for an
 // ideal joint, through a PI velocity loop of finite gain clamped to its envelope for a joint with a
-// motor (core/joint_servo.hpp). Torque mode: motors off, the commanded torques are applied before
-// every step (clamped to the envelope at the joint's speed where there is a motor).
+// motor (core/control/joint_servo.hpp). Torque mode: motors off, the commanded torques are applied
+// before every step (clamped to the envelope at the joint's speed where there is a motor).
 enum class ActuationMode { velocity, torque };
 
 // Per-module vectors in the plane and in space.

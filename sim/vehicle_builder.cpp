@@ -8,8 +8,8 @@
 // that touches nothing (see add_chassis_collider).
 #include <cmath>
 
-#include "core/module_kinematics.hpp"
-#include "core/suspension.hpp"
+#include "core/dynamics/suspension.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 #include "sim/bullet_world.hpp"
 #include "sim/world_builder.hpp"
 

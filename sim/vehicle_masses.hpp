@@ -15,8 +15,8 @@
 
 #include <Eigen/Core>
 
-#include "core/mass_distribution.hpp"
-#include "core/robot_params.hpp"
+#include "core/dynamics/mass_distribution.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster {
 

@@ -49,7 +49,7 @@ find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_program(CHECK_URDF check_urdf REQUIRED)
-add_library(omnicaster_mujoco_run STATIC mujoco_run.cpp)
+add_library(omnicaster_mujoco_run STATIC support/mujoco_run.cpp)
 target_link_libraries(omnicaster_mujoco_run PUBLIC omnicaster_files mujoco::mujoco
                       PRIVATE omnicaster_warnings)
 omnicaster_test(test_export SOURCES test_export.cpp

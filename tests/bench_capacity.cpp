@@ -1,14 +1,15 @@
 // Speed of `analyze --capacity` (Google Benchmark): paper-4 with its motors, at rest, the wheels
 // radial and all along 30°: the sets along 36 directions and yaw, their worst directions, and the
-// steepest slope along 36 headings (core/capacity.hpp). The budget is 2 ms for N = 4.
+// steepest slope along 36 headings (core/analyses/capacity.hpp). The budget is 2 ms for N
+// = 4.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
 #include "app/files/robot_file.hpp"
-#include "core/capacity.hpp"
-#include "core/capacity_sweeps.hpp"
-#include "core/platform_kinematics.hpp"
+#include "core/analyses/capacity.hpp"
+#include "core/analyses/capacity_sweeps.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 
 namespace omnicaster {
 namespace {

@@ -15,11 +15,11 @@
 #include "app/export/mjcf_export.hpp"
 #include "app/files/demo_script.hpp"
 #include "app/run/simulation.hpp"
-#include "core/controllers.hpp"
-#include "core/odometry.hpp"
-#include "core/reference.hpp"
+#include "core/control/controllers.hpp"
+#include "core/estimation/odometry.hpp"
+#include "core/planning/reference.hpp"
 #include "sim/vehicle.hpp"
-#include "tests/mujoco_run.hpp"
+#include "tests/support/mujoco_run.hpp"
 
 namespace omnicaster {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "core/controllers.hpp"
-#include "robots_for_tests.hpp"
+#include "core/control/controllers.hpp"
 #include "sim/vehicle.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -4,11 +4,11 @@
 #include <array>
 #include <numbers>
 
-#include "core/ellipses.hpp"
-#include "core/fault_isolation.hpp"
-#include "core/internal_forces.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/sweeps.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/estimation/fault_isolation.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 
 namespace omnicaster {
 namespace {

@@ -9,11 +9,11 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include "core/design_search.hpp"
-#include "core/ellipses.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/sweeps.hpp"
-#include "robots_for_tests.hpp"
+#include "core/analyses/design_search.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

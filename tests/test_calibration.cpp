@@ -14,10 +14,10 @@
 #include "app/reports/calibration_report.hpp"
 #include "app/run/simulation.hpp"
 #include "app/run/telemetry.hpp"
-#include "core/calibration.hpp"
-#include "core/module_kinematics.hpp"
-#include "core/units.hpp"
-#include "files_for_tests.hpp"
+#include "core/base/units.hpp"
+#include "core/estimation/calibration.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "tests/support/files_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -1,6 +1,6 @@
-// The capacity sets (core/capacity) against an independent solver and against the theory: each
-// extent against GLPK's linear programs (the box of joint torques exactly; the friction discs as
-// inscribed and circumscribed 256-gons, which bracket it within 7.5e-5), the contact forces that
+// The capacity sets (core/analyses/capacity) against an independent solver and against the theory:
+// each extent against GLPK's linear programs (the box of joint torques exactly; the friction discs
+// as inscribed and circumscribed 256-gons, which bracket it within 7.5e-5), the contact forces that
 // reach it inside the limits, random points of the sets never beyond it, the identity J⁻ᵀ Bᵀ f = W
 // f, and the unit-limit ellipsoids inside the polytopes as far as the theory says.
 #include <glpk.h>
@@ -12,13 +12,13 @@
 
 #include <Eigen/Dense>
 
-#include "core/capacity.hpp"
-#include "core/capacity_sweeps.hpp"
-#include "core/internal_forces.hpp"
-#include "core/mass_distribution.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/wheel_loads.hpp"
-#include "robots_for_tests.hpp"
+#include "core/analyses/capacity.hpp"
+#include "core/analyses/capacity_sweeps.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/dynamics/mass_distribution.hpp"
+#include "core/dynamics/wheel_loads.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {
@@ -430,7 +430,7 @@ TEST(Capacity, TheSaturationStaysInsideAlongTheDemandNearTheCapacity) {
   }
 }
 
-// ---- the sets as polytopes, for drawing (core/polytope)
+// ---- the sets as polytopes, for drawing (core/math/polytope)
 
 TEST(Polytope, ACubeWithARedundantAndARepeatedPlaneHasSixSquareFaces) {
   std::vector<HalfSpace> h;
@@ -512,7 +512,7 @@ TEST(Polytope, TheDrawnSetsHaveTheirCornersOnTheBoundary) {
   }
 }
 
-// ---- over designs (core/capacity_sweeps)
+// ---- over designs (core/analyses/capacity_sweeps)
 
 // The isotropic acceleration is the least extent over directions: no direction of a fine fan
 // below it, and the direction it names reaches it.

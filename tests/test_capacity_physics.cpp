@@ -13,8 +13,8 @@
 
 #include "app/files/demo_script.hpp"
 #include "app/run/simulation.hpp"
-#include "core/capacity.hpp"
-#include "core/wheel_loads.hpp"
+#include "core/analyses/capacity.hpp"
+#include "core/dynamics/wheel_loads.hpp"
 
 namespace omnicaster {
 namespace {

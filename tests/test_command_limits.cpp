@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "core/command_limits.hpp"
-#include "core/platform_kinematics.hpp"
-#include "robots_for_tests.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/planning/command_limits.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "core/controllers.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/se2.hpp"
-#include "robots_for_tests.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/math/se2.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

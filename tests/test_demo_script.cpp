@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "app/files/robot_file.hpp"
-#include "input_checks_for_tests.hpp"
+#include "tests/support/input_checks_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

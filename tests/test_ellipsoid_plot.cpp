@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/capacity.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "robots_for_tests.hpp"
+#include "core/analyses/capacity.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 #include "ui/panels/ellipsoid_plot.hpp"
 
 namespace omnicaster {

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <random>
 
-#include "core/ellipses.hpp"
-#include "core/ellipsoids.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "robots_for_tests.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/ellipsoids.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

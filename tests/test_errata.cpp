@@ -8,12 +8,12 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
-#include "core/module_dynamics.hpp"
-#include "core/module_kinematics.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/sweeps.hpp"
-#include "robots_for_tests.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/dynamics/module_dynamics.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -17,9 +17,9 @@
 #include "app/export/urdf_export.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/world_file.hpp"
-#include "core/module_kinematics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 #include "sim/vehicle_masses.hpp"
-#include "tests/mujoco_run.hpp"
+#include "tests/support/mujoco_run.hpp"
 
 namespace omnicaster {
 namespace {

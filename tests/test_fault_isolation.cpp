@@ -1,15 +1,15 @@
-// The leave-one-module-out residuals and the suspect (core/fault_isolation), against fits done
-// here another way: each removal as its own least squares over the remaining rows (a QR solve,
-// not the downdated normal equations of the code), and each force removal as the internal force
-// of a base built without that module.
+// The leave-one-module-out residuals and the suspect (core/estimation/fault_isolation), against
+// fits done here another way: each removal as its own least squares over the remaining rows (a QR
+// solve, not the downdated normal equations of the code), and each force removal as the internal
+// force of a base built without that module.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
-#include "core/fault_isolation.hpp"
-#include "core/internal_forces.hpp"
-#include "core/platform_kinematics.hpp"
-#include "tests/robots_for_tests.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/estimation/fault_isolation.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -10,7 +10,7 @@
 #include "app/files/demo_script.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster {
 namespace {

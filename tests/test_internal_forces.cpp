@@ -1,19 +1,20 @@
-// The contact-force maps and the virtual truss (core/internal_forces), each against a check of its
-// own: the wrench of a torque vector by the virtual work of the no-slip kinematics (the rates of
-// core's inverse kinematics, not the maps), contact forces from each wheel's statics written out
-// here, truss forces built from the member definition, power balance, optimality against random
-// null-space steps, and the spot values of a separate implementation for paper-4 and xr4000.
+// The contact-force maps and the virtual truss (core/dynamics/internal_forces), each against a
+// check of its own: the wrench of a torque vector by the virtual work of the no-slip kinematics
+// (the rates of core's inverse kinematics, not the maps), contact forces from each wheel's statics
+// written out here, truss forces built from the member definition, power balance, optimality
+// against random null-space steps, and the spot values of a separate implementation for paper-4 and
+// xr4000.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "core/controllers.hpp"
-#include "core/internal_forces.hpp"
-#include "core/module_kinematics.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "tests/robots_for_tests.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

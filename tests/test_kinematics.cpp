@@ -6,10 +6,10 @@
 
 #include <Eigen/LU>
 
-#include "core/module_kinematics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/se2.hpp"
-#include "robots_for_tests.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/math/se2.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-#include "robots_for_tests.hpp"
+#include "tests/support/robots_for_tests.hpp"
 #include "ui/panels/panels.hpp"
 #include "ui/scene/camera.hpp"
 #include "ui/scene/scene_geometry.hpp"

@@ -16,8 +16,8 @@
 #include "app/files/robot_file.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
-#include "core/controllers.hpp"
-#include "core/platform_dynamics.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {
@@ -292,8 +292,8 @@ TEST(Motors, TheSwerveOnADryFloorHasNoFight) {
   }
   // Every law's peak is at 2.86 s, where the reference cuts the twist as a caster's steer rate
   // meets its limit and the demand goes beyond what the base can do for some 30 ms; there
-  // grip_balanced saturates to 95% of its capacity (core/capacity.hpp), the margin that lets it
-  // keep its balance (saturating to the capacity itself peaks at 0.766).
+  // grip_balanced saturates to 95% of its capacity (core/analyses/capacity.hpp), the margin that
+  // lets it keep its balance (saturating to the capacity itself peaks at 0.766).
   EXPECT_LE(grip_balanced, 0.8 * zero_internal);
 }
 

@@ -1,15 +1,15 @@
-// Motors (core/motors, core/joint_servo) against what a datasheet says: the envelope's corners,
-// the saturation that keeps the torques' direction, the motor-side figures by power balance, and
-// the velocity loop's bandwidth measured on its own step response.
+// Motors (core/dynamics/motors, core/control/joint_servo) against what a datasheet says: the
+// envelope's corners, the saturation that keeps the torques' direction, the motor-side figures by
+// power balance, and the velocity loop's bandwidth measured on its own step response.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 #include <vector>
 
-#include "core/joint_servo.hpp"
-#include "core/motors.hpp"
-#include "robots_for_tests.hpp"
+#include "core/control/joint_servo.hpp"
+#include "core/dynamics/motors.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -14,11 +14,11 @@
 #include "app/files/robot_file.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
-#include "core/controllers.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/se2.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/math/se2.hpp"
 #include "sim/vehicle.hpp"
-#include "tests/mujoco_run.hpp"
+#include "tests/support/mujoco_run.hpp"
 
 namespace omnicaster {
 namespace {

@@ -2,13 +2,13 @@
 // core is compiled with EIGEN_RUNTIME_NO_MALLOC, so Eigen asserts on any allocation here.
 #include <gtest/gtest.h>
 
-#include "core/controllers.hpp"
-#include "core/ellipses.hpp"
-#include "core/fault_isolation.hpp"
-#include "core/internal_forces.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/sweeps.hpp"
-#include "robots_for_tests.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/estimation/fault_isolation.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {
@@ -28,7 +28,8 @@ TEST(NoMalloc, HotPathsDoNotAllocate) {
   const TaskSpaceAnalysis analysis = analyze_task_space(p, steer);
   const JointVector tau =
       joint_torques(*left_pseudo_inverse(Jinv), analysis.inertias.task_space * twist);
-  // the internal forces and the fault isolation (core/internal_forces, core/fault_isolation)
+  // the internal forces and the fault isolation (core/dynamics/internal_forces,
+  // core/estimation/fault_isolation)
   const auto maps = contact_force_maps(p, steer);
   const TensionVector rates_of_members = elongation_rates(*maps, q);
   const JointVector zero_internal = distribute_torques(*maps, Wrench(10, 5, 1), -rates_of_members);

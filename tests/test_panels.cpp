@@ -17,11 +17,11 @@
 #include <vector>
 
 #include "app/platform/osmesa_context.hpp"
-#include "core/design_search.hpp"
-#include "core/ellipses.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/sweeps.hpp"
-#include "tests/robots_for_tests.hpp"
+#include "core/analyses/design_search.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 #include "ui/imgui_frame.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/figures.hpp"

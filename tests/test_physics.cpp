@@ -15,9 +15,9 @@
 #include "app/files/robot_file.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
-#include "core/module_kinematics.hpp"
-#include "core/units.hpp"
-#include "core/wheel_loads.hpp"
+#include "core/base/units.hpp"
+#include "core/dynamics/wheel_loads.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {

@@ -10,9 +10,9 @@
 #include "app/files/demo_script.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/run/simulation.hpp"
-#include "core/module_kinematics.hpp"
-#include "core/units.hpp"
-#include "files_for_tests.hpp"
+#include "core/base/units.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "tests/support/files_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "core/odometry.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/reference.hpp"
-#include "core/se2.hpp"
-#include "robots_for_tests.hpp"
+#include "core/estimation/odometry.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/math/se2.hpp"
+#include "core/planning/reference.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -1,8 +1,8 @@
 // Robot files (README.md, Robot files): the shipped files, --set overrides, and every bad input
 // refused with its message and line. Each bad case is the valid kBase with one thing changed.
 #include "app/files/robot_file.hpp"
-#include "core/module_kinematics.hpp"
-#include "input_checks_for_tests.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "tests/support/input_checks_for_tests.hpp"
 
 #include <gtest/gtest.h>
 

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "app/platform/osmesa_context.hpp"
-#include "core/module_kinematics.hpp"
-#include "robots_for_tests.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 #include "ui/imgui_frame.hpp"
 #include "ui/png_encoder.hpp"
 #include "ui/scene/camera.hpp"

@@ -10,8 +10,8 @@
 #include <limits>
 #include <numbers>
 
-#include "core/module_kinematics.hpp"
-#include "robots_for_tests.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "tests/support/robots_for_tests.hpp"
 #include "ui/scene/camera.hpp"
 #include "ui/scene/scene_geometry.hpp"
 

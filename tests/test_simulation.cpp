@@ -10,7 +10,7 @@
 
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
-#include "core/se2.hpp"
+#include "core/math/se2.hpp"
 
 namespace omnicaster {
 namespace {

@@ -7,15 +7,15 @@
 
 #include <cmath>
 
-#include "core/controllers.hpp"
-#include "core/mass_distribution.hpp"
-#include "core/module_kinematics.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/suspension.hpp"
-#include "core/wheel_loads.hpp"
-#include "core/world.hpp"
-#include "tests/robots_for_tests.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/mass_distribution.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/dynamics/suspension.hpp"
+#include "core/dynamics/wheel_loads.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/model/world.hpp"
+#include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

@@ -13,7 +13,7 @@
 #include "app/files/demo_script.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
-#include "core/internal_forces.hpp"
+#include "core/dynamics/internal_forces.hpp"
 
 namespace omnicaster {
 namespace {

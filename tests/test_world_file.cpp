@@ -9,8 +9,8 @@
 #include "app/files/demo_script.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/world_file.hpp"
-#include "core/units.hpp"
-#include "tests/input_checks_for_tests.hpp"
+#include "core/base/units.hpp"
+#include "tests/support/input_checks_for_tests.hpp"
 
 namespace omnicaster {
 namespace {

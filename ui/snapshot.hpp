@@ -12,15 +12,15 @@
 
 #include <Eigen/Core>
 
-#include "core/capacity.hpp"
-#include "core/capacity_sweeps.hpp"
-#include "core/design_search.hpp"
-#include "core/ellipses.hpp"
-#include "core/polytope.hpp"
-#include "core/robot_params.hpp"
-#include "core/sweeps.hpp"
-#include "core/types.hpp"
-#include "core/world.hpp"
+#include "core/analyses/capacity.hpp"
+#include "core/analyses/capacity_sweeps.hpp"
+#include "core/analyses/design_search.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/base/types.hpp"
+#include "core/math/polytope.hpp"
+#include "core/model/robot_params.hpp"
+#include "core/model/world.hpp"
 #include "ui/view_options.hpp"
 
 namespace omnicaster {
@@ -52,7 +52,7 @@ struct WheelSnapshot {
   double fault_share = 0;
   // the calibration's residual now: how far the joints as read are from rolling without slip at
   // the base's twist, with the robot file's geometry for this module, ‖(e_along, e_across)‖
-  // (core/calibration.hpp) [m/s]; NaN where the reading lacks the encoders' angles
+  // (core/estimation/calibration.hpp) [m/s]; NaN where the reading lacks the encoders' angles
   double no_slip_residual = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -90,15 +90,15 @@ struct TimeSeries {
 };
 
 // A whole run's operating points for the duty figure: per joint (drive_0, steer_0, drive_1, …),
-// (speed [rad/s], torque [N m]) at its motor (core/motors.hpp, motor_point), and where they came
-// from (a script or a telemetry file).
+// (speed [rad/s], torque [N m]) at its motor (core/dynamics/motors.hpp, motor_point), and where
+// they came from (a script or a telemetry file).
 struct DutyPoints {
   std::vector<std::vector<Eigen::Vector2d>> joints;
   std::string source;
 };
 
-// What the base can do where it stands (core/capacity.hpp), at the measured steer angles, the
-// joints' envelopes at their speeds and each wheel's grip μ N as measured; built by app/ while
+// What the base can do where it stands (core/analyses/capacity.hpp), at the measured steer angles,
+// the joints' envelopes at their speeds and each wheel's grip μ N as measured; built by app/ while
 // the Ellipsoids or the Capacity panel is shown.
 struct CapacitySnapshot {
   double length = 0;  // L of the polytopes' angular axis [m]

@@ -6,7 +6,7 @@
 #include <array>
 #include <string_view>
 
-#include "core/name_table.hpp"
+#include "core/base/name_table.hpp"
 
 namespace omnicaster {
 

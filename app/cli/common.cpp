@@ -9,8 +9,8 @@
 #include "app/files/atomic_file.hpp"
 #include "app/files/input_error.hpp"
 #include "app/files/robot_file.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 
 namespace omnicaster {
 

@@ -12,10 +12,10 @@
 
 #include "app/files/demo_script.hpp"
 #include "app/reports/json_output.hpp"
-#include "core/design_search.hpp"
-#include "core/name_table.hpp"
-#include "core/robot_params.hpp"
-#include "core/types.hpp"
+#include "core/analyses/design_search.hpp"
+#include "core/base/name_table.hpp"
+#include "core/base/types.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster {
 

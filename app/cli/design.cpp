@@ -8,9 +8,9 @@
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "app/reports/design_report.hpp"
-#include "core/capacity_sweeps.hpp"
-#include "core/design_search.hpp"
-#include "core/units.hpp"
+#include "core/analyses/capacity_sweeps.hpp"
+#include "core/analyses/design_search.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster {
 
@@ -43,7 +43,8 @@ void print_grid(std::ostream& out, const std::vector<DesignCandidate>& table) {
 }
 
 // The design maximising the least achievable acceleration over planar directions and headings
-// (core/capacity_sweeps.hpp), beside b = r/√6, the ideal-joint optimum of the paper's metric.
+// (core/analyses/capacity_sweeps.hpp), beside b = r/√6, the ideal-joint optimum of the paper's
+// metric.
 void run_acceleration(const Options& o, const RobotParams& params, Interval offset,
                       std::optional<Interval> radius, std::ostream& out) {
   if (!(o.friction > 0 && o.friction <= 10)) {

@@ -21,7 +21,7 @@
 #include "app/frames/snapshot_recorder.hpp"
 #include "app/run/duty.hpp"
 #include "app/run/stop_signals.hpp"
-#include "core/platform_kinematics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 #include "ui/panels/figures.hpp"
 
 namespace omnicaster {

@@ -13,8 +13,8 @@
 #include "app/files/input_error.hpp"
 #include "app/reports/scripted_run.hpp"
 #include "app/run/stop_signals.hpp"
-#include "core/se2.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
+#include "core/math/se2.hpp"
 
 namespace omnicaster {
 

@@ -9,9 +9,9 @@
 #include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
 #include "app/reports/design_report.hpp"
-#include "core/capacity_sweeps.hpp"
-#include "core/sweeps.hpp"
-#include "core/units.hpp"
+#include "core/analyses/capacity_sweeps.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster {
 
@@ -74,7 +74,7 @@ std::vector<int> parse_counts(const std::string& text, const RobotParams& params
 }
 
 // The least achievable acceleration over planar directions against ψ, with the actuators' and the
-// grip's alone (core/capacity_sweeps.hpp).
+// grip's alone (core/analyses/capacity_sweeps.hpp).
 void run_capacity_polar(const PolarOptions& o, const RobotParams& params,
                         const std::vector<int>& counts, std::ostream& out) {
   if (!(o.friction > 0 && o.friction <= 10)) {

@@ -1,7 +1,7 @@
 #include "app/export/export_layout.hpp"
 
 #include "app/files/toml_helpers.hpp"
-#include "core/module_kinematics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 
 namespace omnicaster {
 

@@ -16,9 +16,9 @@
 
 #include <Eigen/Core>
 
-#include "core/name_table.hpp"
-#include "core/robot_params.hpp"
-#include "core/suspension.hpp"
+#include "core/base/name_table.hpp"
+#include "core/dynamics/suspension.hpp"
+#include "core/model/robot_params.hpp"
 #include "sim/vehicle_masses.hpp"
 
 namespace omnicaster {

@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 
 #include "app/export/export_layout.hpp"
-#include "core/joint_servo.hpp"
-#include "core/mass_distribution.hpp"
-#include "core/number_text.hpp"
+#include "core/base/number_text.hpp"
+#include "core/control/joint_servo.hpp"
+#include "core/dynamics/mass_distribution.hpp"
 
 namespace omnicaster {
 
@@ -241,7 +241,7 @@ void sensors(std::ostream& out, const ExportLayout& l) {
 }  // namespace
 
 double drive_velocity_gain(const RobotParams& params, double timestep) {
-  // the load each wheel moves, its rotor included (core/joint_servo.hpp)
+  // the load each wheel moves, its rotor included (core/control/joint_servo.hpp)
   return loaded_joint_inertia(params, drive_index(0), true) / (kVelocitySteps * timestep);
 }
 

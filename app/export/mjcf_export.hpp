@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/robot_params.hpp"
-#include "core/world.hpp"
+#include "core/model/robot_params.hpp"
+#include "core/model/world.hpp"
 
 namespace omnicaster {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "app/export/export_layout.hpp"
-#include "core/number_text.hpp"
+#include "core/base/number_text.hpp"
 
 namespace omnicaster {
 

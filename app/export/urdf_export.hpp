@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/robot_params.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster {
 

@@ -17,7 +17,7 @@
 
 #include "app/files/robot_file.hpp"
 #include "app/files/toml_helpers.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster {
 namespace {

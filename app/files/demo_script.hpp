@@ -12,9 +12,9 @@
 
 #include "app/files/input_error.hpp"
 #include "app/files/world_file.hpp"
-#include "core/name_table.hpp"
-#include "core/robot_params.hpp"
-#include "core/types.hpp"
+#include "core/base/name_table.hpp"
+#include "core/base/types.hpp"
+#include "core/model/robot_params.hpp"
 #include "ui/view_options.hpp"
 
 namespace omnicaster {

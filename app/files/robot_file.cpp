@@ -15,7 +15,8 @@
 #include <toml++/toml.h>
 
 #include "app/files/toml_helpers.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
+#include "core/dynamics/internal_forces.hpp"
 
 namespace omnicaster {
 namespace {
@@ -502,9 +503,14 @@ const toml::node* node_for_key(const toml::table& root, std::string_view key) {
   }
 }
 
-// The first problem validate() finds, at the line of the key it names.
+// The first problem validate() (or the damping check) finds, at the line of the key it names.
 void check_params(const RobotParams& params, const toml::table& root, const Locator& at) {
-  const std::vector<ParamProblem> problems = validate(params);
+  std::vector<ParamProblem> problems = validate(params);
+  // the damping at the default physics rate (a script at another rate is checked when it runs)
+  if (problems.empty()) {
+    if (auto damping = internal_damping_problem(params, kDefaultPhysicsStep))
+      problems.push_back(std::move(*damping));
+  }
   if (problems.empty()) return;
   const ParamProblem& first = problems.front();
   at.fail(node_for_key(root, first.key), first.key + ": " + first.message);

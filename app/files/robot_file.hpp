@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/files/input_error.hpp"
-#include "core/robot_params.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster {
 

@@ -22,8 +22,8 @@
 #include <toml++/toml.h>
 
 #include "app/files/input_error.hpp"
-#include "core/name_table.hpp"
-#include "core/number_text.hpp"
+#include "core/base/name_table.hpp"
+#include "core/base/number_text.hpp"
 
 namespace omnicaster::toml_helpers {
 

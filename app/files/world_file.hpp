@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/files/input_error.hpp"
-#include "core/robot_params.hpp"
-#include "core/world.hpp"
+#include "core/model/robot_params.hpp"
+#include "core/model/world.hpp"
 
 namespace omnicaster {
 

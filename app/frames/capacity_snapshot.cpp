@@ -1,6 +1,6 @@
 #include "app/frames/capacity_snapshot.hpp"
 
-#include "core/platform_kinematics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 
 #include <algorithm>
 #include <array>

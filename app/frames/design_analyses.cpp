@@ -1,5 +1,5 @@
 #include "app/frames/design_analyses.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 #include <array>
 #include <numbers>

@@ -8,11 +8,11 @@
 #include <cmath>
 
 #include "app/frames/capacity_snapshot.hpp"
-#include "core/calibration.hpp"
-#include "core/ellipses.hpp"
-#include "core/fault_isolation.hpp"
-#include "core/internal_forces.hpp"
-#include "core/wheel_loads.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/dynamics/wheel_loads.hpp"
+#include "core/estimation/calibration.hpp"
+#include "core/estimation/fault_isolation.hpp"
 
 namespace omnicaster {
 

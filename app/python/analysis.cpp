@@ -7,10 +7,10 @@
 #include "app/python/to_python.hpp"
 #include "app/reports/analysis_report.hpp"
 #include "app/reports/design_report.hpp"
-#include "core/ellipsoids.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/units.hpp"
+#include "core/analyses/ellipsoids.hpp"
+#include "core/base/units.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 
 namespace omnicaster::python {
 

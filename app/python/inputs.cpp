@@ -8,7 +8,7 @@
 #include "app/files/input_error.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/python/to_python.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster::python {
 

@@ -10,7 +10,7 @@
 
 #include "app/files/demo_script.hpp"
 #include "app/files/world_file.hpp"
-#include "core/robot_params.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster::python {
 

@@ -17,7 +17,7 @@
 #include "app/python/to_python.hpp"
 #include "app/reports/json_output.hpp"
 #include "app/reports/scripted_run.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster::python {
 

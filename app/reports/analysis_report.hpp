@@ -11,11 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/reports/capacity_report.hpp"
-#include "core/ellipses.hpp"
-#include "core/internal_forces.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/robot_params.hpp"
-#include "core/sweeps.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster {
 

@@ -12,7 +12,7 @@
 #include "app/files/input_error.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/reports/json_output.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster {
 

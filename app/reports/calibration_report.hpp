@@ -1,6 +1,7 @@
 // `calibrate`'s report (README.md, Calibration): the telemetry of a drive (the joint encoders and
-// the pose reference) turned into per-module samples, each module calibrated (core/calibration),
-// and the estimates as JSON, as a table, and as a robot file with [[module]] corrections.
+// the pose reference) turned into per-module samples, each module calibrated
+// (core/estimation/calibration), and the estimates as JSON, as a table, and as a robot file with
+// [[module]] corrections.
 #pragma once
 
 #include <iosfwd>
@@ -10,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/files/telemetry_file.hpp"
-#include "core/calibration.hpp"
-#include "core/robot_params.hpp"
+#include "core/estimation/calibration.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "app/reports/json_output.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster {
 

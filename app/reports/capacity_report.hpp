@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/capacity.hpp"
+#include "core/analyses/capacity.hpp"
 
 namespace omnicaster {
 

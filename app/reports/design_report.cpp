@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster {
 

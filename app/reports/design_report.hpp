@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/reports/json_output.hpp"
-#include "core/capacity_sweeps.hpp"
-#include "core/design_search.hpp"
-#include "core/sweeps.hpp"
+#include "core/analyses/capacity_sweeps.hpp"
+#include "core/analyses/design_search.hpp"
+#include "core/analyses/sweeps.hpp"
 
 namespace omnicaster {
 
@@ -27,8 +27,8 @@ ConditionDesign condition_design(const RobotParams& params, Interval caster_offs
 nlohmann::json design_json(const ConditionDesign& design);
 
 // The design maximising the least achievable acceleration over planar directions and headings
-// (core/capacity_sweeps.hpp), beside b = r/√6 (the ideal-joint optimum of the paper's metric)
-// and the design as built.
+// (core/analyses/capacity_sweeps.hpp), beside b = r/√6 (the ideal-joint optimum of the paper's
+// metric) and the design as built.
 struct AccelerationDesign {
   double friction;
   AccelerationSearchResult result;

@@ -4,9 +4,9 @@
 
 #include "app/files/input_error.hpp"
 #include "app/run/telemetry.hpp"
-#include "core/motors.hpp"
-#include "core/se2.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
+#include "core/dynamics/motors.hpp"
+#include "core/math/se2.hpp"
 
 namespace omnicaster {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "app/files/input_error.hpp"
-#include "core/motors.hpp"
+#include "core/dynamics/motors.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {

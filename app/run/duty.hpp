@@ -46,7 +46,7 @@ class DutyStatistics {
 std::string joint_name(int joint);
 
 // A run's operating points for the duty figure: per joint, (speed [rad/s], torque [N m]) at its
-// motor (core/motors.hpp, motor_point), at most `max_points` evenly over the run.
+// motor (core/dynamics/motors.hpp, motor_point), at most `max_points` evenly over the run.
 using OperatingPointSets = std::vector<std::vector<Eigen::Vector2d>>;
 // By playing the script; `params` gets the robot as it was at the end.
 // @throws InputError as Simulation does; std::runtime_error if the run diverges.

@@ -5,7 +5,8 @@
 #include <optional>
 
 #include "app/files/demo_script.hpp"
-#include "core/types.hpp"
+#include "core/base/types.hpp"
+#include "core/model/robot_params.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {

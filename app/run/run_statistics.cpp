@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/fault_isolation.hpp"
+#include "core/estimation/fault_isolation.hpp"
 
 namespace omnicaster {
 

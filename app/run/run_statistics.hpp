@@ -47,7 +47,7 @@ struct RunStatistics {
   double internal_force_rms() const;  // [N]
   // the leave-one-out RMS over the run; nullopt below three modules
   std::optional<IsolationEvidence> isolation_rms() const;
-  // the module the whole run's residuals point at (core/fault_isolation.hpp), if any
+  // the module the whole run's residuals point at (core/estimation/fault_isolation.hpp), if any
   std::optional<int> suspect() const;
 };
 

@@ -8,16 +8,16 @@
 #include <stdexcept>
 
 #include "app/files/input_error.hpp"
-#include "core/capacity.hpp"
-#include "core/command_limits.hpp"
-#include "core/controllers.hpp"
-#include "core/fault_isolation.hpp"
-#include "core/mass_distribution.hpp"
-#include "core/number_text.hpp"
-#include "core/platform_dynamics.hpp"
-#include "core/platform_kinematics.hpp"
-#include "core/se2.hpp"
-#include "core/wheel_loads.hpp"
+#include "core/analyses/capacity.hpp"
+#include "core/base/number_text.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/mass_distribution.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/dynamics/wheel_loads.hpp"
+#include "core/estimation/fault_isolation.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/math/se2.hpp"
+#include "core/planning/command_limits.hpp"
 
 namespace omnicaster {
 
@@ -43,7 +43,7 @@ bool changes_design(const std::vector<std::string>& set) {
   });
 }
 
-// How far below the capacity the grip-balanced law saturates (core/capacity.hpp).
+// How far below the capacity the grip-balanced law saturates (core/analyses/capacity.hpp).
 constexpr double kCapacityMargin = 0.05;
 
 // The time over which the fault isolation averages the residuals [s].
@@ -109,14 +109,8 @@ Simulation::Simulation(const DemoScript& script, const std::vector<std::string>&
   check(faults_.steer ? std::optional(faults_.steer->module) : std::nullopt, "--perturb-steer");
   for (const ScriptEvent& e : script_.events) check_faults(e);
   // the internal damping at this script's physics rate (the robot file checked it at 1 kHz)
-  const double damping_limit = 0.5 * internal_damping_bound(params_, dt_);
-  if (params_.controller.internal_damping > damping_limit) {
-    throw InputError(script_.source, 0,
-                     "controller.internal_damping: must be at most " + number_text(damping_limit) +
-                         " N s/m at this script's physics_rate of " +
-                         std::to_string(script_.physics_rate) +
-                         " Hz (half the explicit-step bound), got " +
-                         number_text(params_.controller.internal_damping));
+  if (const auto damping = internal_damping_problem(params_, dt_)) {
+    throw InputError(script_.source, 0, damping->key + ": " + damping->message);
   }
   last_.state = vehicle_.state();
   last_.reading = encoders_.read(last_.state, faults_.steer, dt_);

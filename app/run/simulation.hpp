@@ -10,10 +10,10 @@
 
 #include "app/files/demo_script.hpp"
 #include "app/run/encoders.hpp"
-#include "core/fault_isolation.hpp"
-#include "core/internal_forces.hpp"
-#include "core/odometry.hpp"
-#include "core/reference.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/estimation/fault_isolation.hpp"
+#include "core/estimation/odometry.hpp"
+#include "core/planning/reference.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {
@@ -40,10 +40,10 @@ struct ControlStep {
   TensionVector command_tensions;  // of the commanded torques, T τ (torque mode; else empty)
   TensionVector elongation_rates;  // Eᵀ B q̇ from the joints as read [m/s]
   double internal_force = 0.0;     // |f − W⁺W f| of the measured contact forces [N]
-  // which wheel is at fault (N ≥ 3; core/fault_isolation.hpp): each module's leave-one-out
-  // residual this step, of the rates as read [rad/s] and of the internal force that the joint
-  // torques imply [N] with that force over all modules; the suspect from their mean squares over
-  // the last second or so
+  // which wheel is at fault (N ≥ 3; core/estimation/fault_isolation.hpp): each module's
+  // leave-one-out residual this step, of the rates as read [rad/s] and of the internal force that
+  // the joint torques imply [N] with that force over all modules; the suspect from their mean
+  // squares over the last second or so
   ModuleVector rate_residuals;
   ModuleVector force_residuals;
   double torque_internal_force = 0.0;

@@ -2,9 +2,9 @@
 
 #include <limits>
 
-#include "core/internal_forces.hpp"
-#include "core/motors.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
+#include "core/dynamics/internal_forces.hpp"
+#include "core/dynamics/motors.hpp"
 
 namespace omnicaster {
 

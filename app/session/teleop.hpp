@@ -1,10 +1,10 @@
 // Teleoperation: what held keys or a gamepad ask of the base, as a twist request. Pure functions
 // of the input state, so the window, the tests and a replay agree; the reference shaper
-// (core/reference) then ramps the request through the acceleration limits.
+// (core/planning/reference) then ramps the request through the acceleration limits.
 #pragma once
 
-#include "core/robot_params.hpp"
-#include "core/types.hpp"
+#include "core/base/types.hpp"
+#include "core/model/robot_params.hpp"
 
 namespace omnicaster {
 

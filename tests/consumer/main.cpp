@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/platform_kinematics.hpp"
-#include "core/robot_params.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/model/robot_params.hpp"
 #include "sim/vehicle.hpp"
 
 int main() {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 #include "ui/format.hpp"
 #include "ui/panels/plot_geometry.hpp"
 

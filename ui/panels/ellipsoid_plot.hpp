@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/ellipsoids.hpp"
-#include "core/polytope.hpp"
+#include "core/analyses/ellipsoids.hpp"
+#include "core/math/polytope.hpp"
 #include "ui/panels/draw.hpp"
 
 namespace omnicaster::widgets {

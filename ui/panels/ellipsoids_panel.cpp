@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/platform_kinematics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 
 namespace omnicaster {
 

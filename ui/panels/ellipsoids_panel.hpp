@@ -2,7 +2,7 @@
 // configuration in 3D (ui/panels/ellipsoid_plot.hpp), the angular axis scaled by L.
 #pragma once
 
-#include "core/ellipsoids.hpp"
+#include "core/analyses/ellipsoids.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoid_plot.hpp"
 #include "ui/snapshot.hpp"

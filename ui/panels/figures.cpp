@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 #include "ui/panels/capacity_plot.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"

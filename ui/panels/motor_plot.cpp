@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 #include "ui/format.hpp"
 
 namespace omnicaster::widgets {

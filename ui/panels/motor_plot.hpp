@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "core/robot_params.hpp"
+#include "core/model/robot_params.hpp"
 #include "ui/panels/draw.hpp"
 
 namespace omnicaster::widgets {
@@ -19,8 +19,8 @@ struct OperatingPoints {
   const Motor* motor;   // null: ideal joints
   double torque_limit;  // ideal joints: the [limits] torque [N m]
   double speed_limit;   // ideal joints: the [limits] rate [rad/s]
-  // per module, (speed [rad/s], torque [N m]) at the motor (core/motors.hpp, motor_point), oldest
-  // first: a trail whose last point is the current one, or a whole run's points
+  // per module, (speed [rad/s], torque [N m]) at the motor (core/dynamics/motors.hpp, motor_point),
+  // oldest first: a trail whose last point is the current one, or a whole run's points
   std::vector<std::vector<Eigen::Vector2d>> points;
   bool trails = true;  // a line through each module's points and its last one marked; else dots
 };

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/motors.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
+#include "core/dynamics/motors.hpp"
 #include "ui/panels/capacity_plot.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"

@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "core/ellipses.hpp"
-#include "core/sweeps.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
 #include "ui/format.hpp"
 
 namespace omnicaster::plot {

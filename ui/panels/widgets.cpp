@@ -1,5 +1,5 @@
 #include "ui/panels/widgets.hpp"
-#include "core/units.hpp"
+#include "core/base/units.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -11,10 +11,10 @@
 
 #include <Eigen/Core>
 
-#include "core/design_search.hpp"
-#include "core/ellipses.hpp"
-#include "core/robot_params.hpp"
-#include "core/sweeps.hpp"
+#include "core/analyses/design_search.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/analyses/sweeps.hpp"
+#include "core/model/robot_params.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/plot_geometry.hpp"
 #include "ui/snapshot.hpp"

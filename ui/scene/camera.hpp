@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "core/types.hpp"
+#include "core/base/types.hpp"
 #include "ui/snapshot.hpp"
 
 namespace omnicaster {

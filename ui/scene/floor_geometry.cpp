@@ -9,7 +9,7 @@
 #include <span>
 #include <utility>
 
-#include "core/module_kinematics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 #include "ui/douglas_peucker.hpp"
 #include "ui/scene/scene_geometry.hpp"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/module_kinematics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 #include "ui/scene/scene_geometry.hpp"
 
 namespace omnicaster {

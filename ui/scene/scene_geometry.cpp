@@ -1,6 +1,6 @@
 #include "ui/scene/scene_geometry.hpp"
 
-#include "core/mass_distribution.hpp"
+#include "core/dynamics/mass_distribution.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/module_kinematics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 
 namespace omnicaster {
 

@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "core/ellipses.hpp"
-#include "core/robot_params.hpp"
+#include "core/analyses/ellipses.hpp"
+#include "core/model/robot_params.hpp"
 #include "ui/scene/mesh_builder.hpp"
 #include "ui/snapshot.hpp"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/module_kinematics.hpp"
+#include "core/kinematics/module_kinematics.hpp"
 #include "ui/format.hpp"
 #include "ui/scene/backdrop.hpp"
 #include "ui/scene/camera.hpp"

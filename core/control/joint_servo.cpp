@@ -1,0 +1,37 @@
+#include "core/control/joint_servo.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/base/check.hpp"
+#include "core/dynamics/mass_distribution.hpp"
+#include "core/kinematics/module_kinematics.hpp"
+
+namespace omnicaster {
+
+double loaded_joint_inertia(const RobotParams& params, int joint, bool on_ground) {
+  const ModuleInertia m = resolve_module_inertia(params);
+  const int n = params.geometry.count;
+  const double total_mass = mass_distribution(params, ModuleVector::Zero(n)).total_mass;
+  const ModuleGeometry g = module_geometry(params, joint / 2);
+  const double r = g.wheel_radius;
+  const double b = g.caster_offset;
+  if (joint % 2 == 0) {
+    const double own = m.wheel_spin_inertia + m.drive_rotor_inertia;
+    return on_ground ? own + total_mass * r * r / n : own;
+  }
+  const double own = m.wheel_yaw_inertia + m.wheel_mass * b * b + m.steer_rotor_inertia;
+  return on_ground ? own + total_mass * b * b / n : own;
+}
+
+ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double dt) {
+  expect(joint_inertia > 0.0 && dt > 0.0, "a positive inertia and step");
+  const double omega = 2.0 * std::numbers::pi * motor.velocity_bandwidth;
+  const double beta = kServoIntegralRatio;
+  const double alpha = std::sqrt(1.0 - 2.0 * beta - beta * beta);
+  // implicit step: q̇' = (I q̇ + dt K_p q̇_cmd) / (I + dt K_p), pole 1 / (1 + dt K_p / I)
+  const double proportional = joint_inertia * std::expm1(alpha * omega * dt) / dt;
+  return {proportional, beta * joint_inertia * omega * omega, 2.0 / (beta * omega)};
+}
+
+}  // namespace omnicaster

@@ -1,0 +1,36 @@
+// The velocity loop of a joint with a motor, in kinematic mode (README.md, Motors; sim/README.md,
+// Motors): a PI controller on the joint rate whose gains follow from the motor's
+// velocity_bandwidth and the inertia the joint moves, with its torque clamped to the envelope
+// (core/dynamics/motors.hpp). The loop runs at the physics step; sim/ solves it implicitly.
+#pragma once
+
+#include "core/base/types.hpp"
+#include "core/model/robot_params.hpp"
+
+namespace omnicaster {
+
+// The inertia joint j moves [kg m²], rotor included (G² J):
+// - in the air: a drive spins its wheel, I_spin; a steer swings its wheel about the steer axis,
+//   I_yaw + m1 b², and its fork;
+// - on the ground, every joint of the base moving together: a drive also carries its share of the
+//   whole vehicle, m r² / N; a steer its share moved sideways at the offset, m b² / N.
+double loaded_joint_inertia(const RobotParams& params, int joint, bool on_ground);
+
+// PI gains: τ = K_p e + τ_I, τ̇_I = K_i e − τ_I / T, with e = q̇_cmd − q̇. For a joint of inertia I
+// they put the closed loop's −3 dB bandwidth at ω = 2π velocity_bandwidth: K_i = β I ω² with
+// β = 0.1 (the integral's zero a tenth of the way), and K_p = α I ω with α² = 1 − 2β − β²
+// (|T(jω)|² = ½); K_p is then corrected for the step dt, so that the implicit step's pole
+// e^{−α ω dt} is where the continuous loop's is.
+// The integral leaks, with T = 2 / (β ω) (its pole at half its zero): on a base of N ≥ 2 casters
+// the 2N joints over-determine the motion, and integrals that wound up unevenly in a transient
+// would otherwise push the wheels against each other for ever while every joint reads exactly its
+// command.
+struct ServoGains {
+  double proportional;  // K_p [N m s/rad]
+  double integral;      // K_i [N m/rad]
+  double leak_time;     // T [s]
+};
+inline constexpr double kServoIntegralRatio = 0.1;  // β
+ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double dt);
+
+}  // namespace omnicaster

@@ -1,0 +1,188 @@
+#include "tests/support/mujoco_run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+
+#include "core/control/controllers.hpp"
+#include "core/estimation/odometry.hpp"
+#include "core/math/se2.hpp"
+#include "core/model/robot_params.hpp"
+#include "core/planning/reference.hpp"
+
+namespace omnicaster::testing {
+
+namespace {
+
+std::mutex warning_mutex;
+std::vector<std::string> warning_texts;
+
+void count_warning(const char* text) {
+  const std::lock_guard<std::mutex> lock(warning_mutex);
+  warning_texts.emplace_back(text);
+}
+
+int id_of(const mjModel* m, int type, const std::string& name) {
+  return mj_name2id(m, type, name.c_str());
+}
+
+}  // namespace
+
+Mujoco load_mujoco(const std::string& mjcf) {
+  mju_user_warning = count_warning;
+  Mujoco mj;
+  char path[] = "/tmp/omnicaster_mjcf_XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) throw std::runtime_error("mkstemp failed");
+  close(fd);
+  {
+    std::ofstream out(path);
+    out << mjcf;
+  }
+  char error[1000] = "";
+  mj.model.reset(mj_loadXML(path, nullptr, error, sizeof(error)));
+  std::filesystem::remove(path);
+  mj.error = error;
+  if (!mj.model) return mj;
+  mj.data.reset(mj_makeData(mj.model.get()));
+  const mjModel* m = mj.model.get();
+  mj.chassis_body = id_of(m, mjOBJ_BODY, "chassis");
+  for (int i = 0;; ++i) {
+    const int steer = id_of(m, mjOBJ_JOINT, "steer_" + std::to_string(i));
+    if (steer < 0) break;
+    const int wheel = id_of(m, mjOBJ_JOINT, "wheel_" + std::to_string(i));
+    const int strut = id_of(m, mjOBJ_JOINT, "suspension_" + std::to_string(i));
+    mj.steer_qpos.push_back(m->jnt_qposadr[steer]);
+    mj.steer_dof.push_back(m->jnt_dofadr[steer]);
+    mj.wheel_qpos.push_back(m->jnt_qposadr[wheel]);
+    mj.wheel_dof.push_back(m->jnt_dofadr[wheel]);
+    mj.suspension_qpos.push_back(strut < 0 ? -1 : m->jnt_qposadr[strut]);
+    mj.suspension_dof.push_back(strut < 0 ? -1 : m->jnt_dofadr[strut]);
+  }
+  return mj;
+}
+
+int mujoco_warnings(const mjData& data) {
+  int count = 0;
+  for (int k = 0; k < mjNWARNING; ++k) count += data.warning[k].number;
+  const std::lock_guard<std::mutex> lock(warning_mutex);
+  return count + static_cast<int>(warning_texts.size());
+}
+
+std::vector<std::string> take_mujoco_warning_texts() {
+  const std::lock_guard<std::mutex> lock(warning_mutex);
+  std::vector<std::string> out;
+  out.swap(warning_texts);
+  return out;
+}
+
+Pose2 mujoco_pose(const Mujoco& mj) {
+  const mjtNum* q = mj.data->qpos;  // the free joint first: x y z, then w x y z
+  const double yaw =
+      std::atan2(2.0 * (q[3] * q[6] + q[4] * q[5]), 1.0 - 2.0 * (q[5] * q[5] + q[6] * q[6]));
+  return Pose2(q[0], q[1], yaw);
+}
+
+Twist mujoco_twist(const Mujoco& mj) {
+  // the free joint's velocity: the body origin's ({B}'s) in the world, the angular in the body
+  const mjtNum* v = mj.data->qvel;
+  const mjtNum* R = mj.data->xmat + 9 * mj.chassis_body;  // body to world, row major
+  const double vx = R[0] * v[0] + R[3] * v[1] + R[6] * v[2];
+  const double vy = R[1] * v[0] + R[4] * v[1] + R[7] * v[2];
+  return Twist(vx, vy, v[5]);
+}
+
+void apply_settings(Mujoco& mj, MujocoSettings settings) {
+  mjModel* m = mj.model.get();
+  if (settings == MujocoSettings::mujoco_defaults) {
+    m->opt.cone = mjCONE_PYRAMIDAL;
+    m->opt.noslip_iterations = 0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      m->geom_solref[mjNREF * g] = 0.02;
+      m->geom_solref[mjNREF * g + 1] = 1.0;
+    }
+  } else if (settings == MujocoSettings::stiff_actuators) {
+    for (int k = 0; k < m->nu; ++k) {
+      if (m->actuator_biasprm[mjNBIAS * k + 2] == 0.0) continue;  // a motor
+      m->actuator_gainprm[mjNGAIN * k] *= 2.0;
+      m->actuator_biasprm[mjNBIAS * k + 2] *= 2.0;
+    }
+  }
+}
+
+MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
+                                     const RobotParams& params) {
+  mjModel* m = mj.model.get();
+  mjData* d = mj.data.get();
+  const int n = params.geometry.count;
+  const double dt = m->opt.timestep;
+  mj_resetData(m, d);
+  // settle on the springs with every rate held at 0
+  for (int k = 0; k < m->nu; ++k) d->ctrl[k] = 0.0;
+  const long settle = std::lround(0.3 / dt);
+  for (long k = 0; k < settle; ++k) mj_step(m, d);
+
+  // the joints as read: sensors per module (suspension pos, vel,) steer pos, vel, wheel pos, vel
+  const int per_module = mj.suspension_qpos[0] < 0 ? 4 : 6;
+  const int first = per_module - 4;
+  auto read = [&](ModuleVector& steer, JointVector& rates) {
+    for (int i = 0; i < n; ++i) {
+      const mjtNum* s = d->sensordata + per_module * i + first;
+      steer[i] = wrap_angle(s[0]);
+      rates[steer_index(i)] = s[1];
+      rates[drive_index(i)] = s[3];
+    }
+  };
+
+  MujocoRunResult out;
+  MotionRequest request;
+  Reference reference;
+  reference.pose = mujoco_pose(mj);
+  OdometryEstimate odometry;
+  odometry.pose = reference.pose;
+  odometry.module_residual = ModuleVector::Zero(n);
+  const long steps = std::lround(script.duration * script.physics_rate);
+  std::size_t next_event = 0;
+  ModuleVector steer(n);
+  JointVector rates(2 * n);
+  double linear_sq = 0.0, angular_sq = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  mj_step1(m, d);
+  read(steer, rates);
+  for (long k = 0; k < steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    while (next_event < script.events.size() && script.events[next_event].t <= t + 0.5 * dt) {
+      const ScriptEvent& e = script.events[next_event++];
+      if (e.twist)
+        request = {MotionRequest::Kind::twist, *e.twist, e.frame == TwistFrame::world,
+                   Pose2::Zero()};
+    }
+    reference = advance_reference(params, steer, reference, request, dt);
+    const Twist command = pose_feedback_twist(odometry.pose, reference.pose, reference.twist,
+                                              params.controller.pose_gain);
+    const JointVector q_dot = kinematic_joint_rates(params, steer, command);
+    for (int j = 0; j < 2 * n; ++j) d->ctrl[j] = q_dot[j];
+    mj_step2(m, d);
+    mj_step1(m, d);  // positions, velocities and sensors of the new state
+    read(steer, rates);
+    odometry = update_odometry(params, odometry, steer, rates, dt);
+    const Twist e = mujoco_twist(mj) - reference.twist;
+    linear_sq += e.head<2>().squaredNorm();
+    angular_sq += e[2] * e[2];
+  }
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.steps = steps;
+  out.final_pose = mujoco_pose(mj);
+  out.linear_rms = std::sqrt(linear_sq / static_cast<double>(steps));
+  out.angular_rms = std::sqrt(angular_sq / static_cast<double>(steps));
+  return out;
+}
+
+}  // namespace omnicaster::testing
