@@ -35,3 +35,30 @@ add_library(omnicaster_core STATIC ${OMNICASTER_CORE_SOURCES})
 target_include_directories(omnicaster_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:include/omnicaster>)
 target_link_libraries(omnicaster_core PUBLIC Eigen3::Eigen PRIVATE omnicaster_warnings)
+
+# The stages in the order of the data flow: a folder includes only the folders before it
+# (core/README.md). Checked at every configure.
+set(core_stages base math model kinematics dynamics analyses control estimation planning)
+file(GLOB core_stage_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${core_stage_dirs})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND NOT dir IN_LIST core_stages)
+    message(FATAL_ERROR "core/${dir}/ is not a stage: add it to core_stages in core/CMakeLists.txt")
+  endif()
+endforeach()
+foreach(stage ${core_stages})
+  list(FIND core_stages ${stage} stage_rank)
+  file(GLOB stage_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.hpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
+  foreach(f ${stage_files})
+    file(STRINGS ${f} includes REGEX "^#include \"core/")
+    foreach(line ${includes})
+      string(REGEX REPLACE "^#include \"core/([a-z_]+)/.*$" "\\1" used "${line}")
+      list(FIND core_stages "${used}" used_rank)
+      if(used_rank LESS 0 OR used_rank GREATER stage_rank)
+        file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${f})
+        message(FATAL_ERROR "${name} includes core/${used}/: a stage includes only those before it")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
