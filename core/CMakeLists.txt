@@ -17,16 +17,20 @@ set(OMNICASTER_CORE_SOURCES
   analyses/capacity.cpp
   analyses/capacity_sweeps.cpp
   analyses/design_search.cpp
+  analyses/law_capacity.cpp
   analyses/ellipses.cpp
   analyses/ellipsoids.cpp
   analyses/sweeps.cpp
+  control/control_step.cpp
   control/controllers.cpp
   control/joint_servo.cpp
+  control/servo_feedforward.cpp
   estimation/calibration.cpp
   estimation/fault_isolation.cpp
   estimation/odometry.cpp
+  planning/caster_swing.cpp
   planning/command_limits.cpp
-  planning/reference.cpp
+  planning/reference_pipeline.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)

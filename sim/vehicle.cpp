@@ -138,6 +138,7 @@ Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& sta
   last_normal_ = ModuleVector::Zero(params_.geometry.count);
   const int joints = 2 * params_.geometry.count;
   servo_integral_ = JointVector::Zero(joints);
+  feedforward_ = JointVector::Zero(joints);
   servo_integral_gain_ = JointVector::Zero(joints);
   servo_lower_ = JointVector::Zero(joints);
   servo_upper_ = JointVector::Zero(joints);
@@ -168,15 +169,20 @@ void Vehicle::settle() {
   steps_ = 0;
 }
 
-void Vehicle::command_joint_rates(const JointVector& rates) {
+void Vehicle::command_joint_rates(const JointVector& rates, const JointVector& feedforward) {
   const int joints = 2 * params_.geometry.count;
   if (rates.size() != joints) throw std::invalid_argument("command_joint_rates: need 2N rates");
+  if (feedforward.size() != 0 && feedforward.size() != joints)
+    throw std::invalid_argument("command_joint_rates: need 2N feedforward torques or none");
+  const bool with_feedforward = feedforward.size() == joints && feedforward.allFinite();
   // from torque mode, each velocity loop takes over at the torque its joint was applying
   if (mode_ == ActuationMode::torque) {
-    for (int j = 0; j < joints; ++j) servo_integral_[j] = applied_torque_[j];
+    for (int j = 0; j < joints; ++j)
+      servo_integral_[j] = applied_torque_[j] - (with_feedforward ? feedforward[j] : 0.0);
   }
   mode_ = ActuationMode::velocity;
   command_ = rates;
+  feedforward_ = with_feedforward ? feedforward : JointVector::Zero(joints);
   for (int j = 0; j < joints; ++j) {
     // a joint with a motor gets its loop's row for each step (prepare_actuators)
     if (joint_motor(params_, j) != nullptr) continue;
@@ -216,15 +222,16 @@ void Vehicle::prepare_actuators() {
       applied_torque_[j] = std::clamp(command_[j], bounds.lower, bounds.upper);
       continue;
     }
-    // the PI loop, implicit in the step's end rate: τ = K (q̇_cmd − q̇') + e^{−dt/T} τ_I with
-    // K = K_p + dt K_i (the integral's own update over the step included)
+    // the PI loop, implicit in the step's end rate: τ = K (q̇_cmd − q̇') + e^{−dt/T} τ_I + τ_ff
+    // with K = K_p + dt K_i (the integral's own update over the step included)
     const ServoGains& gains = servo_gains_[kind][ground];
     const double gain = gains.proportional + dt_ * gains.integral;
     servo_integral_[j] *= std::exp(-dt_ / gains.leak_time);
     servo_integral_gain_[j] = gains.integral;
     servo_lower_[j] = bounds.lower;
     servo_upper_[j] = bounds.upper;
-    w.motors[static_cast<std::size_t>(j)]->set_servo(command_[j] + servo_integral_[j] / gain,
+    w.motors[static_cast<std::size_t>(j)]->set_servo(
+        command_[j] + (servo_integral_[j] + feedforward_[j]) / gain,
                                                      1.0 / (dt_ * gain), bounds.lower * dt_,
                                                      bounds.upper * dt_);
   }

@@ -77,8 +77,11 @@ class Vehicle {
   Vehicle(Vehicle&&) noexcept;
   Vehicle& operator=(Vehicle&&) noexcept;
 
-  // Velocity mode: joint rate targets (ρ̇_1, φ̇_1, ...), held until the next command.
-  void command_joint_rates(const JointVector& rates);
+  // Velocity mode: joint rate targets (ρ̇_1, φ̇_1, ...), held until the next command, and the
+  // torques each velocity loop adds to its own (core/control/servo_feedforward.hpp; ignored by
+  // an ideal joint, whose servo is rigid; empty: none).
+  // @throws std::invalid_argument for vectors of the wrong size.
+  void command_joint_rates(const JointVector& rates, const JointVector& feedforward = {});
   // Torque mode: joint torques (τ_ρ1, τ_φ1, ...), each clamped to its limit, held and re-applied
   // every step until the next command.
   void command_joint_torques(const JointVector& torques);
@@ -134,6 +137,7 @@ class Vehicle {
   // the velocity loops of the joints with motors (kinematic mode): each one's integral τ_I [N m],
   // and this step's gains and torque bounds [N m]
   JointVector servo_integral_;
+  JointVector feedforward_;  // the loops' torque feedforward [N m]
   JointVector servo_integral_gain_;
   JointVector servo_lower_;
   JointVector servo_upper_;

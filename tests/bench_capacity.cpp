@@ -57,5 +57,31 @@ void BM_IsotropicAccelerationParallel(benchmark::State& state) {
 }
 BENCHMARK(BM_IsotropicAccelerationParallel)->Unit(benchmark::kMillisecond);
 
+// what a control step pays for the capacity at its state: the problem at the joint speeds of a
+// 0.5 m/s twist with the static grip, and the achievable acceleration's extent along one direction
+void BM_AchievableAccelerationOneDirection(benchmark::State& state) {
+  const RobotParams p = paper_4();
+  const ModuleVector steer = parallel_steer(p, 30.0 * std::numbers::pi / 180.0);
+  const ModuleVector grip = ModuleVector::Constant(4, 0.9 * 500.0);
+  const Twist twist(0.5, 0.1, 0.2);
+  for (auto _ : state) {
+    const auto problem = capacity_problem(p, steer, capacity_limits(p, steer, twist, grip));
+    benchmark::DoNotOptimize(
+        acceleration_extent(*problem, ForceSet::achievable, TwistRate(0.8, 0.6, 0.0)));
+  }
+}
+BENCHMARK(BM_AchievableAccelerationOneDirection)->Unit(benchmark::kMicrosecond);
+
+void BM_CapacityProblemOnly(benchmark::State& state) {
+  const RobotParams p = paper_4();
+  const ModuleVector steer = parallel_steer(p, 30.0 * std::numbers::pi / 180.0);
+  const ModuleVector grip = ModuleVector::Constant(4, 0.9 * 500.0);
+  const Twist twist(0.5, 0.1, 0.2);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(capacity_problem(p, steer, capacity_limits(p, steer, twist, grip)));
+  }
+}
+BENCHMARK(BM_CapacityProblemOnly)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace omnicaster

@@ -15,9 +15,9 @@
 #include "app/export/mjcf_export.hpp"
 #include "app/files/demo_script.hpp"
 #include "app/run/simulation.hpp"
-#include "core/control/controllers.hpp"
 #include "core/estimation/odometry.hpp"
-#include "core/planning/reference.hpp"
+#include "core/control/control_step.hpp"
+#include "core/planning/reference_pipeline.hpp"
 #include "sim/vehicle.hpp"
 #include "tests/support/mujoco_run.hpp"
 
@@ -41,7 +41,7 @@ MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& param
   Vehicle vehicle(params, script.world.world, Pose2::Zero(), dt);  // settles 0.3 s
   const int n = params.geometry.count;
   MotionRequest request;
-  Reference reference;
+  ReferenceState reference;
   OdometryEstimate odometry;
   odometry.module_residual = ModuleVector::Zero(n);
   const long steps = std::lround(script.duration * script.physics_rate);
@@ -58,14 +58,17 @@ MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& param
                    Pose2::Zero()};
       }
     }
-    reference = advance_reference(params, s.steer, reference, request, dt);
-    const Twist command = pose_feedback_twist(odometry.pose, reference.pose, reference.twist,
-                                              params.controller.pose_gain);
-    vehicle.command_joint_rates(kinematic_joint_rates(params, s.steer, command));
+    const JointVector rates = measured_joint_rates(s);
+    advance_reference(params, ControllerMode::kinematic, {s.steer, rates, {}, nullptr}, request, dt,
+                      reference);
+    const ControlReading reading{s.steer, rates, odometry.pose, odometry.twist, 0.0, 0.0, {}};
+    const auto command =
+        control_step(params, ControllerMode::kinematic, reference.reference, reading);
+    vehicle.command_joint_rates(command->rates, command->feedforward);
     vehicle.step();
     s = vehicle.state();
     odometry = update_odometry(params, odometry, s.steer, measured_joint_rates(s), dt);
-    const Twist e = s.twist - reference.twist;
+    const Twist e = s.twist - reference.reference.twist;
     linear_sq += e.head<2>().squaredNorm();
     angular_sq += e[2] * e[2];
   }

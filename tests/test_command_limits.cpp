@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/kinematics/platform_kinematics.hpp"
+#include "core/control/controllers.hpp"
 #include "core/planning/command_limits.hpp"
 #include "tests/support/robots_for_tests.hpp"
 
@@ -84,17 +85,6 @@ TEST(CommandLimits, AccelerationLimitRampsAlongTheStraightLine) {
   const double expected = std::max((target - start).head<2>().norm() / l.linear_acceleration,
                                    std::abs(target[2] - start[2]) / l.angular_acceleration);
   EXPECT_NEAR(steps * dt, expected, 2 * dt);
-}
-
-TEST(CommandLimits, CommandPipelineObeysAllLimits) {
-  RandomRobots random(32);
-  for (int trial = 0; trial < 100; ++trial) {
-    const RobotParams p = random.robot();
-    const ModuleVector steer = random.steer(p.geometry.count);
-    const Twist previous = saturate_twist(p, steer, random.twist()).twist;
-    const Twist out = limit_command(p, steer, previous, random.twist() * 10, 0.01);
-    EXPECT_TRUE(within_limits(p, steer, out));
-  }
 }
 
 TEST(CommandLimits, TorqueSaturationKeepsDirection) {

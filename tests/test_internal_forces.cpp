@@ -176,15 +176,15 @@ TEST(ContactForceMaps, EachLawIsOptimalAgainstRandomNullSpaceSteps) {
 }
 
 // The grip-balanced law: the wrench by virtual work, and no step that makes no wrench lowers
-// Σ |f_i|² / c_i²; equal grips give the zero-internal law; a wheel without grip gets nothing.
+// Σ |f_i|² / c_i; equal grips give the zero-internal law; on a translation every wheel uses the
+// same share of its grip; a wheel without grip gets nothing.
 TEST(ContactForceMaps, TheGripBalancedLawIsOptimalForItsWeights) {
   RandomRobots random(21);
   std::mt19937 rng(22);
   const auto weighted = [](const std::vector<Eigen::Vector2d>& f, const ModuleVector& grip) {
     double s = 0;
     for (std::size_t i = 0; i < f.size(); ++i) {
-      s += f[i].squaredNorm() /
-           (grip[static_cast<Eigen::Index>(i)] * grip[static_cast<Eigen::Index>(i)]);
+      s += f[i].squaredNorm() / grip[static_cast<Eigen::Index>(i)];
     }
     return s;
   };
@@ -210,6 +210,29 @@ TEST(ContactForceMaps, TheGripBalancedLawIsOptimalForItsWeights) {
     const JointVector even = distribute_torques_by_grip(*maps, force, TensionVector::Zero(m),
                                                         ModuleVector::Constant(n, 300.0));
     EXPECT_TRUE(even.isApprox(distribute_torques(*maps, force, TensionVector::Zero(m)), 1e-9));
+    // a push through the grips' centroid Σ c_i C_i / Σ c_i: every wheel uses the same share of
+    // its grip (with weights c_i² the heavier wheels would use more)
+    {
+      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+      for (int i = 0; i < n; ++i) {
+        const double psi = p.geometry.beta[static_cast<std::size_t>(i)] + steer[i];
+        const double h = p.geometry.base_radius, b = p.geometry.caster_offset;
+        const Eigen::Vector2d contact(h * std::cos(p.geometry.beta[static_cast<std::size_t>(i)]) -
+                                          b * std::cos(psi),
+                                      h * std::sin(p.geometry.beta[static_cast<std::size_t>(i)]) -
+                                          b * std::sin(psi));
+        centroid += grip[i] * contact;
+      }
+      centroid /= grip.sum();
+      const Eigen::Vector2d push(100, -40);
+      const Wrench through(push.x(), push.y(), centroid.x() * push.y() - centroid.y() * push.x());
+      const std::vector<Eigen::Vector2d> f = wheel_forces(
+          p, steer, distribute_torques_by_grip(*maps, through, TensionVector::Zero(m), grip));
+      for (int i = 1; i < n; ++i) {
+        EXPECT_NEAR(f[static_cast<std::size_t>(i)].norm() / grip[i], f[0].norm() / grip[0],
+                    1e-9 * f[0].norm() / grip[0]);
+      }
+    }
     // a wheel in the air carries nothing (the others still make the wrench, where they can)
     if (n >= 4) {
       grip[1] = 0.0;

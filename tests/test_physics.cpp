@@ -334,26 +334,41 @@ INSTANTIATE_TEST_SUITE_P(Vehicle, Ramp,
                          ::testing::Values(ControllerMode::kinematic,
                                            ControllerMode::operational_space));
 
-// ---- 4. grip: the wet tile slips, a dry floor does not
+// ---- 4. grip: on the wet tile the reference holds back to what the grip gives
 
-TEST(Grip, TheWetTileSlipsAndTheDryFloorHolds) {
-  double slip_on_patch = 0;
+// The script asks 2.5 m/s² sideways on a tile of μ = 0.15 (μ g = 1.47 m/s²): the reference
+// pipeline keeps the acceleration within what the torque law can give on the wheels' grip as
+// measured (core/planning/reference_pipeline.hpp), so no wheel slides and the summary names the
+// grip; on a dry floor the grip never binds.
+TEST(Grip, TheWetTileHoldsTheReferenceBackAndNoWheelSlides) {
+  double slip_on_patch = 0, acceleration_on_patch = 0;
   const RunStatistics wet =
       play(shipped("wet-floor"), ControllerMode::kinematic, [&](const Sample& s) {
+        bool all_on_patch = true;
         for (int i = 0; i < 4; ++i) {
           const Eigen::Vector2d c = s.state.wheel_centre.col(i).head<2>();
           const bool on_patch = std::abs(c.x() - 1.5) < 1.0 && std::abs(c.y()) < 1.0;
+          all_on_patch &= on_patch;
           if (on_patch) slip_on_patch = std::max(slip_on_patch, s.state.slip_speed[i]);
         }
+        if (all_on_patch) {
+          acceleration_on_patch =
+              std::max(acceleration_on_patch, s.reference.acceleration.head<2>().norm());
+        }
       });
-  EXPECT_GE(wet.max_grip_use, 0.999);
-  EXPECT_GT(slip_on_patch, 0.1);
-  EXPECT_GT(wet.linear_rms(), 0.01);  // the lost grip shows in the tracking
+  EXPECT_GT(wet.limit_seconds[static_cast<std::size_t>(ReferenceLimit::grip)], 0.5);
+  EXPECT_EQ(wet.binding_limit(), ReferenceLimit::grip);
+  EXPECT_LT(acceleration_on_patch, 0.15 * 9.81);  // below μ g, asked for 2.5
+  EXPECT_GT(acceleration_on_patch, 0.5 * 0.15 * 9.81);
+  EXPECT_LT(wet.max_grip_use, 0.95);
+  EXPECT_LT(slip_on_patch, 0.02);
   const RunStatistics dry = play(shipped("wet-floor"), ControllerMode::kinematic, {}, "flat");
+  EXPECT_EQ(dry.limit_seconds[static_cast<std::size_t>(ReferenceLimit::grip)], 0.0);
   EXPECT_LT(dry.max_grip_use, 0.7);
   EXPECT_LT(dry.linear_rms(), 0.005);
   EXPECT_LT(dry.max_slip, 0.1);
-  RecordProperty("wet_slip_m_s", std::to_string(slip_on_patch));
+  RecordProperty("wet_acceleration_m_s2", std::to_string(acceleration_on_patch));
+  RecordProperty("wet_grip_use", std::to_string(wet.max_grip_use));
   RecordProperty("dry_grip_use", std::to_string(dry.max_grip_use));
 }
 

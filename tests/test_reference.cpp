@@ -7,40 +7,57 @@
 #include "core/estimation/odometry.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
 #include "core/math/se2.hpp"
-#include "core/planning/reference.hpp"
+#include "core/planning/reference_pipeline.hpp"
 #include "tests/support/robots_for_tests.hpp"
 
 namespace omnicaster {
 namespace {
 
+// A base that follows its reference exactly: its steer angles move at the rates the reference's
+// twist asks (Eq 11), as the joints of a rigid kinematic base would.
+struct FollowingBase {
+  const RobotParams& params;
+  ModuleVector steer;
+  ReferenceState state;
+
+  ReferenceLimit step(const MotionRequest& request, double dt) {
+    const ReferenceLimit limit = advance_reference(params, ControllerMode::kinematic, {steer, {}, {}, nullptr},
+                                                   request, dt, state);
+    const JointVector rates = inverse_kinematics(params, steer, state.reference.twist);
+    for (int i = 0; i < params.geometry.count; ++i) steer[i] += rates[steer_index(i)] * dt;
+    return limit;
+  }
+};
+
 TEST(Reference, TwistRequestRampsWithinLimitsAndIntegratesOnSe2) {
   const RobotParams p = testing::paper_robot();
-  const ModuleVector steer = parallel_steer(p, 0);
+  FollowingBase base{p, parallel_steer(p, 0), {}};
   MotionRequest request;
   request.twist = Twist(0.3, 0.0, 0.2);
-  Reference ref;
   const double dt = 0.001;
   Pose2 integral = Pose2::Zero();
   for (int k = 0; k < 3000; ++k) {
-    const Reference next = advance_reference(p, steer, ref, request, dt);
-    EXPECT_LE((next.twist - ref.twist).head<2>().norm(),
+    const Twist before = base.state.reference.twist;
+    base.step(request, dt);
+    const Reference& next = base.state.reference;
+    EXPECT_LE((next.twist - before).head<2>().norm(),
               p.limits.linear_acceleration * dt * (1 + 1e-9));
+    EXPECT_TRUE(next.acceleration.isApprox((next.twist - before) / dt, 1e-12) ||
+                next.acceleration.isZero(1e-9));
     integral = integrate_twist(integral, next.twist, dt);
-    ref = next;
   }
-  EXPECT_TRUE(ref.twist.isApprox(request.twist, 1e-12));  // reached after the ramp
-  EXPECT_TRUE(ref.pose.isApprox(integral, 1e-12));
+  EXPECT_TRUE(base.state.reference.twist.isApprox(request.twist, 1e-12));  // after the ramp
+  EXPECT_TRUE(base.state.reference.pose.isApprox(integral, 1e-12));
 }
 
 TEST(Reference, WorldFrameRequestKeepsWorldDirectionWhileTurning) {
   RobotParams p = testing::paper_robot();
-  p.limits.steer_rate = 100.0;  // the steer angles stay fixed here: keep the joint limits out of it
+  FollowingBase base{p, parallel_steer(p, 0), {}};
   MotionRequest request;
   request.twist = Twist(0.2, 0.0, 0.5);  // world +x while spinning
   request.world_frame = true;
-  Reference ref;
-  for (int k = 0; k < 4000; ++k)
-    ref = advance_reference(p, parallel_steer(p, 0), ref, request, 0.001);
+  for (int k = 0; k < 4000; ++k) base.step(request, 0.001);
+  const Reference& ref = base.state.reference;
   const Twist world = base_to_world(ref.twist, ref.pose[2]);
   EXPECT_NEAR(world[0], 0.2, 1e-3);
   EXPECT_NEAR(world[1], 0.0, 1e-3);
@@ -49,14 +66,13 @@ TEST(Reference, WorldFrameRequestKeepsWorldDirectionWhileTurning) {
 
 TEST(Reference, WaypointIsReachedAndHeld) {
   const RobotParams p = testing::paper_robot();
+  FollowingBase base{p, parallel_steer(p, 0), {}};
   MotionRequest request;
   request.kind = MotionRequest::Kind::waypoint;
   request.waypoint = Pose2(1.0, -0.5, testing::deg(90));
-  Reference ref;
-  for (int k = 0; k < 10000; ++k)
-    ref = advance_reference(p, parallel_steer(p, 0), ref, request, 0.001);
-  EXPECT_LT((ref.pose - request.waypoint).norm(), 1e-4);
-  EXPECT_LT(ref.twist.norm(), 1e-3);
+  for (int k = 0; k < 10000; ++k) base.step(request, 0.001);
+  EXPECT_LT((base.state.reference.pose - request.waypoint).norm(), 1e-4);
+  EXPECT_LT(base.state.reference.twist.norm(), 1e-3);
 }
 
 TEST(Odometry, ConsistentRatesIntegrateToTheTruePose) {

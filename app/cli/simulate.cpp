@@ -46,6 +46,23 @@ std::string fault_isolation_text(const RunStatistics& acc, int modules) {
   return os.str();
 }
 
+// One line of the reference for the text summary: what kept it from the request, and how long.
+std::string reference_line(const RunStatistics& acc) {
+  std::ostringstream os;
+  os << std::setprecision(3) << "reference: peak acceleration "
+     << acc.max_reference_linear_acceleration << " m/s², "
+     << acc.max_reference_angular_acceleration << " rad/s²; held back by";
+  bool any = false;
+  for (const auto& [limit, name] : kReferenceLimits.entries) {
+    const double seconds = acc.limit_seconds[static_cast<std::size_t>(limit)];
+    if (limit == ReferenceLimit::none || seconds <= 0.0) continue;
+    os << (any ? ", " : " ") << name << " " << seconds << " s";
+    any = true;
+  }
+  if (!any) os << " nothing";
+  return os.str();
+}
+
 // One line of the duty for the text summary: the busiest drive and steer.
 std::string duty_line(const DutyStatistics& duty) {
   std::ostringstream os;
@@ -124,6 +141,7 @@ void run(const Options& o, std::ostream& out) {
       << "  internal force RMS " << acc.internal_force_rms() << " N, max " << acc.max_internal_force
       << " N; ∫Στ² dt " << acc.torque_squared_integral << " N²m²s, ∫Σ|τq̇| dt "
       << acc.absolute_power_integral << " J\n"
+      << "  " << reference_line(acc) << '\n'
       << "  " << fault_isolation_text(acc, n) << '\n'
       << "  " << duty_line(duty) << '\n'
       << "  state hash " << state_hash(sim.vehicle().state_vector()) << '\n';

@@ -50,6 +50,18 @@ nlohmann::json duty_json(const DutyStatistics& duty, const RobotParams& params) 
           {"peak_electrical_power", duty.peak_electrical_power()}};
 }
 
+// How long each limit kept the reference from the request, and its largest accelerations.
+nlohmann::json reference_json(const RunStatistics& acc) {
+  nlohmann::json seconds = nlohmann::json::object();
+  for (const auto& [limit, name] : kReferenceLimits.entries) {
+    seconds[std::string(name)] = acc.limit_seconds[static_cast<std::size_t>(limit)];
+  }
+  return {{"limit_seconds", seconds},
+          {"binding", std::string(kReferenceLimits.name(acc.binding_limit()))},
+          {"max_linear_acceleration", acc.max_reference_linear_acceleration},
+          {"max_angular_acceleration", acc.max_reference_angular_acceleration}};
+}
+
 }  // namespace
 
 ScriptedRun::ScriptedRun(const DemoScript& script, const std::vector<std::string>& overrides,
@@ -104,6 +116,7 @@ nlohmann::json ScriptedRun::summary(double wall) const {
       {"internal_force_max", acc.max_internal_force},
       {"torque_squared_integral", acc.torque_squared_integral},
       {"absolute_power_integral", acc.absolute_power_integral},
+      {"reference", reference_json(acc)},
       {"fault_isolation", fault_isolation_json(acc, sim_.params().geometry.count)},
       {"duty", duty_json(duty_, sim_.params())},
       {"state_hash", state_hash(sim_.vehicle().state_vector())},

@@ -29,6 +29,11 @@ void RunStatistics::add(const ControlStep& s, int modules, double dt) {
       absolute_power_integral += std::abs(torque * rate) * dt;
     }
   }
+  limit_seconds[static_cast<std::size_t>(s.reference_limit)] += dt;
+  max_reference_linear_acceleration =
+      std::max(max_reference_linear_acceleration, s.reference.acceleration.head<2>().norm());
+  max_reference_angular_acceleration =
+      std::max(max_reference_angular_acceleration, std::abs(s.reference.acceleration[2]));
   internal_sq += s.internal_force * s.internal_force;
   max_internal_force = std::max(max_internal_force, s.internal_force);
   if (s.rate_residuals.size() == modules) {
@@ -72,6 +77,20 @@ std::optional<IsolationEvidence> RunStatistics::isolation_rms() const {
   return IsolationEvidence{
       (sq.rate_rms / steps_taken).cwiseSqrt(), std::sqrt(sq.rate_full_rms / steps_taken),
       (sq.force_rms / steps_taken).cwiseSqrt(), std::sqrt(sq.force_full_rms / steps_taken)};
+}
+
+ReferenceLimit RunStatistics::binding_limit() const {
+  ReferenceLimit binding = ReferenceLimit::none;
+  double longest = 0.0;
+  for (const auto& [limit, name] : kReferenceLimits.entries) {
+    const double seconds = limit_seconds[static_cast<std::size_t>(limit)];
+    if (limit == ReferenceLimit::none || limit == ReferenceLimit::acceleration) continue;
+    if (seconds > longest) {
+      longest = seconds;
+      binding = limit;
+    }
+  }
+  return binding;
 }
 
 std::optional<int> RunStatistics::suspect() const {

@@ -37,6 +37,11 @@ struct RunStatistics {
   // that have them
   IsolationEvidence isolation_sq;
   long isolation_steps = 0;
+  // the reference (core/planning/reference_pipeline.hpp): how long each limit kept it from the
+  // request [s], by ReferenceLimit, and its largest accelerations [m/s², rad/s²]
+  std::array<double, kReferenceLimits.entries.size()> limit_seconds{};
+  double max_reference_linear_acceleration = 0.0;
+  double max_reference_angular_acceleration = 0.0;
 
   // `dt`: the step's length, for the time a wheel spends off the ground.
   void add(const ControlStep& step, int modules, double dt);
@@ -49,6 +54,9 @@ struct RunStatistics {
   std::optional<IsolationEvidence> isolation_rms() const;
   // the module the whole run's residuals point at (core/estimation/fault_isolation.hpp), if any
   std::optional<int> suspect() const;
+  // what kept the reference from the request longest, other than the acceleration limits that
+  // every change of request meets (none when nothing else did)
+  ReferenceLimit binding_limit() const;
 };
 
 }  // namespace omnicaster

@@ -8,16 +8,10 @@
 #include <stdexcept>
 
 #include "app/files/input_error.hpp"
-#include "core/analyses/capacity.hpp"
-#include "core/base/number_text.hpp"
-#include "core/control/controllers.hpp"
-#include "core/dynamics/mass_distribution.hpp"
+#include "core/control/control_step.hpp"
 #include "core/dynamics/platform_dynamics.hpp"
-#include "core/dynamics/wheel_loads.hpp"
 #include "core/estimation/fault_isolation.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
-#include "core/math/se2.hpp"
-#include "core/planning/command_limits.hpp"
 
 namespace omnicaster {
 
@@ -43,43 +37,8 @@ bool changes_design(const std::vector<std::string>& set) {
   });
 }
 
-// How far below the capacity the grip-balanced law saturates (core/analyses/capacity.hpp).
-constexpr double kCapacityMargin = 0.05;
-
 // The time over which the fault isolation averages the residuals [s].
 constexpr double kIsolationWindow = 1.0;
-
-// The controller's torques for wrench F: the zero-internal law τ = Bᵀ(W⁺F + E t_d), the
-// grip-balanced one (the same with each wheel's share weighted by its grip μ_i N_i, from the
-// wheels as measured), or the least torque J_LPIᵀF with Bᵀ E t_d added; t_d is the commanded
-// tensions less the internal-velocity damping K_E ε̇ of the joints as read.
-JointVector distributed_torques(const RobotParams& params, const ModuleVector& steer,
-                                const ContactForceMaps& maps, const Wrench& force,
-                                const JointVector& rates, const ModuleVector& grip) {
-  const ControllerGains& c = params.controller;
-  const int members = maps.truss.count;
-  TensionVector tensions = TensionVector::Zero(members);
-  if (static_cast<int>(c.truss_tensions.size()) == members) {
-    for (int k = 0; k < members; ++k) tensions[k] = c.truss_tensions[static_cast<std::size_t>(k)];
-  }
-  if (c.internal_damping > 0) tensions -= c.internal_damping * elongation_rates(maps, rates);
-  if (c.torque_distribution == TorqueDistribution::zero_internal) {
-    return distribute_torques(maps, force, tensions);
-  }
-  if (c.torque_distribution == TorqueDistribution::grip_balanced) {
-    const JointVector torques = distribute_torques_by_grip(maps, force, tensions, grip);
-    // beyond a joint's envelope (at the speeds as read) or a wheel's grip: scaled back inside
-    // both, the wrench's direction and the grip's shares kept (core/README.md, Capacity)
-    const auto problem = capacity_problem(params, steer, capacity_limits_at(params, rates, grip));
-    return problem ? saturate_to_capacity(*problem, maps, force, torques, kCapacityMargin)
-                   : torques;
-  }
-  const auto lpi = left_pseudo_inverse(augmented_inverse_jacobian(params, steer));
-  if (!lpi) throw std::runtime_error("operational space: forward kinematics undefined");
-  JointVector torques = joint_torques(*lpi, force);
-  if (!tensions.isZero(0.0)) torques += distribute_torques(maps, Wrench::Zero(), tensions);
-  return torques;
-}
 
 }  // namespace
 
@@ -182,8 +141,8 @@ void Simulation::rebuild(const Pose2& at) {
   odometry_ = OdometryEstimate{};
   odometry_.pose = at;
   odometry_.module_residual = ModuleVector::Zero(n);
-  reference_ = Reference{};
-  reference_.pose = at;
+  reference_ = ReferenceState{};
+  reference_.reference.pose = at;
   encoders_ = Encoders(plant_.sensors, plant_.geometry, params_.geometry);
   isolation_mean_square_ = IsolationEvidence{};
   read_maps_.reset();
@@ -191,7 +150,7 @@ void Simulation::rebuild(const Pose2& at) {
   last_.state = vehicle_.state();
   last_.reading = encoders_.read(last_.state, faults_.steer, dt_);
   last_.odometry = odometry_;
-  last_.reference = reference_;
+  last_.reference = reference_.reference;
   last_.rate_command = JointVector::Zero(2 * n);
   last_.torque_command = JointVector::Zero(2 * n);
   ++rebuilds_;
@@ -245,51 +204,33 @@ void Simulation::drop_events_after(double t) {
 }
 
 ControlStep Simulation::control(const VehicleState& s, const JointReading& reading) {
-  const int n = params_.geometry.count;
-  const ModuleVector& steer = reading.steer;
-  reference_ = advance_reference(params_, steer, reference_, request_, dt_);
-
+  // each wheel's grip, μ where it touches times its load, as the last step measured them
+  const ModuleVector grip = s.contact_friction.cwiseProduct(s.normal_force);
+  // the maps at the angles as read: the last assessment's, for this very reading
+  if (!read_maps_) read_maps_ = contact_force_maps(params_, reading.steer);
+  const ContactForceMaps* maps = read_maps_ ? &*read_maps_ : nullptr;
   ControlStep out;
+  out.reference_limit = advance_reference(params_, mode_, {reading.steer, reading.rates, grip, maps},
+                                          request_, dt_, reference_);
+  out.reference = reference_.reference;
   out.mode = mode_;
-  out.rate_command = JointVector::Zero(2 * n);
-  out.torque_command = JointVector::Zero(2 * n);
+  const ControlReading read{reading.steer, reading.rates, odometry_.pose, odometry_.twist,
+                            s.roll,        s.pitch,       grip};
+  const std::optional<ControlCommand> command =
+      control_step(params_, mode_, out.reference, read, maps);
+  if (!command) throw std::runtime_error("the controller: forward kinematics undefined");
+  out.rate_command = command->rates;
+  out.feedforward = command->feedforward;
+  out.torque_command = command->torques;
   const std::optional<DriveFault>& drive_fault = faults_.drive;
   if (mode_ == ControllerMode::kinematic) {
-    // resolved rate with pose feedback on odometry: q̇ = J_aug⁻¹(φ) (ẋ_d + k (x_d − x̂)) (Eq 11)
-    const Twist command = pose_feedback_twist(odometry_.pose, reference_.pose, reference_.twist,
-                                              params_.controller.pose_gain);
-    out.rate_command = kinematic_joint_rates(params_, steer, command);
     if (drive_fault) out.rate_command[drive_index(drive_fault->module)] *= drive_fault->factor;
-    vehicle_.command_joint_rates(out.rate_command);
+    vehicle_.command_joint_rates(out.rate_command, out.feedforward);
   } else {
-    // operational space: F = Λ_aug (ẍ_d + K_v (ẋ_d − ẋ̂) + K_p (x_d − x̂)), shared among the
-    // joints by the torque distribution (core/README.md, Internal forces)
-    const Eigen::Matrix3d lambda = task_space_inertia(params_, steer);
-    // plus the weight's in-plane part on a slope, from the IMU's roll and pitch
-    const MassDistribution mass = mass_distribution(params_, steer);
-    const Wrench force =
-        operational_space_force(lambda, reference_.acceleration, reference_.twist, odometry_.twist,
-                                pose_error_in_base(odometry_.pose, reference_.pose),
-                                params_.controller.kp, params_.controller.kv) +
-        gravity_compensation(mass.total_mass, mass.center_of_mass.head<2>(), s.roll, s.pitch);
-    // the maps at the angles as read: the last assessment's, for this very reading
-    if (!read_maps_) read_maps_ = contact_force_maps(params_, steer);
-    const std::optional<ContactForceMaps>& maps = read_maps_;
-    if (!maps) throw std::runtime_error("operational space: forward kinematics undefined");
-    // each wheel's grip, μ where it touches times its load, as the last step measured them
-    const ModuleVector grip = s.contact_friction.cwiseProduct(s.normal_force);
-    const JointVector distributed =
-        distributed_torques(params_, steer, *maps, force, reading.rates, grip);
-    // and the drive torques that the rolling resistance takes, on the static wheel loads
-    const JointVector rolling =
-        rolling_resistance_compensation(params_, steer, wheel_loads(params_, steer),
-                                        reference_.twist, params_.controller.rolling_resistance);
-    out.torque_command = saturate_torques(params_.limits, distributed + rolling);
     if (drive_fault) out.torque_command[drive_index(drive_fault->module)] *= drive_fault->factor;
     vehicle_.command_joint_torques(out.torque_command);
-    out.command_tensions = torque_tensions(*maps, out.torque_command);
+    if (read_maps_) out.command_tensions = torque_tensions(*read_maps_, out.torque_command);
   }
-  out.reference = reference_;
   return out;
 }
 

@@ -13,7 +13,7 @@
 #include "core/dynamics/internal_forces.hpp"
 #include "core/estimation/fault_isolation.hpp"
 #include "core/estimation/odometry.hpp"
-#include "core/planning/reference.hpp"
+#include "core/planning/reference_pipeline.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {
@@ -25,7 +25,9 @@ struct ControlStep {
   Reference reference;
   OdometryEstimate odometry;
   ControllerMode mode = ControllerMode::kinematic;
+  ReferenceLimit reference_limit = ReferenceLimit::none;  // what kept the reference from the request
   JointVector rate_command;            // velocity mode (zero in torque mode)
+  JointVector feedforward;             // velocity mode: the loops' torque feedforward
   JointVector torque_command;          // torque mode: τ after saturation (zero in velocity mode)
   double model_kinetic_energy = 0.0;   // ½ ẋᵀ Λ_aug ẋ at the measured state
   double bullet_kinetic_energy = 0.0;  // from the Bullet bodies, the rotors included
@@ -137,7 +139,7 @@ class Simulation {
   long step_index_ = 0;
   MotionRequest request_;
   ControllerMode mode_;
-  Reference reference_;
+  ReferenceState reference_;
   OdometryEstimate odometry_;
   ControlStep last_;
   Encoders encoders_;

@@ -1,6 +1,6 @@
 // Teleoperation: what held keys or a gamepad ask of the base, as a twist request. Pure functions
 // of the input state, so the window, the tests and a replay agree; the reference shaper
-// (core/planning/reference) then ramps the request through the acceleration limits.
+// (core/planning/reference_pipeline) then ramps the request through the acceleration limits.
 #pragma once
 
 #include "core/base/types.hpp"

@@ -1,6 +1,7 @@
 #include "core/control/controllers.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "core/dynamics/mass_distribution.hpp"
 #include "core/kinematics/module_kinematics.hpp"
@@ -52,6 +53,17 @@ JointVector rolling_resistance_compensation(const RobotParams& params, const Mod
 
 JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Wrench& force) {
   return forward_jacobian.transpose() * force;
+}
+
+JointVector saturate_torques(const Limits& limits, const JointVector& torques) {
+  double scale = 1.0;
+  for (int i = 0; i < torques.size() / 2; ++i) {
+    for (const auto& [value, limit] : {std::pair{torques[drive_index(i)], limits.drive_torque},
+                                       std::pair{torques[steer_index(i)], limits.steer_torque}}) {
+      if (std::abs(value) * scale > limit) scale = limit / std::abs(value);
+    }
+  }
+  return scale * torques;
 }
 
 }  // namespace omnicaster

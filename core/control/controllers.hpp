@@ -43,4 +43,8 @@ JointVector rolling_resistance_compensation(const RobotParams& params, const Mod
 // Minimum-norm joint torques producing F: τ = J_LPIᵀ F, so that (J_aug⁻¹)ᵀ τ = F and τᵀq̇ = Fᵀẋ.
 JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Wrench& force);
 
+
+// τ scaled by one factor ≤ 1 so that every |τ_drive| ≤ drive_torque and |τ_steer| ≤ steer_torque.
+JointVector saturate_torques(const Limits& limits, const JointVector& torques);
+
 }  // namespace omnicaster

@@ -112,14 +112,14 @@ JointVector distribute_torques(const ContactForceMaps& maps, const Wrench& force
 ContactForces grip_balanced_forces(const ContactForceMaps& maps, const Wrench& force,
                                    const ModuleVector& grip) {
   expect(grip.size() == maps.modules, "one grip per module");
-  // D = diag(c_i²) on both components of each wheel's force, floored
-  const double largest = grip.cwiseAbs2().maxCoeff();
+  // D = diag(c_i) on both components of each wheel's force, floored
+  const double largest = grip.cwiseAbs().maxCoeff();
   JointVector weight(2 * maps.modules);
   for (int i = 0; i < maps.modules; ++i) {
-    const double c2 = std::max(grip[i] * grip[i], 1e-9 * largest);
+    const double c2 = std::max(std::abs(grip[i]), 1e-9 * largest);
     weight.segment<2>(2 * i).setConstant(largest > 0.0 ? c2 : 1.0);
   }
-  // f = D Wᵀ (W D Wᵀ)⁻¹ F (Lagrange: ∇ of Σ f_i²/c_i² is 2 D⁻¹ f = Wᵀ λ)
+  // f = D Wᵀ (W D Wᵀ)⁻¹ F (Lagrange: ∇ of Σ f_i²/c_i is 2 D⁻¹ f = Wᵀ λ)
   const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints> WD =
       maps.W * weight.asDiagonal();
   const Eigen::Matrix3d gram = WD * maps.W.transpose();

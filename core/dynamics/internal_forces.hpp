@@ -66,11 +66,12 @@ JointVector distribute_torques(const ContactForceMaps& maps, const Wrench& force
                                const TensionVector& tensions);
 
 // The grip-balanced law: the contact forces that make the wrench F with the least
-// Σ |f_i|² / c_i², c_i = μ_i N_i the grip of wheel i [N] (its load times the friction where it
-// touches): f = D Wᵀ (W D Wᵀ)⁻¹ F with D = diag(c_i²), so each wheel carries its share of the push
-// in proportion to the square of its grip. A wheel without grip (in the air) is asked for nothing;
-// weights are floored at 1e-9 of the largest so that W D Wᵀ stays invertible. Then, as the
-// zero-internal law, τ = Bᵀ(f + E t_d). @pre one grip per module, one tension per member.
+// Σ |f_i|² / c_i, c_i = μ_i N_i the grip of wheel i [N] (its load times the friction where it
+// touches): f = D Wᵀ (W D Wᵀ)⁻¹ F with D = diag(c_i), so each wheel carries its share of the push
+// in proportion to its grip and, on a translation, every wheel uses the same share of its grip.
+// A wheel without grip (in the air) is asked for nothing; weights are floored at 1e-9 of the
+// largest so that W D Wᵀ stays invertible. Then, as the zero-internal law, τ = Bᵀ(f + E t_d).
+// @pre one grip per module, one tension per member.
 ContactForces grip_balanced_forces(const ContactForceMaps& maps, const Wrench& force,
                                    const ModuleVector& grip);
 JointVector distribute_torques_by_grip(const ContactForceMaps& maps, const Wrench& force,

@@ -88,7 +88,7 @@ inline constexpr NameTable<ControllerMode, 2> kControllerModes{{{
 // Internal forces): with no internal force between the wheels (the least Σ|f_i|², the default),
 // with the least ‖τ‖ (the first release's τ = J_LPIᵀF, which pushes the wheels against each
 // other whenever the casters are not steered for the push), or in proportion to each wheel's grip
-// (the least Σ|f_i|²/(μ_i N_i)², which asks less of a lightly loaded wheel).
+// (the least Σ|f_i|²/(μ_i N_i), which asks less of a lightly loaded wheel).
 enum class TorqueDistribution { zero_internal, min_torque, grip_balanced };
 inline constexpr NameTable<TorqueDistribution, 3> kTorqueDistributions{{{
     {TorqueDistribution::zero_internal, "zero_internal"},

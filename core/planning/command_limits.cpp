@@ -5,6 +5,7 @@
 
 #include "core/base/check.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
+#include "core/model/module_geometry.hpp"
 
 namespace omnicaster {
 
@@ -43,20 +44,21 @@ Twist limit_acceleration(const Limits& limits, const Twist& previous, const Twis
   return previous + scale * delta;
 }
 
-Twist limit_command(const RobotParams& params, const ModuleVector& steer, const Twist& previous,
-                    const Twist& desired, double dt) {
-  const Twist target = saturate_twist(params, steer, desired).twist;
-  const Twist ramped = limit_acceleration(params.limits, previous, target, dt);
-  return saturate_twist(params, steer, ramped).twist;
+SaturatedTwist saturate_speed(const RobotParams& params, const Twist& desired) {
+  if (!desired.allFinite()) return {Twist::Zero(), 0.0};
+  const Limits& l = params.limits;
+  double scale = 1.0;
+  bound(scale, desired.head<2>().norm(), l.linear_speed);
+  bound(scale, desired[2], l.angular_speed);
+  for (int i = 0; i < params.geometry.count; ++i) {
+    const ModuleGeometry g = module_geometry(params, i);
+    const Eigen::Vector2d axis = steer_axis(g);
+    const Eigen::Vector2d v_steer_axis(desired[0] - desired[2] * axis.y(),
+                                       desired[1] + desired[2] * axis.x());
+    bound(scale, v_steer_axis.norm() / g.wheel_radius, l.drive_rate);
+  }
+  return {scale * desired, scale};
 }
 
-JointVector saturate_torques(const Limits& limits, const JointVector& torques) {
-  double scale = 1.0;
-  for (int i = 0; i < torques.size() / 2; ++i) {
-    bound(scale, torques[drive_index(i)], limits.drive_torque);
-    bound(scale, torques[steer_index(i)], limits.steer_torque);
-  }
-  return scale * torques;
-}
 
 }  // namespace omnicaster

@@ -24,12 +24,12 @@ SaturatedTwist saturate_twist(const RobotParams& params, const ModuleVector& ste
 Twist limit_acceleration(const Limits& limits, const Twist& previous, const Twist& target,
                          double dt);
 
-// The command pipeline: saturate the request, limit its acceleration, and re-check the joint
-// limits at the current steer angles (they outrank the acceleration limits).
-Twist limit_command(const RobotParams& params, const ModuleVector& steer, const Twist& previous,
-                    const Twist& desired, double dt);
-
-// τ scaled by one factor ≤ 1 so that every |τ_drive| ≤ drive_torque and |τ_steer| ≤ steer_torque.
-JointVector saturate_torques(const Limits& limits, const JointVector& torques);
+// The largest scale ≤ 1 such that |(vx, vy)| ≤ linear_speed, |w| ≤ angular_speed and every wheel,
+// rolling where it settles along its steer axis's velocity v_S,i = v + w J2 S_i, within
+// drive_rate: |v_S,i| / r_i ≤ drive_rate (the most any steer angle asks of it: at angle Δ from
+// v_S a drive turns at |v_S| cos Δ / r). Independent of the steer angles: the reference pipeline's
+// target (core/planning/reference_pipeline.hpp), whose steer rates the swing bounds.
+// Non-finite input → zero twist.
+SaturatedTwist saturate_speed(const RobotParams& params, const Twist& desired);
 
 }  // namespace omnicaster

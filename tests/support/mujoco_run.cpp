@@ -10,11 +10,11 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "core/control/controllers.hpp"
 #include "core/estimation/odometry.hpp"
 #include "core/math/se2.hpp"
 #include "core/model/robot_params.hpp"
-#include "core/planning/reference.hpp"
+#include "core/control/control_step.hpp"
+#include "core/planning/reference_pipeline.hpp"
 
 namespace omnicaster::testing {
 
@@ -142,10 +142,10 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
 
   MujocoRunResult out;
   MotionRequest request;
-  Reference reference;
-  reference.pose = mujoco_pose(mj);
+  ReferenceState reference;
+  reference.reference.pose = mujoco_pose(mj);
   OdometryEstimate odometry;
-  odometry.pose = reference.pose;
+  odometry.pose = reference.reference.pose;
   odometry.module_residual = ModuleVector::Zero(n);
   const long steps = std::lround(script.duration * script.physics_rate);
   std::size_t next_event = 0;
@@ -163,16 +163,19 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
         request = {MotionRequest::Kind::twist, *e.twist, e.frame == TwistFrame::world,
                    Pose2::Zero()};
     }
-    reference = advance_reference(params, steer, reference, request, dt);
-    const Twist command = pose_feedback_twist(odometry.pose, reference.pose, reference.twist,
-                                              params.controller.pose_gain);
-    const JointVector q_dot = kinematic_joint_rates(params, steer, command);
-    for (int j = 0; j < 2 * n; ++j) d->ctrl[j] = q_dot[j];
+    // the reference without the capacity (no contact forces are read here), the kinematic law's
+    // rates for MuJoCo's velocity actuators
+    advance_reference(params, ControllerMode::kinematic, {steer, rates, {}, nullptr}, request, dt,
+                      reference);
+    const ControlReading reading{steer, rates, odometry.pose, odometry.twist, 0.0, 0.0, {}};
+    const auto command =
+        control_step(params, ControllerMode::kinematic, reference.reference, reading);
+    for (int j = 0; j < 2 * n; ++j) d->ctrl[j] = command->rates[j];
     mj_step2(m, d);
     mj_step1(m, d);  // positions, velocities and sensors of the new state
     read(steer, rates);
     odometry = update_odometry(params, odometry, steer, rates, dt);
-    const Twist e = mujoco_twist(mj) - reference.twist;
+    const Twist e = mujoco_twist(mj) - reference.reference.twist;
     linear_sq += e.head<2>().squaredNorm();
     angular_sq += e[2] * e[2];
   }
