@@ -31,6 +31,7 @@ set(OMNICASTER_CORE_SOURCES
   planning/caster_swing.cpp
   planning/command_limits.cpp
   planning/reference_pipeline.cpp
+  planning/trajectory.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(OMNICASTER_CORE_SOURCES ${OMNICASTER_CORE_SOURCES} PARENT_SCOPE)

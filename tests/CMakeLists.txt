@@ -42,6 +42,7 @@ omnicaster_test(test_plant SOURCES test_plant.cpp LIBS omnicaster_run)
 omnicaster_test(test_truss_physics SOURCES test_truss_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_motor_physics SOURCES test_motor_physics.cpp LIBS omnicaster_run)
 omnicaster_test(test_capacity_physics SOURCES test_capacity_physics.cpp LIBS omnicaster_run)
+omnicaster_test(test_reference_physics SOURCES test_reference_physics.cpp LIBS omnicaster_run)
 
 # the URDF and MJCF exports, parsed by urdfdom (and check_urdf) and loaded by MuJoCo, and checked
 # against the Bullet model with MuJoCo as the independent engine. MuJoCo and urdfdom are linked

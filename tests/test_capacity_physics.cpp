@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
 
-// paper-4 on its motors, its casters trailing roughly along +x after a start at 0.3 m/s and a
+// paper-4-motors, its casters trailing roughly along +x after a start at 0.3 m/s and a
 // stop, then asked for 3 m/s along θ with acceleration and speed limits far beyond its reach.
 // The acceleration over the first 30 ms (the casters have turned less than 5° by then), from the
 // least-squares slope of the base's velocity, along θ and across it, and the capacity that
@@ -39,7 +39,7 @@ Burst burst(double theta) {
       "duration = 2.55\n[[event]]\nt = 0.0\ntwist = [0.3, 0.0, 0.0]\n[[event]]\nt = 1.5\ntwist = "
       "[0.0, 0.0, 0.0]\n[[event]]\nt = 2.5\ntwist = [" +
       std::to_string(3 * std::cos(theta)) + ", " + std::to_string(3 * std::sin(theta)) + ", 0.0]\n";
-  DemoScript script = parse_demo_script("robot = \"paper-4\"\n" + events, "capacity.toml",
+  DemoScript script = parse_demo_script("robot = \"paper-4-motors\"\n" + events, "capacity.toml",
                                         fs::path(OMNICASTER_ASSET_DIR) / "demos");
   script.controller = ControllerMode::operational_space;
   script.world.world.ground.rolling_resistance = 0.0;

@@ -311,12 +311,12 @@ TEST_F(Cli, CapacityPolarSweep) {
                      "--friction");
 }
 
-// `design --objective acceleration` for paper-4 on its motors: an offset inside the range that
+// `design --objective acceleration` for paper-4-motors: an offset inside the range that
 // beats b = r/√6 and the robot as built, and is a local optimum (the worst over headings of the
 // polar sweep, a separate command, is lower 1.5 mm either side).
 TEST_F(Cli, DesignForAccelerationBeatsROverSqrt6OnPaper4sMotors) {
   const CliRun r =
-      run("design --robot paper-4 --objective acceleration --offset-range 0.002:0.1 --json");
+      run("design --robot paper-4-motors --objective acceleration --offset-range 0.002:0.1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   const double b = j["caster_offset"].get<double>(), best = j["worst_acceleration"].get<double>();
@@ -328,7 +328,7 @@ TEST_F(Cli, DesignForAccelerationBeatsROverSqrt6OnPaper4sMotors) {
   EXPECT_TRUE(j["plateau"].is_null());
   for (const double db : {-0.0015, 0.0015}) {
     const CliRun s =
-        run("sweep polar --robot paper-4 --metric capacity --counts 4 --step-deg 5 "
+        run("sweep polar --robot paper-4-motors --metric capacity --counts 4 --step-deg 5 "
             "--json --set geometry.caster_offset=" +
             std::to_string(b + db));
     ASSERT_EQ(s.exit_code, 0) << s.err;
@@ -371,17 +371,18 @@ TEST_F(Cli, DesignSearchJson) {
   EXPECT_EQ(j["metric"], "locked");
 }
 
-// paper-4's motors: the rotors reflected through the gears, G² J, weigh on the wheel's spin and on
+// paper-4-motors: the rotors reflected through the gears, G² J, weigh on the wheel's spin and on
 // the steer. With yaw held, a push along every wheel moves m1 + m2 and spins the wheel and its
 // rotor, one across them swings each fork and its steer rotor at v / b: equal at
 // b² = (I_yaw + X_steer) / (m1 + (I_spin + X_drive) / r²), worked out here from the robot file.
 TEST_F(Cli, DesignWithMotorsMovesTheOptimalOffset) {
-  const CliRun r = run("design --robot paper-4 --offset-range 0.002:0.1 --metric locked --json");
+  const CliRun r =
+      run("design --robot paper-4-motors --offset-range 0.002:0.1 --metric locked --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   const double r_wheel = 0.05, m1 = 1.0;
   const double spin = m1 * r_wheel * r_wheel / 2, yaw = m1 * r_wheel * r_wheel / 4;
-  const double drive = 30.0 * 30.0 * 2.1e-5, steer = 30.0 * 30.0 * 2.4e-6;  // paper-4.toml
+  const double drive = 30.0 * 30.0 * 2.1e-5, steer = 30.0 * 30.0 * 2.4e-6;  // paper-4-motors
   const double expected = std::sqrt((yaw + steer) / (m1 + (spin + drive) / (r_wheel * r_wheel)));
   EXPECT_NEAR(j["caster_offset"].get<double>(), expected, 1e-4);
   EXPECT_NEAR(j["worst_condition"].get<double>(), 1.0, 1e-4);
@@ -433,8 +434,9 @@ TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
   expect_input_error(run("analyze --robot paper-4 --set controller.truss_tensions=[1,2]"),
                      "truss_tensions");
   // the internal damping above half its explicit-step bound, the bound in the message
-  // (paper-4's rotors add to the wheels' own inertias: 142.9 N s/m on ideal joints)
-  const CliRun damping = run("analyze --robot paper-4 --set controller.internal_damping=10000");
+  // (paper-4-motors' rotors add to the wheels' own inertias: 142.9 N s/m on ideal joints)
+  const CliRun damping =
+      run("analyze --robot paper-4-motors --set controller.internal_damping=10000");
   expect_input_error(damping, "controller.internal_damping: must be at most 2030.9");
   const CliRun ideal = run(
       "analyze --robot paper-4 --set motors.enabled=false --set controller.internal_damping=1000");
@@ -590,8 +592,8 @@ TEST_F(Cli, SimulateTelemetryColumns) {
 }
 
 // The summary's duty against the telemetry: each joint's ∫ τ q̇ dt by the trapezoid rule over the
-// CSV's torque and rate columns, the motor-side figures from paper-4.toml's gears; on the
-// figure-8 and on the ramp (up and down: energy both ways).
+// CSV's torque and rate columns, the motor-side figures from paper-4-motors.toml's gears; on the
+// figure-8 and on the ramp (up and down: energy both ways), both with --robot paper-4-motors.
 TEST_F(Cli, DutyEnergyIsTheTelemetrysPowerIntegral) {
   for (const char* demo : {"figure8", "ramp"}) {
     SCOPED_TRACE(demo);
@@ -599,7 +601,8 @@ TEST_F(Cli, DutyEnergyIsTheTelemetrysPowerIntegral) {
         (fs::path(OMNICASTER_ASSETS_DIR) / "demos" / (std::string(demo) + ".toml")).string();
     const fs::path csv_path = dir_ / "duty.csv";
     const CliRun r =
-        run("simulate --script " + script + " --json --telemetry " + csv_path.string());
+        run("simulate --script " + script + " --robot paper-4-motors --json --telemetry " +
+            csv_path.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json duty = json::parse(r.out)["duty"];
     std::istringstream csv(slurp(csv_path));
@@ -633,7 +636,7 @@ TEST_F(Cli, DutyEnergyIsTheTelemetrysPowerIntegral) {
         energy += 0.5 * (rows[k][tau] * rows[k][rate] + rows[k - 1][tau] * rows[k - 1][rate]) *
                   (rows[k][t] - rows[k - 1][t]);
         peak_speed = std::max(peak_speed, std::abs(rows[k][rate]));
-        // the motor turns G times its joint (30:1 on both in paper-4.toml)
+        // the motor turns G times its joint (30:1 on both in paper-4-motors.toml)
         EXPECT_NEAR(rows[k][speed], 30.0 * rows[k][rate] * 60 / (2 * M_PI),
                     1e-6 * (1 + std::abs(rows[k][speed])));
       }
@@ -940,13 +943,15 @@ namespace {
 TEST_F(Cli, CalibrateRefusesBadTelemetryAndWritesCorrections) {
   const std::string script = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/spin.toml").string();
   const fs::path csv = dir_ / "spin.csv";
-  ASSERT_EQ(run("simulate --script " + script + " --telemetry " + csv.string()).exit_code, 0);
+  ASSERT_EQ(run("simulate --script " + script + " --robot paper-4-motors --telemetry " + csv.string())
+                .exit_code,
+            0);
   const std::string text = slurp(csv);
   // without the steer encoders: the first line of the file, the column named
   const fs::path old_csv = write("old.csv", "t,x,y,theta\n0,0,0,0\n0.001,0,0,0\n");
-  expect_input_error(run("calibrate --robot paper-4 --telemetry " + old_csv.string()),
+  expect_input_error(run("calibrate --robot paper-4-motors --telemetry " + old_csv.string()),
                      old_csv.string() + ":");
-  expect_input_error(run("calibrate --robot paper-4 --telemetry " + old_csv.string()),
+  expect_input_error(run("calibrate --robot paper-4-motors --telemetry " + old_csv.string()),
                      "steer_encoder_0");
   expect_input_error(run("calibrate --robot paper-3 --telemetry " + csv.string()),
                      "the telemetry has 4 modules (steer_encoder_i columns), the robot 3");
@@ -956,10 +961,10 @@ TEST_F(Cli, CalibrateRefusesBadTelemetryAndWritesCorrections) {
     return at;
   }();
   const fs::path short_csv = write("short.csv", text.substr(0, cut));
-  expect_input_error(run("calibrate --robot paper-4 --telemetry " + short_csv.string()),
+  expect_input_error(run("calibrate --robot paper-4-motors --telemetry " + short_csv.string()),
                      "too few rows for a calibration: 100, it takes at least 200");
   const fs::path out = dir_ / "calibrated.toml";
-  const CliRun ok = run("calibrate --robot paper-4 --json --telemetry " + csv.string() +
+  const CliRun ok = run("calibrate --robot paper-4-motors --json --telemetry " + csv.string() +
                         " --write " + out.string());
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   const nlohmann::json j = nlohmann::json::parse(ok.out);

@@ -678,7 +678,7 @@ TEST(BadScript, UnknownKeyWithoutANearOne) {
   EXPECT_TRUE(
       Refuses(with("physics_rate = 500", "colour = 3"), 3,
               "unknown key 'colour' (known keys: robot, plant, world, duration, physics_rate, "
-              "controller, event)"));
+              "controller, event, trajectory, sample)"));
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "speed = 3"), 12,
                       "unknown key 'speed' in [[event]] (known keys: t, twist, frame, waypoint, "
                       "controller, set, reset, camera, panels, screenshot, caption, fault)"));
@@ -934,7 +934,7 @@ TEST(BadScript, SetAccumulatesOverEvents) {
   const std::string path = (asset_dir() / "robots" / "paper-4.toml").string();
   EXPECT_TRUE(Refuses(with("frame = \"world\"", "set = { \"geometry.count\" = 3 }"), 8,
                       "set: the robot file no longer loads: " + path +
-                          ":19: geometry.angles_deg: expected 3 angles",
+                          ":24: geometry.angles_deg: expected 3 angles",
                       Match::prefix));
 }
 
@@ -976,7 +976,7 @@ TEST(BadScript, RobotFileErrorsAreTheRobotFiles) {
   const std::string robot = file_text(asset_dir() / "robots" / "paper-4.toml");
   const std::filesystem::path bad =
       dir.write("bad.toml", replaced(robot, "caster_offset = 0.02", "caster_ofset = 0.02"));
-  EXPECT_TRUE(Refuses(with("\"paper-4\"", "\"bad.toml\""), 24,
+  EXPECT_TRUE(Refuses(with("\"paper-4\"", "\"bad.toml\""), 29,
                       "unknown key 'caster_ofset' in [geometry] (did you mean 'caster_offset'?)",
                       Match::exact, dir.path(), bad.string()));
 }

@@ -27,10 +27,10 @@ namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
 
 RobotParams robot(const std::vector<std::string>& overrides = {}) {
-  return load_robot_file(fs::path(OMNICASTER_ASSET_DIR) / "robots/paper-4.toml", overrides);
+  return load_robot_file(fs::path(OMNICASTER_ASSET_DIR) / "robots/paper-4-motors.toml", overrides);
 }
 
-// paper-4.toml's drive motor, written out
+// paper-4-motors.toml's drive motor, written out
 struct DriveMotor {
   double gear = 30.0, stall = 3.0, peak = 1.0, no_load = 9500.0 * 2 * kPi / 60, rotor = 2.1e-5,
          efficiency = 0.75, bandwidth = 8.0;
@@ -44,7 +44,7 @@ constexpr double kVehicleMass = 4 * 50.0 + 4 * 1.02;
 RunStatistics play(const std::string& events, ControllerMode mode,
                    const std::vector<std::string>& overrides,
                    const std::function<void(const ControlStep&)>& each = {}) {
-  DemoScript script = parse_demo_script("robot = \"paper-4\"\n" + events, "motors.toml",
+  DemoScript script = parse_demo_script("robot = \"paper-4-motors\"\n" + events, "motors.toml",
                                         fs::path(OMNICASTER_ASSET_DIR) / "demos");
   script.controller = mode;
   script.world.world.ground.rolling_resistance = 0.0;
@@ -143,7 +143,8 @@ TEST(Motors, KineticEnergyWithHeavyRotorsIsTheTaskSpaceInertias) {
   }
   RecordProperty("worst_relative_error_random_states", std::to_string(worst));
   // the figure-8 on those rotors: the armature is in the dynamics, not only in the bookkeeping
-  DemoScript script = load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos/figure8.toml");
+  DemoScript script =
+      load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos/figure8.toml", "paper-4-motors");
   Simulation sim(script, {"motors.drive.rotor_inertia=6e-5"});
   RunStatistics stats;
   while (!sim.done()) {
@@ -253,7 +254,7 @@ const std::string kSwerve =
 RunStatistics swerve(ControllerMode mode, const std::vector<std::string>& extra) {
   std::vector<std::string> overrides = kSwerveBase;
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  DemoScript script = parse_demo_script("robot = \"paper-4\"\n" + kSwerve, "swerve.toml",
+  DemoScript script = parse_demo_script("robot = \"paper-4-motors\"\n" + kSwerve, "swerve.toml",
                                         fs::path(OMNICASTER_ASSET_DIR) / "demos");
   script.controller = mode;
   Simulation sim(script, overrides);

@@ -15,6 +15,7 @@
 #include "app/files/robot_file.hpp"
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
+#include "tests/support/unshaped_trajectory.hpp"
 #include "core/base/units.hpp"
 #include "core/dynamics/wheel_loads.hpp"
 #include "core/kinematics/module_kinematics.hpp"
@@ -338,37 +339,64 @@ INSTANTIATE_TEST_SUITE_P(Vehicle, Ramp,
 
 // The script asks 2.5 m/s² sideways on a tile of μ = 0.15 (μ g = 1.47 m/s²): the reference
 // pipeline keeps the acceleration within what the torque law can give on the wheels' grip as
-// measured (core/planning/reference_pipeline.hpp), so no wheel slides and the summary names the
-// grip; on a dry floor the grip never binds.
+// measured (core/planning/reference_pipeline.hpp), so on paper-4-motors (whose velocity loops
+// take the reference's feedforward) no wheel slides and the summary names the grip; on a dry
+// floor the grip never binds. Asked as the first releases' unshaped reference (a trajectory),
+// the same script slides the wheels on the tile.
 TEST(Grip, TheWetTileHoldsTheReferenceBackAndNoWheelSlides) {
+  std::string text = shipped("wet-floor");
+  text.replace(text.find("robot = \"paper-4\""), 17, "robot = \"paper-4-motors\"");
   double slip_on_patch = 0, acceleration_on_patch = 0;
-  const RunStatistics wet =
-      play(shipped("wet-floor"), ControllerMode::kinematic, [&](const Sample& s) {
+  const auto on_patch = [](const Sample& s, int i) {
+    const Eigen::Vector2d c = s.state.wheel_centre.col(i).head<2>();
+    return std::abs(c.x() - 1.5) < 1.0 && std::abs(c.y()) < 1.0;
+  };
+  const RunStatistics wet = play(
+      text, ControllerMode::kinematic,
+      [&](const Sample& s) {
         bool all_on_patch = true;
         for (int i = 0; i < 4; ++i) {
-          const Eigen::Vector2d c = s.state.wheel_centre.col(i).head<2>();
-          const bool on_patch = std::abs(c.x() - 1.5) < 1.0 && std::abs(c.y()) < 1.0;
-          all_on_patch &= on_patch;
-          if (on_patch) slip_on_patch = std::max(slip_on_patch, s.state.slip_speed[i]);
+          all_on_patch &= on_patch(s, i);
+          if (on_patch(s, i)) slip_on_patch = std::max(slip_on_patch, s.state.slip_speed[i]);
         }
         if (all_on_patch) {
           acceleration_on_patch =
               std::max(acceleration_on_patch, s.reference.acceleration.head<2>().norm());
         }
-      });
+      },
+      {}, {});
   EXPECT_GT(wet.limit_seconds[static_cast<std::size_t>(ReferenceLimit::grip)], 0.5);
   EXPECT_EQ(wet.binding_limit(), ReferenceLimit::grip);
   EXPECT_LT(acceleration_on_patch, 0.15 * 9.81);  // below μ g, asked for 2.5
   EXPECT_GT(acceleration_on_patch, 0.5 * 0.15 * 9.81);
   EXPECT_LT(wet.max_grip_use, 0.95);
   EXPECT_LT(slip_on_patch, 0.02);
-  const RunStatistics dry = play(shipped("wet-floor"), ControllerMode::kinematic, {}, "flat");
+  const RunStatistics dry = play(text, ControllerMode::kinematic, {}, "flat", {});
   EXPECT_EQ(dry.limit_seconds[static_cast<std::size_t>(ReferenceLimit::grip)], 0.0);
   EXPECT_LT(dry.max_grip_use, 0.7);
   EXPECT_LT(dry.linear_rms(), 0.005);
   EXPECT_LT(dry.max_slip, 0.1);
+  // unshaped, on the paper's ideal joints: the wheels slide on the tile
+  DemoScript unshaped = testing::with_unshaped_trajectory(
+      parse_demo_script(shipped("wet-floor"), "wet-floor.toml",
+                        fs::path(OMNICASTER_ASSET_DIR) / "demos"));
+  unshaped.controller = ControllerMode::kinematic;
+  Simulation sim(unshaped, kIdealJoints);
+  double unshaped_slip = 0, unshaped_grip = 0;
+  while (!sim.done()) {
+    sim.step();
+    const Sample s{sim.last().t, sim.last().state, sim.last().reference};
+    for (int i = 0; i < 4; ++i) {
+      if (on_patch(s, i)) unshaped_slip = std::max(unshaped_slip, s.state.slip_speed[i]);
+    }
+    unshaped_grip = std::max(unshaped_grip, s.state.grip_use.maxCoeff());
+  }
+  EXPECT_GE(unshaped_grip, 0.999);
+  EXPECT_GT(unshaped_slip, 0.1);
   RecordProperty("wet_acceleration_m_s2", std::to_string(acceleration_on_patch));
-  RecordProperty("wet_grip_use", std::to_string(wet.max_grip_use));
+  RecordProperty("wet_grip_use", std::to_string(wet.max_grip_use) + " (unshaped " +
+                                     std::to_string(unshaped_grip) + ", slip " +
+                                     std::to_string(unshaped_slip) + " m/s)");
   RecordProperty("dry_grip_use", std::to_string(dry.max_grip_use));
 }
 

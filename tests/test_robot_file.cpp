@@ -203,7 +203,8 @@ TEST(ShippedRobots, AllLoadAndValidate) {
     EXPECT_TRUE(validate(p).empty());
   }
   EXPECT_EQ(names,
-            (std::set<std::string>{"paper-3", "paper-4", "paper-5", "small-offset", "xr4000"}));
+            (std::set<std::string>{"paper-3", "paper-4", "paper-4-motors", "paper-5", "small-offset",
+                                   "xr4000"}));
 }
 
 TEST(ShippedRobots, PaperBaseHasThePapersValues) {

@@ -17,8 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-DemoScript demo(const std::string& name) {
-  return load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos" / (name + ".toml"));
+// A shipped demo, on `robot` instead of its own when given.
+DemoScript demo(const std::string& name, const std::string& robot = "") {
+  return load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos" / (name + ".toml"), robot);
 }
 
 struct Outcome {
@@ -59,18 +60,19 @@ TEST(Simulation, Figure8KinematicTracksWithinAMillimetrePerSecond) {
   RecordProperty("linear_rms_mm_s", std::to_string(o.stats.linear_rms() * 1e3));
 }
 
-TEST(Simulation, Figure8KinematicWithMotorsTracksWithinFiveMillimetresPerSecond) {
-  // paper-4's motors: velocity loops of 8 Hz lag the commands
-  const Outcome o = run(demo("figure8"));
+// paper-4-motors: velocity loops of 8 Hz, which without the reference's feedforward lagged the
+// commands by 4.3 mm/s RMS (core/control/servo_feedforward.hpp)
+TEST(Simulation, Figure8KinematicWithMotorsTracksWithinAMillimetrePerSecond) {
+  const Outcome o = run(demo("figure8", "paper-4-motors"));
   ASSERT_FALSE(o.divergence) << o.divergence->what;
-  EXPECT_LE(o.stats.linear_rms(), 5e-3);
+  EXPECT_LE(o.stats.linear_rms(), 1e-3);
   EXPECT_LE(odometry_error(o.last), 5e-3);
   EXPECT_LT(o.stats.max_energy_error, 0.02);
   RecordProperty("linear_rms_mm_s", std::to_string(o.stats.linear_rms() * 1e3));
 }
 
 TEST(Simulation, Figure8OperationalSpaceTracksWithinFiveMillimetresPerSecond) {
-  DemoScript script = demo("figure8");
+  DemoScript script = demo("figure8", "paper-4-motors");
   script.controller = ControllerMode::operational_space;
   const Outcome o = run(script);
   ASSERT_FALSE(o.divergence) << o.divergence->what;
@@ -94,7 +96,7 @@ TEST(Simulation, EveryShippedDemoRunsCleanAndEndsOnItsReference) {
 }
 
 TEST(Simulation, SwitchingControllersWhileMovingIsBumpless) {
-  DemoScript script = demo("figure8");
+  DemoScript script = demo("figure8", "paper-4-motors");
   script.duration = 8.0;
   std::erase_if(script.events, [&](const ScriptEvent& e) { return e.t > script.duration; });
   ScriptEvent to_osc;
@@ -132,16 +134,19 @@ TEST(Simulation, SameScriptSameStateHash) {
 // physics, Debian 12's Bullet 3.24 (double precision), g++ 12 on x86-64 with no floating-point
 // contraction (-ffp-contract=off, see CMakeLists.txt) and the same result at -O0 and -O2.
 // If a change is meant to move the physics, run
-//   omnicaster simulate --script assets/demos/figure8.toml [--controller operational_space] --json
+//   omnicaster simulate --script assets/demos/figure8.toml --robot paper-4-motors
+//       [--controller operational_space] [--set motors.enabled=false] --json
 // and put its "state_hash" here, saying in the commit why the physics moved.
 // The ideal joints' hashes are the first releases': motors.enabled = false is exactly the model
-// that had no motors.
+// that had no motors (and paper-4 itself). The kinematic run on motors moved when its velocity
+// loops took the reference's feedforward (7aa688acc0557547 before); the reference pipeline's
+// swing bound and capacity do not bind on the figure-8, so the other three did not move.
 TEST(Simulation, PinnedFigure8Hashes) {
-  DemoScript kinematic = demo("figure8");
+  DemoScript kinematic = demo("figure8", "paper-4-motors");
   kinematic.controller = ControllerMode::kinematic;
-  DemoScript osc = demo("figure8");
+  DemoScript osc = demo("figure8", "paper-4-motors");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "7aa688acc0557547")
+  EXPECT_EQ(run(kinematic).hash, "4548e17e485ce5aa")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
   EXPECT_EQ(run(osc).hash, "4fae8bef526d38ea")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";

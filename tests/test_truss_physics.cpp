@@ -2,9 +2,13 @@
 // wheels (the internal-forces demo), the zero-internal law carries a fraction of the least-torque
 // law's internal force and grip; on a floor of μ = 0.2 the least-torque law slides the sideways
 // wheels and the zero-internal law does not; the tensions read from Bullet's contact forces are
-// those the law commanded; the internal-velocity damping lowers the slip on the wet floor.
+// those the law commanded; the internal-velocity damping lowers the slip on the wet floor. The
+// slides are asked for on purpose: the demos' motion as an unshaped trajectory (the first
+// releases' reference, tests/support/unshaped_trajectory.hpp), since the reference pipeline would
+// keep it within what each law can do (the test of that: PipelineKeepsEachLawWithinItsGrip).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +18,7 @@
 #include "app/run/run_statistics.hpp"
 #include "app/run/simulation.hpp"
 #include "core/dynamics/internal_forces.hpp"
+#include "tests/support/unshaped_trajectory.hpp"
 
 namespace omnicaster {
 namespace {
@@ -24,12 +29,14 @@ std::string law_override(const char* law) {
   return std::string("controller.torque_distribution=") + law;
 }
 
-// Plays a shipped demo with `overrides`, in `world` if given, handing every step to `each`.
+// Plays a shipped demo with `overrides`, in `world` if given, handing every step to `each`; its
+// motion as the unshaped trajectory when `unshaped`.
 RunStatistics play(const std::string& demo, const std::vector<std::string>& overrides,
                    const std::string& world,
                    const std::function<void(const ControlStep&)>& each = {},
-                   std::optional<ControllerMode> mode = std::nullopt) {
+                   std::optional<ControllerMode> mode = std::nullopt, bool unshaped = false) {
   DemoScript script = load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos" / (demo + ".toml"));
+  if (unshaped) script = testing::with_unshaped_trajectory(script, overrides);
   if (!world.empty()) use_world(script, world);
   if (mode) script.controller = *mode;
   // the laws' contact forces are the torques' through massless wheels (core/README.md, Internal
@@ -54,17 +61,18 @@ struct Start {
   double sideways_slide = 0;     // how far they slid, ∫ slip dt summed over the two [m]
 };
 
-// The first second of the internal-forces demo under `law`.
+// The first second of the internal-forces demo under `law`, asked as the unshaped trajectory.
 Start first_second(const char* law, const std::string& world) {
   Start s;
-  play("internal-forces", {law_override(law)}, world, [&](const ControlStep& step) {
+  const auto each = [&](const ControlStep& step) {
     if (step.t > 1.0) return;
     s.max_internal_force = std::max(s.max_internal_force, step.internal_force);
     s.max_grip_use = std::max(s.max_grip_use, step.state.grip_use.maxCoeff());
     s.max_sideways_slip =
         std::max({s.max_sideways_slip, step.state.slip_speed[0], step.state.slip_speed[2]});
     s.sideways_slide += (step.state.slip_speed[0] + step.state.slip_speed[2]) * 1e-3;  // 1 kHz
-  });
+  };
+  play("internal-forces", {law_override(law)}, world, each, std::nullopt, true);
   return s;
 }
 
@@ -94,6 +102,28 @@ TEST(TorqueLaws, OnAPolishedFloorTheLeastTorqueLawSlidesTheSidewaysWheels) {
                      std::to_string(zero.sideways_slide * 1000) + " zero_internal");
 }
 
+// The same start asked through the reference pipeline: each law's reference is held back to what
+// that law can give on the polished floor's grip, so neither slides, and the least-torque law,
+// whose internal force spends grip on nothing, is held back longer.
+TEST(TorqueLaws, PipelineKeepsEachLawWithinItsGrip) {
+  const auto held = [](const char* law) {
+    double slip = 0;
+    const RunStatistics stats =
+        play("internal-forces", {law_override(law)}, "polished", [&](const ControlStep& step) {
+          if (step.t <= 1.0) slip = std::max({slip, step.state.slip_speed.maxCoeff()});
+        });
+    return std::pair{stats.limit_seconds[static_cast<std::size_t>(ReferenceLimit::grip)], slip};
+  };
+  const auto [least_held, least_slip] = held("min_torque");
+  const auto [zero_held, zero_slip] = held("zero_internal");
+  EXPECT_LT(least_slip, 0.02);
+  EXPECT_LT(zero_slip, 0.02);
+  EXPECT_GT(least_held, zero_held);
+  RecordProperty("held_back_by_grip_s",
+                 std::to_string(least_held) + " min_torque, " + std::to_string(zero_held) +
+                     " zero_internal");
+}
+
 // The tensions Ē f of Bullet's contact forces against T τ of the commanded torques, while the
 // base gathers speed from rest (quasi-static: the wheels' own inertia is a small share).
 TEST(TorqueLaws, TheMeasuredTensionsAreTheCommandedOnes) {
@@ -118,7 +148,7 @@ TEST(InternalDamping, AtHalfItsBoundTheWetFloorSlipsLess) {
   // the wet-floor demo under the operational-space controller, where the damping acts
   const auto run = [](double damping) {
     return play("wet-floor", {"controller.internal_damping=" + std::to_string(damping)}, "", {},
-                ControllerMode::operational_space);
+                ControllerMode::operational_space, true);
   };
   const DemoScript script =
       load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos/wet-floor.toml");

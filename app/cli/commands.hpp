@@ -17,7 +17,7 @@ void add_calibrate_command(CLI::App& app, std::ostream& out);  // calibrate: the
 void add_render_commands(CLI::App& app, std::ostream& out);    // render, screenshot, figure, demo
 
 // The main job when there is no display: the tour rendered to out/demo/ (frames, MP4, summary).
-void run_demo(std::ostream& out);
+void run_demo(std::ostream& out, const std::string& robot = "");
 void add_drive_command(CLI::App& app, std::ostream& out);  // drive: the SDL2 window
 // No subcommand: the window when a display exists, else (or if it cannot open) the demo.
 void run_interactive_or_demo(std::ostream& out);

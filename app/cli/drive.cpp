@@ -12,7 +12,8 @@ void add_drive_command(CLI::App& app, std::ostream& out) {
   auto o = std::make_shared<DriveWindowOptions>();
   auto size = std::make_shared<std::string>("1280x720");
   CLI::App* d = app.add_subcommand("drive", "drive the base in a window (keyboard, gamepad)");
-  d->add_option("--robot", o->robot, "robot file, or a name in assets/robots/")
+  d->add_option("--robot", o->robot,
+                "robot file, or a name in assets/robots/ (with --replay: instead of the script's)")
       ->capture_default_str();
   d->add_option("--set", o->overrides, "override a robot-file key: section.key=value")->take_all();
   d->add_option("--world", o->world,
@@ -33,7 +34,8 @@ void add_drive_command(CLI::App& app, std::ostream& out) {
   d->add_option("--turbo", o->turbo, "gamepad button for full speed")->capture_default_str();
   d->add_flag("--exit-when-done", o->exit_when_done, "quit when the replay ends");
   d->add_flag("--json", o->json, "print the summary as JSON");
-  d->callback([o, size, &out] {
+  d->callback([o, size, d, &out] {
+    o->robot_given = d->count("--robot") > 0;
     const Size s = parse_size(*size);
     o->width = s.width;
     o->height = s.height;

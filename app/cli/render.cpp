@@ -48,6 +48,7 @@ std::string frame_file(int k) {
 
 struct RenderOptions {
   std::string script;
+  std::string robot;  // instead of the script's robot, when given
   std::vector<std::string> overrides;
   std::string out;
   std::string size = "1280x720";
@@ -72,7 +73,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     throw InputError("--fps", 0, "must be a whole number from 1 to 240");
   std::optional<PanelVisibility> panels;
   if (!o.panels.empty()) panels = parse_panels(o.panels, "--panels");
-  DemoScript script = load_demo_script(o.script);
+  DemoScript script = load_demo_script(o.script, o.robot);
   if (!o.world.empty()) use_world(script, o.world);
   if (!o.plant.empty()) use_plant(script, o.plant);
   if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
@@ -198,6 +199,8 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   CLI::App* r =
       app.add_subcommand("render", "play a demo script headless: PNG frames, optional MP4");
   r->add_option("--script", render->script, "demo script (TOML)")->required();
+  r->add_option("--robot", render->robot,
+                "robot file, or a name in assets/robots/, instead of the script's robot");
   r->add_option("--set", render->overrides, "override a robot-file key: section.key=value")
       ->take_all();
   r->add_option("--out", render->out, "output directory for frame_00000.png ...")->required();
@@ -299,12 +302,16 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   // demo
   CLI::App* d = app.add_subcommand(
       "demo", "render the 30 s tour to out/demo/: PNG frames, MP4, summary.json");
-  d->callback([&out] { run_demo(out); });
+  auto robot = std::make_shared<std::string>();
+  d->add_option("--robot", *robot,
+                "robot file, or a name in assets/robots/, instead of the tour's robot");
+  d->callback([&out, robot] { run_demo(out, *robot); });
 }
 
-void run_demo(std::ostream& out) {
+void run_demo(std::ostream& out, const std::string& robot) {
   RenderOptions o;
   o.script = (asset_dir() / "demos" / "tour.toml").string();
+  o.robot = robot;
   o.out = "out/demo";
   o.video = "out/demo/tour.mp4";
   prepare_dir(o.out);

@@ -22,6 +22,7 @@ namespace {
 
 struct Options {
   std::string script;
+  std::string robot;  // instead of the script's robot, when given
   std::vector<std::string> overrides;
   std::string telemetry;
   int telemetry_every = 1;
@@ -84,7 +85,7 @@ std::string duty_line(const DutyStatistics& duty) {
 void run(const Options& o, std::ostream& out) {
   if (o.telemetry_every < 1)
     throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
-  DemoScript script = load_demo_script(o.script);
+  DemoScript script = load_demo_script(o.script, o.robot);
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
   if (!o.world.empty()) use_world(script, o.world);
   if (!o.plant.empty()) use_plant(script, o.plant);
@@ -154,6 +155,8 @@ void add_simulate_command(CLI::App& app, std::ostream& out) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("simulate", "play a demo script on the Bullet vehicle");
   cmd->add_option("--script", options->script, "demo script (TOML)")->required();
+  cmd->add_option("--robot", options->robot,
+                  "robot file, or a name in assets/robots/, instead of the script's robot");
   cmd->add_option("--set", options->overrides, "override a robot-file key: section.key=value")
       ->take_all();
   cmd->add_option("--telemetry", options->telemetry,

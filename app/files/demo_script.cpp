@@ -17,6 +17,7 @@
 
 #include "app/files/robot_file.hpp"
 #include "app/files/toml_helpers.hpp"
+#include "app/files/trajectory_file.hpp"
 #include "core/base/units.hpp"
 
 namespace omnicaster {
@@ -26,8 +27,9 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema (documented in assets/demos/tour.toml)
 
-constexpr std::array<std::string_view, 7> kTopLevelKeys = {
-    "robot", "plant", "world", "duration", "physics_rate", "controller", "event"};
+constexpr std::array<std::string_view, 9> kTopLevelKeys = {
+    "robot",      "plant", "world",      "duration", "physics_rate",
+    "controller", "event", "trajectory", "sample"};
 constexpr std::array<std::string_view, 12> kEventKeys = {
     "t",     "twist",  "frame",  "waypoint",   "controller", "set",
     "reset", "camera", "panels", "screenshot", "caption",    "fault"};
@@ -137,22 +139,6 @@ std::optional<std::string> value_text(const toml::node& node) {
     return out + "]";
   }
   return std::nullopt;
-}
-
-// Degrees that convert back to exactly `radians` (a neighbour of the rounded quotient), where one
-// exists; else the rounded quotient.
-double degrees_for(double radians) {
-  const double guess = rad_to_deg(radians);
-  if (!std::isfinite(guess) || deg_to_rad(guess) == radians) return guess;
-  double up = guess;
-  double down = guess;
-  for (int step = 0; step < 2; ++step) {
-    up = std::nextafter(up, HUGE_VAL);
-    down = std::nextafter(down, -HUGE_VAL);
-    if (deg_to_rad(up) == radians) return up;
-    if (deg_to_rad(down) == radians) return down;
-  }
-  return guess;
 }
 
 // ---- reading values
@@ -499,6 +485,40 @@ std::vector<ScriptEvent> read_events(const toml::table& root, EventContext& ctx)
   return events;
 }
 
+// ---- the trajectory
+
+// [[sample]] tables or a `trajectory` file, instead of motion events.
+void read_trajectory(const toml::table& root, const Locator& at,
+                     const std::filesystem::path& script_dir, DemoScript& script) {
+  const toml::node* file = root.get("trajectory");
+  const toml::node* tables = root.get("sample");
+  if (file == nullptr && tables == nullptr) return;
+  if (file != nullptr && tables != nullptr) {
+    at.fail(line_of(*tables) > line_of(*file) ? tables : file,
+            "a trajectory as [[sample]] tables and as a file: give one");
+  }
+  for (const ScriptEvent& e : script.events) {
+    if (e.twist || e.waypoint || e.reset) {
+      throw InputError(script.source, e.line,
+                       std::string(e.twist ? "twist" : e.waypoint ? "waypoint" : "reset") +
+                           ": the script has a trajectory, which is the motion (give motion "
+                           "events or a trajectory)");
+    }
+  }
+  if (tables != nullptr) {
+    script.trajectory = read_sample_tables(*tables, at, script.duration);
+    return;
+  }
+  const std::string& name = string_of(*file, "trajectory", at);
+  const std::filesystem::path path = std::filesystem::absolute(script_dir / name).lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    at.fail(file, "trajectory: no file " + in_quotes(path.string()));
+  }
+  script.trajectory = load_trajectory_csv(path, script.duration);
+  script.trajectory_path = path;
+}
+
 // ---- the top level
 
 double read_duration(const toml::table& root, const Locator& at) {
@@ -561,7 +581,8 @@ std::string set_entry_text(const std::string& entry) {
 }  // namespace
 
 DemoScript parse_demo_script(std::string_view text, const std::string& source_name,
-                             const std::filesystem::path& script_dir) {
+                             const std::filesystem::path& script_dir,
+                             const std::string& robot_override) {
   const Locator at(source_name);
   const toml::table root = parse_document(text, source_name);
   for (const Entry& e : in_file_order(root)) {
@@ -575,12 +596,25 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
   if (robot_node == nullptr) at.fail(nullptr, "missing required key 'robot'");
   const std::string& robot = string_of(*robot_node, "robot", at);
   script.robot_path = resolve_robot_path(robot, script_dir);
+  if (!robot_override.empty()) {
+    script.robot_path = resolve_robot_path(robot_override);
+    if (!std::filesystem::is_regular_file(script.robot_path)) {
+      const std::vector<std::string> names = asset_names(script.robot_path.parent_path());
+      const std::vector<std::string_view> known(names.begin(), names.end());
+      throw InputError("--robot", 0,
+                       is_asset_name(robot_override)
+                           ? "unknown robot " + in_quotes(robot_override) +
+                                 did_you_mean_or(robot_override, known,
+                                                 " (known robots: " + join(known) + ")")
+                           : "no robot file " + in_quotes(script.robot_path.string()));
+    }
+  }
   script.duration = read_duration(root, at);
   script.physics_rate = read_physics_rate(root, script.physics_rate, at);
   const toml::node* mode = root.get("controller");
   if (mode != nullptr)
     script.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
-  check_robot_exists(robot, script.robot_path, *robot_node, at, "robot");
+  if (robot_override.empty()) check_robot_exists(robot, script.robot_path, *robot_node, at, "robot");
   script.robot_text = read_robot_text(script.robot_path);
   const RobotParams params = script_robot(script, {});
   // the base as built, when it is not what the robot file says
@@ -606,6 +640,7 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
 
   EventContext ctx(at, script);
   script.events = read_events(root, ctx);
+  read_trajectory(root, at, script_dir, script);
   return script;
 }
 
@@ -650,9 +685,10 @@ void use_world(DemoScript& script, const std::string& name_or_path) {
   check_start_clear(script.world, script_robot(script, {}));
 }
 
-DemoScript load_demo_script(const std::filesystem::path& path) {
+DemoScript load_demo_script(const std::filesystem::path& path, const std::string& robot_override) {
   const std::string name = path.string();
-  return parse_demo_script(read_text_file(path, name, "demo script"), name, path.parent_path());
+  return parse_demo_script(read_text_file(path, name, "demo script"), name, path.parent_path(),
+                           robot_override);
 }
 
 std::string format_demo_script(const DemoScript& script, const std::string& robot_field) {
@@ -664,6 +700,9 @@ std::string format_demo_script(const DemoScript& script, const std::string& robo
   out += "duration = " + float_text(script.duration) + "\n";
   out += "physics_rate = " + std::to_string(script.physics_rate) + "\n";
   out += "controller = " + toml_string(kControllerModes.name(script.controller)) + "\n";
+  if (!script.trajectory_path.empty()) {
+    out += "trajectory = " + toml_string(script.trajectory_path.string()) + "\n";
+  }
   for (const ScriptEvent& e : script.events) {
     out += "\n[[event]]\nt = " + float_text(e.t) + "\n";
     if (e.twist) {
@@ -707,6 +746,7 @@ std::string format_demo_script(const DemoScript& script, const std::string& robo
       out += "fault = { " + entries + " }\n";
     }
   }
+  if (script.trajectory_path.empty()) out += format_sample_tables(script.trajectory);
   return out;
 }
 

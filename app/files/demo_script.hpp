@@ -15,6 +15,7 @@
 #include "core/base/name_table.hpp"
 #include "core/base/types.hpp"
 #include "core/model/robot_params.hpp"
+#include "core/planning/trajectory.hpp"
 #include "ui/view_options.hpp"
 
 namespace omnicaster {
@@ -93,6 +94,10 @@ struct DemoScript {
   int physics_rate = 1000;  // [Hz], 100..10000 (control runs every physics step)
   ControllerMode controller = ControllerMode::kinematic;  // initial mode
   std::vector<ScriptEvent> events;                        // in time order
+  // A time-stamped trajectory instead of motion events (README.md, Trajectories): from
+  // [[sample]] tables, or from the CSV file `trajectory_path` (absolute) names. Empty: none.
+  std::vector<TrajectorySample> trajectory;
+  std::filesystem::path trajectory_path;
 };
 
 // Parses the demo script `text`; `source_name` names it in errors, `script_dir` is the folder a
@@ -110,9 +115,15 @@ struct DemoScript {
 //   without `twist`, a bad `set` key or value, an unknown camera or panel, a screenshot name that
 //   is not a plain
 //   "<name>.png" (absolute, '/', '\\' or "..", empty, control characters, or given twice), a
-//   caption longer than 200 characters or with control characters; or a robot that does not exist.
+//   caption longer than 200 characters or with control characters; a trajectory given both as
+//   [[sample]] tables and as a file, or with twist, waypoint or reset events, or whose samples
+//   app/files/trajectory_file.hpp refuses; or a robot that does not exist.
+// `robot_override` (the command line's --robot: a name in assets/robots or a path from the
+// working directory), when not empty, replaces the script's `robot` and everything is checked
+// against it; its problems name --robot.
 [[nodiscard]] DemoScript parse_demo_script(std::string_view text, const std::string& source_name,
-                                           const std::filesystem::path& script_dir);
+                                           const std::filesystem::path& script_dir,
+                                           const std::string& robot_override = "");
 
 // The script's robot with `overrides` ("section.key=value", applied in order), parsed from the
 // text kept in the script: no file is read.
@@ -140,7 +151,8 @@ void use_world(DemoScript& script, const std::string& name_or_path);
 // Reads and parses the demo script at `path` (named by path.string() in errors; a relative robot
 // path is taken from path's folder).
 // @throws InputError as parse_demo_script(), or naming the file when it cannot be read.
-[[nodiscard]] DemoScript load_demo_script(const std::filesystem::path& path);
+[[nodiscard]] DemoScript load_demo_script(const std::filesystem::path& path,
+                                          const std::string& robot_override = "");
 
 // The script as TOML text that parse_demo_script() reads back to the same DemoScript (every field
 // but `source`, `robot_path` and the events' `line`), with `robot_field` as its `robot` value.

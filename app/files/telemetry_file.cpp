@@ -73,6 +73,7 @@ TelemetryTable parse_telemetry_csv(std::string_view text, const std::string& sou
       row.push_back(v);
     }
     t.rows.push_back(std::move(row));
+    t.lines.push_back(line_number);
   }
   if (t.columns.empty()) throw InputError(source, 1, "no header line (an empty file)");
   if (t.rows.empty()) throw InputError(source, line_number, "no rows after the header");

@@ -13,6 +13,7 @@ struct TelemetryTable {
   std::string source;                     // the file's name in errors
   std::vector<std::string> columns;       // the header's names, in order
   std::vector<std::vector<double>> rows;  // one per data line, each as long as `columns`
+  std::vector<int> lines;                 // each row's line in the file (1-based)
 
   // The index of column `name`.
   // @throws InputError naming the file and the missing column (and what it is needed for).

@@ -24,6 +24,7 @@
 #include "app/files/input_error.hpp"
 #include "core/base/name_table.hpp"
 #include "core/base/number_text.hpp"
+#include "core/base/units.hpp"
 
 namespace omnicaster::toml_helpers {
 
@@ -72,6 +73,22 @@ inline std::string float_text(double v) {
   std::string text = exact_text(v);
   if (text.find_first_of(".en") == std::string::npos) text += ".0";
   return text;
+}
+
+// Degrees that convert back to exactly `radians` (a neighbour of the rounded quotient), where one
+// exists; else the rounded quotient.
+inline double degrees_for(double radians) {
+  const double guess = rad_to_deg(radians);
+  if (!std::isfinite(guess) || deg_to_rad(guess) == radians) return guess;
+  double up = guess;
+  double down = guess;
+  for (int step = 0; step < 2; ++step) {
+    up = std::nextafter(up, HUGE_VAL);
+    down = std::nextafter(down, -HUGE_VAL);
+    if (deg_to_rad(up) == radians) return up;
+    if (deg_to_rad(down) == radians) return down;
+  }
+  return guess;
 }
 
 inline bool contains(std::span<const std::string_view> words, std::string_view word) {

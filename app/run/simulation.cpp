@@ -55,6 +55,9 @@ Simulation::Simulation(const DemoScript& script, const std::vector<std::string>&
       vehicle_(plant_, script_.world.world, Pose2::Zero(), dt_),
       mode_(script.controller),
       encoders_(plant_.sensors, plant_.geometry, params_.geometry),
+      trajectory_(script.trajectory.empty()
+                      ? std::nullopt
+                      : std::optional<SampledTrajectory>(std::in_place, script.trajectory)),
       airborne_since_(static_cast<std::size_t>(params_.geometry.count), -1.0) {
   const int n = params_.geometry.count;
   const auto check = [n](std::optional<int> module, const char* option) {
@@ -210,8 +213,13 @@ ControlStep Simulation::control(const VehicleState& s, const JointReading& readi
   if (!read_maps_) read_maps_ = contact_force_maps(params_, reading.steer);
   const ContactForceMaps* maps = read_maps_ ? &*read_maps_ : nullptr;
   ControlStep out;
-  out.reference_limit = advance_reference(params_, mode_, {reading.steer, reading.rates, grip, maps},
-                                          request_, dt_, reference_);
+  if (trajectory_) {
+    // a trajectory is the reference itself, at the end of this step
+    reference_.reference = trajectory_->at(static_cast<double>(step_index_ + 1) * dt_);
+  } else {
+    out.reference_limit = advance_reference(
+        params_, mode_, {reading.steer, reading.rates, grip, maps}, request_, dt_, reference_);
+  }
   out.reference = reference_.reference;
   out.mode = mode_;
   const ControlReading read{reading.steer, reading.rates, odometry_.pose, odometry_.twist,

@@ -14,6 +14,7 @@
 #include "core/estimation/fault_isolation.hpp"
 #include "core/estimation/odometry.hpp"
 #include "core/planning/reference_pipeline.hpp"
+#include "core/planning/trajectory.hpp"
 #include "sim/vehicle.hpp"
 
 namespace omnicaster {
@@ -143,6 +144,7 @@ class Simulation {
   OdometryEstimate odometry_;
   ControlStep last_;
   Encoders encoders_;
+  std::optional<SampledTrajectory> trajectory_;  // the script's, when it gives one
   // the residuals' mean squares, exponential averages over ~kIsolationWindow
   IsolationEvidence isolation_mean_square_;
   std::optional<ContactForceMaps> read_maps_;  // at last_.reading's steer angles, if computed

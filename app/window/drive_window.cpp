@@ -108,7 +108,7 @@ std::unique_ptr<DriveSession> open_session(const DriveWindowOptions& o) {
     return std::make_unique<DriveSession>(o.robot, o.overrides, o.world.empty() ? "flat" : o.world,
                                           1000, o.plant);
   }
-  DemoScript script = load_demo_script(o.replay);
+  DemoScript script = load_demo_script(o.replay, o.robot_given ? o.robot : "");
   if (!o.world.empty()) use_world(script, o.world);
   if (!o.plant.empty()) use_plant(script, o.plant);
   return std::make_unique<DriveSession>(script, o.overrides);

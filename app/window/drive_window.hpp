@@ -11,6 +11,7 @@ namespace omnicaster {
 
 struct DriveWindowOptions {
   std::string robot = "paper-4";       // a name in assets/robots/ or a path
+  bool robot_given = false;            // --robot given: it replaces a replay's robot too
   std::vector<std::string> overrides;  // robot-file overrides, section.key=value
   std::string world;                   // a name in assets/worlds/ or a path; empty: flat or the
                                        // replay's own
