@@ -22,7 +22,7 @@ endfunction()
 omnicaster_test(test_core
   SOURCES test_kinematics.cpp test_dynamics.cpp test_analyses.cpp test_errata.cpp
           test_command_limits.cpp test_controllers.cpp test_reference.cpp test_statics.cpp
-          test_caster_swing.cpp
+          test_caster_swing.cpp test_trajectory.cpp
           test_internal_forces.cpp test_fault_isolation.cpp test_ellipsoids.cpp test_motors.cpp
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)

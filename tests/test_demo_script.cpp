@@ -981,5 +981,116 @@ TEST(BadScript, RobotFileErrorsAreTheRobotFiles) {
                       Match::exact, dir.path(), bad.string()));
 }
 
+// ---- trajectories
+
+// A script with a trajectory of three [[sample]] tables (their headers on lines 4, 7 and 10).
+constexpr std::string_view kTrajectory =
+    "robot = \"paper-4\"\n"      // 1
+    "duration = 5.0\n"           // 2
+    "\n"                         // 3
+    "[[sample]]\n"               // 4
+    "t = 0.0\n"                  // 5
+    "pose = [0.0, 0.0, 0.0]\n"   // 6
+    "[[sample]]\n"               // 7
+    "t = 2.0\n"                  // 8
+    "pose = [1.0, 0.5, 30.0]\n"  // 9
+    "[[sample]]\n"               // 10
+    "t = 4.0\n"                  // 11
+    "pose = [2.0, 0.0, 0.0]\n";  // 12
+
+std::string trajectory_with(std::string_view from, std::string_view to) {
+  return replaced(std::string(kTrajectory), from, to);
+}
+
+TEST(Trajectory, SampleTablesReadBackAndRoundTrip) {
+  const DemoScript s = parse(kTrajectory, demos_dir());
+  ASSERT_EQ(s.trajectory.size(), 3u);
+  EXPECT_EQ(s.trajectory[1].t, 2.0);
+  EXPECT_TRUE(s.trajectory[1].pose.isApprox(Pose2(1.0, 0.5, 30.0 * kPi / 180.0)));
+  EXPECT_FALSE(s.trajectory[1].twist.has_value());
+  const DemoScript again = parse(format_demo_script(s, "paper-4"), demos_dir());
+  ASSERT_EQ(again.trajectory.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(again.trajectory[k].t, s.trajectory[k].t);
+    EXPECT_EQ(again.trajectory[k].pose, s.trajectory[k].pose);
+  }
+}
+
+TEST(Trajectory, BadSamplesAreOneLineAtTheirLine) {
+  EXPECT_TRUE(Refuses(trajectory_with("t = 2.0", "t = 4.5"), 11,
+                      "t: 4 is not after the previous sample's t = 4.5 (samples in strictly "
+                      "increasing time)"));
+  EXPECT_TRUE(Refuses(trajectory_with("t = 2.0", "t = 0.0"), 8,
+                      "t: 0 is not after the previous sample's t = 0 (samples in strictly "
+                      "increasing time)"));
+  EXPECT_TRUE(
+      Refuses(trajectory_with("t = 2.0", "t = nan"), 8, "t: must be a finite number, got nan"));
+  EXPECT_TRUE(Refuses(trajectory_with("t = 4.0", "t = 6.0"), 11,
+                      "t: 6 is past the end of the script (duration = 5)"));
+  EXPECT_TRUE(Refuses(trajectory_with("pose = [1.0, 0.5, 30.0]\n", ""), 7,
+                      "missing required key 'pose' in [[sample]]"));
+  EXPECT_TRUE(Refuses(trajectory_with("pose = [1.0, 0.5, 30.0]", "pose = [1.0, 0.5]"), 9,
+                      "pose: expected an array of 3 numbers (x, y, theta_deg), got 2 entries"));
+  EXPECT_TRUE(
+      Refuses(trajectory_with("pose = [1.0, 0.5, 30.0]", "pose = [1.0, 0.5, 30.0]\nspeed = 1"), 10,
+              "unknown key 'speed' in [[sample]] (known keys: t, pose, twist, "
+              "acceleration)"));
+  EXPECT_TRUE(Refuses(trajectory_with("pose = [1.0, 0.5, 30.0]",
+                                      "pose = [1.0, 0.5, 30.0]\ntwist = [0.5, 0.0, 0.0]"),
+                      10, "twist: give it on every sample or on none (sample 0 has none)"));
+  EXPECT_TRUE(Refuses(trajectory_with("pose = [1.0, 0.5, 30.0]", "pose = [1e9, 0.5, 30.0]"), 9,
+                      "pose: x must be within ±10000 m (a physical range), got 1e+09"));
+  // the base starts at rest at the origin
+  EXPECT_TRUE(Refuses(trajectory_with("pose = [0.0, 0.0, 0.0]", "pose = [0.5, 0.0, 0.0]"), 6,
+                      "pose: the trajectory starts at (0.5, 0, 0°), but the base starts at (0, 0, "
+                      "0°): start it there (within 1 mm and 0.1°)"));
+  // a trajectory is the motion: no twist, waypoint or reset events beside it
+  EXPECT_TRUE(Refuses(std::string(kTrajectory) + "[[event]]\nt = 1.0\ntwist = [0.1, 0.0, 0.0]\n",
+                      13,
+                      "twist: the script has a trajectory, which is the motion (give motion "
+                      "events or a trajectory)"));
+  EXPECT_TRUE(Refuses(trajectory_with("duration = 5.0", "duration = 5.0\ntrajectory = \"t.csv\""),
+                      5, "a trajectory as [[sample]] tables and as a file: give one"));
+}
+
+TEST(Trajectory, ACsvFileReadsAsItsTablesAndRefusesBadCells) {
+  const TempDir dir;
+  dir.write("good.csv", "t,x,y,theta_deg\n0,0,0,0\n2,1,0.5,30\n4,2,0,0\n");
+  const std::string script = "robot = \"paper-4\"\nduration = 5.0\ntrajectory = \"good.csv\"\n";
+  const DemoScript from_csv = parse(script, dir.path());
+  const DemoScript from_tables = parse(kTrajectory, demos_dir());
+  ASSERT_EQ(from_csv.trajectory.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(from_csv.trajectory[k].t, from_tables.trajectory[k].t);
+    EXPECT_EQ(from_csv.trajectory[k].pose, from_tables.trajectory[k].pose);
+  }
+  const auto refuses_csv = [&](const std::string& name, const std::string& csv, int line,
+                               const std::string& message) {
+    const std::filesystem::path file = dir.write(name, csv);
+    const std::string text = "robot = \"paper-4\"\nduration = 5.0\ntrajectory = \"" + name + "\"\n";
+    return testing_input::refuses([&] { return parse(text, dir.path()); }, file.string(), line,
+                                  message, Match::exact);
+  };
+  EXPECT_TRUE(refuses_csv("missing.csv", "t,x,theta_deg\n0,0,0\n", 1,
+                          "missing column 'y' (a trajectory needs t, x, y, theta_deg; optionally "
+                          "vx, vy, w and with them ax, ay, aw)"));
+  EXPECT_TRUE(refuses_csv("order.csv", "t,x,y,theta_deg\n0,0,0,0\n2,1,0,0\n1,2,0,0\n", 4,
+                          "t: 1 is not after the previous sample's t = 2 (samples in strictly "
+                          "increasing time)"));
+  EXPECT_TRUE(refuses_csv("nan.csv", "t,x,y,theta_deg\n0,0,0,0\nnan,1,0,0\n", 3,
+                          "column 't': must be a finite number, got nan"));
+  EXPECT_TRUE(refuses_csv("partial.csv", "t,x,y,theta_deg,vx\n0,0,0,0,0\n", 1,
+                          "columns vx, vy, w: give all three or none"));
+  EXPECT_TRUE(refuses_csv("start.csv", "t,x,y,theta_deg\n0,0,0,5\n1,1,0,0\n", 2,
+                          "pose: the trajectory starts at (0, 0, 5°), but the base starts at (0, "
+                          "0, 0°): start it there (within 1 mm and 0.1°)"));
+  EXPECT_TRUE(refuses_csv(
+      "typo.csv", "t,x,y,theta\n0,0,0,0\n", 1,
+      "unknown column 'theta' (known columns: t, x, y, theta_deg, vx, vy, w, ax, ay, aw)"));
+  EXPECT_TRUE(Refuses("robot = \"paper-4\"\nduration = 5.0\ntrajectory = \"none.csv\"\n", 3,
+                      "trajectory: no file '" + (dir.path() / "none.csv").string() + "'",
+                      Match::exact, dir.path()));
+}
+
 }  // namespace
 }  // namespace omnicaster

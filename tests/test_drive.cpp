@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "app/files/robot_file.hpp"
 #include "app/platform/gamepads.hpp"
 #include "app/session/drive_session.hpp"
 #include "app/session/teleop.hpp"
+#include "tests/support/swerve_base.hpp"
 #include "ui/panels/robot_editor.hpp"
 
 namespace omnicaster {
@@ -156,6 +159,65 @@ TEST_F(VirtualPad, UnknownButtonNameIsRefused) {
               std::string::npos)
         << e.what();
   }
+}
+
+// ---- a keyboard reversal through the reference pipeline
+
+// Left held 2 s at full speed (Shift), then right 2 s, then nothing, on the asymmetric cart,
+// polled as a 60 Hz window polls the keys; then the recording replayed through a session, as the
+// window replays it. Both keep the bounds of the scripted swerve: the reference within the
+// acceleration limit, the grip use under 0.7, no fight between the wheels, and the same state.
+struct Reversal {
+  double max_reference_acceleration = 0;
+  double max_grip_use = 0;
+  double max_internal_force = 0;
+  std::vector<double> state;
+};
+
+Reversal watch(DriveSession& session, const std::function<void(long)>& input, long steps) {
+  Reversal r;
+  for (long k = 0; k < steps; ++k) {
+    input(k);
+    if (!session.step()) break;
+    const ControlStep& s = session.simulation().last();
+    r.max_reference_acceleration =
+        std::max(r.max_reference_acceleration, s.reference.acceleration.head<2>().norm());
+    r.max_grip_use = std::max(r.max_grip_use, s.state.grip_use.maxCoeff());
+    r.max_internal_force = std::max(r.max_internal_force, s.internal_force);
+  }
+  r.state = session.simulation().vehicle().state_vector();
+  return r;
+}
+
+void expect_reversal_bounds(const Reversal& r) {
+  EXPECT_LE(r.max_reference_acceleration, testing::kSwerveCartAcceleration * (1 + 1e-9));
+  EXPECT_LT(r.max_grip_use, 0.7);
+  EXPECT_LT(r.max_internal_force, 100.0);
+}
+
+TEST(Teleop, AKeyboardReversalKeepsTheSwervesBoundsLiveAndInTheReplay) {
+  DriveSession session("paper-4-motors", testing::kSwerveCart);
+  const Limits limits = session.simulation().params().limits;
+  const long second = std::lround(1.0 / session.simulation().dt());
+  const Reversal live = watch(
+      session,
+      [&](long k) {
+        if (k % 16 != 0) return;
+        KeyboardDrive keys;
+        keys.fast = k < 4 * second;
+        keys.left = k < 2 * second;
+        keys.right = k >= 2 * second && k < 4 * second;
+        session.command_twist(keyboard_twist(keys, limits), TwistFrame::base);
+      },
+      6 * second);
+  expect_reversal_bounds(live);
+  DriveSession replay(session.recording(), testing::kSwerveCart);
+  const Reversal played = watch(
+      replay, [](long) {}, 6 * second);
+  expect_reversal_bounds(played);
+  EXPECT_EQ(played.state, live.state);
+  RecordProperty("max_grip_use", std::to_string(live.max_grip_use));
+  RecordProperty("max_internal_force_N", std::to_string(live.max_internal_force));
 }
 
 // ---- live design edits

@@ -16,7 +16,7 @@ namespace {
 using namespace toml_helpers;  // the parsers' shared helpers
 
 constexpr std::array<std::string_view, 4> kSampleKeys = {"t", "pose", "twist", "acceleration"};
-constexpr std::array<std::string_view, 10> kCsvColumns = {"t",  "x",  "y",  "theta_deg", "vx",
+constexpr std::array<std::string_view, 10> kCsvColumns = {"t",  "x", "y",  "theta_deg", "vx",
                                                           "vy", "w", "ax", "ay",        "aw"};
 
 // One sample's values as read (θ still in degrees), and how to blame each of them.
@@ -29,7 +29,7 @@ struct RawSample {
 using Blame = std::function<void(std::string_view key, const std::string& message)>;
 
 std::string range_text(double limit, std::string_view unit) {
-  return "within ±" + float_text(limit) + " " + std::string(unit) + " (a physical range)";
+  return "within ±" + number_text(limit) + " " + std::string(unit) + " (a physical range)";
 }
 
 // The checks shared by tables and CSV: ranges, order, consistency, the start. `blame(i, key)`
@@ -42,8 +42,8 @@ std::vector<TrajectorySample> checked(const std::vector<RawSample>& raw, double 
     const Blame fail = blame(i);
     if (s.t < 0.0) fail("t", "t: must be >= 0, got " + exact_text(s.t));
     if (s.t > duration) {
-      fail("t", "t: " + exact_text(s.t) + " is past the end of the script (duration = " +
-                    exact_text(duration) + ")");
+      fail("t", "t: " + exact_text(s.t) +
+                    " is past the end of the script (duration = " + exact_text(duration) + ")");
     }
     if (i > 0 && !(s.t > raw[i - 1].t)) {
       fail("t", "t: " + exact_text(s.t) + " is not after the previous sample's t = " +
@@ -53,11 +53,11 @@ std::vector<TrajectorySample> checked(const std::vector<RawSample>& raw, double 
       if (std::abs(s.pose[c]) > kMaxTrajectoryCoordinate)
         fail("pose", std::string("pose: ") + (c == 0 ? "x" : "y") + " must be " +
                          range_text(kMaxTrajectoryCoordinate, "m") + ", got " +
-                         float_text(s.pose[c]));
+                         number_text(s.pose[c]));
     }
     if (std::abs(s.pose[2]) > kMaxTrajectoryHeadingDeg)
       fail("pose", "pose: theta_deg must be " + range_text(kMaxTrajectoryHeadingDeg, "degrees") +
-                       ", got " + float_text(s.pose[2]));
+                       ", got " + number_text(s.pose[2]));
     if (s.twist.has_value() != raw[0].twist.has_value()) {
       fail(s.twist ? "twist" : "t", "twist: give it on every sample or on none (sample 0 " +
                                         std::string(raw[0].twist ? "has" : "has none") + ")");
@@ -70,7 +70,8 @@ std::vector<TrajectorySample> checked(const std::vector<RawSample>& raw, double 
     if (s.acceleration && !s.twist)
       fail("acceleration", "acceleration: needs the twist it is the rate of");
     if (s.twist && s.twist->cwiseAbs().maxCoeff() > kMaxTrajectoryRate)
-      fail("twist", "twist: every component must be " + range_text(kMaxTrajectoryRate, "m/s or rad/s"));
+      fail("twist",
+           "twist: every component must be " + range_text(kMaxTrajectoryRate, "m/s or rad/s"));
     if (s.acceleration && s.acceleration->cwiseAbs().maxCoeff() > kMaxTrajectoryRateOfRate)
       fail("acceleration", "acceleration: every component must be " +
                                range_text(kMaxTrajectoryRateOfRate, "m/s² or rad/s²"));
@@ -82,15 +83,16 @@ std::vector<TrajectorySample> checked(const std::vector<RawSample>& raw, double 
   const RawSample& first = raw.front();
   if (first.pose.head<2>().norm() > kTrajectoryStartDistance ||
       std::abs(first.pose[2]) > kTrajectoryStartHeadingDeg) {
-    blame(0)("pose", "pose: the trajectory starts at (" + float_text(first.pose[0]) + ", " +
-                         float_text(first.pose[1]) + ", " + float_text(first.pose[2]) +
+    blame(0)("pose", "pose: the trajectory starts at (" + number_text(first.pose[0]) + ", " +
+                         number_text(first.pose[1]) + ", " + number_text(first.pose[2]) +
                          "°), but the base starts at (0, 0, 0°): start it there (within " +
-                         float_text(kTrajectoryStartDistance * 1e3) + " mm and " +
-                         float_text(kTrajectoryStartHeadingDeg) + "°)");
+                         number_text(kTrajectoryStartDistance * 1e3) + " mm and " +
+                         number_text(kTrajectoryStartHeadingDeg) + "°)");
   }
   if (first.twist && first.twist->cwiseAbs().maxCoeff() > kTrajectoryStartSpeed) {
-    blame(0)("twist", "twist: the trajectory starts moving, but the base starts at rest: give "
-                      "the first sample a zero twist");
+    blame(0)("twist",
+             "twist: the trajectory starts moving, but the base starts at rest: give "
+             "the first sample a zero twist");
   }
   return out;
 }
@@ -114,8 +116,7 @@ Eigen::Vector3d triple(const toml::node& node, const std::string& key, std::stri
 }  // namespace
 
 std::vector<TrajectorySample> read_sample_tables(const toml::node& node,
-                                                 const toml_helpers::Locator& at,
-                                                 double duration) {
+                                                 const toml_helpers::Locator& at, double duration) {
   const toml::array* list = node.as_array();
   if (list == nullptr || list->empty()) {
     at.fail(&node, "sample: expected [[sample]] tables, got " + type_name(node));
@@ -164,10 +165,10 @@ std::vector<TrajectorySample> load_trajectory_csv(const std::filesystem::path& p
     const std::string& name = table.columns[k];
     const auto known = std::ranges::find(kCsvColumns, name);
     if (known == kCsvColumns.end()) {
-      throw InputError(source, 1,
-                       "unknown column " + in_quotes(name) +
-                           did_you_mean_or(name, kCsvColumns,
-                                           " (known columns: " + join(kCsvColumns) + ")"));
+      throw InputError(
+          source, 1,
+          "unknown column " + in_quotes(name) +
+              did_you_mean_or(name, kCsvColumns, " (known columns: " + join(kCsvColumns) + ")"));
     }
     std::optional<std::size_t>& slot =
         column[static_cast<std::size_t>(known - kCsvColumns.begin())];
@@ -202,7 +203,7 @@ std::vector<TrajectorySample> load_trajectory_csv(const std::filesystem::path& p
       if (!std::isfinite(v)) {
         throw InputError(source, table.lines[r],
                          "column " + in_quotes(kCsvColumns[c]) + ": must be a finite number, got " +
-                             float_text(v));
+                             number_text(v));
       }
       return v;
     };
