@@ -15,8 +15,8 @@
 #include "app/export/mjcf_export.hpp"
 #include "app/files/demo_script.hpp"
 #include "app/run/simulation.hpp"
-#include "core/estimation/odometry.hpp"
 #include "core/control/control_step.hpp"
+#include "core/estimation/odometry.hpp"
 #include "core/planning/reference_pipeline.hpp"
 #include "sim/vehicle.hpp"
 #include "tests/support/mujoco_run.hpp"
@@ -59,9 +59,10 @@ MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& param
       }
     }
     const JointVector rates = measured_joint_rates(s);
-    advance_reference(params, ControllerMode::kinematic, {s.steer, rates, {}, nullptr}, request, dt,
-                      reference);
-    const ControlReading reading{s.steer, rates, odometry.pose, odometry.twist, 0.0, 0.0, {}};
+    advance_reference(params, ControllerMode::kinematic, {s.steer, rates, {}, nullptr, nullptr},
+                      request, dt, reference);
+    const ControlReading reading{s.steer, rates, odometry.pose, odometry.twist, 0.0, 0.0,
+                                 {},      {},    nullptr};
     const auto command =
         control_step(params, ControllerMode::kinematic, reference.reference, reading);
     vehicle.command_joint_rates(command->rates, command->feedforward);

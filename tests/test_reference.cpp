@@ -24,8 +24,8 @@ struct FollowingBase {
   ReferenceState state;
 
   ReferenceLimit step(const MotionRequest& request, double dt) {
-    const ReferenceLimit limit = advance_reference(params, ControllerMode::kinematic,
-                                                   {steer, {}, {}, nullptr}, request, dt, state);
+    const ReferenceLimit limit = advance_reference(
+        params, ControllerMode::kinematic, {steer, {}, {}, nullptr, nullptr}, request, dt, state);
     const JointVector rates = inverse_kinematics(params, steer, state.reference.twist);
     for (int i = 0; i < params.geometry.count; ++i) steer[i] += rates[steer_index(i)] * dt;
     return limit;

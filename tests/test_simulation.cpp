@@ -146,7 +146,7 @@ TEST(Simulation, PinnedFigure8Hashes) {
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8", "paper-4-motors");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "4548e17e485ce5aa")
+  EXPECT_EQ(run(kinematic).hash, "496602b66cace517")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
   EXPECT_EQ(run(osc).hash, "4fae8bef526d38ea")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";

@@ -149,6 +149,7 @@ void Simulation::rebuild(const Pose2& at) {
   encoders_ = Encoders(plant_.sensors, plant_.geometry, params_.geometry);
   isolation_mean_square_ = IsolationEvidence{};
   read_maps_.reset();
+  read_inertia_.reset();
   candidate_.reset();
   last_.state = vehicle_.state();
   last_.reading = encoders_.read(last_.state, faults_.steer, dt_);
@@ -209,21 +210,24 @@ void Simulation::drop_events_after(double t) {
 ControlStep Simulation::control(const VehicleState& s, const JointReading& reading) {
   // each wheel's grip, μ where it touches times its load, as the last step measured them
   const ModuleVector grip = s.contact_friction.cwiseProduct(s.normal_force);
-  // the maps at the angles as read: the last assessment's, for this very reading
+  // the maps and Λ_aug at the angles as read: the last assessment's, for this very reading
   if (!read_maps_) read_maps_ = contact_force_maps(params_, reading.steer);
+  if (!read_inertia_) read_inertia_ = task_space_inertia(params_, reading.steer);
   const ContactForceMaps* maps = read_maps_ ? &*read_maps_ : nullptr;
+  const Eigen::Matrix3d* lambda = &*read_inertia_;
   ControlStep out;
   if (trajectory_) {
     // a trajectory is the reference itself, at the end of this step
     reference_.reference = trajectory_->at(static_cast<double>(step_index_ + 1) * dt_);
   } else {
-    out.reference_limit = advance_reference(
-        params_, mode_, {reading.steer, reading.rates, grip, maps}, request_, dt_, reference_);
+    out.reference_limit =
+        advance_reference(params_, mode_, {reading.steer, reading.rates, grip, maps, lambda},
+                          request_, dt_, reference_);
   }
   out.reference = reference_.reference;
   out.mode = mode_;
-  const ControlReading read{reading.steer, reading.rates, odometry_.pose, odometry_.twist,
-                            s.roll,        s.pitch,       grip};
+  const ControlReading read{reading.steer, reading.rates, odometry_.pose, odometry_.twist, s.roll,
+                            s.pitch,       grip,          s.normal_force, lambda};
   const std::optional<ControlCommand> command =
       control_step(params_, mode_, out.reference, read, maps);
   if (!command) throw std::runtime_error("the controller: forward kinematics undefined");
@@ -271,6 +275,7 @@ void Simulation::assess(ControlStep& step) {
   // the maps at the angles as read (kept for the next control step, which reads the same), and
   // at the true angles, the same ones unless an encoder quantises or a fault offsets them
   read_maps_ = contact_force_maps(params_, step.reading.steer);
+  read_inertia_.reset();  // Λ_aug there when the next control step needs it
   const bool read_as_they_are = step.state.steer == step.reading.steer;
   const std::optional<ContactForceMaps> true_maps =
       read_as_they_are ? std::nullopt : contact_force_maps(params_, step.state.steer);

@@ -26,7 +26,8 @@ struct ControlStep {
   Reference reference;
   OdometryEstimate odometry;
   ControllerMode mode = ControllerMode::kinematic;
-  ReferenceLimit reference_limit = ReferenceLimit::none;  // what kept the reference from the request
+  ReferenceLimit reference_limit =
+      ReferenceLimit::none;            // what kept the reference from the request
   JointVector rate_command;            // velocity mode (zero in torque mode)
   JointVector feedforward;             // velocity mode: the loops' torque feedforward
   JointVector torque_command;          // torque mode: τ after saturation (zero in velocity mode)
@@ -147,7 +148,8 @@ class Simulation {
   std::optional<SampledTrajectory> trajectory_;  // the script's, when it gives one
   // the residuals' mean squares, exponential averages over ~kIsolationWindow
   IsolationEvidence isolation_mean_square_;
-  std::optional<ContactForceMaps> read_maps_;  // at last_.reading's steer angles, if computed
+  std::optional<ContactForceMaps> read_maps_;    // at last_.reading's steer angles, if computed
+  std::optional<Eigen::Matrix3d> read_inertia_;  // Λ_aug there, likewise
   std::optional<int> candidate_;  // the module the averages single out, and since when [s]
   double candidate_since_ = 0.0;
   std::vector<double> airborne_since_;  // per wheel: time it left the ground, or < 0

@@ -31,7 +31,8 @@ std::optional<JointVector> distributed_torques(const RobotParams& params,
   if (static_cast<int>(c.truss_tensions.size()) == members) {
     for (int k = 0; k < members; ++k) tensions[k] = c.truss_tensions[static_cast<std::size_t>(k)];
   }
-  if (c.internal_damping > 0) tensions -= c.internal_damping * elongation_rates(maps, reading.rates);
+  if (c.internal_damping > 0)
+    tensions -= c.internal_damping * elongation_rates(maps, reading.rates);
   if (c.torque_distribution == TorqueDistribution::zero_internal) {
     return distribute_torques(maps, force, tensions);
   }
@@ -76,9 +77,14 @@ std::optional<ControlCommand> control_step(const RobotParams& params, Controller
     if (drive_motor(params) != nullptr || steer_motor(params) != nullptr) {
       const auto law = torque_law_map(params, steer, *maps, reading.grip);
       if (!law) return std::nullopt;
-      out.feedforward = servo_feedforward(params, steer, *maps, *law, reference.twist,
-                                          reference.acceleration, wheel_loads(params, steer),
-                                          params.controller.rolling_resistance);
+      const Eigen::Matrix3d lambda = reading.task_space_inertia != nullptr
+                                         ? *reading.task_space_inertia
+                                         : task_space_inertia(params, steer);
+      const ModuleVector loads =
+          reading.loads.size() == n ? reading.loads : wheel_loads(params, steer);
+      out.feedforward =
+          servo_feedforward(params, steer, *maps, *law, lambda, reference.twist,
+                            reference.acceleration, loads, params.controller.rolling_resistance);
     }
     return out;
   }
@@ -87,8 +93,10 @@ std::optional<ControlCommand> control_step(const RobotParams& params, Controller
   // in-plane part on a slope from the IMU's roll and pitch
   const MassDistribution mass = mass_distribution(params, steer);
   const Wrench force =
-      operational_space_force(task_space_inertia(params, steer), reference.acceleration,
-                              reference.twist, reading.twist,
+      operational_space_force(reading.task_space_inertia != nullptr
+                                  ? *reading.task_space_inertia
+                                  : task_space_inertia(params, steer),
+                              reference.acceleration, reference.twist, reading.twist,
                               pose_error_in_base(reading.pose, reference.pose),
                               params.controller.kp, params.controller.kv) +
       gravity_compensation(mass.total_mass, mass.center_of_mass.head<2>(), reading.roll,

@@ -15,13 +15,17 @@ namespace omnicaster {
 
 // What the controller reads this step.
 struct ControlReading {
-  ModuleVector steer;          // φ_i as read [rad]
-  JointVector rates;           // q̇ as read [rad/s]
-  Pose2 pose = Pose2::Zero();  // the odometry's pose (world frame)
-  Twist twist = Twist::Zero(); // the odometry's twist ẋ̂ (in {B})
-  double roll = 0.0;           // the IMU's chassis roll and pitch [rad] (Z-Y-X after the yaw)
+  ModuleVector steer;           // φ_i as read [rad]
+  JointVector rates;            // q̇ as read [rad/s]
+  Pose2 pose = Pose2::Zero();   // the odometry's pose (world frame)
+  Twist twist = Twist::Zero();  // the odometry's twist ẋ̂ (in {B})
+  double roll = 0.0;            // the IMU's chassis roll and pitch [rad] (Z-Y-X after the yaw)
   double pitch = 0.0;
-  ModuleVector grip;           // μ_i N_i as measured [N] (the grip-balanced law; empty: equal)
+  ModuleVector grip;   // μ_i N_i as measured [N] (the grip-balanced law; empty: equal)
+  ModuleVector loads;  // N_i as measured [N] (the loops' rolling resistance; empty:
+                       // the static loads)
+  // Λ_aug at `steer`, when the caller has it (else computed)
+  const Eigen::Matrix3d* task_space_inertia = nullptr;
 };
 
 // The joints' commands: rates and the velocity loops' feedforward (kinematic), or torques

@@ -41,7 +41,12 @@ Wrench gravity_compensation(double mass, const Eigen::Vector2d& center_of_mass, 
 JointVector rolling_resistance_compensation(const RobotParams& params, const ModuleVector& steer,
                                             const ModuleVector& loads, const Twist& reference_twist,
                                             double coefficient) {
-  const JointVector rates = inverse_kinematics(params, steer, reference_twist);
+  return rolling_resistance_compensation(
+      params, loads, inverse_kinematics(params, steer, reference_twist), coefficient);
+}
+
+JointVector rolling_resistance_compensation(const RobotParams& params, const ModuleVector& loads,
+                                            const JointVector& rates, double coefficient) {
   JointVector torques = JointVector::Zero(rates.size());
   for (int i = 0; i < params.geometry.count; ++i) {
     const double r = module_geometry(params, i).wheel_radius;

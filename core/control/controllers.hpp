@@ -39,10 +39,12 @@ inline constexpr double kResistanceRate = 0.5;  // [rad/s]
 JointVector rolling_resistance_compensation(const RobotParams& params, const ModuleVector& steer,
                                             const ModuleVector& loads, const Twist& reference_twist,
                                             double coefficient);
+// The same from the joint rates the reference asks (J_aug⁻¹ ẋ_ref).
+JointVector rolling_resistance_compensation(const RobotParams& params, const ModuleVector& loads,
+                                            const JointVector& reference_rates, double coefficient);
 
 // Minimum-norm joint torques producing F: τ = J_LPIᵀ F, so that (J_aug⁻¹)ᵀ τ = F and τᵀq̇ = Fᵀẋ.
 JointVector joint_torques(const ForwardJacobian& forward_jacobian, const Wrench& force);
-
 
 // τ scaled by one factor ≤ 1 so that every |τ_drive| ≤ drive_torque and |τ_steer| ≤ steer_torque.
 JointVector saturate_torques(const Limits& limits, const JointVector& torques);

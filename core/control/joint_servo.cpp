@@ -9,19 +9,21 @@
 
 namespace omnicaster {
 
+double own_joint_inertia(const ModuleInertia& m, const ModuleGeometry& g, int joint) {
+  const double b = g.caster_offset;
+  return joint % 2 == 0 ? m.wheel_spin_inertia + m.drive_rotor_inertia
+                        : m.wheel_yaw_inertia + m.wheel_mass * b * b + m.steer_rotor_inertia;
+}
+
 double loaded_joint_inertia(const RobotParams& params, int joint, bool on_ground) {
-  const ModuleInertia m = resolve_module_inertia(params);
-  const int n = params.geometry.count;
-  const double total_mass = mass_distribution(params, ModuleVector::Zero(n)).total_mass;
   const ModuleGeometry g = module_geometry(params, joint / 2);
   const double r = g.wheel_radius;
   const double b = g.caster_offset;
-  if (joint % 2 == 0) {
-    const double own = m.wheel_spin_inertia + m.drive_rotor_inertia;
-    return on_ground ? own + total_mass * r * r / n : own;
-  }
-  const double own = m.wheel_yaw_inertia + m.wheel_mass * b * b + m.steer_rotor_inertia;
-  return on_ground ? own + total_mass * b * b / n : own;
+  const double own = own_joint_inertia(resolve_module_inertia(params), g, joint);
+  if (!on_ground) return own;
+  const int n = params.geometry.count;
+  const double total_mass = mass_distribution(params, ModuleVector::Zero(n)).total_mass;
+  return own + total_mass * (joint % 2 == 0 ? r * r : b * b) / n;
 }
 
 ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double dt) {

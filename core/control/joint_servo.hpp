@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/base/types.hpp"
+#include "core/model/module_geometry.hpp"
 #include "core/model/robot_params.hpp"
 
 namespace omnicaster {
@@ -15,6 +16,8 @@ namespace omnicaster {
 // - on the ground, every joint of the base moving together: a drive also carries its share of the
 //   whole vehicle, m r² / N; a steer its share moved sideways at the offset, m b² / N.
 double loaded_joint_inertia(const RobotParams& params, int joint, bool on_ground);
+// The first: joint j's own inertia in the air, of the module's inertias and geometry.
+double own_joint_inertia(const ModuleInertia& inertia, const ModuleGeometry& geometry, int joint);
 
 // PI gains: τ = K_p e + τ_I, τ̇_I = K_i e − τ_I / T, with e = q̇_cmd − q̇. For a joint of inertia I
 // they put the closed loop's −3 dB bandwidth at ω = 2π velocity_bandwidth: K_i = β I ω² with

@@ -6,7 +6,6 @@
 #include "core/control/controllers.hpp"
 #include "core/control/joint_servo.hpp"
 #include "core/dynamics/motors.hpp"
-#include "core/dynamics/platform_dynamics.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
 #include "core/model/module_geometry.hpp"
 
@@ -29,22 +28,22 @@ JointVector joint_accelerations(const RobotParams& params, const ModuleVector& s
 
 JointVector servo_feedforward(const RobotParams& params, const ModuleVector& steer,
                               const ContactForceMaps& maps, const TorqueLawMap& law,
-                              const Twist& twist,
+                              const Eigen::Matrix3d& task_space_inertia, const Twist& twist,
                               const TwistRate& acceleration, const ModuleVector& loads,
                               double coefficient) {
   const int joints = 2 * params.geometry.count;
   JointVector out = JointVector::Zero(joints);
   const JointVector rates = inverse_kinematics(params, steer, twist);
   // the base's acceleration, shared by the torque law; the swing; the rolling resistance
-  const Wrench force = task_space_inertia(params, steer) * acceleration;
+  const Wrench force = task_space_inertia * acceleration;
   const JointVector platform = joint_torques_of(maps, law * force);
   const JointVector swing = joint_accelerations(params, steer, twist, TwistRate::Zero());
-  const JointVector rolling =
-      rolling_resistance_compensation(params, steer, loads, twist, coefficient);
+  const JointVector rolling = rolling_resistance_compensation(params, loads, rates, coefficient);
+  const ModuleInertia inertia = resolve_module_inertia(params);
   for (int j = 0; j < joints; ++j) {
     if (joint_motor(params, j) == nullptr) continue;
-    const double torque =
-        platform[j] + loaded_joint_inertia(params, j, false) * swing[j] + rolling[j];
+    const double own = own_joint_inertia(inertia, module_geometry(params, j / 2), j);
+    const double torque = platform[j] + own * swing[j] + rolling[j];
     const TorqueBounds bounds = joint_torque_bounds(params, j, rates[j]);
     out[j] = std::clamp(torque, bounds.lower, bounds.upper);
   }

@@ -29,12 +29,12 @@ JointVector joint_accelerations(const RobotParams& params, const ModuleVector& s
 //   the swing's part of q̈ (joint_accelerations with ẍ = 0);
 // - on each drive the rolling resistance c_rr N_i r_i in the direction the reference rolls it
 //   (`loads` N_i [N], `coefficient` c_rr);
-// each clamped to its joint's envelope at the speed the reference asks. `maps` and `law` at
-// `steer`.
+// each clamped to its joint's envelope at the speed the reference asks. `maps`, `law` and
+// `task_space_inertia` (Λ_aug) at `steer`.
 // @pre steer and loads have one entry per module.
 JointVector servo_feedforward(const RobotParams& params, const ModuleVector& steer,
                               const ContactForceMaps& maps, const TorqueLawMap& law,
-                              const Twist& twist,
+                              const Eigen::Matrix3d& task_space_inertia, const Twist& twist,
                               const TwistRate& acceleration, const ModuleVector& loads,
                               double coefficient);
 

@@ -29,35 +29,45 @@ struct Swing {
   double rate;     // φ̇_max
   double braking;  // a
 
-  double rate_at(double delta) const { return std::abs(k * std::sin(delta) - c); }
-  double primitive(double delta) const {
-    return std::log(std::abs(std::sin(0.5 * (delta - stable)) / std::cos(0.5 * (delta + stable))));
-  }
-  // min over Δ from `from` to the extreme `to` of limit(Δ)² + 2 a s(Δ), square-rooted
+  // min over Δ from `from` to the extreme `to` of limit(Δ)² + 2 a s(Δ), square-rooted, with
+  // s(Δ) = |F(Δ) − F(from)| / √(k² − c²) and F(Δ) = ln |sin((Δ − Δ_s)/2) / cos((Δ + Δ_s)/2)|;
+  // the sines and cosines along the grid by rotation (one logarithm a point)
   double bound(double from, double to) const {
-    const double start_f = primitive(from);
+    const double h = (to - from) / kSwingPoints;
+    const double ch = std::cos(h), sh = std::sin(h), chh = std::cos(0.5 * h),
+                 shh = std::sin(0.5 * h);
+    double sd = std::sin(from), cd = std::cos(from);  // Δ
+    const double a0 = 0.5 * (from - stable), b0 = 0.5 * (from + stable);
+    double sa = std::sin(a0), ca = std::cos(a0);  // (Δ − Δ_s)/2
+    double sb = std::sin(b0), cb = std::cos(b0);  // (Δ + Δ_s)/2
+    const double start_f = std::log(std::abs(sa / cb));
     double best = kInfinity;
     for (int j = 0; j <= kSwingPoints; ++j) {
-      const double delta = from + (to - from) * j / kSwingPoints;
-      const double g = rate_at(delta);
-      const double s = std::abs(primitive(delta) - start_f) / root;
+      const double g = std::abs(k * sd - c);
+      const double s = std::abs(std::log(std::abs(sa / cb)) - start_f) / root;
       const double limit = g > 0.0 ? rate / g : kInfinity;
       best = std::min(best, limit * limit + 2.0 * braking * s);
+      const double sd1 = sd * ch + cd * sh, cd1 = cd * ch - sd * sh;
+      const double sa1 = sa * chh + ca * shh, ca1 = ca * chh - sa * shh;
+      const double sb1 = sb * chh + cb * shh, cb1 = cb * chh - sb * shh;
+      sd = sd1, cd = cd1, sa = sa1, ca = ca1, sb = sb1, cb = cb1;
     }
     return std::sqrt(best);
   }
 };
 
 double module_swing_limit(const ModuleGeometry& g, double steer, const Twist& d,
-                          const SwingLimits& limits) {
+                          const SwingLimits& limits, double enough) {
   const Eigen::Vector2d axis = steer_axis(g);
   const Eigen::Vector2d v(d[0] - d[2] * axis.y(), d[1] + d[2] * axis.x());
   const double c = d[2];
   const double k = v.norm() / g.caster_offset;
   const double largest = k + std::abs(c);
   if (!(largest > 0.0)) return kInfinity;  // this caster does not turn
-  // a caster that circles for ever: its largest rate comes within a turn
-  if (k <= std::abs(c)) return limits.steer_rate / largest;
+  // below this speed no angle asks too much of it: enough for the caller, or a caster that
+  // circles for ever, whose largest rate comes within a turn
+  const double safe = limits.steer_rate / largest;
+  if (safe >= enough || k <= std::abs(c)) return safe;
   const double delta = wrap_angle(std::atan2(v.y(), v.x()) - heading(g, steer));
   const double now = std::abs(k * std::sin(delta) - c);
   const double instant = now > 0.0 ? limits.steer_rate / now : kInfinity;
@@ -67,7 +77,7 @@ double module_swing_limit(const ModuleGeometry& g, double steer, const Twist& d,
   // the swing ahead, in (π/2, 3π/2): down through π/2 if Δ₀ is below the leading root, else up
   // through 3π/2; within the margin of the root, from the margin on either side it may fall
   const double stable = std::asin(c / k);
-  Swing swing{k, c, stable, std::sqrt(k * k - c * c), limits.steer_rate, limits.braking};
+  const Swing swing{k, c, stable, std::sqrt(k * k - c * c), limits.steer_rate, limits.braking};
   const double leading = kPi - stable;
   const double at = delta < 0.0 ? delta + 2.0 * kPi : delta;
   const double margin = limits.unstable_margin;
@@ -84,15 +94,15 @@ double module_swing_limit(const ModuleGeometry& g, double steer, const Twist& d,
 }  // namespace
 
 double swing_speed_limit(const RobotParams& params, const ModuleVector& steer,
-                         const Twist& direction, const SwingLimits& limits) {
+                         const Twist& direction, const SwingLimits& limits, double enough) {
   expect(steer.size() == params.geometry.count, "one steer angle per module");
   expect(direction.allFinite(), "a finite direction");
   expect(limits.steer_rate > 0.0 && limits.braking >= 0.0 && limits.unstable_margin > 0.0,
          "positive limits");
   double bound = kInfinity;
   for (int i = 0; i < params.geometry.count; ++i) {
-    bound = std::min(bound, module_swing_limit(module_geometry(params, i), steer[i], direction,
-                                               limits));
+    bound = std::min(
+        bound, module_swing_limit(module_geometry(params, i), steer[i], direction, limits, enough));
   }
   return bound;
 }

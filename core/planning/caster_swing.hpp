@@ -15,6 +15,8 @@
 // phase-plane bound of a time-optimal parameterisation, evaluated along the swing ahead only.
 #pragma once
 
+#include <limits>
+
 #include "core/base/types.hpp"
 #include "core/model/robot_params.hpp"
 
@@ -34,9 +36,13 @@ struct SwingLimits {
 // on the trailing side (|Δ − Δ_s| on the stable half) only needs its rate now; a wheel that
 // circles for ever (|c| ≥ k: the rotation's centre within b of its steer axis) is bounded by its
 // largest rate, φ̇_max / (k + |c|).
+// `enough`: the caller needs the bound exactly only below it; a caster that can take that speed
+// at every angle (φ̇_max ≥ enough (k + |c|)) is not followed along its swing, and what comes back
+// is then some value ≥ `enough` (the pipeline asks at t = 1: most casters are skipped at once).
 // @pre steer has one angle per module; direction finite; steer_rate and unstable_margin > 0,
 //   braking ≥ 0.
 double swing_speed_limit(const RobotParams& params, const ModuleVector& steer,
-                         const Twist& direction, const SwingLimits& limits);
+                         const Twist& direction, const SwingLimits& limits,
+                         double enough = std::numeric_limits<double>::infinity());
 
 }  // namespace omnicaster

@@ -19,14 +19,13 @@ namespace omnicaster {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// halvings of the step when a swing ahead refuses it: the step is found to 1/256 of itself
-constexpr int kSwingBisections = 8;
+// halvings of the step when a swing ahead refuses it: the step is found to 1/64 of itself
+constexpr int kSwingBisections = 6;
 
 // The capacity at this state: what the torque law can give (core/analyses/law_capacity), or the
 // achievable set itself for the operational-space grip-balanced law, which saturates to it.
 struct StateCapacity {
-  std::optional<ContactForceMaps> own_maps;
-  const ContactForceMaps* maps = nullptr;
+  const ContactForceMaps* maps;  // at the angles as read (outlives this)
   TorqueLawMap law;
   CapacityLimits limits;
   Eigen::Matrix3d task_space_inertia;
@@ -35,15 +34,14 @@ struct StateCapacity {
   // along the unit direction: the largest acceleration
   double extent(const TwistRate& direction) const {
     if (achievable) return acceleration_extent(*achievable, ForceSet::achievable, direction);
-    return torque_law_acceleration_extent(*maps, law, limits, task_space_inertia, direction)
-        .extent;
+    return torque_law_acceleration_extent(*maps, law, limits, task_space_inertia, direction).extent;
   }
   // and what bounds it there: a wheel's grip, or a joint's torque
   ReferenceLimit binding(const TwistRate& direction) const {
     if (achievable) {
       const double actuators = acceleration_extent(*achievable, ForceSet::actuators, direction);
       return extent(direction) < actuators * (1.0 - 1e-6) ? ReferenceLimit::grip
-                                                            : ReferenceLimit::torque;
+                                                          : ReferenceLimit::torque;
     }
     const LawExtent e =
         torque_law_acceleration_extent(*maps, law, limits, task_space_inertia, direction);
@@ -52,19 +50,17 @@ struct StateCapacity {
 };
 
 std::optional<StateCapacity> state_capacity(const RobotParams& params, ControllerMode mode,
-                                            const BaseReading& reading) {
+                                            const BaseReading& reading,
+                                            const ContactForceMaps& maps) {
   StateCapacity c;
-  c.maps = reading.maps;
-  if (c.maps == nullptr) {
-    c.own_maps = contact_force_maps(params, reading.steer);
-    if (!c.own_maps) return std::nullopt;
-    c.maps = &*c.own_maps;
-  }
-  const auto law = torque_law_map(params, reading.steer, *c.maps, reading.grip);
+  c.maps = &maps;
+  const auto law = torque_law_map(params, reading.steer, maps, reading.grip);
   if (!law) return std::nullopt;
   c.law = *law;
   c.limits = capacity_limits_at(params, reading.joint_speeds, reading.grip);
-  c.task_space_inertia = task_space_inertia(params, reading.steer);
+  c.task_space_inertia = reading.task_space_inertia != nullptr
+                             ? *reading.task_space_inertia
+                             : task_space_inertia(params, reading.steer);
   if (mode == ControllerMode::operational_space &&
       params.controller.torque_distribution == TorqueDistribution::grip_balanced) {
     c.achievable = capacity_problem(params, reading.steer, c.limits);
@@ -107,8 +103,16 @@ ReferenceLimit advance_reference(const RobotParams& params, ControllerMode mode,
   const Limits& l = params.limits;
   const Reference previous = state.reference;
   ReferenceLimit limit = ReferenceLimit::none;
-  const std::optional<StateCapacity> capacity =
-      with_capacity ? state_capacity(params, mode, reading) : std::nullopt;
+  // the capacity at this state, with the maps at the angles as read
+  std::optional<ContactForceMaps> own_maps;
+  const ContactForceMaps* maps = reading.maps;
+  if (with_capacity && maps == nullptr) {
+    own_maps = contact_force_maps(params, reading.steer);
+    if (own_maps) maps = &*own_maps;
+  }
+  const std::optional<StateCapacity> capacity = with_capacity && maps != nullptr
+                                                    ? state_capacity(params, mode, reading, *maps)
+                                                    : std::nullopt;
 
   // braking along the present reference: how fast the capacity lets it slow
   double capacity_braking = kInfinity;
@@ -121,7 +125,7 @@ ReferenceLimit advance_reference(const RobotParams& params, ControllerMode mode,
     const SwingLimits swing{kSwingRateShare * l.steer_rate,
                             kSwingBrakingShare * braking_rate(l, twist, capacity_braking),
                             kSwingUnstableMargin};
-    return swing_speed_limit(params, reading.steer, twist, swing);
+    return swing_speed_limit(params, reading.steer, twist, swing, 1.0);
   };
 
   // 1. the request within the speeds
@@ -143,7 +147,8 @@ ReferenceLimit advance_reference(const RobotParams& params, ControllerMode mode,
   double scale = 1.0;
   if (capacity && delta.norm() > 0.0) {
     const TwistRate direction = delta.normalized();
-    const double allowed = kReferenceCapacityShare * capacity->extent(direction) * dt / delta.norm();
+    const double allowed =
+        kReferenceCapacityShare * capacity->extent(direction) * dt / delta.norm();
     if (allowed < scale) {
       scale = allowed;
       limit = capacity->binding(direction);

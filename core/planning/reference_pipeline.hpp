@@ -64,8 +64,9 @@ struct BaseReading {
   ModuleVector steer;        // φ_i as read [rad]
   JointVector joint_speeds;  // q̇ as read [rad/s]: where the motors' envelopes are taken
   ModuleVector grip;         // μ_i N_i as measured [N]; empty: the capacity is not used
-  // the contact-force maps at `steer`, when the caller has them (else computed)
+  // the contact-force maps and Λ_aug at `steer`, when the caller has them (else computed)
   const ContactForceMaps* maps = nullptr;
+  const Eigen::Matrix3d* task_space_inertia = nullptr;
 };
 
 // The pipeline's state from step to step.

@@ -10,10 +10,10 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/control/control_step.hpp"
 #include "core/estimation/odometry.hpp"
 #include "core/math/se2.hpp"
 #include "core/model/robot_params.hpp"
-#include "core/control/control_step.hpp"
 #include "core/planning/reference_pipeline.hpp"
 
 namespace omnicaster::testing {
@@ -165,9 +165,10 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
     }
     // the reference without the capacity (no contact forces are read here), the kinematic law's
     // rates for MuJoCo's velocity actuators
-    advance_reference(params, ControllerMode::kinematic, {steer, rates, {}, nullptr}, request, dt,
-                      reference);
-    const ControlReading reading{steer, rates, odometry.pose, odometry.twist, 0.0, 0.0, {}};
+    advance_reference(params, ControllerMode::kinematic, {steer, rates, {}, nullptr, nullptr},
+                      request, dt, reference);
+    const ControlReading reading{steer, rates, odometry.pose, odometry.twist, 0.0, 0.0,
+                                 {},    {},    nullptr};
     const auto command =
         control_step(params, ControllerMode::kinematic, reference.reference, reading);
     for (int j = 0; j < 2 * n; ++j) d->ctrl[j] = command->rates[j];
