@@ -21,6 +21,7 @@
 #include "core/math/polytope.hpp"
 #include "core/model/robot_params.hpp"
 #include "core/model/world.hpp"
+#include "core/planning/reference_pipeline.hpp"
 #include "ui/view_options.hpp"
 
 namespace omnicaster {
@@ -158,6 +159,10 @@ struct Snapshot {
   Pose2 odometry_pose = Pose2::Zero();    // world
   double odometry_residual = 0;           // [rad/s]
   ControllerMode mode = ControllerMode::kinematic;
+  // what keeps the reference from the request now, and for how long each limit has so far [s]
+  // (core/planning/reference_pipeline.hpp)
+  ReferenceLimit reference_limit = ReferenceLimit::none;
+  std::array<double, kReferenceLimits.entries.size()> reference_limit_seconds{};
   std::vector<WheelSnapshot> wheels;  // one per module
   // the wheels against each other: the fan truss (empty where undefined), the norm of the
   // internal part of the contact forces [N], and the wheel the fault isolation names (N ≥ 3)

@@ -110,6 +110,8 @@ void SnapshotRecorder::restart(std::shared_ptr<const DesignAnalyses> design) {
 }
 
 void SnapshotRecorder::observe(const ControlStep& step) {
+  limit_seconds_[static_cast<std::size_t>(step.reference_limit)] += step.t - last_time_;
+  last_time_ = step.t;
   if (step.t + 1e-9 >= next_trail_) {
     next_trail_ = step.t + 0.02;
     trail_truth_.push_back(step.state.pose.head<2>());
@@ -165,6 +167,8 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
   s.odometry_pose = step.odometry.pose;
   s.odometry_residual = step.odometry.residual_norm;
   s.mode = step.mode;
+  s.reference_limit = step.reference_limit;
+  s.reference_limit_seconds = limit_seconds_;
   const VehicleState& v = step.state;
   for (int i = 0; i < params.geometry.count; ++i) {
     WheelSnapshot w;

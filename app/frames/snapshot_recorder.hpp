@@ -2,6 +2,8 @@
 // and scrolling time series, and adds the live analyses and the view settings.
 #pragma once
 
+#include <array>
+
 #include <memory>
 #include <string>
 
@@ -59,6 +61,9 @@ class SnapshotRecorder {
   std::vector<Eigen::Vector2d> trail_truth_;
   std::vector<Eigen::Vector2d> trail_odometry_;
   TimeSeries series_;
+  // how long each limit has held the reference back (by ReferenceLimit) [s], and until when
+  std::array<double, kReferenceLimits.entries.size()> limit_seconds_{};
+  double last_time_ = 0.0;
 };
 
 }  // namespace omnicaster

@@ -81,6 +81,32 @@ def test_a_script_built_in_python_runs_like_its_file(cli_json, tmp_path):
     assert oc.simulate(script)["state_hash"] == expected["state_hash"]
 
 
+def test_a_trajectory_from_arrays_runs_like_its_csv(cli_json, tmp_path):
+    # a quarter of a lemniscate from rest to rest, poses every 0.25 s (theta in radians here)
+    t = np.linspace(0.0, 5.0, 21)
+    u = t / 5.0
+    phase = 0.5 * np.pi * u ** 3 * (10 - 15 * u + 6 * u ** 2)
+    pose = np.column_stack([np.sin(phase), 0.5 * np.sin(2 * phase), 0.2 * np.sin(phase)])
+    script = oc.Script.from_trajectory("paper-4", t, pose, duration=6.0,
+                                       controller="operational_space")
+    with open(tmp_path / "t.csv", "w") as f:
+        f.write("t,x,y,theta_deg\n")
+        for ti, (x, y, th) in zip(t, pose):
+            f.write(f"{ti!r},{x!r},{y!r},{np.degrees(th)!r}\n")
+    (tmp_path / "s.toml").write_text('robot = "paper-4"\nduration = 6.0\n'
+                                     'controller = "operational_space"\ntrajectory = "t.csv"\n')
+    expected = cli_json("simulate", "--script", str(tmp_path / "s.toml"), "--json")
+    got = oc.simulate(script)
+    assert got["state_hash"] == expected["state_hash"]
+    assert got["twist_rms_error"]["linear"] < 0.01
+    # the arrays are checked as the file is: a pose table of the wrong shape, a start away from
+    # the origin
+    with pytest.raises(ValueError, match=r"pose: expected shape \(21, 3\)"):
+        oc.Script.from_trajectory("paper-4", t, pose[:, :2])
+    with pytest.raises(ValueError, match="the trajectory starts at"):
+        oc.Script.from_trajectory("paper-4", t, pose + 0.5)
+
+
 def decode_png(path, width, height):
     """The PNG's RGB pixels, decoded by ffmpeg (a decoder independent of the program's)."""
     raw = subprocess.run(["ffmpeg", "-v", "error", "-i", str(path), "-f", "rawvideo", "-pix_fmt",

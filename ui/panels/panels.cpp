@@ -456,6 +456,21 @@ void controller_panel(const Snapshot& s, PanelCommands& commands) {
   ImGui::Text("odometry drift %s mm, residual %s rad/s",
               format_value("%.1f", drift * 1000.0).c_str(),
               format_value("%.4f", s.odometry_residual).c_str());
+  // what keeps the reference from the request: now, and how long each limit has so far
+  if (s.reference_limit == ReferenceLimit::none) {
+    ImGui::TextUnformatted("reference: as asked");
+  } else {
+    ImGui::Text("reference: held back by %s",
+                std::string(kReferenceLimits.name(s.reference_limit)).c_str());
+  }
+  std::string held;
+  for (const auto& [limit, name] : kReferenceLimits.entries) {
+    const double seconds = s.reference_limit_seconds[static_cast<std::size_t>(limit)];
+    if (limit == ReferenceLimit::none || seconds <= 0.0) continue;
+    held += (held.empty() ? "" : ", ") + std::string(name) + " " + format_value("%.2f", seconds) +
+            " s";
+  }
+  ImGui::TextDisabled("so far: %s", held.empty() ? "nothing" : held.c_str());
 }
 
 // --- Time series -------------------------------------------------------------------------------

@@ -30,7 +30,7 @@ from ._omnicaster import (  # noqa: E402  (after the assets are known)
     inverse_kinematics,
     polar_sweep,
 )
-from ._script import script_from_dict  # noqa: E402
+from ._script import script_from_dict, script_from_trajectory  # noqa: E402
 
 __all__ = [
     "Robot", "World", "Script", "Simulation", "analyze", "capacity", "internal_forces",
@@ -40,6 +40,7 @@ __all__ = [
 ]
 
 Script.from_dict = staticmethod(script_from_dict)
+Script.from_trajectory = staticmethod(script_from_trajectory)
 
 
 def asset_dir():

@@ -37,23 +37,25 @@ def _value(v, where):
 
 
 def script_to_toml(spec):
-    """The TOML text of a script dict: top-level keys, then `events` (or `event`) as [[event]]."""
+    """The TOML text of a script dict: top-level keys, then `events` (or `event`) as [[event]]
+    and `samples` (or `sample`) as [[sample]] tables."""
     if not isinstance(spec, dict):
         raise ValueError("script: expected a dict of the script's keys")
     lines = []
-    events = []
+    tables = {"event": [], "sample": []}
     for k, v in spec.items():
-        if k in ("events", "event"):
+        if k in ("events", "event", "samples", "sample"):
             if not isinstance(v, (list, tuple)) or not all(isinstance(e, dict) for e in v):
-                raise ValueError(f"script[{k}]: expected a list of dicts, one per event")
-            events.extend(v)
+                raise ValueError(f"script[{k}]: expected a list of dicts, one per table")
+            tables[k.rstrip("s")].extend(v)
         else:
             lines.append(f"{_key(k)} = {_value(v, f'script[{k}]')}")
-    for i, e in enumerate(events):
-        lines.append("")
-        lines.append("[[event]]")
-        for k, v in e.items():
-            lines.append(f"{_key(k)} = {_value(v, f'script.events[{i}][{k}]')}")
+    for name, rows in tables.items():
+        for i, e in enumerate(rows):
+            lines.append("")
+            lines.append(f"[[{name}]]")
+            for k, v in e.items():
+                lines.append(f"{_key(k)} = {_value(v, f'script.{name}s[{i}][{k}]')}")
     return "\n".join(lines) + "\n"
 
 
@@ -64,3 +66,48 @@ def script_from_dict(spec, directory=None):
     from ._omnicaster import Script
 
     return Script.parse(script_to_toml(spec), "<python script>", directory or os.getcwd())
+
+
+def script_from_trajectory(robot, t, pose=None, *, pose_deg=None, twist=None, acceleration=None,
+                           duration=None, controller=None, world=None, events=None,
+                           directory=None):
+    """A Script whose motion is a trajectory (README.md, Trajectories) from arrays: the sample
+    times `t` (n), the poses (n x 3: x, y [m] and theta [rad] as `pose`, or in degrees as
+    `pose_deg`) in the world frame, optionally the twists (n x 3, in {B}) and their rates
+    `acceleration` (n x 3). `duration` defaults to the last time; `events` (dicts) may add
+    camera, panels, captions or sets. Every check is the script file's."""
+    import numpy as np
+
+    times = np.asarray(t, dtype=float).reshape(-1)
+    if (pose is None) == (pose_deg is None):
+        raise ValueError("trajectory: give pose (theta in rad) or pose_deg (theta in degrees)")
+    poses = np.asarray(pose if pose is not None else pose_deg, dtype=float)
+    if poses.shape != (times.size, 3):
+        raise ValueError(f"trajectory: pose: expected shape ({times.size}, 3), got shape "
+                         f"{tuple(poses.shape)}")
+    if pose is not None:
+        poses = np.column_stack([poses[:, 0], poses[:, 1], np.degrees(poses[:, 2])])
+    extra = {}
+    for name, value in (("twist", twist), ("acceleration", acceleration)):
+        if value is None:
+            continue
+        array = np.asarray(value, dtype=float)
+        if array.shape != (times.size, 3):
+            raise ValueError(f"trajectory: {name}: expected shape ({times.size}, 3), got shape "
+                             f"{tuple(array.shape)}")
+        extra[name] = array
+    samples = []
+    for i, ti in enumerate(times):
+        row = {"t": float(ti), "pose": [float(x) for x in poses[i]]}
+        for name, array in extra.items():
+            row[name] = [float(x) for x in array[i]]
+        samples.append(row)
+    spec = {"robot": robot, "duration": float(duration if duration is not None else times[-1])}
+    if controller is not None:
+        spec["controller"] = controller
+    if world is not None:
+        spec["world"] = world
+    if events:
+        spec["events"] = list(events)
+    spec["samples"] = samples
+    return script_from_dict(spec, directory)
