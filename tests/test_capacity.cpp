@@ -6,6 +6,7 @@
 #include <glpk.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -14,6 +15,9 @@
 
 #include "core/analyses/capacity.hpp"
 #include "core/analyses/capacity_sweeps.hpp"
+#include "core/analyses/law_capacity.hpp"
+#include "core/control/controllers.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
 #include "core/dynamics/internal_forces.hpp"
 #include "core/dynamics/mass_distribution.hpp"
 #include "core/dynamics/wheel_loads.hpp"
@@ -123,6 +127,68 @@ Case random_case(RandomRobots& random, int trial) {
 Wrench random_direction(RandomRobots& random) {
   Wrench d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-0.3, 0.3));
   return d.normalized();
+}
+
+// ---- the torque laws' own sets (core/analyses/law_capacity.hpp)
+
+// The law maps are the controller's laws (linear in the wrench); the extent along a direction is
+// where the law's forces and torques first meet a limit (bisected here with the controller's own
+// law functions); and the set lies inside the achievable one.
+TEST(LawCapacity, TheLawsSetIsWhereItsForcesMeetALimitAndLiesInsideTheAchievable) {
+  RandomRobots random(71);
+  int tested = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    Case c = random_case(random, trial);
+    const TorqueDistribution law = std::array{TorqueDistribution::zero_internal,
+                                              TorqueDistribution::grip_balanced,
+                                              TorqueDistribution::min_torque}[trial % 3];
+    c.params.controller.torque_distribution = law;
+    const auto maps = contact_force_maps(c.params, c.steer);
+    const auto problem = capacity_problem(c.params, c.steer, c.limits);
+    if (!maps || !problem || c.limits.grip.minCoeff() < 1.0) continue;
+    const auto map = torque_law_map(c.params, c.steer, *maps, c.limits.grip);
+    ASSERT_TRUE(map);
+    const int members = maps->truss.count;
+    // the controller's torques for a wrench F, as control_step computes them
+    const auto law_torques = [&](const Wrench& f) -> JointVector {
+      if (law == TorqueDistribution::zero_internal)
+        return distribute_torques(*maps, f, TensionVector::Zero(members));
+      if (law == TorqueDistribution::grip_balanced)
+        return distribute_torques_by_grip(*maps, f, TensionVector::Zero(members), c.limits.grip);
+      return joint_torques(*left_pseudo_inverse(augmented_inverse_jacobian(c.params, c.steer)), f);
+    };
+    const Wrench wrench = random_direction(random) * 100.0;
+    EXPECT_TRUE(joint_torques_of(*maps, *map * wrench).isApprox(law_torques(wrench), 1e-9));
+    const Eigen::Matrix3d lambda = task_space_inertia(c.params, c.steer);
+    const TwistRate direction = random_direction(random);
+    const LawExtent e =
+        torque_law_acceleration_extent(*maps, *map, c.limits, lambda, direction);
+    ASSERT_TRUE(std::isfinite(e.extent));
+    // feasible: every wheel in its disc, every joint in its box
+    const auto inside = [&](double t) {
+      const JointVector tau = law_torques(t * lambda * direction);
+      const ContactForces f = contact_forces(*maps, tau);
+      for (int i = 0; i < c.params.geometry.count; ++i) {
+        if (f.segment<2>(2 * i).norm() > c.limits.grip[i] * (1 + 1e-12)) return false;
+      }
+      for (int j = 0; j < tau.size(); ++j) {
+        if (tau[j] > c.limits.torque_upper[j] * (1 + 1e-12) + 1e-12 ||
+            tau[j] < c.limits.torque_lower[j] * (1 + 1e-12) - 1e-12)
+          return false;
+      }
+      return true;
+    };
+    double lo = 0.0, hi = 1.0;
+    while (inside(hi)) hi *= 2.0;
+    for (int k = 0; k < 80; ++k) (inside(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    EXPECT_NEAR(e.extent, lo, 1e-9 * (1 + lo)) << trial;
+    // a subset of the achievable set
+    EXPECT_LE(e.extent,
+              acceleration_extent(*problem, ForceSet::achievable, direction) * (1 + 1e-6))
+        << trial;
+    ++tested;
+  }
+  EXPECT_GE(tested, 80);
 }
 
 // ---- the identity the sets rest on

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "core/control/controllers.hpp"
+#include "core/control/servo_feedforward.hpp"
+#include "core/dynamics/internal_forces.hpp"
 #include "core/dynamics/platform_dynamics.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
 #include "core/math/se2.hpp"
@@ -68,6 +70,57 @@ TEST(KinematicController, PoseFeedbackConvergesOnExactKinematics) {
                            dt);
   }
   EXPECT_LT((pose - target).norm(), 1e-6);
+}
+
+// Eq 11 differentiated: the joint accelerations a reference asks against a central difference of
+// J_aug⁻¹(φ(t)) ẋ(t), with φ moving at the steer rates the twist asks and ẋ at its rate.
+TEST(ServoFeedforward, JointAccelerationsAreTheDerivativeOfTheJointRates) {
+  RandomRobots random(61);
+  for (int trial = 0; trial < 100; ++trial) {
+    const RobotParams p = random.robot();
+    const int n = p.geometry.count;
+    const ModuleVector steer = random.steer(n);
+    const Twist twist = random.twist();
+    const TwistRate rate = random.twist();
+    const auto rates_at = [&](double h) {
+      const JointVector now = inverse_kinematics(p, steer, twist);
+      ModuleVector moved(n);
+      for (int i = 0; i < n; ++i) moved[i] = steer[i] + h * now[steer_index(i)];
+      return inverse_kinematics(p, moved, twist + h * rate);
+    };
+    const double h = 1e-6;
+    const JointVector numeric = (rates_at(h) - rates_at(-h)) / (2 * h);
+    const JointVector analytic = joint_accelerations(p, steer, twist, rate);
+    EXPECT_LT((analytic - numeric).norm(), 1e-5 * (1 + analytic.norm())) << trial;
+  }
+}
+
+// The feedforward's platform part makes exactly Λ_aug ẍ by virtual work and, shared by the
+// zero-internal law, no internal force; the grip-balanced law loads the wheels by their grip.
+TEST(ServoFeedforward, ThePlatformPartMakesTheInertialWrenchWithoutInternalForce) {
+  RandomRobots random(62);
+  for (int trial = 0; trial < 50; ++trial) {
+    RobotParams p = random.robot();
+    p.motors.drive = random.motor();
+    p.motors.steer = random.motor();
+    for (Motor* m : {&*p.motors.drive, &*p.motors.steer}) {
+      m->stall_torque = m->peak_torque = 1e6;  // nothing clamped
+      m->no_load_speed = 1e6;
+    }
+    const int n = p.geometry.count;
+    const ModuleVector steer = random.steer(n);
+    const auto maps = contact_force_maps(p, steer);
+    ASSERT_TRUE(maps);
+    const Eigen::Matrix3d lambda = task_space_inertia(p, steer);
+    const TwistRate acceleration = random.twist();
+    // at rest: no swing, and no rolling resistance
+    const JointVector tau = servo_feedforward(p, steer, *maps, maps->W_plus, lambda, Twist::Zero(),
+                                              acceleration, ModuleVector::Zero(n), 0.0);
+    const InverseJacobian inverse = augmented_inverse_jacobian(p, steer);
+    EXPECT_TRUE((inverse.transpose() * tau).isApprox(lambda * acceleration, 1e-9)) << trial;
+    EXPECT_LT(internal_force_norm(*maps, contact_forces(*maps, tau)),
+              1e-9 * (1 + (lambda * acceleration).norm()));
+  }
 }
 
 }  // namespace
