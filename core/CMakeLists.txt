@@ -16,6 +16,7 @@ set(OMNICASTER_CORE_SOURCES
   dynamics/wheel_loads.cpp
   analyses/capacity.cpp
   analyses/capacity_sweeps.cpp
+  analyses/design_contours.cpp
   analyses/design_search.cpp
   analyses/law_capacity.cpp
   analyses/ellipses.cpp

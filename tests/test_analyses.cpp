@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "core/analyses/design_contours.hpp"
 #include "core/analyses/design_search.hpp"
 #include "core/analyses/ellipses.hpp"
 #include "core/analyses/sweeps.hpp"
@@ -206,6 +207,42 @@ TEST(DesignSearch, FixedWheelInertiasMakeTheOptimumACurveNotALine) {
   const double first = line.samples.front().caster_offset / line.samples.front().wheel_radius;
   const double last = line.samples.back().caster_offset / line.samples.back().wheel_radius;
   EXPECT_GT(std::abs(first - last), 0.05 * first);
+}
+
+// Fig 5's contours (core/analyses/design_contours.hpp) on the paper's base: every level near the
+// valley is two unbroken lines, one each side of b = r/√6, from edge to edge of the box (a bead
+// would be a closed loop inside it), and every point lies on its level (κ evaluated again).
+TEST(DesignContours, TheValleysContoursAreTwoUnbrokenLinesOnTheirLevel) {
+  const RobotParams p = testing::paper_robot();
+  const Range radii{0.02, 0.125, 0};
+  const Interval offsets{0.0025, 0.1};
+  const std::vector<double> levels = {1.0003, 1.001, 1.003, 1.01};
+  const std::vector<ContourLine> lines =
+      design_contours(p, radii, offsets, levels, InertiaMetric::paper, 0.0, 120);
+  const auto on_edge = [&](const Eigen::Vector2d& q) {
+    const double e = 1e-9;
+    return std::abs(q.y() - radii.lo) < e || std::abs(q.y() - radii.hi) < e ||
+           std::abs(q.x() - offsets.lo) < e || std::abs(q.x() - offsets.hi) < e;
+  };
+  for (const double level : levels) {
+    SCOPED_TRACE(level);
+    int count = 0, left = 0;
+    for (const ContourLine& line : lines) {
+      if (line.kappa != level) continue;
+      ++count;
+      EXPECT_TRUE(on_edge(line.points.front()) && on_edge(line.points.back()));
+      const Eigen::Vector2d mid = line.points[line.points.size() / 2];
+      if (mid.x() < mid.y() / std::sqrt(6.0)) ++left;
+      for (std::size_t k = 0; k < line.points.size(); k += 17) {
+        const Eigen::Vector2d q = line.points[k];
+        const double kappa =
+            parallel_condition_numbers(with_wheel(p, q.y(), q.x()), 0.0).inertia_paper;
+        EXPECT_NEAR(std::log10(kappa - 1), std::log10(level - 1), 1e-4) << q.transpose();
+      }
+    }
+    EXPECT_EQ(count, 2);
+    EXPECT_EQ(left, 1);
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "core/analyses/capacity.hpp"
 #include "core/analyses/capacity_sweeps.hpp"
+#include "core/analyses/design_contours.hpp"
 #include "core/analyses/design_search.hpp"
 #include "core/analyses/ellipses.hpp"
 #include "core/analyses/sweeps.hpp"
@@ -77,6 +78,12 @@ struct DesignAnalyses {
   DesignCandidate best_for_radius;
   std::vector<DesignCandidate> optimal_curve;
   std::optional<double> optimal_ratio;
+  // for figures only (empty in the panels): Fig 5's contours from the function itself, at
+  // κ − 1 = 10^k and 3 × 10^k; and for a robot whose motors' rotors weigh on its joints, the
+  // same robot on ideal joints: its optimal line's ratio and its Fig 6 curves
+  std::vector<ContourLine> contours;
+  std::optional<double> ideal_optimal_ratio;
+  std::vector<PolarSample> polar_reference_ideal;
 };
 
 // Scrolling time series: samples of the last few seconds, oldest first, all the same length.

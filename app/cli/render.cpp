@@ -288,7 +288,7 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
         k == FigureKind::ellipsoids || k == FigureKind::capacity;
     Snapshot snapshot =
         still_snapshot(params, parse_steer(figure->steer_deg, figure->heading_deg, params, 30.0),
-                       compute_design_analyses(params), view);
+                       compute_design_analyses(params, true), view);
     snapshot.duty = duty;
     if (k == FigureKind::capacity) {
       snapshot.capacity_polar = capacity_figure_sweep(params, snapshot.world->ground.friction);

@@ -43,6 +43,13 @@ std::string robot_line(const RobotParams& p, bool with_wheel) {
   return s;
 }
 
+// " on its motors" for a robot whose motors' rotors weigh on its joints (the paper's model has
+// ideal joints), else nothing.
+std::string motors_note(const RobotParams& p) {
+  const ModuleInertia m = resolve_module_inertia(p);
+  return m.drive_rotor_inertia > 0.0 || m.steer_rotor_inertia > 0.0 ? " on its motors" : "";
+}
+
 std::string metric_name(InertiaMetric m) {
   return std::string(kInertiaMetrics.name(m)) + " Λv";
 }
@@ -140,7 +147,7 @@ void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
   const plot::Box area =
       titles(list, theme, frame,
              "Condition number κ of the inertia ellipse (" + metric_name(s.metric) +
-                 ") over wheel radius and caster offset",
+                 ") over wheel radius and caster offset" + motors_note(s.params),
              robot_line(s.params, false) + "; all wheels parallel; colour: log scale of κ − 1");
   const plot::DesignMap map =
       plot::design_map(d.design_grid, d.wheel_radius_range, d.caster_offset_range,
@@ -168,7 +175,13 @@ void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
       .disc_threshold = disc_wheel_threshold(s.params),
       .contour_threes = true,
       .smooth = true,
-      .colour_label = "κ  (log scale of κ − 1)"};
+      .colour_label = "κ  (log scale of κ − 1)",
+      .ideal_ratio = d.ideal_optimal_ratio,
+      .ideal_label = d.ideal_optimal_ratio
+                         ? "ideal joints (the paper's model): b = r/" +
+                               format_value("%.2f", 1.0 / *d.ideal_optimal_ratio)
+                         : "",
+      .contours = d.contours};
   widgets::design_map_plot(list, theme, area, in, widgets::LegendAt::bottom);
 }
 
@@ -178,7 +191,9 @@ void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
   const plot::Box area =
       titles(list, theme, frame,
              "Condition number κ of the inertia ellipse (" + metric_name(s.metric) +
-                 ") versus common heading ψ",
+                 ") versus common heading ψ" +
+                 (d.polar_reference_ideal.empty() ? motors_note(s.params)
+                                                  : ", on its motors and on ideal joints"),
              "modules in polar symmetry, h = " + format_value("%.0f", g.base_radius * 1000) +
                  " mm, r = " + format_value("%.0f", g.wheel_radius * 1000) +
                  " mm, b = " + format_value("%.1f", g.caster_offset * 1000) +
@@ -190,10 +205,31 @@ void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
                                    "current robot (N = " + std::to_string(g.count) + ")",
                                    true,
                                    {}};
-  // legend beside a wide figure, below a squarish one
-  widgets::polar_plot(
-      list, theme, area, in,
-      area.width() > 1.2f * area.height() ? widgets::LegendAt::right : widgets::LegendAt::bottom);
+  if (d.polar_reference_ideal.empty()) {
+    // legend beside a wide figure, below a squarish one
+    widgets::polar_plot(
+        list, theme, area, in,
+        area.width() > 1.2f * area.height() ? widgets::LegendAt::right : widgets::LegendAt::bottom);
+    return;
+  }
+  // on its motors, and beside it the same robot on ideal joints (the paper's model)
+  const float em = theme.em();
+  const float half = 0.5f * area.width();
+  const plot::Box left{area.min, {area.min.x + half - 0.5f * em, area.max.y}};
+  const plot::Box right{{area.min.x + half + 0.5f * em, area.min.y}, area.max};
+  for (const auto& [box, text] : {std::pair{left, std::string("on its motors")},
+                                  std::pair{right, std::string("on ideal joints (the paper's model)")}}) {
+    draw::text(list, theme, {box.centre().x, box.min.y}, text, theme.text, Align::centre,
+               Align::start);
+  }
+  const float drop = 1.6f * em;
+  widgets::polar_plot(list, theme, {{left.min.x, left.min.y + drop}, left.max}, in,
+                      widgets::LegendAt::bottom);
+  widgets::PolarPlotInput ideal = in;
+  ideal.reference = d.polar_reference_ideal;
+  ideal.current = {};
+  widgets::polar_plot(list, theme, {{right.min.x, right.min.y + drop}, right.max}, ideal,
+                      widgets::LegendAt::bottom);
 }
 
 // Fig 4 in 3D: both ellipsoids over (vx, vy, L ω) with L = h, their principal axes and the ω = 0

@@ -433,6 +433,7 @@ void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box
   if (in.disc_threshold && in.optimal_curve.empty()) {
     entries.push_back({"b = r/√6", theme.highlight, true});
   }
+  if (in.ideal_ratio) entries.push_back({in.ideal_label, theme.series[1], true});
   plot::Box area = place_legend(list, theme, box, entries, legend);
 
   // axes in mm: x = caster offset b, y = wheel radius r
@@ -497,11 +498,25 @@ void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box
   std::vector<ImVec2> taken;
   if (in.current) taken.push_back(t.map(in.current->x(), in.current->y()));
   if (in.optimum) taken.push_back(t.map(in.optimum->caster_offset, in.optimum->wheel_radius));
-  // contours from half a decade above the scale's low end: closer to a κ = 1 valley the grid
-  // does not resolve them (they break into loops around single nodes)
-  for (const double level : plot::contour_levels({colours.level.lo + 0.5, colours.level.hi},
-                                                 in.contour_threes && !in.compact)) {
-    const std::vector<plot::Segment> segments = plot::contour_segments(map, level);
+  // contours: from the function where given, down to the scale's low end; else the grid's from
+  // half a decade above it (closer to a κ = 1 valley the grid does not resolve them: they break
+  // into loops around single nodes)
+  const bool exact = !in.contours.empty();
+  for (const double level : plot::contour_levels(
+           {colours.level.lo + (exact ? 1e-6 : 0.5), colours.level.hi},
+           in.contour_threes && !in.compact)) {
+    std::vector<plot::Segment> segments;
+    if (exact) {
+      const double kappa = plot::level_to_kappa(level);
+      for (const ContourLine& line : in.contours) {
+        if (std::abs(line.kappa - kappa) > 1e-9 * kappa) continue;
+        for (std::size_t k = 0; k + 1 < line.points.size(); ++k) {
+          segments.push_back({line.points[k], line.points[k + 1]});
+        }
+      }
+    } else {
+      segments = plot::contour_segments(map, level);
+    }
     const bool decade = std::abs(level - std::round(level)) < 1e-9;
     for (const plot::Segment& s : segments) {
       list->AddLine(t.map(s.a), t.map(s.b), decade ? overlay : draw::with_alpha(overlay, 0.55f),
@@ -529,6 +544,13 @@ void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box
     draw::dashed_polyline(list, curve, false, overlay_dark, theme.line + 2.0f, 0.6f * em,
                           0.4f * em);
     draw::dashed_polyline(list, curve, false, overlay, theme.line, 0.6f * em, 0.4f * em);
+  }
+  if (in.ideal_ratio) {
+    const double k = *in.ideal_ratio;
+    const std::vector<ImVec2> ideal = {t.map(ry.lo * k, ry.lo), t.map(ry.hi * k, ry.hi)};
+    draw::dashed_polyline(list, ideal, false, overlay_dark, theme.line + 2.0f, 0.25f * em,
+                          0.3f * em);
+    draw::dashed_polyline(list, ideal, false, theme.series[1], theme.line, 0.25f * em, 0.3f * em);
   }
   if (in.current) {
     draw::marker(list, t.map(in.current->x(), in.current->y()), draw::Marker::ring, 1.2f * em,

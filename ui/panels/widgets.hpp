@@ -90,6 +90,13 @@ struct DesignMapInput {
   std::string colour_label;     // beside the colour bar
   bool compact = false;         // panel: short axis labels, decade contours, a bar only if wide
   double low_quantile = 0.005;  // of the colour scale (see plot::colour_scale)
+  // a second line b = ratio · r, dotted: the same robot's optimum on ideal joints (a figure of a
+  // robot on motors), with its legend text
+  std::optional<double> ideal_ratio{};
+  std::string ideal_label{};
+  // contour lines from the function (a figure): drawn instead of the grid's marching squares at
+  // the levels they have
+  std::span<const ContourLine> contours{};
 };
 // The design analyses' optimal curve as (b, r) points, and its legend text ("optimal line
 // b = r/2.45" or "optimal curve, worst κ 1"; `compact` shorter).
