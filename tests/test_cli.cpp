@@ -358,10 +358,9 @@ TEST_F(Cli, DesignSweepCsv) {
 }
 
 TEST_F(Cli, DesignSearchJson) {
-  // the paper's model: ideal joints, no rotors
-  const CliRun r = run(
-      "design --robot paper-4 --set motors.enabled=false --offset-range 0.002:0.1 --metric locked "
-      "--json");
+  // paper-4 as shipped: the paper's model, ideal joints, no rotors
+  const CliRun r =
+      run("design --robot paper-4 --offset-range 0.002:0.1 --metric locked --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* k : {"caster_offset", "wheel_radius", "worst_condition", "metric", "table"}) {
@@ -389,12 +388,29 @@ TEST_F(Cli, DesignWithMotorsMovesTheOptimalOffset) {
   RecordProperty("caster_offset_with_motors", std::to_string(j["caster_offset"].get<double>()));
 }
 
+// paper-4 as shipped reproduces the paper: with r free the optimal ratio of the paper's metric is
+// 1/√6 within 0.2%, and Fig 6's N = 4 curve spans the paper model's 1.00019 … 1.00113.
+TEST_F(Cli, Paper4AsShippedReproducesThePapersOptimumAndFig6) {
+  const CliRun d = run(
+      "design --robot paper-4 --offset-range 0.002:0.1 --radius-range 0.03:0.125 --json");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const json j = json::parse(d.out);
+  ASSERT_TRUE(j["optimal_ratio"].is_number());
+  EXPECT_NEAR(j["optimal_ratio"].get<double>() * std::sqrt(6.0), 1.0, 0.002);
+  const CliRun polar = run("sweep polar --robot paper-4 --counts 4 --step-deg 1 --json");
+  ASSERT_EQ(polar.exit_code, 0) << polar.err;
+  const json p = json::parse(polar.out);
+  std::vector<double> kappa = p["cond_paper"].get<std::vector<double>>();
+  EXPECT_NEAR(*std::min_element(kappa.begin(), kappa.end()), 1.00019, 1e-5);
+  EXPECT_NEAR(*std::max_element(kappa.begin(), kappa.end()), 1.00113, 1e-5);
+}
+
 // With r free: the optimal line's ratio and radius range, and the best b for the robot's own r
 // (not a corner of the grid)
 TEST_F(Cli, DesignWithRadiusFreeReportsTheOptimalLine) {
   const CliRun r =
-      run("design --robot paper-4 --set motors.enabled=false --offset-range 0.002:0.1 "
-          "--radius-range 0.03:0.125 --metric locked --json");
+      run("design --robot paper-4 --offset-range 0.002:0.1 --radius-range 0.03:0.125 "
+          "--metric locked --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_TRUE(j["optimal_ratio"].is_number()) << r.out.substr(0, 400);
@@ -438,8 +454,7 @@ TEST_F(Cli, BadInputIsOneLineWithExitCode2) {
   const CliRun damping =
       run("analyze --robot paper-4-motors --set controller.internal_damping=10000");
   expect_input_error(damping, "controller.internal_damping: must be at most 2030.9");
-  const CliRun ideal = run(
-      "analyze --robot paper-4 --set motors.enabled=false --set controller.internal_damping=1000");
+  const CliRun ideal = run("analyze --robot paper-4 --set controller.internal_damping=1000");
   expect_input_error(ideal, "controller.internal_damping: must be at most 142.9");
 }
 
@@ -937,6 +952,55 @@ TEST_F(Cli, SignalDuringSimulateKeepsAValidTelemetry) {
 
 namespace omnicaster {
 namespace {
+
+// calibrate says when not to trust its answer: a base that stood still reveals nothing, and a
+// kinematic-mode drive of a mis-built base (its rate servos make the wheels fight and slide)
+// leaves a residual the model does not explain; both are warnings on stderr and in the JSON,
+// exit 0, and --write refuses them without --force. The calibration pattern in operational
+// space on the same base has no warning and writes.
+TEST_F(Cli, CalibrateWarnsWhenItsAnswerIsNotToBeTrusted) {
+  const std::string errors =
+      "\n[[module]]\nangle_deg = 1.5\ncaster_offset = 0.023\nwheel_radius = 0.0485\n"
+      "[[module]]\nsteer_offset_deg = 2.0\nradius = 0.328\n[[module]]\n[[module]]\n"
+      "caster_offset = 0.018\n";
+  const fs::path plant =
+      write("plant.toml", slurp(fs::path(OMNICASTER_ASSETS_DIR) / "robots/paper-4.toml") + errors);
+  const fs::path still = write("still.toml",
+                               "robot = \"paper-4\"\nduration = 3.0\n[[event]]\nt = 0.0\n"
+                               "twist = [0.0, 0.0, 0.0]\n");
+  const std::string pattern =
+      (fs::path(OMNICASTER_ASSETS_DIR) / "demos/calibration.toml").string();
+  struct Case {
+    std::string name, simulate;
+    bool trusted;
+    std::string warning;
+  };
+  for (const Case& c :
+       {Case{"still", "--script " + still.string(), false, "the drive revealed no parameter"},
+        Case{"kinematic", "--script " + pattern + " --plant " + plant.string() +
+                              " --controller kinematic",
+             false, "the no-slip residual after the fit is"},
+        Case{"pattern", "--script " + pattern + " --plant " + plant.string(), true, ""}}) {
+    SCOPED_TRACE(c.name);
+    const fs::path csv = dir_ / (c.name + ".csv"), out = dir_ / (c.name + "_calibrated.toml");
+    ASSERT_EQ(run("simulate " + c.simulate + " --telemetry " + csv.string()).exit_code, 0);
+    const CliRun r =
+        run("calibrate --robot paper-4 --json --telemetry " + csv.string() + " --write " +
+            out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["warnings"].empty(), c.trusted) << j["warnings"].dump();
+    EXPECT_EQ(fs::exists(out), c.trusted);
+    if (c.trusted) continue;
+    EXPECT_NE(r.err.find("omnicaster: warning: " + c.warning), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("not written"), std::string::npos) << r.err;
+    // --force writes it anyway (what the drive did see, if anything)
+    const CliRun forced = run("calibrate --robot paper-4 --telemetry " + csv.string() +
+                              " --write " + out.string() + " --force");
+    EXPECT_EQ(forced.exit_code, 0) << forced.err;
+    EXPECT_TRUE(fs::exists(out));
+  }
+}
 
 // calibrate: a telemetry file without the columns it needs, one of another robot, too few rows:
 // one line naming the file, exit 2; and --write gives a robot file with [[module]] tables

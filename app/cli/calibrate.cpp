@@ -1,5 +1,6 @@
 // omnicaster calibrate: the base as built, from a drive's telemetry (the joint encoders and the
 // pose reference) against the robot file the engineer believes (README.md, Calibration).
+#include <iostream>
 #include <memory>
 
 #include "app/cli/commands.hpp"
@@ -17,6 +18,7 @@ struct Options {
   RobotOptions robot;
   std::string telemetry;
   std::string write;
+  bool force = false;
   bool json = false;
 };
 
@@ -26,7 +28,13 @@ void run(const Options& o, std::ostream& out) {
   const RobotParams believed = parse_robot_toml(text, path.string(), o.robot.overrides);
   const TelemetryTable telemetry = load_telemetry_csv(o.telemetry);
   const CalibrationReport report = calibrate(believed, telemetry);
-  if (!o.write.empty()) {
+  // what says not to trust it, on stderr; and no robot file from it without --force
+  for (const std::string& w : report.warnings) std::cerr << "omnicaster: warning: " << w << '\n';
+  const bool refused = !o.write.empty() && !report.warnings.empty() && !o.force;
+  if (refused) {
+    std::cerr << "omnicaster: --write " << o.write
+              << ": not written, the calibration is not to be trusted (--force writes it)\n";
+  } else if (!o.write.empty()) {
     write_file_atomically(o.write, calibrated_robot_toml(text, path.string(), believed, report));
   }
   if (o.json) {
@@ -34,7 +42,7 @@ void run(const Options& o, std::ostream& out) {
     return;
   }
   print_calibration(out, report);
-  if (!o.write.empty()) out << "wrote " << o.write << '\n';
+  if (!o.write.empty() && !refused) out << "wrote " << o.write << '\n';
 }
 
 }  // namespace
@@ -51,6 +59,8 @@ void add_calibrate_command(CLI::App& app, std::ostream& out) {
       ->required();
   cmd->add_option("--write", options->write,
                   "write the robot file with the [[module]] corrections to FILE");
+  cmd->add_flag("--force", options->force,
+                "with --write: write even a calibration with warnings (not to be trusted)");
   cmd->add_flag("--json", options->json, "print one JSON object");
   cmd->callback([options, &out] { run(*options, out); });
 }

@@ -26,6 +26,44 @@ double in_file_units(int j, double value) {
   return (j == 0 || j == 4) ? rad_to_deg(value) : value;
 }
 
+// What says not to trust the calibration (calibration_report.hpp, kTrustedResidual).
+std::vector<std::string> calibration_warnings(const CalibrationReport& report,
+                                              const TelemetryTable& telemetry) {
+  std::vector<std::string> out;
+  const bool seen = std::ranges::any_of(report.modules, [](const ModuleCalibration& m) {
+    return std::ranges::any_of(m.observable, [](bool o) { return o; });
+  });
+  if (!seen) {
+    out.push_back("the drive revealed no parameter of any module (did the base move?): there is "
+                  "nothing to correct");
+  }
+  if (report.residual_after > kTrustedResidual) {
+    std::ostringstream s;
+    s << std::setprecision(3) << "the no-slip residual after the fit is "
+      << report.residual_after * 1000 << " mm/s, above the " << kTrustedResidual * 1000
+      << " mm/s a drive without slip leaves: the model does not explain this drive (wheels that "
+         "slid, or a kinematic-mode drive of a mis-built base whose wheels fight)";
+    out.push_back(s.str());
+  }
+  std::vector<std::size_t> grip;
+  for (std::size_t k = 0; k < telemetry.columns.size(); ++k) {
+    if (telemetry.columns[k].starts_with("grip_use_")) grip.push_back(k);
+  }
+  if (!grip.empty() && !telemetry.rows.empty()) {
+    const auto sliding = std::ranges::count_if(telemetry.rows, [&](const std::vector<double>& row) {
+      return std::ranges::any_of(grip, [&](std::size_t k) { return row[k] >= 0.999; });
+    });
+    const double share = static_cast<double>(sliding) / static_cast<double>(telemetry.rows.size());
+    if (share > kSlidingRowShare) {
+      std::ostringstream s;
+      s << std::setprecision(3) << "the wheels slid: a wheel is at the edge of its friction cone "
+        << "(grip_use) in " << share * 100 << "% of the rows";
+      out.push_back(s.str());
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable& telemetry,
@@ -114,6 +152,7 @@ CalibrationReport calibrate(const RobotParams& believed, const TelemetryTable& t
   }
   report.residual_before = std::sqrt(before / n);
   report.residual_after = std::sqrt(after / n);
+  report.warnings = calibration_warnings(report, telemetry);
   return report;
 }
 
@@ -135,7 +174,8 @@ nlohmann::json calibration_json(const CalibrationReport& report) {
   return {{"robot", report.robot},
           {"samples", report.samples},
           {"modules", modules},
-          {"residual", {{"before", report.residual_before}, {"after", report.residual_after}}}};
+          {"residual", {{"before", report.residual_before}, {"after", report.residual_after}}},
+          {"warnings", report.warnings}};
 }
 
 void print_calibration(std::ostream& out, const CalibrationReport& report) {

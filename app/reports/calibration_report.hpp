@@ -21,12 +21,24 @@ inline constexpr std::size_t kMinCalibrationRows = 200;
 // Rates and the twist are differenced over windows of this length [s], one sample per window.
 inline constexpr double kCalibrationWindow = 0.02;
 
+// When a calibration is not to be trusted (README.md, Calibration):
+// - the fit leaves a no-slip residual above 2 mm/s RMS: the calibration pattern on plants with
+//   errors in every module leaves 0.6 to 0.8 mm/s (the contacts' creep, the springs' sag), so
+//   three times that means the model does not explain the drive (wheels that slid, a kinematic
+//   drive of a mis-built base whose rate servos make the wheels fight);
+// - the telemetry shows a wheel at the edge of its friction cone (grip_use ≥ 0.999) in more than
+//   1% of its rows (a simulated drive's telemetry has the grip_use columns; a real one has not);
+// - the drive revealed no parameter at all (a base that stood still).
+inline constexpr double kTrustedResidual = 2e-3;   // [m/s]
+inline constexpr double kSlidingRowShare = 0.01;
+
 struct CalibrationReport {
   std::string robot;  // the believed robot's name
   std::vector<ModuleCalibration> modules;
   std::size_t samples = 0;       // per module
   double residual_before = 0.0;  // RMS over every module [m/s]
   double residual_after = 0.0;
+  std::vector<std::string> warnings;  // why not to trust it, one line each; empty: none
 };
 
 // Per module, the samples of `telemetry`: the encoders' angles (drive_encoder_i,

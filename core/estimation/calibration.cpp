@@ -137,6 +137,7 @@ ModuleCalibration calibrate_module(const ModuleParameters& start,
   // fit everything, then drop what the drive cannot see and fit again, until all that is left
   // is pinned down
   for (int pass = 0; pass < kCalibrationParameters; ++pass) {
+    if (std::ranges::none_of(free, [](bool f) { return f; })) break;  // nothing left to fit
     const ResidualFunctor functor(start, samples, free);
     const Fit result = fit(functor);
     out.iterations += result.iterations;
@@ -145,7 +146,10 @@ ModuleCalibration calibrate_module(const ModuleParameters& start,
     // samples count as fewer independent ones, by their autocorrelation time
     const double tau = std::max(autocorrelation_time(result.f, 0, 2, m / 8),
                                 autocorrelation_time(result.f, 1, 2, m / 8));
-    const double sigma2 = m > n ? tau * result.f.squaredNorm() / (m - n) : 0.0;
+    // (and never below the floor: a drive that fits perfectly, a standstill, still has the
+    // encoders' and the pose reference's own noise)
+    const double sigma2 = std::max(m > n ? tau * result.f.squaredNorm() / (m - n) : 0.0,
+                                   kResidualFloor * kResidualFloor);
     // the covariance through the pseudo-inverse: a direction with no information has none
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(result.jacobian, Eigen::ComputeThinV);
     const Eigen::VectorXd s = svd.singularValues();
@@ -185,7 +189,7 @@ ModuleCalibration calibrate_module(const ModuleParameters& start,
   // whose spread says how much the answer depends on which manoeuvres it saw.
   std::vector<ModuleParameters> leave_out;
   const std::size_t block = samples.size() / kJackknifeBlocks;
-  if (block >= 2) {
+  if (block >= 2 && std::ranges::any_of(free, [](bool f) { return f; })) {
     for (std::size_t b = 0; b < kJackknifeBlocks; ++b) {
       std::vector<ModuleSample> rest(samples.begin(),
                                      samples.begin() + static_cast<std::ptrdiff_t>(b * block));

@@ -48,6 +48,11 @@ inline constexpr ModuleParameters kObservableStd = {0.5 * std::numbers::pi / 180
 inline constexpr ModuleParameters kModelUncertainty = {0.01 * std::numbers::pi / 180.0, 3e-5, 1e-5,
                                                        3e-5, 0.01 * std::numbers::pi / 180.0};
 
+// The least residual scatter the statistics assume [m/s]: a drive that fits perfectly (or a base
+// standing still, whose residuals are all zero) still has its encoders' and pose reference's
+// noise, so its standard deviations come from what it moved, not from a zero scatter.
+inline constexpr double kResidualFloor = 1e-4;
+
 struct ModuleCalibration {
   ModuleParameters estimate{};  // the unobservable ones keep their starting value
   // one standard deviation: the larger of the residuals' scatter through (JᵀJ)⁻¹ (the samples
