@@ -26,6 +26,9 @@ omnicaster_test(test_core
           test_internal_forces.cpp test_fault_isolation.cpp test_ellipsoids.cpp test_motors.cpp
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
+# the READMEs' links
+omnicaster_test(test_docs SOURCES test_docs.cpp LIBS)
+target_compile_definitions(test_docs PRIVATE OMNICASTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # the capacity sets against GLPK, the independent solver (tests only)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
