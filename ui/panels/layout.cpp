@@ -67,7 +67,7 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   // the side panels, stacked in columns of at most three from the right edge inwards: the first
   // column the full height, the inner ones above the Wheels table
   std::vector<Stacked> side;
-  if (visible.controller) side.push_back({&out.controller, 15.8f, 0.0f});
+  if (visible.controller) side.push_back({&out.controller, 17.1f, 0.0f});
   if (visible.ellipses) side.push_back({&out.ellipses, 12.5f, 1.3f});
   if (visible.ellipsoids) side.push_back({&out.ellipsoids, 12.5f, 1.0f});
   if (visible.polar) side.push_back({&out.polar, 12.5f, 1.1f});

@@ -297,7 +297,10 @@ void polar_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state,
     hash_combine(key, state.polar_reference);
     hash_combine(key, still.heading_label);
     hash_combine(key, current);
-    layers->draw(list, kPolarWindow, box.min, box.max, s.design, key,
+    // the picture a few pixels larger than the box: the legend's frame is stroked on its edge
+    constexpr float pad = 8.0f;
+    layers->draw(list, kPolarWindow, {box.min.x - pad, box.min.y - pad},
+                 {box.max.x + pad, box.max.y + pad}, s.design, key,
                  [&](ImDrawList* l) { widgets::polar_plot(l, theme, box, still, legend); });
     widgets::polar_heading(list, theme, widgets::polar_frame(theme, box, still, legend), in);
   } else {
@@ -457,20 +460,19 @@ void controller_panel(const Snapshot& s, PanelCommands& commands) {
               format_value("%.1f", drift * 1000.0).c_str(),
               format_value("%.4f", s.odometry_residual).c_str());
   // what keeps the reference from the request: now, and how long each limit has so far
-  if (s.reference_limit == ReferenceLimit::none) {
-    ImGui::TextUnformatted("reference: as asked");
-  } else {
-    ImGui::Text("reference: held back by %s",
-                std::string(kReferenceLimits.name(s.reference_limit)).c_str());
-  }
+  ImGui::TextUnformatted(
+      s.reference_limit == ReferenceLimit::none
+          ? "reference as asked"
+          : ("reference held by " + std::string(kReferenceLimits.name(s.reference_limit))).c_str());
   std::string held;
   for (const auto& [limit, name] : kReferenceLimits.entries) {
     const double seconds = s.reference_limit_seconds[static_cast<std::size_t>(limit)];
     if (limit == ReferenceLimit::none || seconds <= 0.0) continue;
-    held += (held.empty() ? "" : ", ") + std::string(name) + " " + format_value("%.2f", seconds) +
-            " s";
+    held +=
+        (held.empty() ? "" : ", ") + std::string(name) + " " + format_value("%.1f", seconds) + " s";
   }
-  ImGui::TextDisabled("so far: %s", held.empty() ? "nothing" : held.c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("· so far %s", held.empty() ? "none" : held.c_str());
 }
 
 // --- Time series -------------------------------------------------------------------------------
