@@ -2,7 +2,9 @@
 // exit 2 for bad input and 1 for a runtime failure (app/README.md, Errors and outputs).
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <iostream>
 
 #include "app/cli/commands.hpp"
@@ -34,6 +36,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) run_interactive_or_demo(std::cout);
+    // standard output is an output too: a write that failed (a full disk, a closed pipe) fails
+    std::cout.flush();
+    if (!std::cout) {
+      const int error = errno;
+      std::cerr << "omnicaster: cannot write standard output: "
+                << (error != 0 ? std::strerror(error) : "a write failed") << '\n';
+      return 1;
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

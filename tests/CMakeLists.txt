@@ -104,6 +104,12 @@ omnicaster_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE
   OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(test_cli omnicaster)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
+# outputs of every kind (a device, a FIFO, a symlink, standard output), failed writes, signals
+omnicaster_test(test_outputs SOURCES test_outputs.cpp LIBS omnicaster_reports)
+target_compile_definitions(test_outputs PRIVATE
+  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(test_outputs omnicaster)
 omnicaster_test(test_progress_line SOURCES test_progress_line.cpp LIBS omnicaster_cli)
 # calibration: core's fit, and plants with errors in every module recovered on the Bullet vehicle
 omnicaster_test(test_calibration SOURCES test_calibration.cpp LIBS omnicaster_reports)

@@ -112,7 +112,8 @@ TelemetryTable drive(const std::string& script, const fs::path& robot, const fs:
   DemoScript demo = parse_demo_script(text, script, kAssets / "demos");
   use_plant(demo, plant.string());
   Simulation sim(demo, kPlantOverrides);
-  TelemetryTable table{script, telemetry_columns(sim.params().geometry.count), {}, {}};
+  const std::vector<std::string> columns = telemetry_columns(sim.params().geometry.count);
+  TelemetryTable table{script, columns, columns, {}, {}};
   while (!sim.done()) {
     sim.step();
     table.rows.push_back(telemetry_row(sim.last(), sim.params()));
@@ -230,7 +231,7 @@ TEST(Calibration, AStraightDriveCannotSeeTheCasterOffsets) {
   DemoScript demo = load_demo_script(script);
   use_plant(demo, plant.string());
   Simulation sim(demo, kPlantOverrides);
-  TelemetryTable table{"straight", telemetry_columns(4), {}, {}};
+  TelemetryTable table{"straight", telemetry_columns(4), telemetry_columns(4), {}, {}};
   // from 1 s on: the casters have turned into line, the drive is straight
   while (!sim.done()) {
     sim.step();

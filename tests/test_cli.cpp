@@ -22,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/cli_fixture.hpp"
+
 extern char** environ;
 
 namespace {
@@ -29,64 +31,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A fresh directory per test, removed afterwards.
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("omnicaster_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun run(const std::string& args) const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd =
-        std::string(OMNICASTER_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-  }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-
-  std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
-    return names;
-  }
-
-  fs::path dir_;
-};
-
-// An input error: exit 2, exactly one line on stderr starting "omnicaster: " and containing `what`.
-void expect_input_error(const CliRun& r, const std::string& what) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("omnicaster: ", 0), 0u) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-}
+using namespace omnicaster_tests;
+using Cli = CliFixture;
 
 TEST_F(Cli, Version) {
   const CliRun r = run("--version");
@@ -359,8 +305,7 @@ TEST_F(Cli, DesignSweepCsv) {
 
 TEST_F(Cli, DesignSearchJson) {
   // paper-4 as shipped: the paper's model, ideal joints, no rotors
-  const CliRun r =
-      run("design --robot paper-4 --offset-range 0.002:0.1 --metric locked --json");
+  const CliRun r = run("design --robot paper-4 --offset-range 0.002:0.1 --metric locked --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* k : {"caster_offset", "wheel_radius", "worst_condition", "metric", "table"}) {
@@ -391,8 +336,8 @@ TEST_F(Cli, DesignWithMotorsMovesTheOptimalOffset) {
 // paper-4 as shipped reproduces the paper: with r free the optimal ratio of the paper's metric is
 // 1/√6 within 0.2%, and Fig 6's N = 4 curve spans the paper model's 1.00019 … 1.00113.
 TEST_F(Cli, Paper4AsShippedReproducesThePapersOptimumAndFig6) {
-  const CliRun d = run(
-      "design --robot paper-4 --offset-range 0.002:0.1 --radius-range 0.03:0.125 --json");
+  const CliRun d =
+      run("design --robot paper-4 --offset-range 0.002:0.1 --radius-range 0.03:0.125 --json");
   ASSERT_EQ(d.exit_code, 0) << d.err;
   const json j = json::parse(d.out);
   ASSERT_TRUE(j["optimal_ratio"].is_number());
@@ -615,9 +560,8 @@ TEST_F(Cli, DutyEnergyIsTheTelemetrysPowerIntegral) {
     const std::string script =
         (fs::path(OMNICASTER_ASSETS_DIR) / "demos" / (std::string(demo) + ".toml")).string();
     const fs::path csv_path = dir_ / "duty.csv";
-    const CliRun r =
-        run("simulate --script " + script + " --robot paper-4-motors --json --telemetry " +
-            csv_path.string());
+    const CliRun r = run("simulate --script " + script +
+                         " --robot paper-4-motors --json --telemetry " + csv_path.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json duty = json::parse(r.out)["duty"];
     std::istringstream csv(slurp(csv_path));
@@ -815,9 +759,9 @@ TEST_F(Cli, DutyFigureFromAScriptOrATelemetryFile) {
   const fs::path bad = write("bad.csv", "t,x\n0,1\n");
   expect_input_error(run("figure duty --telemetry " + bad.string() + " --out " + png.string()),
                      bad.string() + ":1: no column 'drive_torque_0'");
-  const fs::path junk = write("junk.csv", "t,x\n0,1\n0.1,abc\n");
+  const fs::path junk = write("junk.csv", "t,drive_torque_0\n0,1\n0.1,abc\n");
   expect_input_error(run("figure duty --telemetry " + junk.string() + " --out " + png.string()),
-                     junk.string() + ":3: column 'x': not a number: 'abc'");
+                     junk.string() + ":3: column 'drive_torque_0': not a finite number: 'abc'");
 }
 
 // ---- SIGINT and SIGTERM stop a long run cleanly
@@ -968,8 +912,7 @@ TEST_F(Cli, CalibrateWarnsWhenItsAnswerIsNotToBeTrusted) {
   const fs::path still = write("still.toml",
                                "robot = \"paper-4\"\nduration = 3.0\n[[event]]\nt = 0.0\n"
                                "twist = [0.0, 0.0, 0.0]\n");
-  const std::string pattern =
-      (fs::path(OMNICASTER_ASSETS_DIR) / "demos/calibration.toml").string();
+  const std::string pattern = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/calibration.toml").string();
   struct Case {
     std::string name, simulate;
     bool trusted;
@@ -977,16 +920,15 @@ TEST_F(Cli, CalibrateWarnsWhenItsAnswerIsNotToBeTrusted) {
   };
   for (const Case& c :
        {Case{"still", "--script " + still.string(), false, "the drive revealed no parameter"},
-        Case{"kinematic", "--script " + pattern + " --plant " + plant.string() +
-                              " --controller kinematic",
+        Case{"kinematic",
+             "--script " + pattern + " --plant " + plant.string() + " --controller kinematic",
              false, "the no-slip residual after the fit is"},
         Case{"pattern", "--script " + pattern + " --plant " + plant.string(), true, ""}}) {
     SCOPED_TRACE(c.name);
     const fs::path csv = dir_ / (c.name + ".csv"), out = dir_ / (c.name + "_calibrated.toml");
     ASSERT_EQ(run("simulate " + c.simulate + " --telemetry " + csv.string()).exit_code, 0);
-    const CliRun r =
-        run("calibrate --robot paper-4 --json --telemetry " + csv.string() + " --write " +
-            out.string());
+    const CliRun r = run("calibrate --robot paper-4 --json --telemetry " + csv.string() +
+                         " --write " + out.string());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     const json j = json::parse(r.out);
     EXPECT_EQ(j["warnings"].empty(), c.trusted) << j["warnings"].dump();
@@ -1007,9 +949,10 @@ TEST_F(Cli, CalibrateWarnsWhenItsAnswerIsNotToBeTrusted) {
 TEST_F(Cli, CalibrateRefusesBadTelemetryAndWritesCorrections) {
   const std::string script = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/spin.toml").string();
   const fs::path csv = dir_ / "spin.csv";
-  ASSERT_EQ(run("simulate --script " + script + " --robot paper-4-motors --telemetry " + csv.string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run("simulate --script " + script + " --robot paper-4-motors --telemetry " + csv.string())
+          .exit_code,
+      0);
   const std::string text = slurp(csv);
   // without the steer encoders: the first line of the file, the column named
   const fs::path old_csv = write("old.csv", "t,x,y,theta\n0,0,0,0\n0.001,0,0,0\n");

@@ -1083,7 +1083,7 @@ TEST(Trajectory, ACsvFileReadsAsItsTablesAndRefusesBadCells) {
                           "t: 1 is not after the previous sample's t = 2 (samples in strictly "
                           "increasing time)"));
   EXPECT_TRUE(refuses_csv("nan.csv", "t,x,y,theta_deg\n0,0,0,0\nnan,1,0,0\n", 3,
-                          "column 't': must be a finite number, got nan"));
+                          "column 't': not a finite number: 'nan'"));
   EXPECT_TRUE(refuses_csv("partial.csv", "t,x,y,theta_deg,vx\n0,0,0,0,0\n", 1,
                           "columns vx, vy, w: give all three or none"));
   EXPECT_TRUE(refuses_csv("start.csv", "t,x,y,theta_deg\n0,0,0,5\n1,1,0,0\n", 2,

@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/files/atomic_file.hpp"
+#include "app/files/output_file.hpp"
 #include "app/platform/osmesa_context.hpp"
 #include "ui/gl_objects.hpp"
 #include "ui/imgui_frame.hpp"
@@ -145,8 +145,8 @@ std::vector<unsigned char> decode_png(const std::vector<unsigned char>& png, int
 }
 
 void write_png_file(const std::filesystem::path& path, const std::vector<unsigned char>& png) {
-  write_file_atomically(path,
-                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_output_file(path.string(),
+                    std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 double median(std::vector<double> v) {

@@ -5,7 +5,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
-#include "app/files/atomic_file.hpp"
+#include "app/files/output_file.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/telemetry_file.hpp"
 #include "app/reports/calibration_report.hpp"
@@ -24,9 +24,11 @@ struct Options {
 
 void run(const Options& o, std::ostream& out) {
   const std::filesystem::path path = resolve_robot_path(o.robot.robot);
+  const std::filesystem::path inputs[] = {path, o.telemetry};
+  refuse_overwriting_inputs(o.write, "--write", inputs);
   const std::string text = read_robot_text(path);
   const RobotParams believed = parse_robot_toml(text, path.string(), o.robot.overrides);
-  const TelemetryTable telemetry = load_telemetry_csv(o.telemetry);
+  const TelemetryTable telemetry = load_telemetry_csv(o.telemetry, calibration_column);
   const CalibrationReport report = calibrate(believed, telemetry);
   // what says not to trust it, on stderr; and no robot file from it without --force
   for (const std::string& w : report.warnings) std::cerr << "omnicaster: warning: " << w << '\n';
@@ -35,7 +37,7 @@ void run(const Options& o, std::ostream& out) {
     std::cerr << "omnicaster: --write " << o.write
               << ": not written, the calibration is not to be trusted (--force writes it)\n";
   } else if (!o.write.empty()) {
-    write_file_atomically(o.write, calibrated_robot_toml(text, path.string(), believed, report));
+    write_output_file(o.write, calibrated_robot_toml(text, path.string(), believed, report));
   }
   if (o.json) {
     out << calibration_json(report).dump(2) << '\n';

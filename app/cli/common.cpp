@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "app/files/atomic_file.hpp"
 #include "app/files/input_error.hpp"
+#include "app/files/output_file.hpp"
 #include "app/files/robot_file.hpp"
 #include "core/base/units.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
@@ -96,11 +96,7 @@ ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> hea
 }
 
 void write_output(const std::string& path, const std::string& content, std::ostream& out) {
-  if (path == "-") {
-    out << content;
-  } else {
-    write_file_atomically(path, content);
-  }
+  write_output_file(path, content, &out);
 }
 
 void FaultOptions::add_to(CLI::App& command) {

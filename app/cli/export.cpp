@@ -7,8 +7,8 @@
 #include "app/export/export_layout.hpp"
 #include "app/export/mjcf_export.hpp"
 #include "app/export/urdf_export.hpp"
-#include "app/files/atomic_file.hpp"
 #include "app/files/input_error.hpp"
+#include "app/files/output_file.hpp"
 #include "app/files/world_file.hpp"
 
 namespace omnicaster {
@@ -41,7 +41,7 @@ void run(const Options& o, std::ostream& out) {
     if (!o.world.empty()) world = load_world(o.world, {}, "--world", 0, "").world;
     text = mjcf_text(params, world);
   }
-  write_file_atomically(o.out, text);
+  write_output_file(o.out, text, &out);
   out << "wrote " << o.out << " (" << kExportFormats.name(format) << ", " << params.name << ")\n";
 }
 

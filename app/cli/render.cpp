@@ -10,8 +10,8 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/progress_line.hpp"
-#include "app/files/atomic_file.hpp"
 #include "app/files/input_error.hpp"
+#include "app/files/output_file.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/telemetry_file.hpp"
 #include "app/frames/capacity_snapshot.hpp"
@@ -33,6 +33,9 @@ namespace fs = std::filesystem;
 // The output directory, created if needed. @throws std::runtime_error (exit 1) if it cannot be.
 void prepare_dir(const fs::path& dir) {
   std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw InputError(dir.string(), 0, "not a directory (--out names the frames' folder)");
+  }
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     throw std::runtime_error("cannot create the output directory " + dir.string() + ": " +
@@ -184,8 +187,8 @@ std::shared_ptr<const DutyPoints> duty_points(const StillOptions& o, RobotParams
     points->source = fs::path(o.script).filename().string();
   } else {
     params = o.robot.load();
-    points->joints =
-        operating_points_of_telemetry(load_telemetry_csv(o.telemetry), params, kMaxPoints);
+    points->joints = operating_points_of_telemetry(load_telemetry_csv(o.telemetry, duty_column),
+                                                   params, kMaxPoints);
     points->source = fs::path(o.telemetry).filename().string();
   }
   return points;
@@ -321,7 +324,7 @@ void run_demo(std::ostream& out, const std::string& robot) {
                                   {"frames_per_second", r.frames / r.wall_seconds},
                                   {"out_dir", o.out},
                                   {"video", o.video}};
-  write_file_atomically(fs::path(o.out) / "summary.json", summary.dump(2) + "\n");
+  write_output_file((fs::path(o.out) / "summary.json").string(), summary.dump(2) + "\n");
   out << "demo: frames in out/demo/frame_*.png, video out/demo/tour.mp4, summary "
          "out/demo/summary.json\n";
 }

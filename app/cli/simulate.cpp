@@ -6,11 +6,13 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
 #include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
+#include "app/files/output_file.hpp"
 #include "app/reports/scripted_run.hpp"
 #include "app/run/stop_signals.hpp"
 #include "core/base/units.hpp"
@@ -51,8 +53,8 @@ std::string fault_isolation_text(const RunStatistics& acc, int modules) {
 std::string reference_line(const RunStatistics& acc) {
   std::ostringstream os;
   os << std::setprecision(3) << "reference: peak acceleration "
-     << acc.max_reference_linear_acceleration << " m/s², "
-     << acc.max_reference_angular_acceleration << " rad/s²; held back by";
+     << acc.max_reference_linear_acceleration << " m/s², " << acc.max_reference_angular_acceleration
+     << " rad/s²; held back by";
   bool any = false;
   for (const auto& [limit, name] : kReferenceLimits.entries) {
     const double seconds = acc.limit_seconds[static_cast<std::size_t>(limit)];
@@ -91,6 +93,23 @@ void run(const Options& o, std::ostream& out) {
   if (!o.plant.empty()) use_plant(script, o.plant);
   ScriptedRun run(script, o.overrides, o.faults.parse(),
                   o.telemetry.empty() ? 0 : o.telemetry_every);
+  // the telemetry goes to its output as the run goes, in chunks: memory stays flat
+  std::optional<OutputFile> telemetry;
+  std::string pending;
+  const auto flush = [&] {
+    telemetry->write(pending);
+    pending.clear();
+  };
+  if (!o.telemetry.empty()) {
+    const std::filesystem::path inputs[] = {script.source, script.robot_path, script.plant_path,
+                                            script.world.source, script.trajectory_path};
+    refuse_overwriting_inputs(o.telemetry, "--telemetry", inputs);
+    telemetry.emplace(o.telemetry, &out);
+    run.stream_telemetry([&](std::string_view line) {
+      pending += line;
+      if (pending.size() >= (1 << 16)) flush();
+    });
+  }
   const Simulation& sim = run.simulation();
   const int n = sim.params().geometry.count;
   const StopSignals signals;
@@ -106,7 +125,10 @@ void run(const Options& o, std::ostream& out) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // the telemetry written so far is kept and valid, also after a divergence
-  if (!o.telemetry.empty()) write_output(o.telemetry, run.telemetry().csv(), out);
+  if (telemetry) {
+    flush();
+    telemetry->commit();
+  }
   if (const int signal = signals.received()) {
     std::ostringstream where;
     where << "at t = " << sim.time() << " s of " << script.duration << " s"
@@ -146,7 +168,7 @@ void run(const Options& o, std::ostream& out) {
       << "  " << fault_isolation_text(acc, n) << '\n'
       << "  " << duty_line(duty) << '\n'
       << "  state hash " << state_hash(sim.vehicle().state_vector()) << '\n';
-  if (!o.telemetry.empty()) out << "wrote " << o.telemetry << '\n';
+  if (!o.telemetry.empty() && o.telemetry != "-") out << "wrote " << o.telemetry << '\n';
 }
 
 }  // namespace

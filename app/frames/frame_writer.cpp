@@ -10,11 +10,13 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
-#include "app/files/atomic_file.hpp"
+#include "app/files/input_error.hpp"
+#include "app/files/output_file.hpp"
 #include "ui/png_encoder.hpp"
 
 extern char** environ;
@@ -58,6 +60,18 @@ std::vector<std::string> ffmpeg_arguments(const std::string& ffmpeg, int width, 
 
 }  // namespace
 
+// The file at `from` written to the output `to` (a device or a FIFO), then removed.
+void copy_to_output(const std::filesystem::path& from, const std::string& to) {
+  std::ifstream in(from, std::ios::binary);
+  OutputFile out(to);
+  std::vector<char> buffer(1 << 16);
+  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+    out.write(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
+  }
+  if (in.bad()) throw std::runtime_error("cannot read the encoded video " + from.string());
+  out.commit();
+}
+
 std::optional<std::filesystem::path> find_in_path(const std::string& name) {
   const char* path = std::getenv("PATH");
   if (!path) return std::nullopt;
@@ -79,7 +93,18 @@ FrameWriter::FrameWriter(int width, int height, int fps, const std::filesystem::
     if (!ffmpeg)
       throw std::runtime_error(
           "--video needs ffmpeg, which is not installed (Debian package: ffmpeg)");
-    video_temp_ = video_.parent_path() / ("." + video_.filename().string() + ".partial.mp4");
+    // a file: encoded beside it and renamed into place; a device or a FIFO: encoded in the
+    // temporary folder (MP4 needs a file it can seek in) and copied to it when done
+    const OutputTarget target = resolve_output(video_.string());
+    if (target.kind == OutputKind::standard_output) {
+      throw InputError("--video", 0, "standard output ('-') is not a video's output");
+    }
+    video_streamed_ = target.kind == OutputKind::stream;
+    const std::filesystem::path place =
+        video_streamed_ ? std::filesystem::temp_directory_path() / "omnicaster-video" : target.path;
+    if (!video_streamed_) video_ = target.path;
+    video_temp_ = place.parent_path() / ("." + place.filename().string() + "." +
+                                         std::to_string(::getpid()) + ".partial.mp4");
     std::vector<std::string> args =
         ffmpeg_arguments(ffmpeg->string(), width, height, fps, video_temp_.string());
     std::vector<char*> argv;
@@ -149,8 +174,8 @@ void FrameWriter::work() {
     changed_.notify_all();
     try {
       const std::vector<unsigned char> png = encode_png(job.rgb.data(), width_, height_);
-      write_file_atomically(
-          job.png, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+      write_output_file(job.png.string(),
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
       std::lock_guard lock(mutex_);
       ++written_;
     } catch (...) {
@@ -188,7 +213,12 @@ void FrameWriter::finish() {
       std::filesystem::remove(video_temp_);
       throw std::runtime_error("ffmpeg failed writing " + video_.string());
     }
-    std::filesystem::rename(video_temp_, video_);
+    if (video_streamed_) {
+      copy_to_output(video_temp_, video_.string());
+      std::filesystem::remove(video_temp_);
+    } else {
+      std::filesystem::rename(video_temp_, video_);
+    }
   }
 }
 

@@ -51,6 +51,7 @@ class FrameWriter {
 
   int width_, height_;
   std::filesystem::path video_, video_temp_;
+  bool video_streamed_ = false;  // the video goes to a device or a FIFO, copied when done
   std::FILE* ffmpeg_ = nullptr;  // its standard input
   int ffmpeg_pid_ = -1;          // in a process group of its own: a terminal's Ctrl+C is ours
   int written_ = 0;

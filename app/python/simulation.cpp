@@ -17,6 +17,7 @@
 #include "app/python/to_python.hpp"
 #include "app/reports/json_output.hpp"
 #include "app/reports/scripted_run.hpp"
+#include "core/base/number_text.hpp"
 #include "core/base/units.hpp"
 
 namespace omnicaster::python {
@@ -28,8 +29,13 @@ namespace {
 // (module, amount) of a fault; `what` names the amount.
 std::pair<int, double> fault_pair(const py::handle& value, const std::string& name) {
   const Eigen::VectorXd v = vector_argument(value, name, 2, "(module, amount)");
-  if (v[0] != std::floor(v[0]) || v[0] < 0 || v[0] > kMaxModules) {
-    throw InputError(name, 0, "the module is a whole number from 0");
+  if (v[0] != std::floor(v[0]) || v[0] < 0) {
+    throw InputError(name, 0, "the module is a whole number from 0, got " + number_text(v[0]));
+  }
+  if (v[0] >= kMaxModules) {
+    throw InputError(name, 0,
+                     "module " + number_text(v[0]) + " does not exist (a robot has at most " +
+                         std::to_string(kMaxModules) + ", numbered from 0)");
   }
   return {static_cast<int>(v[0]), v[1]};
 }
@@ -107,13 +113,10 @@ class PySimulation {
                              ? plant.cast<const RobotInput&>().path.string()
                              : py::str(plant).cast<std::string>());
     }
-    Faults initial;
-    read_faults(faults, initial.drive, initial.steer);
-    run_ = std::make_unique<ScriptedRun>(script_, all, initial, telemetry_every);
-    check_start_clear(script_.world, run_->simulation().params());
-    recorder_ =
-        std::make_unique<SnapshotRecorder>(compute_design_analyses(run_->simulation().params()),
-                                           std::make_shared<const World>(script_.world.world));
+    read_faults(faults, faults_.drive, faults_.steer);
+    overrides_ = std::move(all);
+    telemetry_every_ = telemetry_every;
+    start(script_);
     view_.status_note = "headless (OSMesa)";
   }
 
@@ -191,7 +194,7 @@ class PySimulation {
     ScriptEvent e;
     e.set = override_list(overrides);
     if (e.set.empty()) throw InputError("overrides", 0, "needs at least one override");
-    run_->simulation().insert_event_now(std::move(e));
+    insert_now(std::move(e));
   }
 
   void fault(const py::handle& drive, const py::handle& steer) {
@@ -202,7 +205,17 @@ class PySimulation {
     if (faults.empty())
       throw InputError("fault", 0, "needs drive=(module, factor) or steer=(module, deg)");
     read_faults(faults, e.drive_fault, e.steer_fault);
-    run_->simulation().insert_event_now(std::move(e));
+    const int n = run_->simulation().params().geometry.count;
+    for (const auto& [module, name] :
+         {std::pair{e.drive_fault ? e.drive_fault->module : -1, "drive"},
+          std::pair{e.steer_fault ? e.steer_fault->module : -1, "steer"}}) {
+      if (module >= n) {
+        throw InputError(name, 0,
+                         "module " + std::to_string(module) + " does not exist (the robot has " +
+                             std::to_string(n) + ", numbered from 0)");
+      }
+    }
+    insert_now(std::move(e));
   }
 
   // The frame `render` writes at this moment: the 3D view and the panels, through OSMesa.
@@ -258,7 +271,46 @@ class PySimulation {
   const Simulation& simulation() const { return run_->simulation(); }
 
  private:
+  // The run of `script` from its start (the constructor's arguments otherwise). Replaces the
+  // current run only once the new one is built: a bad input leaves it as it was.
+  void start(const DemoScript& script) {
+    std::unique_ptr<ScriptedRun> run;
+    try {
+      run = std::make_unique<ScriptedRun>(script, overrides_, faults_, telemetry_every_);
+    } catch (const InputError& e) {
+      // the faults' module is checked by the run: named as Python gave it
+      if (e.file() == "--perturb-drive") throw InputError("faults[drive]", 0, e.message());
+      if (e.file() == "--perturb-steer") throw InputError("faults[steer]", 0, e.message());
+      throw;
+    }
+    check_start_clear(script.world, run->simulation().params());
+    auto recorder =
+        std::make_unique<SnapshotRecorder>(compute_design_analyses(run->simulation().params()),
+                                           std::make_shared<const World>(script.world.world));
+    script_ = script;
+    run_ = std::move(run);
+    recorder_ = std::move(recorder);
+  }
+
+  // An event now. Before the first step it is an event at t = 0 of the script, which builds the
+  // robot (a `set` may change anything then): the run starts again from it, as a script with it.
+  void insert_now(ScriptEvent e) {
+    if (run_->simulation().steps() > 0) {
+      run_->simulation().insert_event_now(std::move(e));
+      return;
+    }
+    DemoScript script = script_;
+    e.t = 0.0;
+    auto at = script.events.begin();
+    while (at != script.events.end() && at->t <= 0.0) ++at;
+    script.events.insert(at, std::move(e));
+    start(script);
+  }
+
   DemoScript script_;
+  std::vector<std::string> overrides_;
+  Faults faults_;
+  int telemetry_every_ = 1;
   std::unique_ptr<ScriptedRun> run_;
   std::unique_ptr<SnapshotRecorder> recorder_;
   ViewState view_;

@@ -34,8 +34,9 @@ std::vector<std::string> calibration_warnings(const CalibrationReport& report,
     return std::ranges::any_of(m.observable, [](bool o) { return o; });
   });
   if (!seen) {
-    out.push_back("the drive revealed no parameter of any module (did the base move?): there is "
-                  "nothing to correct");
+    out.push_back(
+        "the drive revealed no parameter of any module (did the base move?): there is "
+        "nothing to correct");
   }
   if (report.residual_after > kTrustedResidual) {
     std::ostringstream s;
@@ -66,14 +67,17 @@ std::vector<std::string> calibration_warnings(const CalibrationReport& report,
 
 }  // namespace
 
+bool calibration_column(std::string_view name) {
+  if (name == "t" || name == "x" || name == "y" || name == "theta") return true;
+  return name.starts_with("drive_encoder_") || name.starts_with("steer_encoder_") ||
+         name.starts_with("grip_use_");
+}
+
 std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable& telemetry,
                                                            int modules) {
   const char* needed = "the calibration";
   int present = 0;
-  while (std::find(telemetry.columns.begin(), telemetry.columns.end(),
-                   "steer_encoder_" + std::to_string(present)) != telemetry.columns.end()) {
-    ++present;
-  }
+  while (telemetry.has("steer_encoder_" + std::to_string(present))) ++present;
   const std::size_t t = telemetry.column("t", needed), x = telemetry.column("x", needed),
                     y = telemetry.column("y", needed), theta = telemetry.column("theta", needed);
   if (present != modules) {
@@ -92,6 +96,37 @@ std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable&
         telemetry.column("steer_encoder_" + std::to_string(i), needed);
   }
   const auto& rows = telemetry.rows;
+  // every value the fit reads is defined and physical (a 1e308 pose would overflow it)
+  struct Checked {
+    std::size_t column;
+    double limit;
+    const char* unit;
+  };
+  std::vector<Checked> checked = {{t, kMaxTelemetryTime, "s"},
+                                  {x, kMaxTelemetryPosition, "m"},
+                                  {y, kMaxTelemetryPosition, "m"},
+                                  {theta, kMaxTelemetryAngle, "rad"}};
+  for (int i = 0; i < modules; ++i) {
+    checked.push_back({drive[static_cast<std::size_t>(i)], kMaxTelemetryAngle, "rad"});
+    checked.push_back({steer[static_cast<std::size_t>(i)], kMaxTelemetryAngle, "rad"});
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (const Checked& c : checked) {
+      const double v = rows[k][c.column];
+      if (std::isnan(v)) {
+        throw InputError(telemetry.source, telemetry.line(k),
+                         "column '" + telemetry.columns[c.column] +
+                             "': empty, and the calibration needs every row's value");
+      }
+      if (!(std::abs(v) <= c.limit) || (c.column == t && v < 0.0)) {
+        std::ostringstream range;
+        range << "column '" << telemetry.columns[c.column] << "': " << v << " " << c.unit
+              << " is not within " << (c.column == t ? "0" : "±") << (c.column == t ? " to " : "")
+              << c.limit << " " << c.unit << " (a physical range)";
+        throw InputError(telemetry.source, telemetry.line(k), range.str());
+      }
+    }
+  }
   if (rows.size() < kMinCalibrationRows) {
     throw InputError(telemetry.source, 0,
                      "too few rows for a calibration: " + std::to_string(rows.size()) +
@@ -101,7 +136,7 @@ std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable&
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const double dt = rows[k][t] - rows[k - 1][t];
     if (!(dt > 0.0)) {
-      throw InputError(telemetry.source, static_cast<int>(k + 2),
+      throw InputError(telemetry.source, telemetry.line(k),
                        "t: the time must increase from row to row");
     }
     steps.push_back(dt);

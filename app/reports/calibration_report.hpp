@@ -29,7 +29,7 @@ inline constexpr double kCalibrationWindow = 0.02;
 // - the telemetry shows a wheel at the edge of its friction cone (grip_use ≥ 0.999) in more than
 //   1% of its rows (a simulated drive's telemetry has the grip_use columns; a real one has not);
 // - the drive revealed no parameter at all (a base that stood still).
-inline constexpr double kTrustedResidual = 2e-3;   // [m/s]
+inline constexpr double kTrustedResidual = 2e-3;  // [m/s]
 inline constexpr double kSlidingRowShare = 0.01;
 
 struct CalibrationReport {
@@ -47,6 +47,15 @@ struct CalibrationReport {
 //   robot's, too few rows, or a time column that does not increase.
 std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable& telemetry,
                                                            int modules);
+
+// The telemetry's physical ranges, checked on every value the calibration reads (the time from 0,
+// the others either sign): over a hundred days, a thousand kilometres, a million radians.
+inline constexpr double kMaxTelemetryTime = 1e7;      // [s]
+inline constexpr double kMaxTelemetryPosition = 1e6;  // [m]
+inline constexpr double kMaxTelemetryAngle = 1e6;     // [rad] (a drive encoder unwrapped)
+
+// The columns the calibration reads (a filter for load_telemetry_csv: the rest are not kept).
+bool calibration_column(std::string_view name);
 
 CalibrationReport calibrate(const RobotParams& believed, const TelemetryTable& telemetry);
 

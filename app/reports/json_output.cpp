@@ -1,7 +1,8 @@
 #include "app/reports/json_output.hpp"
 
+#include <array>
+#include <charconv>
 #include <cmath>
-#include <sstream>
 
 namespace omnicaster {
 
@@ -9,16 +10,27 @@ nlohmann::json json_number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-std::string Table::csv() const {
-  std::ostringstream os;
-  os.precision(17);
-  for (std::size_t j = 0; j < columns.size(); ++j) os << (j ? "," : "") << columns[j];
-  os << '\n';
-  for (const auto& row : rows) {
-    for (std::size_t j = 0; j < row.size(); ++j) os << (j ? "," : "") << row[j];
-    os << '\n';
+void append_csv_line(std::string& out, std::span<const double> values) {
+  std::array<char, 32> buffer{};
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    if (j > 0) out += ',';
+    if (!std::isfinite(values[j])) continue;
+    const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), values[j]).ptr;
+    out.append(buffer.data(), end);
   }
-  return os.str();
+  out += '\n';
+}
+
+void append_csv_header(std::string& out, std::span<const std::string> columns) {
+  for (std::size_t j = 0; j < columns.size(); ++j) (out += j ? "," : "") += columns[j];
+  out += '\n';
+}
+
+std::string Table::csv() const {
+  std::string out;
+  append_csv_header(out, columns);
+  for (const auto& row : rows) append_csv_line(out, row);
+  return out;
 }
 
 nlohmann::json Table::json_columns() const {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ nlohmann::json json_vector(const Eigen::MatrixBase<Derived>& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(json_number(v[i]));
   return out;
 }
+
+// One CSV line of numbers, each the shortest text that reads back to it; an empty cell where a
+// value is undefined (NaN) and for ±inf, so that no cell reads "nan" or "inf".
+void append_csv_line(std::string& out, std::span<const double> values);
+// The header line of `columns`.
+void append_csv_header(std::string& out, std::span<const std::string> columns);
 
 // A table of named numeric columns, written as CSV or as JSON arrays per column.
 struct Table {

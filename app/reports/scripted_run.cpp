@@ -81,9 +81,27 @@ void ScriptedRun::step() {
     throw InputError(sim_.script().source, 0,
                      "telemetry needs one module count, and a `set` changes it mid-run");
   }
-  if (sim_.steps() % telemetry_every_ == 0) {
+  if (sim_.steps() % telemetry_every_ != 0) return;
+  if (!telemetry_sink_) {
     telemetry_.rows.push_back(telemetry_row(sim_.last(), sim_.params()));
+    return;
   }
+  telemetry_line_.clear();
+  append_csv_line(telemetry_line_, telemetry_row(sim_.last(), sim_.params()));
+  telemetry_sink_(telemetry_line_);
+}
+
+void ScriptedRun::stream_telemetry(std::function<void(std::string_view)> sink) {
+  telemetry_sink_ = std::move(sink);
+  std::string header;
+  append_csv_header(header, telemetry_.columns);
+  telemetry_sink_(header);
+  for (const std::vector<double>& row : telemetry_.rows) {
+    telemetry_line_.clear();
+    append_csv_line(telemetry_line_, row);
+    telemetry_sink_(telemetry_line_);
+  }
+  telemetry_.rows.clear();
 }
 
 nlohmann::json ScriptedRun::summary(double wall) const {

@@ -3,7 +3,9 @@
 // Python package's Simulation step the same object and report the same summary.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,7 +32,11 @@ class ScriptedRun {
   const Simulation& simulation() const { return sim_; }
   const RunStatistics& statistics() const { return statistics_; }
   const DutyStatistics& duty() const { return duty_; }
+  // The telemetry kept in memory (none once it is streamed).
   const Table& telemetry() const { return telemetry_; }
+  // From now on each telemetry row goes to `sink` as a CSV line (append_csv_line) instead of
+  // memory, so a long run's memory stays flat; the header is the first thing it receives.
+  void stream_telemetry(std::function<void(std::string_view)> sink);
 
   // The `simulate --json` summary after `wall_seconds` of stepping.
   nlohmann::json summary(double wall_seconds) const;
@@ -42,6 +48,8 @@ class ScriptedRun {
   RunStatistics statistics_;
   DutyStatistics duty_;
   Table telemetry_;
+  std::function<void(std::string_view)> telemetry_sink_;
+  std::string telemetry_line_;  // the streamed row being formatted (reused: no allocation)
 };
 
 }  // namespace omnicaster

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/files/input_error.hpp"
+#include "core/base/number_text.hpp"
 #include "core/dynamics/motors.hpp"
 #include "sim/vehicle.hpp"
 
@@ -75,14 +76,20 @@ OperatingPointSets operating_points_of_run(const DemoScript& script,
   return out;
 }
 
+bool duty_column(std::string_view name) {
+  for (const char* kind : {"drive_torque_", "steer_torque_", "drive_rate_", "steer_rate_"}) {
+    if (name.starts_with(kind)) return true;
+  }
+  return false;
+}
+
 OperatingPointSets operating_points_of_telemetry(const TelemetryTable& telemetry,
                                                  const RobotParams& params,
                                                  std::size_t max_points) {
   const int n = params.geometry.count;
   // the robot's modules are the telemetry's
   const std::string more = "drive_torque_" + std::to_string(n);
-  if (std::find(telemetry.columns.begin(), telemetry.columns.end(), more) !=
-      telemetry.columns.end()) {
+  if (telemetry.has(more)) {
     throw InputError(telemetry.source, 1,
                      "the telemetry has more than the robot's " + std::to_string(n) +
                          " modules (it has a column '" + more + "')");
@@ -101,6 +108,16 @@ OperatingPointSets operating_points_of_telemetry(const TelemetryTable& telemetry
     const std::vector<double>& row = telemetry.rows[k];
     JointVector tau(2 * n), q(2 * n);
     for (int j = 0; j < 2 * n; ++j) {
+      for (const auto& [column, limit] : {std::pair{torque[static_cast<std::size_t>(j)], 1e6},
+                                          std::pair{rate[static_cast<std::size_t>(j)], 1e5}}) {
+        if (!(std::abs(row[column]) <= limit)) {
+          throw InputError(
+              telemetry.source, telemetry.line(k),
+              "column '" + telemetry.columns[column] + "': " +
+                  (std::isnan(row[column]) ? std::string("empty") : number_text(row[column])) +
+                  " is not within ±" + number_text(limit) + " (a physical range)");
+        }
+      }
       tau[j] = row[torque[static_cast<std::size_t>(j)]];
       q[j] = row[rate[static_cast<std::size_t>(j)]];
     }

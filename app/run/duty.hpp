@@ -53,8 +53,11 @@ using OperatingPointSets = std::vector<std::vector<Eigen::Vector2d>>;
 OperatingPointSets operating_points_of_run(const DemoScript& script,
                                            const std::vector<std::string>& overrides,
                                            std::size_t max_points, RobotParams& params);
+// The telemetry columns operating_points_of_telemetry reads (the rest need not be kept).
+bool duty_column(std::string_view name);
 // From a telemetry file of `params`' robot (its torque and rate columns).
-// @throws InputError for a column it lacks or a module count that does not match.
+// @throws InputError for a column it lacks, a module count that does not match, or a value that
+//   is empty or beyond a physical range (1e6 N m, 1e5 rad/s).
 OperatingPointSets operating_points_of_telemetry(const TelemetryTable& telemetry,
                                                  const RobotParams& params, std::size_t max_points);
 

@@ -19,8 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/files/atomic_file.hpp"
 #include "app/files/input_error.hpp"
+#include "app/files/output_file.hpp"
 #include "app/platform/gamepads.hpp"
 #include "app/platform/sdl_window.hpp"
 #include "app/run/stop_signals.hpp"
@@ -172,7 +172,7 @@ void write_recording(const DriveLoop& d) {
   const fs::path& path = d.loop.recording_path;
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   const DemoScript r = d.session->recording();
-  write_file_atomically(path, d.session->recording_text());
+  write_output_file(path.string(), d.session->recording_text());
   d.info << "recorded " << r.events.size() << " events over " << r.duration << " s to "
          << path.string() << '\n';
 }
@@ -437,8 +437,8 @@ void save_outputs(DriveLoop& d) {
     const fs::path path = free_path(out_dir, "shot", ".png");
     std::vector<unsigned char> png;
     encode_png(d.window.read_rgb().data(), w, h, png);
-    write_file_atomically(path,
-                          std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    write_output_file(path.string(),
+                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     d.session->record_screenshot(path.filename().string());
     d.info << "screenshot " << path.string() << '\n';
   }

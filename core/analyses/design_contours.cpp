@@ -38,7 +38,8 @@ Row valley_row(double r, const Kappa& kappa, const Interval& range) {
     if (const double k = kappa(b); k < least) least = k, best = b;
   }
   const double step = (range.hi - range.lo) / (kRowSamples - 1);
-  best = golden_section(kappa, std::max(range.lo, best - step), std::min(range.hi, best + step), 60);
+  best =
+      golden_section(kappa, std::max(range.lo, best - step), std::min(range.hi, best + step), 60);
   Row row{r, {}, {}};
   for (int j = -kSide; j <= kSide; ++j) {
     const double x = static_cast<double>(j) / kSide;
@@ -55,9 +56,11 @@ Row valley_row(double r, const Kappa& kappa, const Interval& range) {
 template <typename LevelAt>
 std::vector<std::vector<Eigen::Vector2d>> march(const std::vector<Row>& rows, double level,
                                                 const LevelAt& level_at) {
-  const int cols = 2 * kSide + 1;
+  constexpr int cols = 2 * kSide + 1;
   // an edge's crossing point: along a row (i, j)-(i, j+1) or across rows (i, j)-(i+1, j)
-  const auto edge_id = [cols](int i, int j, bool along) { return (i * cols + j) * 2 + (along ? 0 : 1); };
+  const auto edge_id = [](int i, int j, bool along) {
+    return (i * cols + j) * 2 + (along ? 0 : 1);
+  };
   const auto point = [&](int i, int j, bool along) {
     const Row& a = rows[static_cast<std::size_t>(i)];
     const Row& c = along ? a : rows[static_cast<std::size_t>(i + 1)];
@@ -84,8 +87,8 @@ std::vector<std::vector<Eigen::Vector2d>> march(const std::vector<Row>& rows, do
       const struct {
         int a, b, i, j;
         bool along;
-      } edges[4] = {{0, 1, i, j, true}, {1, 2, i, j + 1, false}, {3, 2, i + 1, j, true},
-                    {0, 3, i, j, false}};
+      } edges[4] = {
+          {0, 1, i, j, true}, {1, 2, i, j + 1, false}, {3, 2, i + 1, j, true}, {0, 3, i, j, false}};
       std::vector<long> crossing;
       for (const auto& e : edges) {
         if ((v[e.a] < level) != (v[e.b] < level)) {

@@ -127,6 +127,12 @@ Eigen::Vector2d calibration_residual(const ModuleParameters& p, const ModuleSamp
 ModuleCalibration calibrate_module(const ModuleParameters& start,
                                    std::span<const ModuleSample> samples) {
   expect(samples.size() >= 10, "calibration needs at least 10 samples");
+  expect(std::ranges::all_of(samples,
+                             [](const ModuleSample& s) {
+                               return s.twist.allFinite() && std::isfinite(s.steer_read) &&
+                                      std::isfinite(s.drive_rate) && std::isfinite(s.steer_rate);
+                             }),
+         "calibration samples must be finite");
   ModuleCalibration out;
   out.estimate = start;
   std::array<bool, kCalibrationParameters> free{};

@@ -13,11 +13,31 @@ from .plan import PlanError, load_plan, plan_from_dict
 from .results import Results, plot
 from .runner import FIGURES, run_one
 
-__all__ = ["run", "load_plan", "plan_from_dict", "PlanError", "Interrupted", "FIGURES", "run_one"]
+__all__ = ["run", "load_plan", "plan_from_dict", "PlanError", "StudyError", "Interrupted",
+           "FIGURES", "run_one"]
+
+CONNECT_TIMEOUT = "20s"  # to reach --scheduler, before anything is written
 
 
 class Interrupted(Exception):
     """SIGINT stopped the study; the rows done are in results.csv (--resume finishes it)."""
+
+
+class StudyError(RuntimeError):
+    """The study could not start (the scheduler unreachable, `out` not writable) or go on (a
+    worker lost for good); the rows done are in results.csv."""
+
+
+def _one_line(e):
+    if isinstance(e, OSError) and e.strerror:
+        return f"{e.filename}: {e.strerror}" if e.filename else e.strerror
+    return " ".join(str(e).split()) or type(e).__name__
+
+
+def _rows_done(results, total):
+    if not results.count:
+        return f"no run ended ({results.path} is as it was)"
+    return f"{results.count} of {total} runs in {results.path}; --resume runs the rest"
 
 
 def _ignore_sigint():
@@ -71,13 +91,42 @@ def _dask(todo, client):
         client.cancel([f for f in futures if not f.done()])
 
 
+def _connect(scheduler):
+    """A client of the scheduler at `scheduler`. @raises StudyError when it cannot be reached
+    (within CONNECT_TIMEOUT), ValueError for an address that is not one."""
+    try:
+        from distributed import Client
+    except ImportError:
+        raise StudyError("--scheduler needs Dask's distributed package (pip install distributed)") \
+            from None
+    try:
+        return Client(scheduler, timeout=CONNECT_TIMEOUT)
+    except OSError as e:
+        raise StudyError(f"cannot reach the scheduler at {scheduler}: {e}") from None
+    except ValueError as e:
+        raise ValueError(f"scheduler: {e}") from None
+
+
+def _check_out(out):
+    """`out` is a folder or can be made one (no file on its path), its results.csv not a folder."""
+    folder = os.path.abspath(out)
+    while not os.path.exists(folder):
+        folder = os.path.dirname(folder)
+    if not os.path.isdir(folder):
+        raise ValueError(f"out: {folder} is a file, not a folder")
+    if os.path.isdir(os.path.join(out, "results.csv")):
+        raise ValueError(f"out: {os.path.join(out, 'results.csv')} is a folder, not a file")
+
+
 def run(plan, out="out/study", *, workers=None, client=None, scheduler=None, resume=False, progress=True):
     """Runs the plan (a path, a Plan or a dict) into `out`/results.csv (and `out`/plot.png) and
-    returns its rows (dicts
-    of column → text) in plan order. `workers`: processes of a local pool (1: in this process;
-    default: the machine's cores); `client` (a distributed.Client) or `scheduler` (its address):
-    on a Dask cluster instead. `resume`: keep the rows already in results.csv and run the rest.
-    @raises PlanError for a bad plan, Interrupted on SIGINT (after writing what is done)."""
+    returns its rows (dicts of column → text) in plan order. `workers`: processes of a local pool
+    (1: in this process; default: the machine's cores); `client` (a distributed.Client) or
+    `scheduler` (its address): on a Dask cluster instead. `resume`: keep the rows already in
+    results.csv and run the rest. Everything is checked, and the scheduler reached, before
+    anything is written in `out`.
+    @raises PlanError for a bad plan, ValueError for another bad argument, StudyError when the
+    study cannot start or go on, Interrupted on SIGINT (after writing what is done)."""
     import omnicaster
 
     if isinstance(plan, dict):
@@ -86,51 +135,41 @@ def run(plan, out="out/study", *, workers=None, client=None, scheduler=None, res
         plan = load_plan(plan)
     plan.check(omnicaster, omnicaster.asset_dir())
     runs = plan.runs(omnicaster.asset_dir())
-    columns = ["run_id", "robot", "script", "world", "fault", *plan.keys, *FIGURES, "error"]
-    os.makedirs(out, exist_ok=True)
-    results = Results(os.path.join(out, "results.csv"), columns)
+    if client is None and scheduler is None:
+        workers = max(1, os.cpu_count() or 1) if workers is None else workers
+        if not isinstance(workers, int) or isinstance(workers, bool) or workers < 1:
+            raise ValueError(f"workers: a whole number from 1, got {workers!r}")
+    _check_out(out)
+    results = Results(os.path.join(out, "results.csv"), plan.columns())
     done = results.read() if resume else {}
-    seen = set()
-    todo = []
-    for r in runs:
-        if r["run_id"] not in done and r["run_id"] not in seen:
-            todo.append(r)
-        seen.add(r["run_id"])
-    results.open(done)
-
-    own_client = None
-    if client is None and scheduler is not None:
-        from distributed import Client
-
-        client = own_client = Client(scheduler, timeout="20s")
-    if client is None and workers is None:
-        workers = max(1, os.cpu_count() or 1)
-    if client is None and (not isinstance(workers, int) or workers < 1):
-        raise ValueError(f"workers: a whole number from 1, got {workers!r}")
-    stream = _dask(todo, client) if client is not None else _local(todo, workers)
-    bar = _progress(len(seen), len(seen) - len(todo), progress)
+    todo = [r for r in runs if r["run_id"] not in done]
+    own_client = _connect(scheduler) if client is None and scheduler is not None else None
+    client = client or own_client
+    stream = _dask(todo, client) if client is not None else _local(todo, workers)  # not begun
+    bar = None
     try:
+        os.makedirs(out, exist_ok=True)
+        results.open(done if resume else None)
+        bar = _progress(len(runs), len(runs) - len(todo), progress)
         for run_, row in stream:
             results.append({"run_id": run_["run_id"], **run_["columns"], **row})
             if bar is not None:
                 bar.update(1)
     except KeyboardInterrupt:
-        results.close()
-        raise Interrupted(f"interrupted: {len(results.read())} of {len(seen)} runs in "
-                          f"{results.path}; --resume runs the rest") from None
+        raise Interrupted(f"interrupted: {_rows_done(results, len(runs))}") from None
+    except Exception as e:  # `out` not writable, a pool's process killed, a worker lost for good
+        raise StudyError(f"{_one_line(e)}; {_rows_done(results, len(runs))}") from e
     finally:
+        results.close()  # first: what is done is in results.csv, whatever comes next
         if bar is not None:
             bar.close()
         stream.close()
-        results.close()
         if own_client is not None:
             own_client.close()
     order = [r["run_id"] for r in runs]
     results.finish(order)
     rows = results.read()
-    ordered = [dict(zip(columns, rows[k])) for k in dict.fromkeys(order)]
-    x, y = plan.plot or ([plan.keys[0], "twist_rms_error.linear"] if plan.keys else
-                         ["sim_seconds", "twist_rms_error.linear"])
-    plot(os.path.join(out, "plot.png"), [rows[k] for k in dict.fromkeys(order)], columns, x, y,
+    x, y = plan.plot
+    plot(os.path.join(out, "plot.png"), [rows[k] for k in order], plan.columns(), x, y,
          ["script", "world", "fault"])
-    return ordered
+    return [dict(zip(plan.columns(), rows[k])) for k in order]

@@ -12,6 +12,8 @@ import tomllib
 
 import numpy as np
 
+from .runner import FIGURES
+
 TOP_KEYS = ("robot", "scripts", "worlds", "faults", "grid", "random", "plot")
 FAULT_KEYS = ("drive", "steer")
 
@@ -64,6 +66,18 @@ def run_id(inputs):
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
+def _number(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _repeat(values):
+    """The first value given twice (1 and 1.0 are the same value), else None."""
+    for i, v in enumerate(values):
+        if v in values[:i]:
+            return v
+    return None
+
+
 def fault_text(fault):
     """A fault table as a cell: "drive=0,1.05;steer=1,2" ("" for none)."""
     return ";".join(f"{k}={','.join(repr(x) for x in fault[k])}" for k in FAULT_KEYS if k in fault)
@@ -82,10 +96,14 @@ class Plan:
         scripts = data.get("scripts")
         if not isinstance(scripts, list) or not scripts or not all(isinstance(s, str) for s in scripts):
             raise where.error("scripts", "needs `scripts`, a list of demo scripts (names or paths)")
+        if (s := _repeat(scripts)) is not None:
+            raise where.error("scripts", f"`scripts` names '{s}' twice (remove the repeat)")
         worlds = data.get("worlds", [None])
         if not isinstance(worlds, list) or not worlds or not all(
                 w is None or isinstance(w, str) for w in worlds):
             raise where.error("worlds", "`worlds` is a list of world names or paths")
+        if (w := _repeat(worlds)) is not None:
+            raise where.error("worlds", f"`worlds` names '{w}' twice (remove the repeat)")
         faults = data.get("faults", [{}])
         if not isinstance(faults, list) or not faults or not all(isinstance(f, dict) for f in faults):
             raise where.error("faults", "`faults` is a list of tables such as {drive = [0, 1.05]}")
@@ -93,9 +111,13 @@ class Plan:
             for k, v in f.items():
                 if k not in FAULT_KEYS:
                     raise where.error("faults", f"unknown fault '{k}' (known: drive, steer)")
-                if not (isinstance(v, list) and len(v) == 2 and all(
-                        isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
-                    raise where.error("faults", f"fault {k} is [MODULE, AMOUNT], got {v!r}")
+                if not (isinstance(v, list) and len(v) == 2 and isinstance(v[0], int) and
+                        not isinstance(v[0], bool) and v[0] >= 0 and _number(v[1]) and
+                        math.isfinite(v[1])):
+                    raise where.error("faults", f"fault {k} is [MODULE, AMOUNT] (a module number "
+                                      f"from 0, a finite amount), got {v!r}")
+        if (f := _repeat(faults)) is not None:
+            raise where.error("faults", f"`faults` gives {f!r} twice (remove the repeat)")
         if "grid" in data and "random" in data:
             raise where.error("random", "give [grid] or [random], not both")
         self.robot = data["robot"]
@@ -103,12 +125,23 @@ class Plan:
         self.worlds = worlds
         self.faults = faults
         self.base = base
+        # the values plan.check loads into the robot: each of a [grid] key, both ends of a range
+        self._probes = {}
         self.keys, self.combinations = self._overrides(data, where)
         plot = data.get("plot")
         if plot is not None and not (isinstance(plot, list) and len(plot) == 2 and
                                      all(isinstance(p, str) for p in plot)):
             raise where.error("plot", "`plot` is [X, Y], two column names of results.csv")
-        self.plot = plot
+        self.plot = plot or ([self.keys[0], "twist_rms_error.linear"] if self.keys else
+                             ["sim_seconds", "twist_rms_error.linear"])
+        for name in self.plot:
+            if name not in self.columns():
+                raise where.error("plot", f"plot: '{name}' is not a column of results.csv "
+                                  "(those are the plan's keys and the summary's figures)")
+
+    def columns(self):
+        """results.csv's header."""
+        return ["run_id", "robot", "script", "world", "fault", *self.keys, *FIGURES, "error"]
 
     def _overrides(self, data, where):
         if "grid" in data:
@@ -118,6 +151,11 @@ class Plan:
             for k, values in grid.items():
                 if not isinstance(values, list) or not values:
                     raise where.error(k, f"grid key '{k}' needs a non-empty list of values")
+                # refused, not merged: a repeat is most likely a typo for another value
+                if (v := _repeat(values)) is not None:
+                    raise where.error(k, f"grid key '{k}' gives {v!r} twice (each combination "
+                                      "is run once: remove the repeat)")
+            self._probes = grid
             keys = list(grid)
             return keys, [dict(zip(keys, c)) for c in itertools.product(*grid.values())]
         if "random" in data:
@@ -125,42 +163,46 @@ class Plan:
             samples, seed = spec.pop("samples", None), spec.pop("seed", 0)
             if not isinstance(samples, int) or isinstance(samples, bool) or not 1 <= samples <= 1_000_000:
                 raise where.error("samples", "[random] needs `samples`, a whole number from 1")
-            if not isinstance(seed, int) or isinstance(seed, bool):
-                raise where.error("seed", "[random] `seed` is a whole number")
+            if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+                raise where.error("seed", "[random] `seed` is a whole number from 0")
             ranges = _flatten(spec)
             if not ranges:
                 raise where.error("random", "[random] needs at least one key with [lo, hi]")
             for k, r in ranges.items():
-                if not (isinstance(r, list) and len(r) == 2 and all(
-                        isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-                        for x in r) and r[0] <= r[1]):
+                if not (isinstance(r, list) and len(r) == 2 and
+                        all(_number(x) and math.isfinite(x) for x in r) and r[0] <= r[1]):
                     raise where.error(k, f"random key '{k}' needs [lo, hi] with lo <= hi")
+            self._probes = ranges
             rng = np.random.default_rng(seed)
             keys = list(ranges)
-            rows = []
+            rows = {}
             for _ in range(samples):
                 row = {}
                 for k in keys:
                     lo, hi = ranges[k]
                     if isinstance(lo, int) and isinstance(hi, int):
-                        row[k] = int(rng.integers(lo, hi + 1))
+                        row[k] = int(rng.integers(lo, hi, endpoint=True))
                     else:
                         row[k] = float(rng.uniform(lo, hi))
-                rows.append(row)
-            return keys, rows
+                # a sample drawn again (whole-number ranges) is the same run: kept once
+                rows.setdefault(tuple(row.values()), row)
+            return keys, list(rows.values())
         return [], [{}]
 
     def check(self, omnicaster, asset_dir):
-        """What every run shares is checked once, up front: the robot, each script and world
-        loads, and each override key is one the robot file knows (with its first value; a bad
-        value of a known key is that run's error, recorded in its row)."""
+        """What the runs share is checked once, up front: the robot, each script and world loads;
+        each value of a [grid] key (both ends of a [random] range), the other keys at their first
+        value, is one the robot file takes; each fault is one the robot takes. A problem of a
+        combination (wheels that overlap at some offset and radius only) is that run's error,
+        recorded in its row."""
         try:
             omnicaster.Robot.load(self.robot_path())
         except ValueError as e:
             raise self._where.error("robot", f"robot: {e}") from None
-        for script in self.scripts:
+        scripts = [_resolve(s, os.path.join(asset_dir, "demos"), self.base) for s in self.scripts]
+        for script in scripts:
             try:
-                omnicaster.Script.load(_resolve(script, os.path.join(asset_dir, "demos"), self.base))
+                omnicaster.Script.load(script)
             except ValueError as e:
                 raise self._where.error("scripts", f"scripts: {e}") from None
         for world in self.worlds:
@@ -169,12 +211,30 @@ class Plan:
                     omnicaster.World.load(_resolve(world, None, self.base))
             except ValueError as e:
                 raise self._where.error("worlds", f"worlds: {e}") from None
-        for k in self.keys:
+        first = {k: values[0] for k, values in self._probes.items()}
+        probes = [{**first, k: v} for k, values in self._probes.items() for v in values[1:]]
+        for overrides in [first, *probes]:
             try:
-                omnicaster.Robot.load(self.robot_path(), {k: self.combinations[0][k]})
+                omnicaster.Robot.load(self.robot_path(), overrides)
             except ValueError as e:
-                if "unknown" in str(e) or "expected section.key" in str(e):
-                    raise self._where.error(k, f"key '{k}': {e}") from None
+                # the loader names a bad override "--set KEY=VALUE" (a value it cannot take as
+                # such) or "overrides[KEY]" (a value with no robot-file form); anything else is
+                # the combination's problem
+                m = re.match(r"(?:--set |overrides\[)([^=\]]+)", str(e))
+                if m:
+                    raise self._where.error(m.group(1), f"key '{m.group(1)}': {e}") from None
+        for fault in self.faults:
+            if not fault:
+                continue
+            try:
+                omnicaster.Simulation(scripts[0], robot=self.robot_path(), overrides=first or None,
+                                      faults={k: tuple(v) for k, v in fault.items()},
+                                      telemetry_every=0)
+            except ValueError as e:
+                # the binding's own check ("faults[steer]: ...") and the module's existence
+                # ("--perturb-steer: module 4 does not exist ...")
+                if str(e).startswith(("faults", "--perturb")):
+                    raise self._where.error("faults", f"faults: {e}") from None
 
     def robot_path(self):
         return _resolve(self.robot, None, self.base)
@@ -208,7 +268,13 @@ def load_plan(path):
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        raise PlanError(f"{path}: {e}") from None
+        # tomllib ends its message with "(at line L, column C)" or "(at end of document)"
+        m = re.fullmatch(r"(.*) \(at line (\d+), column (\d+)\)", str(e))
+        if m:
+            raise PlanError(f"{path}:{m[2]}: TOML syntax error: {m[1]} (column {m[3]})") from None
+        message = str(e).removesuffix(" (at end of document)")
+        raise PlanError(f"{path}:{len(text.splitlines()) or 1}: TOML syntax error: {message} "
+                        "(at the end)") from None
     return Plan(str(path), text, data, os.path.dirname(os.path.abspath(path)))
 
 

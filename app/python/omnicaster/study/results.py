@@ -1,6 +1,9 @@
 """results.csv: one row per run, appended and flushed as each run ends, so that nothing done is
-lost; read back for --resume; put in plan order (atomically) when the study completes."""
+lost; read back for --resume; put in plan order (atomically) when the study completes. A new
+study's rows go to a temporary file that replaces results.csv at its first row: until then (a
+study refused, stopped or failed before any run ended) results.csv is as it was."""
 
+import contextlib
 import csv
 import os
 import tempfile
@@ -22,6 +25,8 @@ class Results:
         self.path = path
         self.columns = columns
         self._file = None
+        self._pending = None  # a new study's file until its first row
+        self.count = 0  # the rows in the file being written
 
     def read(self):
         """The rows already there, by run_id (a row cut short by a crash is dropped).
@@ -42,23 +47,47 @@ class Results:
                     rows[fields[0]] = fields
         return rows
 
-    def open(self, keep):
-        """Starts the file again with the rows to keep (complete ones), then appends."""
-        self._rewrite([keep[k] for k in keep])
-        self._file = open(self.path, "a", newline="")
+    def open(self, keep=None):
+        """Appends from here. `keep` (--resume): the rows to keep (complete ones), results.csv
+        rewritten with them; None: a new study, in a temporary file until its first row."""
+        if keep is not None:
+            self._rewrite(list(keep.values()))
+            self._file = open(self.path, "a", newline="")
+        else:
+            # named before it is made: a SIGINT at any point leaves close() its name to remove
+            folder = os.path.dirname(os.path.abspath(self.path))
+            self._pending = os.path.join(folder, f".results-{os.getpid()}.csv")
+            self._file = open(self._pending, "w", newline="")
+            csv.writer(self._file).writerow(self.columns)
         self._writer = csv.writer(self._file)
+        self.count = len(keep or ())
 
     def append(self, row):
         fields = [cell(row.get(c)) for c in self.columns]
+        self.count += 1  # first: a SIGINT mid-row still leaves close() a file to keep
         self._writer.writerow(fields)
         self._file.flush()
         os.fsync(self._file.fileno())
+        self._settle()
         return fields
 
     def close(self):
         if self._file:
             self._file.close()
             self._file = None
+        self._settle()
+
+    def _settle(self):
+        """The temporary file becomes results.csv once it has a row (the open file follows the
+        rename); closed with none, it is dropped and results.csv is left as it was."""
+        if self._pending and self.count:
+            os.replace(self._pending, self.path)
+        elif self._pending and self._file is None:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(self._pending)
+        else:
+            return
+        self._pending = None
 
     def finish(self, order):
         """The rows in plan order (`order`: run ids), written to a temporary file then renamed."""
