@@ -4,6 +4,7 @@ set(OMNICASTER_CORE_SOURCES
   math/se2.cpp
   model/module_geometry.cpp
   model/robot_params.cpp
+  model/robot_ranges.cpp
   model/world.cpp
   kinematics/module_kinematics.cpp
   kinematics/platform_kinematics.cpp

@@ -49,6 +49,7 @@ constexpr std::string_view kBase =
     "caption = \"OSC\"\n";                  // 19
 
 using testing_input::Match;
+using testing_input::out_of_range;
 using testing_input::replaced;
 
 std::string with(std::string_view from, std::string_view to) {
@@ -608,7 +609,7 @@ TEST(FormatDemoScript, AwkwardValuesRoundTrip) {
   twist.caption = "quotes \" and \\ backslashes, é, \xe2\x86\x92";
   ScriptEvent waypoint;
   waypoint.t = 0.1;
-  waypoint.waypoint = Pose2(-12345678.9, 2.0 / 3.0, 33.3 * (kPi / 180));
+  waypoint.waypoint = Pose2(-1234.56789, 2.0 / 3.0, 33.3 * (kPi / 180));
   waypoint.panels = PanelVisibility::none();
   waypoint.camera = CameraMode::fixed;
   ScriptEvent set;
@@ -900,7 +901,7 @@ TEST(BadScript, SetKeysAndValuesAreTheRobotFiles) {
   EXPECT_TRUE(Refuses(with(kSet, "{ \"limits.kv\" = 50.0 }"), 16,
                       "set: unknown key 'kv' in [limits] (it belongs in [controller])"));
   EXPECT_TRUE(Refuses(with(kSet, "{ \"controller.kv\" = -50.0 }"), 16,
-                      "set: controller.kv: must be a finite number >= 0, got -50"));
+                      "set: " + out_of_range("controller.kv", "-50")));
   EXPECT_TRUE(Refuses(with(kSet, "{ \"controller.kv\" = \"fast\" }"), 16,
                       "set: controller.kv: expected a number, got a string"));
   EXPECT_TRUE(Refuses(with(kSet, "{ \"controller.kv\" = nan }"), 16,
@@ -920,7 +921,7 @@ TEST(BadScript, SetKeysAndValuesAreTheRobotFiles) {
   EXPECT_TRUE(Refuses(std::string(kBase) +
                           "[[event]]\nt = 15.0\n[event.set]\n\"controller.kv\" = 3\n"
                           "\"limits.drive_rate\" = -1\n",
-                      24, "set: limits.drive_rate: must be a finite number > 0, got -1"));
+                      24, "set: " + out_of_range("limits.drive_rate", "-1")));
 }
 
 TEST(BadScript, SetAccumulatesOverEvents) {

@@ -47,13 +47,13 @@ Played play(const DemoScript& script, const std::vector<std::string>& overrides)
     out.max_reference_acceleration = std::max(out.max_reference_acceleration, a.head<2>().norm());
     out.max_steer_rate = std::max(out.max_steer_rate, s.state.steer_rate.cwiseAbs().maxCoeff());
     if (a.norm() > 1e-9) {
-      const ModuleVector grip = before.state.contact_friction.cwiseProduct(before.state.normal_force);
+      const ModuleVector grip =
+          before.state.contact_friction.cwiseProduct(before.state.normal_force);
       const auto problem =
           capacity_problem(sim.params(), before.reading.steer,
                            capacity_limits_at(sim.params(), before.reading.rates, grip));
       if (problem) {
-        const double extent =
-            acceleration_extent(*problem, ForceSet::achievable, a.normalized());
+        const double extent = acceleration_extent(*problem, ForceSet::achievable, a.normalized());
         out.max_over_capacity = std::max(out.max_over_capacity, a.norm() / extent);
       }
     }
@@ -105,22 +105,23 @@ TEST(ReferencePhysics, TheSwerveHasNoSpikeInEitherModeWithEitherLaw) {
     }
     EXPECT_LE(grip.stats.max_grip_use, 0.8 * zero.stats.max_grip_use);
     const std::string name(kControllerModes.name(mode));
-    RecordProperty(name, "max grip use zero_internal " + std::to_string(zero.stats.max_grip_use) +
-                             ", grip_balanced " + std::to_string(grip.stats.max_grip_use) +
-                             "; internal force max " +
-                             std::to_string(zero.stats.max_internal_force) + " N; steer rate max " +
-                             std::to_string(zero.max_steer_rate) + " rad/s; held back by the swing " +
-                             std::to_string(zero.stats.limit_seconds[static_cast<std::size_t>(
-                                 ReferenceLimit::steer_rate)]) +
-                             " s");
+    RecordProperty(
+        name,
+        "max grip use zero_internal " + std::to_string(zero.stats.max_grip_use) +
+            ", grip_balanced " + std::to_string(grip.stats.max_grip_use) + "; internal force max " +
+            std::to_string(zero.stats.max_internal_force) + " N; steer rate max " +
+            std::to_string(zero.max_steer_rate) + " rad/s; held back by the swing " +
+            std::to_string(
+                zero.stats.limit_seconds[static_cast<std::size_t>(ReferenceLimit::steer_rate)]) +
+            " s");
   }
 }
 
 TEST(ReferencePhysics, TheSwerveOnIdealJointsHasNoSpikeInOperationalSpace) {
   const Played zero = play(swerve(ControllerMode::operational_space),
-                        cart({"motors.enabled=false", law("zero_internal")}));
+                           cart({"motors.enabled=false", law("zero_internal")}));
   const Played grip = play(swerve(ControllerMode::operational_space),
-                        cart({"motors.enabled=false", law("grip_balanced")}));
+                           cart({"motors.enabled=false", law("grip_balanced")}));
   expect_no_spike(zero);
   expect_no_spike(grip);
   EXPECT_LE(grip.stats.max_grip_use, 0.8 * zero.stats.max_grip_use);
@@ -137,7 +138,8 @@ struct Push {
   double acceleration;
   RunStatistics stats;
 };
-Push push(ControllerMode mode, const std::string& world, const std::vector<std::string>& overrides) {
+Push push(ControllerMode mode, const std::string& world,
+          const std::vector<std::string>& overrides) {
   DemoScript script = parse_demo_script(
       "robot = \"paper-4-motors\"\nduration = 2.6\n[[event]]\nt = 0.0\ntwist = [0.1, 0.01, 0.0]\n"
       "[[event]]\nt = 2.0\ntwist = [1.0, 0.0, 0.0]\n",
@@ -145,7 +147,8 @@ Push push(ControllerMode mode, const std::string& world, const std::vector<std::
   if (!world.empty()) use_world(script, world);
   script.controller = mode;
   script.world.world.ground.rolling_resistance = 0.0;
-  std::vector<std::string> all = {"limits.linear_acceleration=5", "controller.rolling_resistance=0"};
+  std::vector<std::string> all = {"limits.linear_acceleration=5",
+                                  "controller.rolling_resistance=0"};
   all.insert(all.end(), overrides.begin(), overrides.end());
   Simulation sim(script, all);
   Push out{};
@@ -172,13 +175,14 @@ TEST(ReferencePhysics, ARequestBeyondTheMotorsIsMetAtTheirCapacity) {
   ASSERT_LT(expected, 2.0);
   for (const ControllerMode mode : {ControllerMode::kinematic, ControllerMode::operational_space}) {
     SCOPED_TRACE(std::string(kControllerModes.name(mode)));
-    const Push p = push(mode, "", {"motors.drive.peak_torque=0.15"});
+    const Push p =
+        push(mode, "", {"motors.drive.peak_torque=0.15", "motors.drive.continuous_torque=0.15"});
     EXPECT_NEAR(p.acceleration / expected, 1.0, 0.10);
     EXPECT_LT(p.stats.max_grip_use, 1.0);
     EXPECT_EQ(p.stats.binding_limit(), ReferenceLimit::torque);
-    RecordProperty(std::string(kControllerModes.name(mode)),
-                   std::to_string(p.acceleration) + " m/s² (closed form " +
-                       std::to_string(expected) + ")");
+    RecordProperty(
+        std::string(kControllerModes.name(mode)),
+        std::to_string(p.acceleration) + " m/s² (closed form " + std::to_string(expected) + ")");
   }
 }
 
@@ -198,8 +202,8 @@ TEST(ReferencePhysics, ARequestBeyondTheGripIsMetAtTheGripsCapacity) {
   EXPECT_LT(p.stats.max_grip_use, 1.0);
   EXPECT_EQ(p.stats.binding_limit(), ReferenceLimit::grip);
   RecordProperty("acceleration", std::to_string(p.acceleration) + " m/s² (the capacity " +
-                                     std::to_string(expected) + ", μ g " +
-                                     std::to_string(mu * g) + ")");
+                                     std::to_string(expected) + ", μ g " + std::to_string(mu * g) +
+                                     ")");
 }
 
 // ---- 5. a trajectory tracked in operational space, from a CSV file or [[sample]] tables

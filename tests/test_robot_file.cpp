@@ -40,6 +40,7 @@ constexpr std::string_view kBase =
     "mode = \"kinematic\"\n";           // 14
 
 using testing_input::Match;
+using testing_input::out_of_range;
 using testing_input::replaced;
 
 std::string with(std::string_view from, std::string_view to) {
@@ -202,9 +203,8 @@ TEST(ShippedRobots, AllLoadAndValidate) {
     EXPECT_EQ(p.name, stem);
     EXPECT_TRUE(validate(p).empty());
   }
-  EXPECT_EQ(names,
-            (std::set<std::string>{"paper-3", "paper-4", "paper-4-motors", "paper-5", "small-offset",
-                                   "xr4000"}));
+  EXPECT_EQ(names, (std::set<std::string>{"paper-3", "paper-4", "paper-4-motors", "paper-5",
+                                          "small-offset", "xr4000"}));
 }
 
 TEST(ShippedRobots, PaperBaseHasThePapersValues) {
@@ -362,7 +362,7 @@ TEST(Overrides, AreValidatedLikeTheFile) {
                       "'operational_space')"));
   EXPECT_TRUE(Refuses(kBase, {"geometry.caster_offset=-0.01"},
                       at_override("geometry.caster_offset=-0.01"),
-                      "geometry.caster_offset: must be a finite number > 0", Match::prefix));
+                      "geometry.caster_offset: must be within", Match::prefix));
   EXPECT_TRUE(Refuses(kBase, {"geometry.angles_deg=[0, 120, 240]"},
                       at_override("geometry.angles_deg=[0, 120, 240]"),
                       "geometry.angles_deg: expected 4 angles (one per module, geometry.count = "
@@ -468,18 +468,14 @@ TEST(BadInput, NonPositiveLengths) {
     std::string message;
   };
   const std::vector<Case> cases = {
-      {"wheel_radius = 0.05", "wheel_radius = 0", 6,
-       "geometry.wheel_radius: must be a finite "
-       "number > 0, got 0"},
+      {"wheel_radius = 0.05", "wheel_radius = 0", 6, out_of_range("geometry.wheel_radius", "0")},
       {"wheel_radius = 0.05", "wheel_radius = -0.05", 6,
-       "geometry.wheel_radius: must be a finite number > 0, got -0.05"},
-      {"caster_offset = 0.02", "caster_offset = 0", 7,
-       "geometry.caster_offset: must be a finite number > 0, got 0"},
+       out_of_range("geometry.wheel_radius", "-0.05")},
+      {"caster_offset = 0.02", "caster_offset = 0", 7, out_of_range("geometry.caster_offset", "0")},
       {"caster_offset = 0.02", "caster_offset = -0.02", 7,
-       "geometry.caster_offset: must be a finite number > 0, got -0.02"},
-      {"radius = 0.325", "radius = 0", 4, "geometry.radius: must be a finite number > 0, got 0"},
-      {"radius = 0.325", "radius = -0.3", 4,
-       "geometry.radius: must be a finite number > 0, got -0.3"},
+       out_of_range("geometry.caster_offset", "-0.02")},
+      {"radius = 0.325", "radius = 0", 4, out_of_range("geometry.radius", "0")},
+      {"radius = 0.325", "radius = -0.3", 4, out_of_range("geometry.radius", "-0.3")},
   };
   for (const Case& c : cases) {
     EXPECT_TRUE(Refuses(with(c.from, c.to), at_line(c.line), c.message));
@@ -487,14 +483,14 @@ TEST(BadInput, NonPositiveLengths) {
 }
 
 TEST(BadInput, NegativeMassOrInertia) {
-  EXPECT_TRUE(Refuses(with("wheel = 1", "wheel = -1"), at_line(9),
-                      "mass.wheel: must be a finite number >= 0, got -1"));
+  EXPECT_TRUE(
+      Refuses(with("wheel = 1", "wheel = -1"), at_line(9), out_of_range("mass.wheel", "-1")));
   EXPECT_TRUE(Refuses(with("module = 50.0", "module = -50"), at_line(10),
-                      "mass.module: must be a finite number >= 0, got -50"));
+                      out_of_range("mass.module", "-50")));
   for (const std::string key : {"wheel_spin_inertia", "wheel_yaw_inertia", "module_radius",
                                 "module_yaw_inertia", "chassis", "chassis_yaw_inertia"}) {
     EXPECT_TRUE(Refuses(with("module = 50.0", "module = 50.0\n" + key + " = -0.001"), at_line(11),
-                        "mass." + key + ": must be a finite number >= 0, got -0.001"));
+                        out_of_range("mass." + key, "-0.001")));
   }
 }
 
@@ -503,11 +499,11 @@ TEST(BadInput, NonPositiveLimitOrNegativeGain) {
        {"steer_rate", "drive_rate", "steer_torque", "drive_torque", "linear_speed", "angular_speed",
         "linear_acceleration", "angular_acceleration", "command_timeout"}) {
     EXPECT_TRUE(Refuses(with("steer_rate = 12.0", key + " = 0"), at_line(12),
-                        "limits." + key + ": must be a finite number > 0, got 0"));
+                        out_of_range("limits." + key, "0")));
   }
   for (const std::string key : {"kp", "kv", "pose_gain"}) {
     EXPECT_TRUE(Refuses(with("mode = \"kinematic\"", key + " = -1"), at_line(14),
-                        "controller." + key + ": must be a finite number >= 0, got -1"));
+                        out_of_range("controller." + key, "-1")));
   }
 }
 
@@ -577,20 +573,18 @@ TEST(BadInput, MotorKeys) {
     const std::size_t at = text.find(key + " = ", text.find("[motors.drive]"));
     const std::size_t end = text.find('\n', at);
     EXPECT_TRUE(Refuses(text.substr(0, at) + key + " = 0" + text.substr(end), at_line(line),
-                        "motors.drive." + key + ": must be a finite number > 0, got 0"));
+                        out_of_range("motors.drive." + key, "0")));
   }
   EXPECT_TRUE(Refuses(with_drive_motor("no_load_speed = 6000", "no_load_speed = -3000"),
-                      at_line(20),
-                      "motors.drive.no_load_speed: must be a finite number > 0 [rpm], got -3000"));
+                      at_line(20), out_of_range("motors.drive.no_load_speed", "-3000")));
   // η in (0, 1]
   EXPECT_TRUE(Refuses(with_drive_motor("efficiency = 0.8", "efficiency = 1.2"), at_line(22),
-                      "motors.drive.efficiency: must be in (0, 1], got 1.2"));
+                      out_of_range("motors.drive.efficiency", "1.2")));
   EXPECT_TRUE(Refuses(with_drive_motor("efficiency = 0.8", "efficiency = 0"), at_line(22),
-                      "motors.drive.efficiency: must be in (0, 1], got 0"));
+                      out_of_range("motors.drive.efficiency", "0")));
   // a negative inertia
   EXPECT_TRUE(Refuses(with_drive_motor("rotor_inertia = 1e-5", "rotor_inertia = -1e-5"),
-                      at_line(21),
-                      "motors.drive.rotor_inertia: must be a finite number >= 0, got -1e-05"));
+                      at_line(21), out_of_range("motors.drive.rotor_inertia", "-1e-05")));
   // an unknown key, a missing one, a misspelt table
   EXPECT_TRUE(Refuses(with_drive_motor("gear_ratio = 20", "gear_ration = 20"), at_line(16),
                       "unknown key 'gear_ration' in [motors.drive] (did you mean 'gear_ratio'?)"));
@@ -601,7 +595,7 @@ TEST(BadInput, MotorKeys) {
   // and from the command line
   EXPECT_TRUE(Refuses(with_drive_motor(), {"motors.drive.efficiency=2"},
                       at_override("motors.drive.efficiency=2"),
-                      "motors.drive.efficiency: must be in (0, 1], got 2"));
+                      out_of_range("motors.drive.efficiency", "2")));
   EXPECT_TRUE(Refuses(kBase, {"motors.steer.gear_ratio=20"},
                       at_override("motors.steer.gear_ratio=20"),
                       "missing required key 'stall_torque' in [motors.steer]"));
@@ -781,9 +775,9 @@ TEST(RobotFile, RefusesBadModuleTables) {
   EXPECT_TRUE(Refuses(with_modules("[[module]]\nwheel_radios = 0.05\n"), at_line(16),
                       "unknown key 'wheel_radios' in [[module]] (did you mean 'wheel_radius'?)"));
   EXPECT_TRUE(Refuses(with_modules("[[module]]\ncaster_offset = -0.001\n"), at_line(16),
-                      "module[0].caster_offset: must be > 0, got -0.001"));
+                      out_of_range("module[0].caster_offset", "-0.001")));
   EXPECT_TRUE(Refuses(with_modules("[[module]]\nsteer_offset_deg = 200\n"), at_line(16),
-                      "module[0].steer_offset_deg: must be within ±180°, got 200"));
+                      out_of_range("module[0].steer_offset_deg", "200")));
   EXPECT_TRUE(Refuses(with_modules("[[module]]\nradius = nan\n"), at_line(16),
                       "module[0].radius:", Match::prefix));
   EXPECT_TRUE(Refuses(with_modules("[[module]]\n[[module]]\n[[module]]\n[[module]]\n[[module]]\n"),

@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing_input::Match;
+using testing_input::out_of_range;
 using testing_input::refuses;
 using testing_input::replaced;
 
@@ -102,15 +103,15 @@ TEST(BadWorld, UnknownKindsAndKeysAreNamed) {
 
 TEST(BadWorld, NonPositiveSizesAndFrictionAreRefusedAtTheirLine) {
   EXPECT_TRUE(Refuses(replaced(kWorld, "height = 0.1", "height = 0"), 12,
-                      "obstacle[0].height: must be a finite number > 0, got 0"));
+                      out_of_range("obstacle[0].height", "0")));
   EXPECT_TRUE(Refuses(replaced(kWorld, "width = 1.2", "width = -1"), 11,
-                      "obstacle[0].width: must be a finite number > 0, got -1"));
+                      out_of_range("obstacle[0].width", "-1")));
   EXPECT_TRUE(Refuses(replaced(kWorld, "size = [1.0, 2.0]", "size = [1.0, 0.0]"), 16,
-                      "obstacle[1].size: must be a finite number > 0, got 0"));
+                      out_of_range("obstacle[1].size", "0")));
   EXPECT_TRUE(Refuses(replaced(kWorld, "friction = 0.15", "friction = 0"), 17,
-                      "obstacle[1].friction: must be a finite number > 0, got 0"));
+                      out_of_range("obstacle[1].friction", "0")));
   EXPECT_TRUE(Refuses(replaced(kWorld, "friction = 0.8", "friction = -0.8"), 3,
-                      "ground.friction: must be a finite number > 0, got -0.8"));
+                      out_of_range("ground.friction", "-0.8")));
   EXPECT_TRUE(Refuses(replaced(kWorld, "height = 0.1", "height = nan"), 12,
                       "obstacle[0].height: must be a finite number, got nan"));
   EXPECT_TRUE(Refuses(replaced(kWorld, "size = [1.0, 2.0]", "size = [1.0]"), 16,
@@ -201,13 +202,10 @@ TEST(RobotFileSuspension, KeysAndBadValues) {
     return refuses([&] { return load_robot_file(paper, {set}); }, "--set " + set, 0, message,
                    Match::exact);
   };
-  EXPECT_TRUE(refused("suspension.stiffness=0",
-                      "suspension.stiffness: must be a finite number > 0, got 0"));
-  EXPECT_TRUE(refused("suspension.travel=-0.01",
-                      "suspension.travel: must be a finite number > 0, got -0.01"));
-  EXPECT_TRUE(
-      refused("suspension.damping=-1", "suspension.damping: must be a finite number >= 0, got -1"));
-  EXPECT_TRUE(refused("mass.com_height=0", "mass.com_height: must be a finite number > 0, got 0"));
+  EXPECT_TRUE(refused("suspension.stiffness=0", out_of_range("suspension.stiffness", "0")));
+  EXPECT_TRUE(refused("suspension.travel=-0.01", out_of_range("suspension.travel", "-0.01")));
+  EXPECT_TRUE(refused("suspension.damping=-1", out_of_range("suspension.damping", "-1")));
+  EXPECT_TRUE(refused("mass.com_height=0", out_of_range("mass.com_height", "0")));
   EXPECT_TRUE(refused("suspension.enabled=1",
                       "suspension.enabled: expected true or false, got an integer"));
   EXPECT_TRUE(refused("suspension.stifness=1",

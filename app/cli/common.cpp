@@ -11,6 +11,8 @@
 #include "app/files/robot_file.hpp"
 #include "core/base/units.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
+#include "core/model/motion_ranges.hpp"
+#include "core/model/robot_ranges.hpp"
 
 namespace omnicaster {
 
@@ -58,23 +60,40 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   return values;
 }
 
-Range parse_range(const std::string& text, const std::string& option) {
+namespace {
+
+// lo ≤ hi, both within the range of `range_key`.
+void check_bounds(double lo, double hi, const std::string& text, const std::string& option,
+                  std::string_view range_key) {
+  const PhysicalRange& range = robot_key_range(range_key);
+  for (const double v : {lo, hi}) {
+    if (const std::string problem = range_problem(v, range); !problem.empty()) {
+      throw InputError(option, 0, "each bound " + problem + " (in '" + text + "')");
+    }
+  }
+  if (!(hi >= lo)) throw InputError(option, 0, "needs lo <= hi, got '" + text + "'");
+}
+
+}  // namespace
+
+Range parse_range(const std::string& text, const std::string& option, std::string_view range_key) {
   const auto parts = split(text, ':');
   if (parts.size() != 3) throw InputError(option, 0, "expected lo:hi:n, got '" + text + "'");
   const double lo = parse_number(parts[0], option, text), hi = parse_number(parts[1], option, text);
   const double n = parse_number(parts[2], option, text);
-  if (!(lo > 0 && hi >= lo)) throw InputError(option, 0, "needs 0 < lo <= hi, got '" + text + "'");
+  check_bounds(lo, hi, text, option, range_key);
   if (!(n >= 1 && n <= 10000 && n == std::floor(n))) {
     throw InputError(option, 0, "n must be a whole number from 1 to 10000, got '" + text + "'");
   }
   return {lo, hi, static_cast<int>(n)};
 }
 
-Interval parse_interval(const std::string& text, const std::string& option) {
+Interval parse_interval(const std::string& text, const std::string& option,
+                        std::string_view range_key) {
   const auto parts = split(text, ':');
   if (parts.size() != 2) throw InputError(option, 0, "expected lo:hi, got '" + text + "'");
   const double lo = parse_number(parts[0], option, text), hi = parse_number(parts[1], option, text);
-  if (!(lo > 0 && hi >= lo)) throw InputError(option, 0, "needs 0 < lo <= hi, got '" + text + "'");
+  check_bounds(lo, hi, text, option, range_key);
   return {lo, hi};
 }
 
@@ -82,9 +101,18 @@ ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> hea
                          const RobotParams& params, double default_heading_deg) {
   const int n = params.geometry.count;
   if (steer_deg.empty()) {
-    return parallel_steer(params, deg_to_rad(heading_deg.value_or(default_heading_deg)));
+    const double heading = heading_deg.value_or(default_heading_deg);
+    if (const std::string problem = range_problem(heading, kSteerAngleRange); !problem.empty()) {
+      throw InputError("--heading-deg", 0, problem);
+    }
+    return parallel_steer(params, deg_to_rad(heading));
   }
   const std::vector<double> deg = parse_number_list(steer_deg, "--steer-deg");
+  for (const double angle : deg) {
+    if (const std::string problem = range_problem(angle, kSteerAngleRange); !problem.empty()) {
+      throw InputError("--steer-deg", 0, "each angle " + problem);
+    }
+  }
   if (static_cast<int>(deg.size()) != n) {
     throw InputError("--steer-deg", 0,
                      "needs " + std::to_string(n) + " angles (one per module), got " +

@@ -8,6 +8,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/files/demo_script.hpp"
@@ -50,10 +51,12 @@ Size parse_size(const std::string& text, const std::string& option = "--size");
 
 // "a,b,c" → numbers. @throws InputError naming `option` on a malformed list.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
-// "lo:hi:n" (n ≥ 1, 0 < lo ≤ hi). @throws InputError naming `option`.
-Range parse_range(const std::string& text, const std::string& option);
-// "lo:hi" (0 < lo ≤ hi). @throws InputError naming `option`.
-Interval parse_interval(const std::string& text, const std::string& option);
+// "lo:hi:n" (n ≥ 1, lo ≤ hi, both within the robot-file key `range_key`'s physical range).
+// @throws InputError naming `option`.
+Range parse_range(const std::string& text, const std::string& option, std::string_view range_key);
+// "lo:hi" (lo ≤ hi, both within `range_key`'s range). @throws InputError naming `option`.
+Interval parse_interval(const std::string& text, const std::string& option,
+                        std::string_view range_key);
 
 // The steer angles of --steer-deg a,b,... (one per module), else every wheel along
 // --heading-deg ψ, else along `default_heading_deg`. @throws InputError for a bad list.

@@ -8,9 +8,12 @@
 #include "app/cli/common.hpp"
 #include "app/files/input_error.hpp"
 #include "app/reports/design_report.hpp"
+#include "app/reports/json_output.hpp"
 #include "core/analyses/capacity_sweeps.hpp"
 #include "core/analyses/design_search.hpp"
+#include "core/base/number_text.hpp"
 #include "core/base/units.hpp"
+#include "core/model/world.hpp"
 
 namespace omnicaster {
 
@@ -37,8 +40,8 @@ void print_grid(std::ostream& out, const std::vector<DesignCandidate>& table) {
       << "th:\n       b [m]       r [m]   worst cond\n";
   for (std::size_t k = 0; k < table.size(); k += every) {
     const DesignCandidate& c = table[k];
-    out << std::setw(12) << c.caster_offset << std::setw(12) << c.wheel_radius << std::setw(13)
-        << c.worst_condition << '\n';
+    out << column(number_text(c.caster_offset), 12) << column(number_text(c.wheel_radius), 12)
+        << column(number_text(c.worst_condition), 13) << '\n';
   }
 }
 
@@ -47,8 +50,9 @@ void print_grid(std::ostream& out, const std::vector<DesignCandidate>& table) {
 // metric.
 void run_acceleration(const Options& o, const RobotParams& params, Interval offset,
                       std::optional<Interval> radius, std::ostream& out) {
-  if (!(o.friction > 0 && o.friction <= 10)) {
-    throw InputError("--friction", 0, "must be in (0, 10]");
+  if (const std::string problem = range_problem(o.friction, world_friction_range());
+      !problem.empty()) {
+    throw InputError("--friction", 0, problem);
   }
   const AccelerationDesign design = acceleration_design(params, offset, radius, o.friction);
   const AccelerationSearchResult& result = design.result;
@@ -80,16 +84,18 @@ void run_acceleration(const Options& o, const RobotParams& params, Interval offs
       << "):\n       b [m]       r [m]   worst a [m/s²]\n";
   for (std::size_t k = 0; k < result.table.size(); k += every) {
     const AccelerationCandidate& c = result.table[k];
-    out << std::setw(12) << c.caster_offset << std::setw(12) << c.wheel_radius << std::setw(15)
-        << c.worst_acceleration << '\n';
+    out << column(number_text(c.caster_offset), 12) << column(number_text(c.wheel_radius), 12)
+        << column(number_text(c.worst_acceleration), 15) << '\n';
   }
 }
 
 void run(const Options& o, std::ostream& out) {
   const RobotParams params = o.robot.load();
-  const Interval offset = parse_interval(o.offset_range, "--offset-range");
+  const Interval offset =
+      parse_interval(o.offset_range, "--offset-range", "geometry.caster_offset");
   std::optional<Interval> radius;
-  if (!o.radius_range.empty()) radius = parse_interval(o.radius_range, "--radius-range");
+  if (!o.radius_range.empty())
+    radius = parse_interval(o.radius_range, "--radius-range", "geometry.wheel_radius");
   if (o.objective == "acceleration") return run_acceleration(o, params, offset, radius, out);
   if (o.objective != "condition") {
     throw InputError("--objective", 0,

@@ -37,9 +37,12 @@ void run(const Options& o, std::ostream& out) {
   if (format == ExportFormat::urdf) {
     text = urdf_text(params);
   } else {
-    World world;
-    if (!o.world.empty()) world = load_world(o.world, {}, "--world", 0, "").world;
-    text = mjcf_text(params, world);
+    WorldFile world;
+    if (!o.world.empty()) {
+      world = load_world(o.world, {}, "--world", 0, "");
+      check_start_clear(world, params);  // as a run does: no wheel may start inside an obstacle
+    }
+    text = mjcf_text(params, world.world);
   }
   write_output_file(o.out, text, &out);
   out << "wrote " << o.out << " (" << kExportFormats.name(format) << ", " << params.name << ")\n";

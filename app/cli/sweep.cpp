@@ -12,6 +12,8 @@
 #include "core/analyses/capacity_sweeps.hpp"
 #include "core/analyses/sweeps.hpp"
 #include "core/base/units.hpp"
+#include "core/model/motion_ranges.hpp"
+#include "core/model/world.hpp"
 
 namespace omnicaster {
 
@@ -77,8 +79,9 @@ std::vector<int> parse_counts(const std::string& text, const RobotParams& params
 // grip's alone (core/analyses/capacity_sweeps.hpp).
 void run_capacity_polar(const PolarOptions& o, const RobotParams& params,
                         const std::vector<int>& counts, std::ostream& out) {
-  if (!(o.friction > 0 && o.friction <= 10)) {
-    throw InputError("--friction", 0, "must be in (0, 10]");
+  if (const std::string problem = range_problem(o.friction, world_friction_range());
+      !problem.empty()) {
+    throw InputError("--friction", 0, problem);
   }
   const std::vector<CapacityPolarSample> samples =
       capacity_polar_sweep(params, counts, deg_to_rad(o.step_deg), o.friction);
@@ -104,8 +107,9 @@ void run_capacity_polar(const PolarOptions& o, const RobotParams& params,
 void run_polar(const PolarOptions& o, std::ostream& out) {
   const RobotParams params = o.robot.load();
   const std::vector<int> counts = parse_counts(o.counts, params);
-  if (!(o.step_deg > 0 && o.step_deg <= 90)) {
-    throw InputError("--step-deg", 0, "must be in (0, 90] degrees");
+  // (a finer step than a hundredth of a degree shows nothing more and takes hours)
+  if (const std::string problem = range_problem(o.step_deg, {0.01, 90.0, "°"}); !problem.empty()) {
+    throw InputError("--step-deg", 0, problem);
   }
   if (o.metric == "capacity") return run_capacity_polar(o, params, counts, out);
   if (o.metric != "condition") {
@@ -142,8 +146,12 @@ void run_polar(const PolarOptions& o, std::ostream& out) {
 
 void run_design_grid(const DesignOptions& o, std::ostream& out) {
   const RobotParams params = o.robot.load();
-  const Range r = parse_range(o.radius_range, "--radius-range");
-  const Range b = parse_range(o.offset_range, "--offset-range");
+  const Range r = parse_range(o.radius_range, "--radius-range", "geometry.wheel_radius");
+  const Range b = parse_range(o.offset_range, "--offset-range", "geometry.caster_offset");
+  if (const std::string problem = range_problem(o.heading_deg, kSteerAngleRange);
+      !problem.empty()) {
+    throw InputError("--heading-deg", 0, problem);
+  }
   // a radius at a time, so that a large grid shows its progress on a terminal
   ProgressLine progress("sweep design", static_cast<long>(r.n) * b.n, "designs",
                         !o.output.json && o.output.csv != "-" && ProgressLine::stderr_is_terminal(),

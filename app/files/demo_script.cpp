@@ -19,6 +19,7 @@
 #include "app/files/toml_helpers.hpp"
 #include "app/files/trajectory_file.hpp"
 #include "core/base/units.hpp"
+#include "core/model/motion_ranges.hpp"
 
 namespace omnicaster {
 namespace {
@@ -27,9 +28,9 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema (documented in assets/demos/tour.toml)
 
-constexpr std::array<std::string_view, 9> kTopLevelKeys = {
-    "robot",      "plant", "world",      "duration", "physics_rate",
-    "controller", "event", "trajectory", "sample"};
+constexpr std::array<std::string_view, 9> kTopLevelKeys = {"robot",    "plant",        "world",
+                                                           "duration", "physics_rate", "controller",
+                                                           "event",    "trajectory",   "sample"};
 constexpr std::array<std::string_view, 12> kEventKeys = {
     "t",     "twist",  "frame",  "waypoint",   "controller", "set",
     "reset", "camera", "panels", "screenshot", "caption",    "fault"};
@@ -162,9 +163,9 @@ std::vector<Entry> in_file_order(const toml::table& table) {
   return entries;
 }
 
-// Three finite numbers; `names` lists them for messages ("vx, vy, w").
+// Three numbers, each within its physical range; `names` lists them for messages ("vx, vy, w").
 Eigen::Vector3d triple_of(const toml::node& node, const std::string& key, std::string_view names,
-                          const Locator& at) {
+                          const std::array<PhysicalRange, 3>& ranges, const Locator& at) {
   const toml::array* list = node.as_array();
   const std::string expected = "3 numbers (" + std::string(names) + ")";
   if (list == nullptr) {
@@ -175,8 +176,12 @@ Eigen::Vector3d triple_of(const toml::node& node, const std::string& key, std::s
   }
   Eigen::Vector3d v;
   for (std::size_t i = 0; i < 3; ++i) {
-    v[static_cast<Eigen::Index>(i)] =
-        to_number(*list->get(i), key + "[" + std::to_string(i) + "]", at);
+    const std::string name = key + "[" + std::to_string(i) + "]";
+    v[static_cast<Eigen::Index>(i)] = to_number(*list->get(i), name, at);
+    if (const std::string problem = range_problem(v[static_cast<Eigen::Index>(i)], ranges[i]);
+        !problem.empty()) {
+      at.fail(list->get(i), name + ": " + problem);
+    }
   }
   return v;
 }
@@ -421,13 +426,16 @@ ScriptEvent read_event(const toml::table& table, EventContext& ctx) {
   // motion: a twist (in either frame) or a waypoint
   const toml::node* twist = table.get("twist");
   const toml::node* waypoint = table.get("waypoint");
-  if (twist != nullptr) event.twist = triple_of(*twist, "twist", "vx, vy, w", at);
+  if (twist != nullptr)
+    event.twist = triple_of(*twist, "twist", "vx, vy, w",
+                            {kLinearSpeedRange, kLinearSpeedRange, kAngularSpeedRange}, at);
   if (const toml::node* frame = table.get("frame")) {
     if (twist == nullptr) at.fail(frame, "frame: only allowed together with 'twist'");
     event.frame = choice_of(*frame, "frame", "frame", kTwistFrames, at);
   }
   if (waypoint != nullptr) {
-    const Eigen::Vector3d w = triple_of(*waypoint, "waypoint", "x, y, theta_deg", at);
+    const Eigen::Vector3d w = triple_of(*waypoint, "waypoint", "x, y, theta_deg",
+                                        {kPositionRange, kPositionRange, kHeadingRange}, at);
     event.waypoint = Pose2(w.x(), w.y(), deg_to_rad(w.z()));
   }
   if (twist != nullptr && waypoint != nullptr) {
@@ -500,7 +508,9 @@ void read_trajectory(const toml::table& root, const Locator& at,
   for (const ScriptEvent& e : script.events) {
     if (e.twist || e.waypoint || e.reset) {
       throw InputError(script.source, e.line,
-                       std::string(e.twist ? "twist" : e.waypoint ? "waypoint" : "reset") +
+                       std::string(e.twist      ? "twist"
+                                   : e.waypoint ? "waypoint"
+                                                : "reset") +
                            ": the script has a trajectory, which is the motion (give motion "
                            "events or a trajectory)");
     }
@@ -510,7 +520,8 @@ void read_trajectory(const toml::table& root, const Locator& at,
     return;
   }
   const std::string& name = string_of(*file, "trajectory", at);
-  const std::filesystem::path path = std::filesystem::absolute(script_dir / name).lexically_normal();
+  const std::filesystem::path path =
+      std::filesystem::absolute(script_dir / name).lexically_normal();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     at.fail(file, "trajectory: no file " + in_quotes(path.string()));
@@ -601,12 +612,12 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
     if (!std::filesystem::is_regular_file(script.robot_path)) {
       const std::vector<std::string> names = asset_names(script.robot_path.parent_path());
       const std::vector<std::string_view> known(names.begin(), names.end());
-      throw InputError("--robot", 0,
-                       is_asset_name(robot_override)
-                           ? "unknown robot " + in_quotes(robot_override) +
-                                 did_you_mean_or(robot_override, known,
-                                                 " (known robots: " + join(known) + ")")
-                           : "no robot file " + in_quotes(script.robot_path.string()));
+      throw InputError(
+          "--robot", 0,
+          is_asset_name(robot_override)
+              ? "unknown robot " + in_quotes(robot_override) +
+                    did_you_mean_or(robot_override, known, " (known robots: " + join(known) + ")")
+              : "no robot file " + in_quotes(script.robot_path.string()));
     }
   }
   script.duration = read_duration(root, at);
@@ -614,7 +625,8 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
   const toml::node* mode = root.get("controller");
   if (mode != nullptr)
     script.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
-  if (robot_override.empty()) check_robot_exists(robot, script.robot_path, *robot_node, at, "robot");
+  if (robot_override.empty())
+    check_robot_exists(robot, script.robot_path, *robot_node, at, "robot");
   script.robot_text = read_robot_text(script.robot_path);
   const RobotParams params = script_robot(script, {});
   // the base as built, when it is not what the robot file says
@@ -656,7 +668,8 @@ void use_plant_file(DemoScript& script, const std::filesystem::path& path,
   const int modules = script_robot(script, {}).geometry.count;
   if (plant.geometry.count != modules) {
     throw InputError(source, line,
-                     field + ": the plant " + script.plant_path.string() + " has " +
+                     (field.empty() ? "" : field + ": ") + "the plant " +
+                         script.plant_path.string() + " has " +
                          std::to_string(plant.geometry.count) + " modules, the robot " +
                          std::to_string(modules) + " (one base, two descriptions)");
   }
@@ -667,7 +680,7 @@ void use_plant(DemoScript& script, const std::string& name_or_path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError("--plant", 0, "no robot file " + path.string());
   }
-  use_plant_file(script, path, "--plant", 0, "--plant");
+  use_plant_file(script, path, "--plant", 0, "");
   check_start_clear(script.world, script_plant(script, {}));
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -14,9 +15,14 @@
 
 #include <toml++/toml.h>
 
+#include <Eigen/Cholesky>
 #include "app/files/toml_helpers.hpp"
 #include "core/base/units.hpp"
+
 #include "core/dynamics/internal_forces.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
+#include "core/model/robot_ranges.hpp"
 
 namespace omnicaster {
 namespace {
@@ -455,23 +461,19 @@ void read_modules(const toml::table& root, const Locator& at, Geometry& g) {
         at.fail(&value, message);
       }
       const double v = to_number(value, name + "." + k, at);
-      const toml::node* where = &value;  // (clang cannot capture a structured binding)
-      const auto positive = [&](std::optional<double>& field) {
-        if (!(v > 0.0)) at.fail(where, name + "." + k + ": must be > 0, got " + exact_text(v));
-        field = v;
-      };
+      if (const std::string problem = range_problem(v, robot_key_range("module." + k));
+          !problem.empty()) {
+        at.fail(&value, name + "." + k + ": " + problem);
+      }
       if (k == "angle_deg") {
         g.beta[i] = v * kRadiansPerDegree;
       } else if (k == "radius") {
-        positive(o.base_radius);
+        o.base_radius = v;
       } else if (k == "wheel_radius") {
-        positive(o.wheel_radius);
+        o.wheel_radius = v;
       } else if (k == "caster_offset") {
-        positive(o.caster_offset);
+        o.caster_offset = v;
       } else {
-        if (!(std::abs(v) <= 180.0)) {
-          at.fail(&value, name + ".steer_offset_deg: must be within ±180°, got " + exact_text(v));
-        }
         o.steer_offset = v * kRadiansPerDegree;
       }
     }
@@ -495,6 +497,20 @@ RobotParams to_params(const toml::table& root, const Locator& at) {
 // The node a dotted key ("geometry.radius", "motors.drive.gear_ratio") names; else the
 // innermost table on its path that exists; else null.
 const toml::node* node_for_key(const toml::table& root, std::string_view key) {
+  // "module[i].key": the key in the i-th [[module]] table, else that table
+  if (key.starts_with("module[")) {
+    const std::size_t close = key.find(']');
+    const toml::node* list = root.get("module");
+    const toml::array* tables = list ? list->as_array() : nullptr;
+    std::size_t i = 0;
+    const auto [end, error] = std::from_chars(key.data() + 7, key.data() + close, i);
+    const toml::node* table = tables && error == std::errc() ? tables->get(i) : nullptr;
+    if (table == nullptr) return list;
+    if (close + 1 < key.size() && table->is_table()) {
+      if (const toml::node* value = table->as_table()->get(key.substr(close + 2))) return value;
+    }
+    return table;
+  }
   for (;;) {
     if (const toml::node* node = node_at(root, key)) return node;
     const std::size_t dot = key.rfind('.');
@@ -506,6 +522,17 @@ const toml::node* node_for_key(const toml::table& root, std::string_view key) {
 // The first problem validate() (or the damping check) finds, at the line of the key it names.
 void check_params(const RobotParams& params, const toml::table& root, const Locator& at) {
   std::vector<ParamProblem> problems = validate(params);
+  // every number in range, the base's inertia must still be one a controller can invert (the
+  // ranges' extremes together could make it singular)
+  if (problems.empty()) {
+    const Eigen::Matrix3d inertia = task_space_inertia(params, parallel_steer(params, 0.0));
+    if (!inertia.allFinite() || Eigen::LLT<Eigen::Matrix3d>(inertia).info() != Eigen::Success ||
+        inertia.diagonal().minCoeff() < 1e-9 * inertia.diagonal().maxCoeff()) {
+      problems.push_back({"mass",
+                          "the base's inertia (Λ_aug) cannot be inverted with these "
+                          "masses and inertias: give the base some mass in every direction"});
+    }
+  }
   // the damping at the default physics rate (a script at another rate is checked when it runs)
   if (problems.empty()) {
     if (auto damping = internal_damping_problem(params, kDefaultPhysicsStep))
@@ -513,6 +540,18 @@ void check_params(const RobotParams& params, const toml::table& root, const Loca
   }
   if (problems.empty()) return;
   const ParamProblem& first = problems.front();
+  // caused by modules: the last [[module]] table among them that moves or resizes its module
+  const toml::array* tables = root.get("module") ? root.get("module")->as_array() : nullptr;
+  for (auto i = first.modules.rbegin(); tables != nullptr && i != first.modules.rend(); ++i) {
+    const toml::node* table = tables->get(static_cast<std::size_t>(*i));
+    const toml::table* keys = table ? table->as_table() : nullptr;
+    if (keys == nullptr) continue;
+    for (const char* key : {"angle_deg", "radius", "wheel_radius", "caster_offset"}) {
+      if (const toml::node* value = keys->get(key)) {
+        at.fail(value, "module[" + std::to_string(*i) + "]." + key + ": " + first.message);
+      }
+    }
+  }
   at.fail(node_for_key(root, first.key), first.key + ": " + first.message);
 }
 

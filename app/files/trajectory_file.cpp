@@ -40,7 +40,7 @@ std::vector<TrajectorySample> checked(const std::vector<RawSample>& raw, double 
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const RawSample& s = raw[i];
     const Blame fail = blame(i);
-    if (s.t < 0.0) fail("t", "t: must be >= 0, got " + exact_text(s.t));
+    if (!(s.t >= 0.0)) fail("t", "t: must be >= 0, got " + exact_text(s.t));
     if (s.t > duration) {
       fail("t", "t: " + exact_text(s.t) +
                     " is past the end of the script (duration = " + exact_text(duration) + ")");
@@ -50,12 +50,12 @@ std::vector<TrajectorySample> checked(const std::vector<RawSample>& raw, double 
                     exact_text(raw[i - 1].t) + " (samples in strictly increasing time)");
     }
     for (int c = 0; c < 2; ++c) {
-      if (std::abs(s.pose[c]) > kMaxTrajectoryCoordinate)
+      if (!(std::abs(s.pose[c]) <= kMaxTrajectoryCoordinate))
         fail("pose", std::string("pose: ") + (c == 0 ? "x" : "y") + " must be " +
                          range_text(kMaxTrajectoryCoordinate, "m") + ", got " +
                          number_text(s.pose[c]));
     }
-    if (std::abs(s.pose[2]) > kMaxTrajectoryHeadingDeg)
+    if (!(std::abs(s.pose[2]) <= kMaxTrajectoryHeadingDeg))
       fail("pose", "pose: theta_deg must be " + range_text(kMaxTrajectoryHeadingDeg, "degrees") +
                        ", got " + number_text(s.pose[2]));
     if (s.twist.has_value() != raw[0].twist.has_value()) {
@@ -69,10 +69,10 @@ std::vector<TrajectorySample> checked(const std::vector<RawSample>& raw, double 
     }
     if (s.acceleration && !s.twist)
       fail("acceleration", "acceleration: needs the twist it is the rate of");
-    if (s.twist && s.twist->cwiseAbs().maxCoeff() > kMaxTrajectoryRate)
+    if (s.twist && !(s.twist->cwiseAbs().array() <= kMaxTrajectoryRate).all())
       fail("twist",
            "twist: every component must be " + range_text(kMaxTrajectoryRate, "m/s or rad/s"));
-    if (s.acceleration && s.acceleration->cwiseAbs().maxCoeff() > kMaxTrajectoryRateOfRate)
+    if (s.acceleration && !(s.acceleration->cwiseAbs().array() <= kMaxTrajectoryRateOfRate).all())
       fail("acceleration", "acceleration: every component must be " +
                                range_text(kMaxTrajectoryRateOfRate, "m/s² or rad/s²"));
     out.push_back({s.t, Pose2(s.pose[0], s.pose[1], deg_to_rad(s.pose[2])),
@@ -200,10 +200,9 @@ std::vector<TrajectorySample> load_trajectory_csv(const std::filesystem::path& p
     const std::vector<double>& row = table.rows[r];
     const auto cell = [&](std::size_t c) {
       const double v = row[*column[c]];
-      if (!std::isfinite(v)) {
+      if (std::isnan(v)) {  // (the reader refuses every other non-finite cell)
         throw InputError(source, table.lines[r],
-                         "column " + in_quotes(kCsvColumns[c]) + ": must be a finite number, got " +
-                             number_text(v));
+                         "column " + in_quotes(kCsvColumns[c]) + ": empty (every sample needs it)");
       }
       return v;
     };

@@ -62,7 +62,7 @@ py::object analyze_py(const RobotInput& robot, const py::handle& steer, const py
   }
   r.world = world;
   r.capacity = capacity;
-  const AnalysisInputNames names{"twist", "wrench", "truss_tensions", "world"};
+  const AnalysisInputNames names{"twist", "wrench", "truss_tensions", "world", "steer"};
   nlohmann::json out;
   {
     py::gil_scoped_release release;

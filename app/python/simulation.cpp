@@ -32,7 +32,8 @@ std::pair<int, double> fault_pair(const py::handle& value, const std::string& na
   if (v[0] != std::floor(v[0]) || v[0] < 0) {
     throw InputError(name, 0, "the module is a whole number from 0, got " + number_text(v[0]));
   }
-  if (v[0] >= kMaxModules) {
+  // (the robot's own count is checked where the robot is known)
+  if (v[0] >= 1000) {
     throw InputError(name, 0,
                      "module " + number_text(v[0]) + " does not exist (a robot has at most " +
                          std::to_string(kMaxModules) + ", numbered from 0)");

@@ -15,6 +15,8 @@
 #include "core/dynamics/wheel_loads.hpp"
 #include "core/kinematics/module_kinematics.hpp"
 #include "core/math/se2.hpp"
+#include "core/model/motion_ranges.hpp"
+#include "core/model/robot_ranges.hpp"
 #include "core/model/world.hpp"
 #include "core/planning/command_limits.hpp"
 
@@ -70,7 +72,8 @@ void distribute(const AnalysisRequest& r, const AnalysisInputNames& names, Analy
                            std::to_string(r.truss_tensions->size()));
     }
     for (const double t : *r.truss_tensions) {
-      if (!std::isfinite(t)) throw InputError(names.truss_tensions, 0, "must be finite numbers");
+      const std::string problem = range_problem(t, robot_key_range("controller.truss_tensions"));
+      if (!problem.empty()) throw InputError(names.truss_tensions, 0, "each " + problem);
     }
   }
   const auto maps = contact_force_maps(a.params, a.steer);
@@ -93,7 +96,7 @@ void print_matrix(std::ostream& out, const std::string& title, const Eigen::Matr
   out << title << '\n';
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     out << "  ";
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << std::setw(12) << fixed(m(i, j), 5);
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << column(fixed(m(i, j), 5), 12);
     out << '\n';
   }
 }
@@ -137,12 +140,15 @@ Analysis analyze(const AnalysisRequest& r, const AnalysisInputNames& names) {
   Analysis a;
   a.params = r.params;
   if (r.steer.size() != a.params.geometry.count) {
-    throw InputError("steer", 0,
+    throw InputError(names.steer, 0,
                      "needs " + std::to_string(a.params.geometry.count) +
                          " angles (one per module), got " + std::to_string(r.steer.size()));
   }
   for (const double phi : r.steer) {
-    if (!std::isfinite(phi)) throw InputError("steer", 0, "angles must be finite numbers");
+    if (const std::string problem = range_problem(rad_to_deg(phi), kSteerAngleRange);
+        !problem.empty()) {
+      throw InputError(names.steer, 0, "each angle " + problem);
+    }
   }
   a.steer = r.steer;
   check_bounded(r.twist, names.twist, "vx,vy,w", kMaxAnalysisSpeed, "±100 m/s (rad/s for w)");
@@ -267,11 +273,11 @@ void print_analysis(std::ostream& out, const Analysis& a) {
     const ModuleGeometry mg = module_geometry(a.params, i);
     const ModuleRates q = module_rates(mg, a.steer[i], a.twist);
     const Eigen::Vector2d c = contact_point(mg, a.steer[i]);
-    out << std::setw(6) << i << std::setw(11) << fixed(rad_to_deg(mg.beta)) << std::setw(11)
-        << fixed(rad_to_deg(a.steer[i])) << std::setw(13)
-        << fixed(rad_to_deg(wrap_angle(heading(mg, a.steer[i])))) << std::setw(12) << fixed(c[0])
-        << std::setw(12) << fixed(c[1]) << std::setw(12) << fixed(q.drive_rate) << std::setw(12)
-        << fixed(q.steer_rate) << std::setw(12) << fixed(q.twist_rate) << '\n';
+    out << std::setw(6) << i << column(fixed(rad_to_deg(mg.beta)), 11)
+        << column(fixed(rad_to_deg(a.steer[i])), 11)
+        << column(fixed(rad_to_deg(wrap_angle(heading(mg, a.steer[i])))), 13)
+        << column(fixed(c[0]), 12) << column(fixed(c[1]), 12) << column(fixed(q.drive_rate), 12)
+        << column(fixed(q.steer_rate), 12) << column(fixed(q.twist_rate), 12) << '\n';
   }
   out << "  (rates in rad/s; contact points in m)\n\n";
   if (a.forward_jacobian) {

@@ -41,6 +41,7 @@ struct AnalysisInputNames {
   std::string wrench = "--wrench";
   std::string truss_tensions = "--truss-tensions";
   std::string world = "--world";
+  std::string steer = "--steer-deg";
 };
 
 // One torque law's answer for a wrench (core/README.md, Internal forces).

@@ -78,14 +78,13 @@ void print_capacity(std::ostream& out, const CapacityReport& r) {
     const auto at = [&](const std::array<Extents, 3>& s, ForceSet set) {
       return s[static_cast<std::size_t>(set)].radial[k];
     };
-    out << std::setw(11) << number(rad_to_deg(dirs[k])) << std::setw(10)
-        << number(r.sets.velocity.radial[k]) << std::setw(12)
-        << number(at(r.sets.wrench, ForceSet::actuators)) << std::setw(12)
-        << number(at(r.sets.wrench, ForceSet::grip)) << std::setw(12)
-        << number(at(r.sets.wrench, ForceSet::achievable)) << std::setw(14)
-        << number(at(r.sets.acceleration, ForceSet::actuators)) << std::setw(8)
-        << number(at(r.sets.acceleration, ForceSet::grip)) << std::setw(7)
-        << number(at(r.sets.acceleration, ForceSet::achievable)) << '\n';
+    out << column(number(rad_to_deg(dirs[k])), 11) << column(number(r.sets.velocity.radial[k]), 10)
+        << column(number(at(r.sets.wrench, ForceSet::actuators)), 12)
+        << column(number(at(r.sets.wrench, ForceSet::grip)), 12)
+        << column(number(at(r.sets.wrench, ForceSet::achievable)), 12)
+        << column(number(at(r.sets.acceleration, ForceSet::actuators)), 14)
+        << column(number(at(r.sets.acceleration, ForceSet::grip)), 8)
+        << column(number(at(r.sets.acceleration, ForceSet::achievable)), 7) << '\n';
   }
   const Isotropic& worst = r.acceleration[static_cast<std::size_t>(ForceSet::achievable)];
   out << "  yaw: " << number(r.sets.velocity.yaw) << " rad/s, "

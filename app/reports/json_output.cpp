@@ -1,5 +1,6 @@
 #include "app/reports/json_output.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -24,6 +25,11 @@ void append_csv_line(std::string& out, std::span<const double> values) {
 void append_csv_header(std::string& out, std::span<const std::string> columns) {
   for (std::size_t j = 0; j < columns.size(); ++j) (out += j ? "," : "") += columns[j];
   out += '\n';
+}
+
+std::string column(std::string_view text, int width) {
+  const auto size = static_cast<int>(text.size());
+  return std::string(static_cast<std::size_t>(std::max(1, width - size)), ' ') + std::string(text);
 }
 
 std::string Table::csv() const {

@@ -7,6 +7,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace omnicaster {
@@ -36,6 +37,10 @@ nlohmann::json json_vector(const Eigen::MatrixBase<Derived>& v) {
 void append_csv_line(std::string& out, std::span<const double> values);
 // The header line of `columns`.
 void append_csv_header(std::string& out, std::span<const std::string> columns);
+
+// `text` right-aligned in `width` columns of a terminal table, after at least one space: a wide
+// number widens its column instead of running into the one before.
+std::string column(std::string_view text, int width);
 
 // A table of named numeric columns, written as CSV or as JSON arrays per column.
 struct Table {

@@ -3,6 +3,7 @@
 #include "core/base/number_text.hpp"
 #include "core/base/units.hpp"
 #include "core/model/module_geometry.hpp"
+#include "core/model/robot_ranges.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -67,68 +68,67 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
   auto need = [&](bool ok, const std::string& key, const std::string& message) {
     if (!ok) problems.push_back({key, message});
   };
-  auto positive = [&](double v, const std::string& key) {
-    need(std::isfinite(v) && v > 0.0, key, "must be a finite number > 0, got " + number_text(v));
+  // `v` within the range of `range_key` (robot_ranges.hpp), reported as `key`
+  auto within = [&](double v, const std::string& key, std::string_view range_key) {
+    const std::string problem = range_problem(v, robot_key_range(range_key));
+    if (!problem.empty()) problems.push_back({key, problem});
   };
-  auto non_negative = [&](double v, const std::string& key) {
-    need(std::isfinite(v) && v >= 0.0, key, "must be a finite number >= 0, got " + number_text(v));
-  };
+  auto in_range = [&](double v, const std::string& key) { within(v, key, key); };
 
   const Geometry& g = params.geometry;
   need(g.count >= kMinModules && g.count <= kMaxModules, "geometry.count",
        "must be between 2 and 8 modules, got " + std::to_string(g.count));
-  positive(g.base_radius, "geometry.radius");
-  positive(g.wheel_radius, "geometry.wheel_radius");
-  positive(g.caster_offset, "geometry.caster_offset");
+  in_range(g.base_radius, "geometry.radius");
+  in_range(g.wheel_radius, "geometry.wheel_radius");
+  in_range(g.caster_offset, "geometry.caster_offset");
   for (int i = 0; i < g.count && i < kMaxModules; ++i) {
-    need(std::isfinite(g.beta[static_cast<std::size_t>(i)]), "geometry.angles_deg",
-         "angle " + std::to_string(i) + " is not a finite number");
     const ModuleOverride& o = g.modules[static_cast<std::size_t>(i)];
     const std::string at = "module[" + std::to_string(i) + "].";
-    if (o.base_radius) positive(*o.base_radius, at + "radius");
-    if (o.wheel_radius) positive(*o.wheel_radius, at + "wheel_radius");
-    if (o.caster_offset) positive(*o.caster_offset, at + "caster_offset");
-    need(std::isfinite(o.steer_offset) && std::abs(o.steer_offset) <= std::numbers::pi,
-         at + "steer_offset_deg", "must be a finite angle within ±180°");
+    within(rad_to_deg(g.beta[static_cast<std::size_t>(i)]), "geometry.angles_deg",
+           "geometry.angles_deg");
+    if (o.base_radius) within(*o.base_radius, at + "radius", "module.radius");
+    if (o.wheel_radius) within(*o.wheel_radius, at + "wheel_radius", "module.wheel_radius");
+    if (o.caster_offset) within(*o.caster_offset, at + "caster_offset", "module.caster_offset");
+    within(rad_to_deg(o.steer_offset), at + "steer_offset_deg", "module.steer_offset_deg");
   }
 
   const MassModel& m = params.mass;
-  non_negative(m.wheel, "mass.wheel");
-  non_negative(m.module, "mass.module");
-  if (m.wheel_spin_inertia) non_negative(*m.wheel_spin_inertia, "mass.wheel_spin_inertia");
-  if (m.wheel_yaw_inertia) non_negative(*m.wheel_yaw_inertia, "mass.wheel_yaw_inertia");
-  if (m.module_radius) non_negative(*m.module_radius, "mass.module_radius");
-  if (m.module_yaw_inertia) non_negative(*m.module_yaw_inertia, "mass.module_yaw_inertia");
-  non_negative(m.chassis, "mass.chassis");
-  non_negative(m.chassis_yaw_inertia, "mass.chassis_yaw_inertia");
-  need(std::isfinite(m.chassis_offset[0]) && std::isfinite(m.chassis_offset[1]),
-       "mass.chassis_offset", "must be two finite numbers");
-  if (m.com_height) positive(*m.com_height, "mass.com_height");
+  in_range(m.wheel, "mass.wheel");
+  in_range(m.module, "mass.module");
+  if (m.wheel_spin_inertia) in_range(*m.wheel_spin_inertia, "mass.wheel_spin_inertia");
+  if (m.wheel_yaw_inertia) in_range(*m.wheel_yaw_inertia, "mass.wheel_yaw_inertia");
+  if (m.module_radius) in_range(*m.module_radius, "mass.module_radius");
+  if (m.module_yaw_inertia) in_range(*m.module_yaw_inertia, "mass.module_yaw_inertia");
+  in_range(m.chassis, "mass.chassis");
+  in_range(m.chassis_yaw_inertia, "mass.chassis_yaw_inertia");
+  in_range(m.chassis_offset[0], "mass.chassis_offset");
+  in_range(m.chassis_offset[1], "mass.chassis_offset");
+  if (m.com_height) in_range(*m.com_height, "mass.com_height");
   need(!(m.wheel == 0.0 && m.module == 0.0), "mass.module",
        "wheel and module masses are both zero: the base would have no inertia");
 
   const Limits& l = params.limits;
-  positive(l.steer_rate, "limits.steer_rate");
-  positive(l.drive_rate, "limits.drive_rate");
-  positive(l.steer_torque, "limits.steer_torque");
-  positive(l.drive_torque, "limits.drive_torque");
-  positive(l.linear_speed, "limits.linear_speed");
-  positive(l.angular_speed, "limits.angular_speed");
-  positive(l.linear_acceleration, "limits.linear_acceleration");
-  positive(l.angular_acceleration, "limits.angular_acceleration");
-  positive(l.command_timeout, "limits.command_timeout");
+  in_range(l.steer_rate, "limits.steer_rate");
+  in_range(l.drive_rate, "limits.drive_rate");
+  in_range(l.steer_torque, "limits.steer_torque");
+  in_range(l.drive_torque, "limits.drive_torque");
+  in_range(l.linear_speed, "limits.linear_speed");
+  in_range(l.angular_speed, "limits.angular_speed");
+  in_range(l.linear_acceleration, "limits.linear_acceleration");
+  in_range(l.angular_acceleration, "limits.angular_acceleration");
+  in_range(l.command_timeout, "limits.command_timeout");
 
   const Suspension& s = params.suspension;
-  if (s.stiffness) positive(*s.stiffness, "suspension.stiffness");
-  if (s.damping) non_negative(*s.damping, "suspension.damping");
-  positive(s.travel, "suspension.travel");
+  if (s.stiffness) in_range(*s.stiffness, "suspension.stiffness");
+  if (s.damping) in_range(*s.damping, "suspension.damping");
+  in_range(s.travel, "suspension.travel");
 
   const ControllerGains& c = params.controller;
-  non_negative(c.kp, "controller.kp");
-  non_negative(c.kv, "controller.kv");
-  non_negative(c.pose_gain, "controller.pose_gain");
-  non_negative(c.rolling_resistance, "controller.rolling_resistance");
-  non_negative(c.internal_damping, "controller.internal_damping");
+  in_range(c.kp, "controller.kp");
+  in_range(c.kv, "controller.kv");
+  in_range(c.pose_gain, "controller.pose_gain");
+  in_range(c.rolling_resistance, "controller.rolling_resistance");
+  in_range(c.internal_damping, "controller.internal_damping");
   const int members = 2 * g.count - 3;
   if (!c.truss_tensions.empty() && static_cast<int>(c.truss_tensions.size()) != members) {
     problems.push_back({"controller.truss_tensions", "expected " + std::to_string(members) +
@@ -136,35 +136,31 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
                                                          "of the truss), got " +
                                                          std::to_string(c.truss_tensions.size())});
   }
-  for (std::size_t k = 0; k < c.truss_tensions.size(); ++k) {
-    if (!std::isfinite(c.truss_tensions[k])) {
-      problems.push_back(
-          {"controller.truss_tensions", "entry " + std::to_string(k) + " is not a finite number"});
-    }
-  }
+  for (const double tension : c.truss_tensions) in_range(tension, "controller.truss_tensions");
   for (const auto& entry : {std::pair{&params.motors.drive, "motors.drive"},
                             std::pair{&params.motors.steer, "motors.steer"}}) {
     if (!*entry.first) continue;
     const Motor& mo = **entry.first;
     const std::string table = entry.second;  // a name, not the binding: clang captures no bindings
-    const auto key = [&table](const char* k) { return table + "." + k; };
-    positive(mo.gear_ratio, key("gear_ratio"));
-    positive(mo.stall_torque, key("stall_torque"));
-    positive(mo.peak_torque, key("peak_torque"));
-    positive(mo.continuous_torque, key("continuous_torque"));
-    need(std::isfinite(mo.no_load_speed) && mo.no_load_speed > 0.0, key("no_load_speed"),
-         "must be a finite number > 0 [rpm], got " +
-             number_text(mo.no_load_speed * kRpmPerRadPerSecond));
-    non_negative(mo.rotor_inertia, key("rotor_inertia"));
-    need(std::isfinite(mo.efficiency) && mo.efficiency > 0.0 && mo.efficiency <= 1.0,
-         key("efficiency"), "must be in (0, 1], got " + number_text(mo.efficiency));
-    positive(mo.torque_constant, key("torque_constant"));
-    positive(mo.velocity_bandwidth, key("velocity_bandwidth"));
+    const auto motor_key = [&](const char* k, double v) {
+      within(v, table + "." + k, std::string("motors.") + k);
+    };
+    motor_key("gear_ratio", mo.gear_ratio);
+    motor_key("stall_torque", mo.stall_torque);
+    motor_key("peak_torque", mo.peak_torque);
+    motor_key("continuous_torque", mo.continuous_torque);
+    motor_key("no_load_speed", mo.no_load_speed * kRpmPerRadPerSecond);
+    motor_key("rotor_inertia", mo.rotor_inertia);
+    motor_key("efficiency", mo.efficiency);
+    motor_key("torque_constant", mo.torque_constant);
+    motor_key("velocity_bandwidth", mo.velocity_bandwidth);
+    // what a motor can give for a while cannot exceed what it can give at all
+    need(!(mo.continuous_torque > mo.peak_torque), table + ".continuous_torque",
+         "must be at most peak_torque (" + number_text(mo.peak_torque) + " N m), got " +
+             number_text(mo.continuous_torque));
   }
-  if (params.sensors.steer_counts < 0)
-    problems.push_back({"sensors.steer_counts", "must be >= 0 (0: an ideal encoder)"});
-  if (params.sensors.drive_counts < 0)
-    problems.push_back({"sensors.drive_counts", "must be >= 0 (0: an ideal encoder)"});
+  in_range(params.sensors.steer_counts, "sensors.steer_counts");
+  in_range(params.sensors.drive_counts, "sensors.drive_counts");
 
   // overlapping wheels: each wheel sweeps a disc of radius b + r about its steer axis
   if (problems.empty()) {
@@ -175,11 +171,12 @@ std::vector<ParamProblem> validate(const RobotParams& params) {
         const double reach =
             0.5 * (mi.caster_offset + mi.wheel_radius + mj.caster_offset + mj.wheel_radius);
         if (dist < 2.0 * reach) {
-          problems.push_back(
-              {"geometry.angles_deg", "modules " + std::to_string(i) + " and " + std::to_string(j) +
-                                          " overlap: steer axes " + number_text(dist) +
-                                          " m apart, but each wheel sweeps " + number_text(reach) +
-                                          " m (caster_offset + wheel_radius) around its axis"});
+          problems.push_back({"geometry.angles_deg",
+                              "modules " + std::to_string(i) + " and " + std::to_string(j) +
+                                  " overlap: steer axes " + number_text(dist) +
+                                  " m apart, but each wheel sweeps " + number_text(reach) +
+                                  " m (caster_offset + wheel_radius) around its axis",
+                              {i, j}});
         }
       }
     }

@@ -188,6 +188,9 @@ inline constexpr double kDefaultPhysicsStep = 1e-3;
 struct ParamProblem {
   std::string key;
   std::string message;
+  // The modules whose values cause it, when they do (an overlap): a robot file blames the
+  // [[module]] table that changed one of them, if any, rather than `key`.
+  std::vector<int> modules = {};
 };
 
 // Every semantic problem with the parameters (ranges, finiteness, overlapping wheels); empty when

@@ -1,7 +1,9 @@
 #include "core/model/world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 
 #include "core/base/number_text.hpp"
 
@@ -76,45 +78,68 @@ std::optional<std::size_t> obstacle_near(const World& world, const Eigen::Vector
   return std::nullopt;
 }
 
+std::span<const KeyRange> world_key_ranges() {
+  // from ice (μ 0.05) to a sticky tyre on a grippy floor, a hall of 10 km
+  static constexpr std::array kRanges = {
+      KeyRange{"ground.friction", {0.01, 5.0, ""}},
+      KeyRange{"ground.rolling_resistance", {0.0, 1.0, ""}},
+      KeyRange{"obstacle.position", {-1e4, 1e4, "m"}},
+      KeyRange{"obstacle.yaw_deg", {-360.0, 360.0, "°"}},
+      KeyRange{"obstacle.length", {0.001, 1000.0, "m"}},
+      KeyRange{"obstacle.top", {0.0, 1000.0, "m"}},
+      KeyRange{"obstacle.width", {0.001, 1000.0, "m"}},
+      KeyRange{"obstacle.height", {0.0001, 10.0, "m"}},
+      KeyRange{"obstacle.size", {0.001, 1000.0, "m"}},
+      KeyRange{"obstacle.radius", {0.0001, 10.0, "m"}},
+      KeyRange{"obstacle.friction", {0.01, 5.0, ""}},
+  };
+  return kRanges;
+}
+
+const PhysicalRange& world_friction_range() {
+  return world_key_ranges().front().range;
+}
+
 std::vector<ParamProblem> validate(const World& world) {
   std::vector<ParamProblem> problems;
-  auto positive = [&](double v, const std::string& key) {
-    if (!(std::isfinite(v) && v > 0.0)) {
-      problems.push_back({key, "must be a finite number > 0, got " + number_text(v)});
-    }
+  const auto ranges = world_key_ranges();
+  // `v` within the range of `range_key`, reported as `key`
+  auto within = [&](double v, const std::string& key, std::string_view range_key) {
+    const auto it = std::ranges::find(ranges, range_key, &KeyRange::key);
+    const std::string problem = range_problem(v, it->range);
+    if (!problem.empty()) problems.push_back({key, problem});
   };
-  positive(world.ground.friction, "ground.friction");
-  if (!(std::isfinite(world.ground.rolling_resistance) && world.ground.rolling_resistance >= 0.0)) {
-    problems.push_back(
-        {"ground.rolling_resistance",
-         "must be a finite number >= 0, got " + number_text(world.ground.rolling_resistance)});
-  }
+  within(world.ground.friction, "ground.friction", "ground.friction");
+  within(world.ground.rolling_resistance, "ground.rolling_resistance", "ground.rolling_resistance");
   for (std::size_t k = 0; k < world.obstacles.size(); ++k) {
     const Obstacle& o = world.obstacles[k];
     const std::string at = "obstacle[" + std::to_string(k) + "].";
+    const auto check = [&](double v, const char* key) {
+      within(v, at + key, std::string("obstacle.") + key);
+    };
+    check(o.position.x(), "position");
+    check(o.position.y(), "position");
+    check(o.yaw * 180.0 / std::numbers::pi, "yaw_deg");
     switch (o.kind) {
       case ObstacleKind::ramp:
-        positive(o.length, at + "length");
-        if (!(std::isfinite(o.top) && o.top >= 0.0)) {
-          problems.push_back(
-              {at + "top", "must be a finite number >= 0, got " + number_text(o.top)});
-        }
-        positive(o.width, at + "width");
-        positive(o.height, at + "height");
+        check(o.length, "length");
+        check(o.top, "top");
+        check(o.width, "width");
+        check(o.height, "height");
         break;
       case ObstacleKind::step:
-        positive(o.size.x(), at + "size");
-        positive(o.size.y(), at + "size");
-        positive(o.height, at + "height");
+        check(o.size.x(), "size");
+        check(o.size.y(), "size");
+        check(o.height, "height");
         break;
       case ObstacleKind::bump:
-        positive(o.radius, at + "radius");
-        positive(o.length, at + "length");
+        check(o.radius, "radius");
+        check(o.length, "length");
         break;
       case ObstacleKind::patch:
-        positive(o.size.x(), at + "size");
-        positive(o.size.y(), at + "size");
-        positive(o.friction, at + "friction");
+        check(o.size.x(), "size");
+        check(o.size.y(), "size");
+        check(o.friction, "friction");
         break;
     }
   }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "core/base/name_table.hpp"
 #include "core/model/robot_params.hpp"
+#include "core/model/robot_ranges.hpp"
 
 namespace omnicaster {
 
@@ -69,7 +71,12 @@ double friction_at(const World& world, const Eigen::Vector2d& p);
 std::optional<std::size_t> obstacle_near(const World& world, const Eigen::Vector2d& centre,
                                          double radius);
 
-// Every problem with the world's numbers (a non-positive size, height, μ); `key` names the field
+// The physical range of every number a world file holds (obstacle keys as "obstacle.height").
+std::span<const KeyRange> world_key_ranges();
+// The range of a floor's μ (ground.friction), for the options that take one.
+const PhysicalRange& world_friction_range();
+
+// Every problem with the world's numbers (one beyond its physical range); `key` names the field
 // as "obstacle[2].height".
 std::vector<ParamProblem> validate(const World& world);
 

@@ -83,7 +83,7 @@ def test_a_plan_with_an_unknown_key_names_file_line_and_key(tmp_path):
     ('[grid]\n"geometry.caster_offset" = [0.02, 0.03]\n"geometry.wheel_radius" = [0.04, nan]\n',
      5, r"key 'geometry.wheel_radius': .*must be a finite number, got nan"),
     ('[grid]\n"geometry.caster_offset" = [0.02, -0.01]\n',
-     4, r"key 'geometry.caster_offset': .*must be a finite number > 0, got -0.01"),
+     4, r"key 'geometry.caster_offset': .*must be within .*\(a physical range\), got -0.01"),
     ('[grid.geometry]\nwheel_radius = [0.04, inf]\n',
      4, r"key 'geometry.wheel_radius': .*must be a finite number, got inf"),
     ('[random]\nsamples = 4\n"geometry.count" = [2, 9]\n',

@@ -71,6 +71,37 @@ def test_faults_and_sets_from_python_equal_the_scripts_events(tmp_path, cli_json
     assert got["state_hash"] == expected["state_hash"]
 
 
+def test_set_and_fault_before_the_first_step_are_the_scripts_events_at_t0(tmp_path, cli_json):
+    # a design key (the offset: the vehicle is built from it) and a controller key, at t = 0
+    text = open(os.path.join(DATA, "short.toml")).read()
+    scripted = text.replace("[[event]]\nt = 0.0\n", "[[event]]\nt = 0.0\nfault = { drive = [2, 1.05] }\n"
+                            "set = { \"controller.pose_gain\" = 3.0, \"geometry.caster_offset\" = 0.025 }\n", 1)
+    assert scripted != text
+    (tmp_path / "events.toml").write_text(scripted)
+    expected = cli_json("simulate", "--script", str(tmp_path / "events.toml"), "--json")
+    unchanged = cli_json("simulate", "--script", os.path.join(DATA, "short.toml"), "--json")
+    assert expected["state_hash"] != unchanged["state_hash"]
+    sim = oc.Simulation(os.path.join(DATA, "short.toml"), telemetry_every=0)
+    sim.set({"controller.pose_gain": 3.0, "geometry.caster_offset": 0.025})
+    sim.fault(drive=(2, 1.05))
+    sim.run()
+    assert sim.summary()["state_hash"] == expected["state_hash"]
+    # a bad key or value raises at once, before and after the first step, and changes nothing
+    for steps in (0, 10):
+        sim = oc.Simulation(os.path.join(DATA, "short.toml"), telemetry_every=0)
+        sim.step(steps)
+        with pytest.raises(ValueError, match="unknown key 'caster_ofset'"):
+            sim.set({"geometry.caster_ofset": 0.025})
+        with pytest.raises(ValueError, match="geometry.caster_offset"):
+            sim.set({"geometry.caster_offset": -1.0})
+        with pytest.raises(ValueError, match="module 9 does not exist \\(the robot has 4"):
+            sim.fault(drive=(9, 1.05))
+        sim.run()
+        assert sim.summary()["state_hash"] == unchanged["state_hash"]
+    with pytest.raises(ValueError, match="module 9 does not exist \\(the robot has 4"):
+        oc.Simulation(os.path.join(DATA, "short.toml"), faults={"steer": (9, 1.0)})
+
+
 def test_a_script_built_in_python_runs_like_its_file(cli_json, tmp_path):
     spec = {"robot": "paper-4", "duration": 1.0, "controller": "operational_space",
             "events": [{"t": 0.0, "twist": [0.2, 0.1, 0.0]},

@@ -8,8 +8,32 @@
 #include <string_view>
 
 #include "app/files/input_error.hpp"
+#include "core/model/robot_ranges.hpp"
+#include "core/model/world.hpp"
 
 namespace omnicaster::testing_input {
+
+// The message for robot-file or world-file key `key` ("motors.drive.gear_ratio",
+// "module[0].radius", "obstacle[1].size") out of its physical range, as the text `got`.
+inline std::string out_of_range(const std::string& key, const std::string& got) {
+  std::string range_key = key;
+  for (const std::string_view table : {"motors.drive.", "motors.steer."}) {
+    if (key.starts_with(table)) range_key = "motors." + key.substr(table.size());
+  }
+  for (const std::string_view list : {"module[", "obstacle["}) {
+    if (key.starts_with(list)) {
+      range_key = std::string(list.substr(0, list.size() - 1)) + key.substr(key.find(']') + 1);
+    }
+  }
+  std::string range;
+  for (const auto ranges : {robot_key_ranges(), world_key_ranges()}) {
+    for (const KeyRange& r : ranges) {
+      if (r.key == range_key) range = r.range.text();
+    }
+  }
+  EXPECT_FALSE(range.empty()) << "no physical range for " << key;
+  return key + ": must be within " + range + " (a physical range), got " + got;
+}
 
 // `text` with the one occurrence of `from` replaced by `to`.
 inline std::string replaced(std::string text, std::string_view from, std::string_view to) {
