@@ -27,7 +27,7 @@ omnicaster_test(test_core
   LIBS omnicaster_core)
 omnicaster_test(test_no_malloc SOURCES test_no_malloc.cpp LIBS omnicaster_core_checked)
 # the READMEs' links
-omnicaster_test(test_docs SOURCES test_docs.cpp LIBS)
+omnicaster_test(test_docs SOURCES test_docs.cpp LIBS omnicaster_core)
 target_compile_definitions(test_docs PRIVATE OMNICASTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # the capacity sets against GLPK, the independent solver (tests only)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
@@ -110,6 +110,12 @@ omnicaster_test(test_outputs SOURCES test_outputs.cpp LIBS omnicaster_reports)
 target_compile_definitions(test_outputs PRIVATE
   OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(test_outputs omnicaster)
+# numbers beyond their physical ranges, cells a calibration cannot use, files that are not files
+omnicaster_test(test_bad_values SOURCES test_bad_values.cpp)
+target_compile_definitions(test_bad_values PRIVATE
+  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_include_directories(test_bad_values PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_bad_values omnicaster)
 omnicaster_test(test_progress_line SOURCES test_progress_line.cpp LIBS omnicaster_cli)
 # calibration: core's fit, and plants with errors in every module recovered on the Bullet vehicle
 omnicaster_test(test_calibration SOURCES test_calibration.cpp LIBS omnicaster_reports)

@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "core/model/robot_ranges.hpp"
+#include "core/model/world.hpp"
+
 namespace omnicaster {
 namespace {
 
@@ -64,7 +67,8 @@ std::vector<fs::path> readmes() {
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
     const std::string name = it->path().filename().string();
-    if (it->is_directory() && (name.starts_with(".") || name.starts_with("build") || name == "out")) {
+    if (it->is_directory() &&
+        (name.starts_with(".") || name.starts_with("build") || name == "out")) {
       it.disable_recursion_pending();
       continue;
     }
@@ -87,7 +91,8 @@ TEST(Docs, EveryRelativeLinkInEveryReadmeResolves) {
       if (target.starts_with("http://") || target.starts_with("https://")) continue;
       const std::size_t hash = target.find('#');
       const std::string path = target.substr(0, hash);
-      const fs::path resolved = path.empty() ? file : (file.parent_path() / path).lexically_normal();
+      const fs::path resolved =
+          path.empty() ? file : (file.parent_path() / path).lexically_normal();
       EXPECT_TRUE(fs::exists(resolved)) << target;
       if (hash != std::string::npos && fs::exists(resolved) && resolved.extension() == ".md") {
         EXPECT_TRUE(anchors_in(resolved).contains(target.substr(hash + 1))) << target;
@@ -103,6 +108,17 @@ TEST(Docs, TheTopReadmeIsShort) {
   int count = 0;
   for (std::string line; std::getline(lines, line);) ++count;
   EXPECT_LE(count, 350);
+}
+
+// The command line's reference states every physical range as the code checks it.
+TEST(Docs, ThePhysicalRangesAreTheCodes) {
+  const std::string text = text_of(fs::path(OMNICASTER_SOURCE_DIR) / "app/cli/README.md");
+  for (const auto ranges : {robot_key_ranges(), world_key_ranges()}) {
+    for (const KeyRange& r : ranges) {
+      const std::string row = "| `" + std::string(r.key) + "` | " + r.range.text() + " |";
+      EXPECT_NE(text.find(row), std::string::npos) << "app/cli/README.md lacks the row " << row;
+    }
+  }
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "app/files/demo_script.hpp"
+#include "app/reports/json_output.hpp"
 #include "app/reports/scripted_run.hpp"
 #include "tests/support/cli_fixture.hpp"
 
@@ -240,6 +241,13 @@ TEST_F(Outputs, ASignalDuringAWriteLeavesTheFileWholeOrUntouched) {
   }
   posix_spawn_file_actions_destroy(&actions);
   RecordProperty("stopped_before_the_file", stopped);
+}
+
+// A number too wide for a terminal table's column widens it instead of running into the one
+// before.
+TEST(TextTables, AWideNumberKeepsItsColumnApart) {
+  EXPECT_EQ(omnicaster::column("1.5", 6), "   1.5");
+  EXPECT_EQ(omnicaster::column("123456789.0123", 6), " 123456789.0123");
 }
 
 // The telemetry streamed to its file as the run goes is the table a run keeps in memory.

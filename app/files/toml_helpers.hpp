@@ -287,10 +287,18 @@ inline std::string read_text_file(const std::filesystem::path& path, const std::
     throw InputError(name, 0, prefix + "it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(name, 0, prefix + std::generic_category().message(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // read in blocks up to a bound: a device such as /dev/zero never ends
+  constexpr std::size_t kMaxInputFile = std::size_t{16} << 20;
+  std::string text;
+  std::array<char, 1 << 16> block{};
+  while (in.read(block.data(), block.size()) || in.gcount() > 0) {
+    text.append(block.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputFile) {
+      throw InputError(name, 0, prefix + "larger than 16 MiB (not a " + std::string(what) + "?)");
+    }
+  }
   if (in.bad()) throw InputError(name, 0, prefix + "read error");
-  return text.str();
+  return text;
 }
 
 // The file's required top-level `name`, a string (robot and world files).

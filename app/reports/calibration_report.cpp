@@ -12,6 +12,7 @@
 #include "app/files/input_error.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/reports/json_output.hpp"
+#include "core/base/physical_range.hpp"
 #include "core/base/units.hpp"
 
 namespace omnicaster {
@@ -97,33 +98,26 @@ std::vector<std::vector<ModuleSample>> calibration_samples(const TelemetryTable&
   }
   const auto& rows = telemetry.rows;
   // every value the fit reads is defined and physical (a 1e308 pose would overflow it)
-  struct Checked {
-    std::size_t column;
-    double limit;
-    const char* unit;
-  };
-  std::vector<Checked> checked = {{t, kMaxTelemetryTime, "s"},
-                                  {x, kMaxTelemetryPosition, "m"},
-                                  {y, kMaxTelemetryPosition, "m"},
-                                  {theta, kMaxTelemetryAngle, "rad"}};
+  std::vector<std::pair<std::size_t, PhysicalRange>> checked = {
+      {t, {0.0, kMaxTelemetryTime, "s"}},
+      {x, {-kMaxTelemetryPosition, kMaxTelemetryPosition, "m"}},
+      {y, {-kMaxTelemetryPosition, kMaxTelemetryPosition, "m"}},
+      {theta, {-kMaxTelemetryAngle, kMaxTelemetryAngle, "rad"}}};
   for (int i = 0; i < modules; ++i) {
-    checked.push_back({drive[static_cast<std::size_t>(i)], kMaxTelemetryAngle, "rad"});
-    checked.push_back({steer[static_cast<std::size_t>(i)], kMaxTelemetryAngle, "rad"});
+    for (const std::size_t column :
+         {drive[static_cast<std::size_t>(i)], steer[static_cast<std::size_t>(i)]}) {
+      checked.push_back({column, {-kMaxTelemetryAngle, kMaxTelemetryAngle, "rad"}});
+    }
   }
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    for (const Checked& c : checked) {
-      const double v = rows[k][c.column];
-      if (std::isnan(v)) {
+    for (const auto& [column, range] : checked) {
+      const double v = rows[k][column];
+      const std::string problem = std::isnan(v)
+                                      ? "empty, and the calibration needs every row's value"
+                                      : range_problem(v, range);
+      if (!problem.empty()) {
         throw InputError(telemetry.source, telemetry.line(k),
-                         "column '" + telemetry.columns[c.column] +
-                             "': empty, and the calibration needs every row's value");
-      }
-      if (!(std::abs(v) <= c.limit) || (c.column == t && v < 0.0)) {
-        std::ostringstream range;
-        range << "column '" << telemetry.columns[c.column] << "': " << v << " " << c.unit
-              << " is not within " << (c.column == t ? "0" : "±") << (c.column == t ? " to " : "")
-              << c.limit << " " << c.unit << " (a physical range)";
-        throw InputError(telemetry.source, telemetry.line(k), range.str());
+                         "column '" + telemetry.columns[column] + "': " + problem);
       }
     }
   }
