@@ -6,7 +6,8 @@
 #   ./run.sh sanitize        build with AddressSanitizer + UBSan (build-asan/) and run the tests
 #   ./run.sh model           build the model alone (-DOMNICASTER_UI=OFF: core, sim, files, runs;
 #                            no ImGui, OSMesa, SDL2) in build-model/ and run its tests
-#   ./run.sh fuzz [SECONDS]  build the libFuzzer targets with clang and run each (default 60 s)
+#   ./run.sh fuzz [SECONDS]  build the libFuzzer targets with clang and run each (default 60 s),
+#                            then the study plans' mutation fuzzer for as long
 #   ./run.sh bench           build and run the benchmarks (median of 5, JSON in out/bench.json;
 #                            the figure-8 on Bullet and MuJoCo in out/bench_mujoco.json; the
 #                            Python package's stepping and studies in out/bench_python.json)
@@ -82,18 +83,30 @@ case "${1:-}" in
     seconds=${2:-60}
     cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DOMNICASTER_SANITIZE=ON -DOMNICASTER_FUZZ=ON -DOMNICASTER_BENCHMARKS=OFF >/dev/null
-    cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file fuzz_demo_script fuzz_world_file
-    # new inputs go to a scratch corpus (the first directory); the shipped files only seed it
+    cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file fuzz_demo_script fuzz_world_file \
+      fuzz_telemetry_csv
+    # new inputs go to a scratch corpus (the first directory); the shipped files and
+    # tests/fuzz_seeds only seed it
     corpus=$(mktemp -d)
     trap 'rm -rf "$corpus"' EXIT
-    for target in robot_file:robots demo_script:demos world_file:worlds; do
-      name=${target%%:*} seeds=assets/${target##*:}
+    declare -A shipped=([robot_file]=assets/robots [demo_script]=assets/demos
+                        [world_file]=assets/worlds)
+    for name in robot_file demo_script world_file telemetry_csv; do
+      seeds=()
+      [[ -n ${shipped[$name]:-} ]] && seeds+=("${shipped[$name]}")
+      [[ -d tests/fuzz_seeds/$name ]] && seeds+=("tests/fuzz_seeds/$name")
       mkdir -p "$corpus/$name"
-      build-fuzz/tests/fuzz_$name -max_total_time="$seconds" -print_final_stats=1 \
-        "$corpus/$name" "$seeds" 2>&1 | tail -n 6
+      build-fuzz/tests/fuzz_$name -max_total_time="$seconds" -max_len=65536 -print_final_stats=1 \
+        "$corpus/$name" "${seeds[@]}" 2>&1 | tail -n 6
       test "${PIPESTATUS[0]}" -eq 0
       echo "fuzz_$name: ${seconds} s, no crash"
     done
+    # study plans: a mutation loop in Python on the Release build's package
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build -j "$jobs" --target omnicaster_python omnicaster_python_files >/dev/null
+    # (a plan it finds wrong is kept in out/fuzz_study_plan/)
+    PYTHONPATH=build/python /usr/bin/python3 tests/fuzz_study_plan.py "$seconds" out/fuzz_study_plan
+    echo "fuzz_study_plan: ${seconds} s, no finding"
     ;;
   bench)
     build build -DCMAKE_BUILD_TYPE=Release

@@ -74,6 +74,10 @@ if(OMNICASTER_BENCHMARKS)
     # `calibrate` on 60 s of 1 kHz telemetry
     target_sources(omnicaster_bench PRIVATE bench_calibration.cpp)
     target_link_libraries(omnicaster_bench PRIVATE omnicaster_reports)
+    # the program's memory over a simulated hour with telemetry, measured in a child process
+    target_sources(omnicaster_bench PRIVATE bench_long_run.cpp)
+    target_compile_definitions(omnicaster_bench PRIVATE OMNICASTER_BIN="$<TARGET_FILE:omnicaster>")
+    add_dependencies(omnicaster_bench omnicaster)
   endif()
   # the figure-8 on Bullet and on MuJoCo side by side (README.md, Export)
   add_executable(omnicaster_bench_mujoco bench_mujoco.cpp)
@@ -91,6 +95,15 @@ if(OMNICASTER_FUZZ)
     target_link_libraries(${f} PRIVATE omnicaster_files)
     target_compile_definitions(${f} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
   endforeach()
+  if(TARGET omnicaster_reports)
+    # `calibrate`'s telemetry: read, calibrated and written back as a robot file
+    add_executable(fuzz_telemetry_csv fuzz_telemetry_csv.cpp)
+    target_compile_options(fuzz_telemetry_csv PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_telemetry_csv PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_telemetry_csv PRIVATE omnicaster_reports)
+    target_compile_definitions(fuzz_telemetry_csv PRIVATE
+      OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+  endif()
 endif()
 
 if(NOT OMNICASTER_UI)

@@ -1,14 +1,19 @@
 // libFuzzer target for the robot-file parser (run with the shipped assets/robots as corpus).
 // The input is a robot file, optionally followed by a NUL byte and newline-separated --set
-// overrides. Bad input must end in an InputError; any other exception, crash or sanitizer report
-// is a bug.
+// overrides (motor tables started by `--set`, module[i].key). Bad input must end in an
+// InputError; any other exception, crash or sanitizer report is a bug, and so is an accepted base
+// whose task-space inertia is not finite and invertible, trailing or sideways.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Cholesky>
+
 #include "app/files/robot_file.hpp"
+#include "core/dynamics/platform_dynamics.hpp"
+#include "core/kinematics/platform_kinematics.hpp"
 
 namespace {
 
@@ -34,7 +39,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                  ? std::vector<std::string>{}
                                                  : split_overrides(input.substr(nul + 1));
   try {
-    (void)omnicaster::parse_robot_toml(file, "fuzz.toml", overrides);
+    const omnicaster::RobotParams params =
+        omnicaster::parse_robot_toml(file, "fuzz.toml", overrides);
+    for (const double heading : {0.0, 1.5707963267948966}) {
+      const Eigen::Matrix3d inertia =
+          omnicaster::task_space_inertia(params, omnicaster::parallel_steer(params, heading));
+      if (!inertia.allFinite() || Eigen::LLT<Eigen::Matrix3d>(inertia).info() != Eigen::Success)
+        __builtin_trap();
+    }
   } catch (const omnicaster::InputError&) {
     // refused with a message: the expected outcome for bad input
   }

@@ -119,6 +119,25 @@ def test_a_value_given_twice_is_refused(tmp_path, body, line, message):
         study.load_plan(str(plan))
 
 
+def test_a_plan_of_more_runs_than_a_study_runs_is_refused_before_it_is_expanded(tmp_path):
+    # ten keys of ten values: 10^10 combinations, refused at once without building a list of them
+    keys = ["geometry.caster_offset", "geometry.wheel_radius", "mass.platform", "mass.module",
+            "limits.steer_rate", "limits.drive_rate", "limits.linear_speed", "limits.angular_speed",
+            "limits.linear_acceleration", "controller.pose_gain"]
+    body = "[grid]\n" + "".join(f'"{k}" = [{", ".join(str(1 + j) for j in range(10))}]\n'
+                                for k in keys)
+    plan = tmp_path / "plan.toml"
+    plan.write_text(PLAN_HEAD + body)
+    with pytest.raises(study.PlanError, match=rf"^{re.escape(str(plan))}:3: the plan makes "
+                       r"10000000000 runs \(1 scripts x 1 worlds x 1 faults x 10000000000 "
+                       r"combinations\), more than a study runs \(1000000\)"):
+        study.load_plan(str(plan))
+    plan.write_text(PLAN_HEAD + '[random]\nsamples = 1000001\n"geometry.caster_offset" = [0.01, 0.03]\n')
+    with pytest.raises(study.PlanError, match=r":4: \[random\] needs `samples`, a whole number "
+                       r"from 1 to 1000000"):
+        study.load_plan(str(plan))
+
+
 def test_a_toml_syntax_error_names_its_line(tmp_path):
     plan = tmp_path / "plan.toml"
     for body, line in [('[grid]\n"geometry.wheel_radius" = [0.04 0.05]\n', 4),

@@ -16,6 +16,10 @@ from .runner import FIGURES
 
 TOP_KEYS = ("robot", "scripts", "worlds", "faults", "grid", "random", "plot")
 FAULT_KEYS = ("drive", "steer")
+# The most runs a plan may make (scripts x worlds x faults x combinations): a million runs of a
+# second's simulation are days of a machine's time, and a grid of ten keys of ten values each
+# (10^10) is a typo that must not fill the memory before it is refused.
+MAX_RUNS = 1_000_000
 
 
 class PlanError(ValueError):
@@ -156,13 +160,14 @@ class Plan:
                     raise where.error(k, f"grid key '{k}' gives {v!r} twice (each combination "
                                       "is run once: remove the repeat)")
             self._probes = grid
+            self._check_count(where, "grid", math.prod(len(v) for v in grid.values()))
             keys = list(grid)
             return keys, [dict(zip(keys, c)) for c in itertools.product(*grid.values())]
         if "random" in data:
             spec = dict(data["random"])
             samples, seed = spec.pop("samples", None), spec.pop("seed", 0)
-            if not isinstance(samples, int) or isinstance(samples, bool) or not 1 <= samples <= 1_000_000:
-                raise where.error("samples", "[random] needs `samples`, a whole number from 1")
+            if not isinstance(samples, int) or isinstance(samples, bool) or not 1 <= samples <= MAX_RUNS:
+                raise where.error("samples", f"[random] needs `samples`, a whole number from 1 to {MAX_RUNS}")
             if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
                 raise where.error("seed", "[random] `seed` is a whole number from 0")
             ranges = _flatten(spec)
@@ -173,6 +178,7 @@ class Plan:
                         all(_number(x) and math.isfinite(x) for x in r) and r[0] <= r[1]):
                     raise where.error(k, f"random key '{k}' needs [lo, hi] with lo <= hi")
             self._probes = ranges
+            self._check_count(where, "samples", samples)
             rng = np.random.default_rng(seed)
             keys = list(ranges)
             rows = {}
@@ -188,6 +194,14 @@ class Plan:
                 rows.setdefault(tuple(row.values()), row)
             return keys, list(rows.values())
         return [], [{}]
+
+    def _check_count(self, where, key, combinations):
+        runs = len(self.scripts) * len(self.worlds) * len(self.faults) * combinations
+        if runs > MAX_RUNS:
+            raise where.error(key, f"the plan makes {runs} runs ({len(self.scripts)} scripts x "
+                              f"{len(self.worlds)} worlds x {len(self.faults)} faults x "
+                              f"{combinations} combinations), more than a study runs "
+                              f"({MAX_RUNS}): a coarser grid, or a [random] sample")
 
     def check(self, omnicaster, asset_dir):
         """What the runs share is checked once, up front: the robot, each script and world loads;
