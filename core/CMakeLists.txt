@@ -32,7 +32,12 @@ set(OMNICASTER_CORE_SOURCES
   estimation/odometry.cpp
   planning/caster_swing.cpp
   planning/command_limits.cpp
+  planning/path_constraints.cpp
+  planning/path_timing.cpp
+  planning/pose_path.cpp
   planning/reference_pipeline.cpp
+  planning/route_timing.cpp
+  planning/steer_along_path.cpp
   planning/trajectory.cpp
 )
 list(TRANSFORM OMNICASTER_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -33,6 +33,9 @@ target_compile_definitions(test_docs PRIVATE OMNICASTER_SOURCE_DIR="${PROJECT_SO
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 omnicaster_test(test_capacity SOURCES test_capacity.cpp LIBS omnicaster_core ${GLPK_LIBRARY})
+# the timing of paths, its optimality against GLPK's linear program on the same grid
+omnicaster_test(test_route_timing SOURCES test_route_timing.cpp LIBS omnicaster_core ${GLPK_LIBRARY})
+target_include_directories(test_route_timing PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(test_capacity PRIVATE ${GLPK_INCLUDE_DIR})
 omnicaster_test(test_vehicle SOURCES test_vehicle.cpp LIBS omnicaster_sim)
 omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_files)

@@ -23,7 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::filesystem::path robot_path =
       std::filesystem::path(OMNICASTER_ASSET_DIR) / "robots" / "paper-4.toml";
   static const oc::RobotParams robot = oc::load_robot_file(robot_path, {});
-  static const std::string robot_text = oc::read_text_file(robot_path, robot_path.string(), "robot file");
+  static const std::string robot_text =
+      oc::toml_helpers::read_text_file(robot_path, robot_path.string(), "robot file");
   const std::string_view csv(reinterpret_cast<const char*>(data), size);
   try {
     const oc::TelemetryTable telemetry =

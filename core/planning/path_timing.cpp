@@ -1,0 +1,141 @@
+#include "core/planning/path_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/base/check.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// A row whose u-coefficient is this small beside its others bounds w alone.
+bool bounds_w_alone(const TimingRow& row) {
+  return std::abs(row.a) <= 1e-12 * std::max({std::abs(row.b), std::abs(row.c), 1e-300});
+}
+
+// feasible_w over `rows` and up to two more (the next point's controllable set).
+std::optional<Interval> feasible_w_with(const PointRows& rows, const TimingRow* extra, int extras) {
+  double lo = 0.0, hi = kInfinity;
+  // u ≤ c' − b' w (a > 0) and u ≥ c'' − b'' w (a < 0), each normalised by |a|
+  thread_local std::vector<std::pair<double, double>> upper, lower;
+  upper.clear();
+  lower.clear();
+  const auto take = [&](const TimingRow& row) {
+    if (bounds_w_alone(row)) {
+      if (row.b > 0.0)
+        hi = std::min(hi, row.c / row.b);
+      else if (row.b < 0.0)
+        lo = std::max(lo, row.c / row.b);
+      else if (row.c < 0.0)
+        hi = -kInfinity;  // 0 ≤ c fails: nothing is feasible
+      return;
+    }
+    (row.a > 0.0 ? upper : lower).emplace_back(row.c / row.a, row.b / row.a);
+  };
+  for (const TimingRow& row : rows) take(row);
+  for (int k = 0; k < extras; ++k) take(extra[k]);
+  // every pair: c''_n − b''_n w ≤ c'_p − b'_p w, i.e. (b'_p − b''_n) w ≤ c'_p − c''_n
+  for (const auto& [cp, bp] : upper) {
+    for (const auto& [cn, bn] : lower) {
+      const double beta = bp - bn, gamma = cp - cn;
+      if (beta > 0.0)
+        hi = std::min(hi, gamma / beta);
+      else if (beta < 0.0)
+        lo = std::max(lo, gamma / beta);
+      else if (gamma < 0.0)
+        hi = -kInfinity;
+    }
+  }
+  // a hair of rounding where the set is a single point (w = 0 at a stop)
+  if (hi < lo && hi >= lo - 1e-12 * std::max(1.0, std::abs(lo))) hi = lo;
+  if (!(lo <= hi)) return std::nullopt;
+  return Interval{lo, hi};
+}
+
+// The least slack row at (u, w) relative to its size: what holds the point there.
+std::int32_t binding_row(const PointRows& rows, double u, double w) {
+  std::int32_t best = -1;
+  double least = 1e-6;
+  for (const TimingRow& row : rows) {
+    const double size = std::abs(row.a * u) + std::abs(row.b * w) + std::abs(row.c);
+    if (size <= 0.0) continue;
+    const double slack = (row.c - row.a * u - row.b * w) / size;
+    if (slack < least) {
+      least = slack;
+      best = row.limit;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::optional<Interval> feasible_w(const PointRows& rows) {
+  return feasible_w_with(rows, nullptr, 0);
+}
+
+TimingResult time_optimal_timing(const std::vector<double>& s, const std::vector<PointRows>& rows,
+                                 double start_w, double end_w) {
+  expect(s.size() >= 2 && rows.size() == s.size(), "a grid of two points or more, rows at each");
+  expect(start_w >= 0.0 && end_w >= 0.0, "ṡ² at the ends is not negative");
+  const int m = static_cast<int>(s.size()) - 1;
+  std::vector<Interval> controllable(s.size());
+  // backward: the end's set, then each point's from the next
+  const TimingRow at_end[2] = {{0.0, 1.0, end_w, -1}, {0.0, -1.0, -end_w, -1}};
+  const std::optional<Interval> last =
+      feasible_w_with(rows[static_cast<std::size_t>(m)], at_end, 2);
+  if (!last) return {std::nullopt, TimingFailure{m}};
+  controllable[static_cast<std::size_t>(m)] = *last;
+  for (int i = m - 1; i >= 0; --i) {
+    const auto I = static_cast<std::size_t>(i);
+    const double delta = s[I + 1] - s[I];
+    expect(delta > 0.0, "the grid increases");
+    const Interval next = controllable[I + 1];
+    const TimingRow reach[2] = {{2.0 * delta, 1.0, next.hi, -1},
+                                {-2.0 * delta, -1.0, -next.lo, -1}};
+    const std::optional<Interval> here = feasible_w_with(rows[I], reach, 2);
+    if (!here) return {std::nullopt, TimingFailure{i}};
+    controllable[I] = *here;
+  }
+  if (start_w > controllable[0].hi * (1.0 + 1e-9) + 1e-12 ||
+      start_w < controllable[0].lo * (1.0 - 1e-9) - 1e-12) {
+    return {std::nullopt, TimingFailure{0}};
+  }
+  // forward: the largest u that keeps the next point controllable
+  PathTiming out;
+  out.w.assign(s.size(), 0.0);
+  out.u.assign(static_cast<std::size_t>(m), 0.0);
+  out.time.assign(s.size(), 0.0);
+  out.binding.assign(s.size(), -1);
+  out.w[0] = std::clamp(start_w, controllable[0].lo, controllable[0].hi);
+  for (int i = 0; i < m; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    const double delta = s[I + 1] - s[I], w = out.w[I];
+    const Interval next = controllable[I + 1];
+    double upper = (next.hi - w) / (2.0 * delta), lower = (next.lo - w) / (2.0 * delta);
+    for (const TimingRow& row : rows[I]) {
+      if (bounds_w_alone(row)) continue;
+      const double bound = (row.c - row.b * w) / row.a;
+      if (row.a > 0.0)
+        upper = std::min(upper, bound);
+      else
+        lower = std::max(lower, bound);
+    }
+    const double u = std::max(upper, lower);  // equal but for rounding where they cross
+    out.u[I] = u;
+    out.w[I + 1] = std::clamp(w + 2.0 * delta * u, next.lo, next.hi);
+    out.binding[I] = binding_row(rows[I], u, w);
+    const double speeds = std::sqrt(out.w[I]) + std::sqrt(out.w[I + 1]);
+    if (!(speeds > 0.0)) return {std::nullopt, TimingFailure{i}};
+    out.time[I + 1] = out.time[I] + 2.0 * delta / speeds;
+  }
+  out.binding[static_cast<std::size_t>(m)] = binding_row(
+      rows[static_cast<std::size_t>(m)], out.u.empty() ? 0.0 : out.u.back(), out.w.back());
+  return {std::move(out), std::nullopt};
+}
+
+}  // namespace omnicaster
