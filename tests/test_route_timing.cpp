@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <glpk.h>
+
 #include "core/dynamics/platform_dynamics.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
 #include "core/math/se2.hpp"
@@ -96,6 +98,148 @@ TEST(RouteTiming, AStraightLineTakesTheClosedFormsTime) {
   EXPECT_NEAR(timed.path->time / expected, 1.0, 0.01) << "a = " << a;
   RecordProperty("planned_s", std::to_string(timed.path->time));
   RecordProperty("closed_form_s", std::to_string(expected));
+}
+
+// An S-bend with a turn of the base on it, the [limits] raised so that the motors, the grip and
+// the steer rates have their say, on a floor of μ 0.6 with rolling resistance: the casters swing.
+struct Bend {
+  RobotParams params = motor_base();
+  World world;
+  PosePath path{
+      {Pose2(0, 0, 0), Pose2(1.2, 0.4, 0.6), Pose2(2.2, -0.3, -0.5), Pose2(3.0, 0.2, 1.2)}, 0.3};
+  ModuleVector start;
+  TimingOptions options;
+  Bend() {
+    params.limits.linear_acceleration = 3.0;
+    params.limits.linear_speed = 1.5;
+    world.ground.friction = 0.6;
+    world.ground.rolling_resistance = 0.01;
+    options.rolling_resistance = 0.01;
+    start = trailing_steer(params, path.point(0.0).tangent, parallel_steer(params, 0.0));
+  }
+};
+
+// The timing of the same rows on the same grid by GLPK: maximise Σ w_i subject to every row at
+// every point, on (u_i, w_i) and, of the next point, on (u_i, w_{i+1}), and
+// w_{i+1} = w_i + 2 Δ_i u_i (the largest profile is the time-optimal one, and a linear program
+// finds it without the passes' order).
+std::vector<double> glpk_profile(const std::vector<double>& s, const std::vector<PointRows>& rows) {
+  const int m = static_cast<int>(s.size()) - 1;
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MAX);
+  // columns: w_0 … w_m, then u_0 … u_m (u_m is the last point's own, free)
+  glp_add_cols(lp, 2 * (m + 1));
+  for (int i = 0; i <= m; ++i) {
+    glp_set_col_bnds(lp, 1 + i, i == 0 || i == m ? GLP_FX : GLP_LO, 0.0, 0.0);
+    glp_set_obj_coef(lp, 1 + i, 1.0);
+    glp_set_col_bnds(lp, 2 + m + i, GLP_FR, 0.0, 0.0);
+  }
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  const auto entry = [&](int row, int col, double value) {
+    ia.push_back(row);
+    ja.push_back(col);
+    ar.push_back(value);
+  };
+  for (int i = 0; i <= m; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    for (const TimingRow& r : rows[I]) {
+      const int row = glp_add_rows(lp, 1);
+      glp_set_row_bnds(lp, row, GLP_UP, 0.0, r.c);
+      if (r.a != 0.0) entry(row, 2 + m + i, r.a);
+      if (r.b != 0.0) entry(row, 1 + i, r.b);
+    }
+    if (i < m) {  // the next point's rows on (u_i, w_{i+1}): both ends of the interval hold
+      for (const TimingRow& r : rows[I + 1]) {
+        const int row = glp_add_rows(lp, 1);
+        glp_set_row_bnds(lp, row, GLP_UP, 0.0, r.c);
+        if (r.a != 0.0) entry(row, 2 + m + i, r.a);
+        if (r.b != 0.0) entry(row, 2 + i, r.b);
+      }
+    }
+    if (i < m) {  // w_{i+1} − w_i − 2 Δ u_i = 0
+      const int row = glp_add_rows(lp, 1);
+      glp_set_row_bnds(lp, row, GLP_FX, 0.0, 0.0);
+      entry(row, 2 + i, 1.0);
+      entry(row, 1 + i, -1.0);
+      entry(row, 2 + m + i, -2.0 * (s[I + 1] - s[I]));
+    }
+  }
+  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_ON;
+  std::vector<double> w;
+  if (glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT) {
+    for (int i = 0; i <= m; ++i) w.push_back(std::max(0.0, glp_get_col_prim(lp, 1 + i)));
+  }
+  glp_delete_prob(lp);
+  return w;
+}
+
+double profile_time(const std::vector<double>& s, const std::vector<double>& w) {
+  double t = 0.0;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    t += 2.0 * (s[i + 1] - s[i]) / (std::sqrt(w[i]) + std::sqrt(w[i + 1]));
+  }
+  return t;
+}
+
+// Acceptance 2: GLPK, on the plan's own grid and rows, is no faster than the plan by 1%.
+TEST(RouteTiming, NoLinearProgramOnTheSameGridIsFaster) {
+  const Bend bend;
+  const RouteTiming timed =
+      time_path(bend.params, bend.world, bend.path, bend.start, {}, {}, bend.options);
+  ASSERT_TRUE(timed.path) << timed.problem->why;
+  std::vector<double> s;
+  std::vector<PointRows> rows;
+  for (const TimedPoint& p : timed.path->points) {
+    s.push_back(p.s);
+    PlanGround ground;
+    ground.friction = ModuleVector::Constant(4, bend.world.ground.friction);
+    ground.rolling_resistance = bend.options.rolling_resistance;
+    const std::optional<PointModel> model = point_model(bend.params, p.point, ground);
+    ASSERT_TRUE(model);
+    rows.push_back(point_rows(bend.params, *model, ground, bend.options.margins, p.stall_tangent,
+                              p.max_speed));
+  }
+  const std::vector<double> w = glpk_profile(s, rows);
+  ASSERT_EQ(w.size(), s.size()) << "GLPK found no optimum";
+  const double lp_time = profile_time(s, w);
+  EXPECT_GE(lp_time, timed.path->time * 0.99);
+  EXPECT_LE(lp_time, timed.path->time * 1.01);  // and the plan is no slower than the LP
+  RecordProperty("plan_s", std::to_string(timed.path->time));
+  RecordProperty("glpk_s", std::to_string(lp_time));
+  RecordProperty("grid_points", std::to_string(s.size()));
+}
+
+// Acceptance 3: resampled ten times more finely than its grid, every torque within its envelope
+// (+1%), every rate within its limit, every wheel within its grip; and the joint rates the
+// plan reports are the no-slip rates of its twist at its steer angles.
+TEST(RouteTiming, EveryLimitHoldsBetweenTheGridPoints) {
+  const Bend bend;
+  const RouteTiming timed =
+      time_path(bend.params, bend.world, bend.path, bend.start, {}, {}, bend.options);
+  ASSERT_TRUE(timed.path) << timed.problem->why;
+  const TimingCheck check = check_timing(bend.params, bend.world, bend.path, *timed.path,
+                                         bend.options.rolling_resistance, 10);
+  EXPECT_LE(check.torque, 0.01);
+  EXPECT_LE(check.rate, 0.001);
+  EXPECT_LE(check.grip, 0.0);
+  EXPECT_LE(check.speed, 0.001);
+  EXPECT_LE(check.acceleration, 0.01);
+  double steer_peak = 0.0;
+  for (const TimedPoint& p : timed.path->points) {
+    const JointVector rates = inverse_kinematics(bend.params, p.point.steer, p.values.twist);
+    EXPECT_LT((rates - p.values.joint_rates).norm(), 1e-9);
+    for (int i = 0; i < 4; ++i) steer_peak = std::max(steer_peak, std::abs(rates[steer_index(i)]));
+  }
+  EXPECT_GT(steer_peak, 1.0) << "the casters steer on the bend";
+  RecordProperty("time_s", std::to_string(timed.path->time));
+  RecordProperty("torque_excess", std::to_string(check.torque));
+  RecordProperty("grip_excess", std::to_string(check.grip));
+  RecordProperty("steer_rate_peak", std::to_string(steer_peak));
 }
 
 }  // namespace

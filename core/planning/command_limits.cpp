@@ -60,5 +60,4 @@ SaturatedTwist saturate_speed(const RobotParams& params, const Twist& desired) {
   return {scale * desired, scale};
 }
 
-
 }  // namespace omnicaster

@@ -72,6 +72,19 @@ std::int32_t binding_row(const PointRows& rows, double u, double w) {
   return best;
 }
 
+// The rows of interval i on (u_i, w_i): point i's, and point i + 1's at w_i + 2 Δ u_i (TOPP-RA's
+// first-order interpolation: a row of the next point, a u + b w ≤ c, becomes
+// (a + 2 Δ b) u + b w ≤ c), so that both ends of the interval keep every limit and the limits
+// between them are kept to second order in Δ.
+const PointRows& interval_rows(const std::vector<PointRows>& rows, std::size_t i, double delta) {
+  thread_local PointRows both;
+  both.assign(rows[i].begin(), rows[i].end());
+  for (const TimingRow& row : rows[i + 1]) {
+    both.push_back({row.a + 2.0 * delta * row.b, row.b, row.c, row.limit});
+  }
+  return both;
+}
+
 }  // namespace
 
 std::optional<Interval> feasible_w(const PointRows& rows) {
@@ -97,7 +110,7 @@ TimingResult time_optimal_timing(const std::vector<double>& s, const std::vector
     const Interval next = controllable[I + 1];
     const TimingRow reach[2] = {{2.0 * delta, 1.0, next.hi, -1},
                                 {-2.0 * delta, -1.0, -next.lo, -1}};
-    const std::optional<Interval> here = feasible_w_with(rows[I], reach, 2);
+    const std::optional<Interval> here = feasible_w_with(interval_rows(rows, I, delta), reach, 2);
     if (!here) return {std::nullopt, TimingFailure{i}};
     controllable[I] = *here;
   }
@@ -117,7 +130,7 @@ TimingResult time_optimal_timing(const std::vector<double>& s, const std::vector
     const double delta = s[I + 1] - s[I], w = out.w[I];
     const Interval next = controllable[I + 1];
     double upper = (next.hi - w) / (2.0 * delta), lower = (next.lo - w) / (2.0 * delta);
-    for (const TimingRow& row : rows[I]) {
+    for (const TimingRow& row : interval_rows(rows, I, delta)) {
       if (bounds_w_alone(row)) continue;
       const double bound = (row.c - row.b * w) / row.a;
       if (row.a > 0.0)

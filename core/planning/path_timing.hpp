@@ -5,6 +5,8 @@
 // pass finds each point's controllable set K_i = [lo_i, hi_i] of w (from which the end can still
 // be reached at rest), a forward pass then takes the largest u_i that stays in the next set, which
 // gives the greatest w at every point and so the least time, T = Σ 2 Δ_i / (√w_i + √w_{i+1}).
+// Each interval keeps the rows of both its ends (TOPP-RA's first-order interpolation scheme), so
+// what lies between two points is kept to second order in the grid's spacing.
 // Each step is a linear program in two variables, solved exactly by eliminating u
 // (Fourier–Motzkin: every pair of rows bounding u from the two sides gives a bound on w).
 #pragma once

@@ -139,6 +139,7 @@ RouteTiming time_path(const RobotParams& params, const World& world, const PoseP
     }
   }
   std::vector<PointRows> rows(m);
+  std::vector<double> used_tangent;
   TimingResult result;
   for (int pass = 0; pass < std::max(1, options.passes); ++pass) {
     for (std::size_t k = 0; k < m; ++k) {
@@ -147,6 +148,7 @@ RouteTiming time_path(const RobotParams& params, const World& world, const PoseP
     }
     result = time_optimal_timing(grid, rows);
     if (!result.timing) break;
+    used_tangent = tangent_w;
     for (std::size_t k = 0; k < m; ++k) {
       tangent_w[k] = std::max(result.timing->w[k], 1e-4 * speed_curve(params, models[k]));
     }
@@ -178,6 +180,8 @@ RouteTiming time_path(const RobotParams& params, const World& world, const PoseP
     p.point = points[k];
     p.values = point_values(models[k], grounds[k], p.u, p.w);
     p.binding = result.timing->binding[k];
+    p.stall_tangent = used_tangent[k];
+    p.max_speed = max_speed[k];
   }
   out.time = result.timing->time.back();
   return {std::move(out), std::nullopt};

@@ -70,7 +70,11 @@ std::array<double, 6> quintic(double p0, double v0, double a0, double p1, double
                               double h) {
   const double c0 = p0, c1 = v0 * h, c2 = 0.5 * a0 * h * h;
   const double P = p1 - (c0 + c1 + c2), V = v1 * h - (c1 + 2.0 * c2), A = a1 * h * h - 2.0 * c2;
-  return {c0, c1, c2, 10.0 * P - 4.0 * V + 0.5 * A, -15.0 * P + 7.0 * V - A,
+  return {c0,
+          c1,
+          c2,
+          10.0 * P - 4.0 * V + 0.5 * A,
+          -15.0 * P + 7.0 * V - A,
           6.0 * P - 3.0 * V + 0.5 * A};
 }
 

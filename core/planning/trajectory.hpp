@@ -24,10 +24,10 @@
 namespace omnicaster {
 
 struct TrajectorySample {
-  double t = 0.0;                          // [s]
-  Pose2 pose = Pose2::Zero();              // (x, y, θ) of {B} in the world frame [m, m, rad]
-  std::optional<Twist> twist;              // (vx, vy, w) in {B}
-  std::optional<TwistRate> acceleration;   // the twist's rate (v̇x, v̇y, ẇ) in {B}
+  double t = 0.0;                         // [s]
+  Pose2 pose = Pose2::Zero();             // (x, y, θ) of {B} in the world frame [m, m, rad]
+  std::optional<Twist> twist;             // (vx, vy, w) in {B}
+  std::optional<TwistRate> acceleration;  // the twist's rate (v̇x, v̇y, ẇ) in {B}
 };
 
 class SampledTrajectory {
