@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add_sweep_command(app, std::cout);
   add_design_command(app, std::cout);
   add_simulate_command(app, std::cout);
+  add_plan_command(app, std::cout);
   add_export_command(app, std::cout);
   add_calibrate_command(app, std::cout);
   add_render_commands(app, std::cout);

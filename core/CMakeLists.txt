@@ -32,10 +32,12 @@ set(OMNICASTER_CORE_SOURCES
   estimation/odometry.cpp
   planning/caster_swing.cpp
   planning/command_limits.cpp
+  planning/keep_out.cpp
   planning/path_constraints.cpp
   planning/path_timing.cpp
   planning/pose_path.cpp
   planning/reference_pipeline.cpp
+  planning/route_plan.cpp
   planning/route_timing.cpp
   planning/steer_along_path.cpp
   planning/trajectory.cpp

@@ -121,7 +121,8 @@ JointVector applied_joint_torques(const VehicleState& state) {
   return tau;
 }
 
-Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& start, double dt)
+Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& start, double dt,
+                 const ModuleVector& start_steer)
     : params_(params), dt_(dt) {
   if (const auto problems = validate(params); !problems.empty()) {
     throw std::invalid_argument("Vehicle: " + problems.front().key + " " +
@@ -135,6 +136,12 @@ Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& sta
   if (!start.allFinite()) throw std::invalid_argument("Vehicle: start pose is not finite");
   masses_ = vehicle_masses(params_);
   world_ = sim_detail::build_world(params_, masses_, world, start, dt_);
+  if (start_steer.size() != 0) {
+    if (start_steer.size() != params_.geometry.count || !start_steer.allFinite())
+      throw std::invalid_argument("Vehicle: the start's steer angles must be N finite numbers");
+    for (int i = 0; i < params_.geometry.count; ++i)
+      world_->body->setJointPos(world_->layout.steer(i), start_steer[i]);
+  }
   last_normal_ = ModuleVector::Zero(params_.geometry.count);
   const int joints = 2 * params_.geometry.count;
   servo_integral_ = JointVector::Zero(joints);
@@ -231,9 +238,8 @@ void Vehicle::prepare_actuators() {
     servo_lower_[j] = bounds.lower;
     servo_upper_[j] = bounds.upper;
     w.motors[static_cast<std::size_t>(j)]->set_servo(
-        command_[j] + (servo_integral_[j] + feedforward_[j]) / gain,
-                                                     1.0 / (dt_ * gain), bounds.lower * dt_,
-                                                     bounds.upper * dt_);
+        command_[j] + (servo_integral_[j] + feedforward_[j]) / gain, 1.0 / (dt_ * gain),
+        bounds.lower * dt_, bounds.upper * dt_);
   }
 }
 

@@ -67,12 +67,14 @@ struct KineticEnergies {
 
 class Vehicle {
  public:
-  // The base at rest at `start` (x, y, θ of {B}) in `world`, all steer angles φ_i = 0, wheels on
-  // the floor, settled on its suspension (0.3 s of physics with every joint held, before t = 0).
+  // The base at rest at `start` (x, y, θ of {B}) in `world`, its steer angles φ_i `start_steer`
+  // (empty: all 0), wheels on the floor, settled on its suspension (0.3 s of physics with every
+  // joint held, before t = 0).
   // @throws std::invalid_argument for parameters that validate() refuses, a world that
-  //   validate(World) refuses, or dt ≤ 0.
+  //   validate(World) refuses, dt ≤ 0, or steer angles that are not N finite numbers.
   Vehicle(const RobotParams& params, const World& world = World{},
-          const Pose2& start = Pose2::Zero(), double dt = 1e-3);
+          const Pose2& start = Pose2::Zero(), double dt = 1e-3,
+          const ModuleVector& start_steer = ModuleVector());
   ~Vehicle();
   Vehicle(Vehicle&&) noexcept;
   Vehicle& operator=(Vehicle&&) noexcept;

@@ -13,6 +13,7 @@
 #include "app/cli/progress_line.hpp"
 #include "app/files/input_error.hpp"
 #include "app/files/output_file.hpp"
+#include "app/reports/route_report.hpp"
 #include "app/reports/scripted_run.hpp"
 #include "app/run/stop_signals.hpp"
 #include "core/base/units.hpp"
@@ -24,6 +25,7 @@ namespace {
 
 struct Options {
   std::string script;
+  std::string route;  // planned, then driven, instead of a script
   std::string robot;  // instead of the script's robot, when given
   std::vector<std::string> overrides;
   std::string telemetry;
@@ -87,9 +89,25 @@ std::string duty_line(const DutyStatistics& duty) {
 void run(const Options& o, std::ostream& out) {
   if (o.telemetry_every < 1)
     throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
-  DemoScript script = load_demo_script(o.script, o.robot);
+  if (o.script.empty() == o.route.empty())
+    throw InputError("--script", 0,
+                     "give a demo script (--script) or a route (--route), one of them");
+  // a route: planned, and its plan driven as a script
+  std::optional<RouteFile> route;
+  std::optional<RoutePlanReport> plan;
+  DemoScript script;
+  if (!o.route.empty()) {
+    route = load_route_file(o.route, o.robot, o.world);
+    plan = plan_route_file(*route, o.overrides);
+    const ControllerMode mode =
+        route->controller ? *route->controller : plan->params.controller.mode;
+    script = parse_demo_script(route_script(*route, *plan, mode), o.route,
+                               std::filesystem::path(o.route).parent_path());
+  } else {
+    script = load_demo_script(o.script, o.robot);
+    if (!o.world.empty()) use_world(script, o.world);
+  }
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
-  if (!o.world.empty()) use_world(script, o.world);
   if (!o.plant.empty()) use_plant(script, o.plant);
   ScriptedRun run(script, o.overrides, o.faults.parse(),
                   o.telemetry.empty() ? 0 : o.telemetry_every);
@@ -113,12 +131,16 @@ void run(const Options& o, std::ostream& out) {
   const Simulation& sim = run.simulation();
   const int n = sim.params().geometry.count;
   const StopSignals signals;
-  ProgressLine progress("simulate " + std::filesystem::path(o.script).filename().string(),
+  ProgressLine progress("simulate " + std::filesystem::path(script.source).filename().string(),
                         std::lround(script.duration * script.physics_rate), "steps",
                         !o.json && ProgressLine::stderr_is_terminal(), std::cerr);
   const auto start = std::chrono::steady_clock::now();
+  std::optional<RouteProgress> progress_on_route;
+  if (route) progress_on_route.emplace(*route, *plan);
   while (!sim.done() && signals.received() == 0) {
     run.step();
+    if (progress_on_route)
+      progress_on_route->add(sim.last().t, sim.last().state.pose, sim.last().state.twist);
     if (sim.steps() % 256 == 0) progress.update(sim.steps());
   }
   progress.finish();
@@ -138,14 +160,15 @@ void run(const Options& o, std::ostream& out) {
   if (sim.divergence()) {
     std::ostringstream msg;
     msg << "diverged at t = " << sim.divergence()->t << " s: " << sim.divergence()->what;
-    throw std::runtime_error(o.script + ": " + msg.str());
+    throw std::runtime_error(script.source + ": " + msg.str());
   }
 
   const RunStatistics& acc = run.statistics();
   const DutyStatistics& duty = run.duty();
   const ControlStep& last = sim.last();
   const Pose2 pose = last.state.pose, odom = last.odometry.pose;
-  const nlohmann::json summary = run.summary(wall);
+  nlohmann::json summary = run.summary(wall);
+  if (progress_on_route) summary.update(progress_on_route->json());
   if (o.json) {
     out << summary.dump(2) << '\n';
     return;
@@ -168,6 +191,17 @@ void run(const Options& o, std::ostream& out) {
       << "  " << fault_isolation_text(acc, n) << '\n'
       << "  " << duty_line(duty) << '\n'
       << "  state hash " << state_hash(sim.vehicle().state_vector()) << '\n';
+  if (progress_on_route) {
+    const RouteProgress& r = *progress_on_route;
+    out << "  route: planned " << r.planned_time() << " s; ";
+    if (r.completion_time()) {
+      out << "at rest within 1 cm of the last waypoint from " << *r.completion_time() << " s";
+    } else {
+      out << "not at rest within 1 cm of the last waypoint";
+    }
+    if (std::isfinite(r.min_clearance())) out << "; least clearance " << r.min_clearance() << " m";
+    out << '\n';
+  }
   if (!o.telemetry.empty() && o.telemetry != "-") out << "wrote " << o.telemetry << '\n';
 }
 
@@ -176,7 +210,9 @@ void run(const Options& o, std::ostream& out) {
 void add_simulate_command(CLI::App& app, std::ostream& out) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("simulate", "play a demo script on the Bullet vehicle");
-  cmd->add_option("--script", options->script, "demo script (TOML)")->required();
+  cmd->add_option("--script", options->script, "demo script (TOML)");
+  cmd->add_option("--route", options->route,
+                  "route file (TOML): planned (as `plan` does), then driven instead of a script");
   cmd->add_option("--robot", options->robot,
                   "robot file, or a name in assets/robots/, instead of the script's robot");
   cmd->add_option("--set", options->overrides, "override a robot-file key: section.key=value")

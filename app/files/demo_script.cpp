@@ -28,9 +28,9 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema (documented in assets/demos/tour.toml)
 
-constexpr std::array<std::string_view, 9> kTopLevelKeys = {"robot",    "plant",        "world",
-                                                           "duration", "physics_rate", "controller",
-                                                           "event",    "trajectory",   "sample"};
+constexpr std::array<std::string_view, 10> kTopLevelKeys = {
+    "robot",      "plant", "world",      "duration", "physics_rate",
+    "controller", "event", "trajectory", "sample",   "steer_deg"};
 constexpr std::array<std::string_view, 12> kEventKeys = {
     "t",     "twist",  "frame",  "waypoint",   "controller", "set",
     "reset", "camera", "panels", "screenshot", "caption",    "fault"};
@@ -81,48 +81,6 @@ std::size_t character_count(std::string_view text) {
 }
 
 // ---- TOML text, written exactly
-
-// A TOML basic string.
-std::string toml_string(std::string_view text) {
-  constexpr std::string_view kHex = "0123456789abcdef";
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (u < 0x20 || u == 0x7f) {
-          out += "\\u00";
-          out += kHex[u >> 4];
-          out += kHex[u & 0xf];
-        } else {
-          out += c;
-        }
-    }
-  }
-  out += '"';
-  return out;
-}
 
 // A `set` value as TOML text; none for what a robot file cannot hold (tables, dates, times).
 std::optional<std::string> value_text(const toml::node& node) {
@@ -204,26 +162,6 @@ std::optional<std::string> screenshot_problem(const std::string& name) {
     return "must be at most " + std::to_string(kMaxFileNameLength) + " bytes long";
   }
   return std::nullopt;
-}
-
-// ---- the robot
-
-// The robot file named by the script exists and is a file (a device such as /dev/zero would
-// never finish reading); its own problems are load_robot_file()'s.
-void check_robot_exists(const std::string& robot, const std::filesystem::path& path,
-                        const toml::node& node, const Locator& at, const std::string& key) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (std::filesystem::exists(status)) {
-    if (std::filesystem::is_regular_file(status)) return;
-    at.fail(&node, key + ": " + in_quotes(path.string()) + " is not a file");
-  }
-  if (!is_asset_name(robot)) at.fail(&node, key + ": no robot file " + in_quotes(path.string()));
-  // a bare name: suggest one of the shipped robots
-  const std::vector<std::string> names = asset_names(path.parent_path());
-  const std::vector<std::string_view> known(names.begin(), names.end());
-  at.fail(&node, key + ": unknown robot " + in_quotes(robot) +
-                     did_you_mean_or(robot, known, " (known robots: " + join(known) + ")"));
 }
 
 // ---- events
@@ -366,10 +304,6 @@ std::string read_caption(const toml::node& node, const Locator& at) {
                        " characters (got " + std::to_string(n) + ")");
   }
   return caption;
-}
-
-int line_of(const toml::node& node) {
-  return std::max(1, static_cast<int>(node.source().begin.line));
 }
 
 // `fault = { drive = [MODULE, FACTOR], steer = [MODULE, DEG] }`; the module must exist (the
@@ -591,6 +525,26 @@ std::string set_entry_text(const std::string& entry) {
 
 }  // namespace
 
+// The robot file named by the script exists and is a file (a device such as /dev/zero would
+// never finish reading); its own problems are load_robot_file()'s.
+void check_robot_exists(const std::string& robot, const std::filesystem::path& path,
+                        const std::string& source, int line, const std::string& key) {
+  using namespace toml_helpers;
+  const auto fail = [&](const std::string& message) { throw InputError(source, line, message); };
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status)) {
+    if (std::filesystem::is_regular_file(status)) return;
+    fail(key + ": " + in_quotes(path.string()) + " is not a file");
+  }
+  if (!is_asset_name(robot)) fail(key + ": no robot file " + in_quotes(path.string()));
+  // a bare name: suggest one of the shipped robots
+  const std::vector<std::string> names = asset_names(path.parent_path());
+  const std::vector<std::string_view> known(names.begin(), names.end());
+  fail(key + ": unknown robot " + in_quotes(robot) +
+       did_you_mean_or(robot, known, " (known robots: " + join(known) + ")"));
+}
+
 DemoScript parse_demo_script(std::string_view text, const std::string& source_name,
                              const std::filesystem::path& script_dir,
                              const std::string& robot_override) {
@@ -626,14 +580,14 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
   if (mode != nullptr)
     script.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
   if (robot_override.empty())
-    check_robot_exists(robot, script.robot_path, *robot_node, at, "robot");
+    check_robot_exists(robot, script.robot_path, source_name, line_of(*robot_node), "robot");
   script.robot_text = read_robot_text(script.robot_path);
   const RobotParams params = script_robot(script, {});
   // the base as built, when it is not what the robot file says
   if (const toml::node* plant_node = root.get("plant")) {
     const std::string& plant = string_of(*plant_node, "plant", at);
     const std::filesystem::path path = resolve_robot_path(plant, script_dir);
-    check_robot_exists(plant, path, *plant_node, at, "plant");
+    check_robot_exists(plant, path, source_name, line_of(*plant_node), "plant");
     use_plant_file(script, path, source_name, line_of(*plant_node), "plant");
   }
   if (mode == nullptr) script.controller = params.controller.mode;
@@ -649,6 +603,13 @@ DemoScript parse_demo_script(std::string_view text, const std::string& source_na
                             .string();
   }
   check_start_clear(script.world, params);
+  if (const toml::node* steer = root.get("steer_deg")) {
+    for (const double angle :
+         numbers_of(*steer, "steer_deg", static_cast<std::size_t>(params.geometry.count),
+                    "one steer angle per module [deg]", kSteerAngleRange, at)) {
+      script.start_steer.push_back(deg_to_rad(angle));
+    }
+  }
 
   EventContext ctx(at, script);
   script.events = read_events(root, ctx);
@@ -713,6 +674,13 @@ std::string format_demo_script(const DemoScript& script, const std::string& robo
   out += "duration = " + float_text(script.duration) + "\n";
   out += "physics_rate = " + std::to_string(script.physics_rate) + "\n";
   out += "controller = " + toml_string(kControllerModes.name(script.controller)) + "\n";
+  if (!script.start_steer.empty()) {
+    std::string angles;
+    for (const double a : script.start_steer) {
+      angles += (angles.empty() ? "" : ", ") + float_text(degrees_for(a));
+    }
+    out += "steer_deg = [" + angles + "]\n";
+  }
   if (!script.trajectory_path.empty()) {
     out += "trajectory = " + toml_string(script.trajectory_path.string()) + "\n";
   }

@@ -98,6 +98,9 @@ struct DemoScript {
   // [[sample]] tables, or from the CSV file `trajectory_path` (absolute) names. Empty: none.
   std::vector<TrajectorySample> trajectory;
   std::filesystem::path trajectory_path;
+  // The casters' angles φ_i at the start [rad] (`steer_deg`, one per module; empty: all 0, each
+  // wheel along its outward radial), at t = 0 and after a reset.
+  std::vector<double> start_steer;
 };
 
 // Parses the demo script `text`; `source_name` names it in errors, `script_dir` is the folder a
@@ -124,6 +127,13 @@ struct DemoScript {
 [[nodiscard]] DemoScript parse_demo_script(std::string_view text, const std::string& source_name,
                                            const std::filesystem::path& script_dir,
                                            const std::string& robot_override = "");
+
+// The robot file a file names (`key`, "robot" or "plant", at `source`:`line`) exists and is a
+// file (a device such as /dev/zero would never finish reading); for a bare name that is not
+// shipped, the message names the known ones.
+// @throws InputError at that line.
+void check_robot_exists(const std::string& robot, const std::filesystem::path& path,
+                        const std::string& source, int line, const std::string& key);
 
 // The script's robot with `overrides` ("section.key=value", applied in order), parsed from the
 // text kept in the script: no file is read.

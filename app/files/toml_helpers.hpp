@@ -24,6 +24,7 @@
 #include "app/files/input_error.hpp"
 #include "core/base/name_table.hpp"
 #include "core/base/number_text.hpp"
+#include "core/base/physical_range.hpp"
 #include "core/base/units.hpp"
 
 namespace omnicaster::toml_helpers {
@@ -223,6 +224,53 @@ inline std::string type_name(const toml::node& node) {
   return "nothing";
 }
 
+// A TOML basic string.
+inline std::string toml_string(std::string_view text) {
+  constexpr std::string_view kHex = "0123456789abcdef";
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (u < 0x20 || u == 0x7f) {
+          out += "\\u00";
+          out += kHex[u >> 4];
+          out += kHex[u & 0xf];
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+  return out;
+}
+
+// The node's line in its file (1 for a node the parser did not place).
+inline int line_of(const toml::node& node) {
+  return std::max(1, static_cast<int>(node.source().begin.line));
+}
+
 // A finite number (integer or float) from `node`, which is the value of the dotted `key`.
 inline double to_number(const toml::node& node, const std::string& key, const Locator& at) {
   std::optional<double> value;
@@ -233,6 +281,30 @@ inline double to_number(const toml::node& node, const std::string& key, const Lo
     at.fail(&node, key + ": must be a finite number, got " + number_text(*value));
   }
   return *value;
+}
+
+// `count` finite numbers within `range` from the array `node` (the value of `key`); `what`
+// says what they are ("one steer angle per module"). An element's error names key[i].
+inline std::vector<double> numbers_of(const toml::node& node, const std::string& key,
+                                      std::size_t count, std::string_view what,
+                                      const PhysicalRange& range, const Locator& at) {
+  const toml::array* list = node.as_array();
+  const std::string expected = std::to_string(count) + " numbers (" + std::string(what) + ")";
+  if (list == nullptr) {
+    at.fail(&node, key + ": expected an array of " + expected + ", got " + type_name(node));
+  }
+  if (list->size() != count) {
+    at.fail(&node, key + ": expected " + expected + ", got " + std::to_string(list->size()));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string name = key + "[" + std::to_string(i) + "]";
+    out.push_back(to_number(*list->get(i), name, at));
+    if (const std::string problem = range_problem(out.back(), range); !problem.empty()) {
+      at.fail(list->get(i), name + ": " + problem);
+    }
+  }
+  return out;
 }
 
 // ---- documents and files

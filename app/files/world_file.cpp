@@ -47,10 +47,6 @@ std::string unknown_key(std::string_view key, std::span<const std::string_view> 
   return message + " (known keys: " + join(known) + ")";
 }
 
-int line_of(const toml::node& node) {
-  return std::max(1, static_cast<int>(node.source().begin.line));
-}
-
 // ---- reading
 
 Ground read_ground(const toml::table& root, const Locator& at) {

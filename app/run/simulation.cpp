@@ -37,6 +37,14 @@ bool changes_design(const std::vector<std::string>& set) {
   });
 }
 
+// The script's steer angles at the start (empty: all 0).
+ModuleVector start_steer(const DemoScript& script) {
+  ModuleVector out(static_cast<Eigen::Index>(script.start_steer.size()));
+  for (std::size_t i = 0; i < script.start_steer.size(); ++i)
+    out[static_cast<Eigen::Index>(i)] = script.start_steer[i];
+  return out;
+}
+
 // The time over which the fault isolation averages the residuals [s].
 constexpr double kIsolationWindow = 1.0;
 
@@ -52,7 +60,7 @@ Simulation::Simulation(const DemoScript& script, const std::vector<std::string>&
       plant_(script_plant(script, overrides_)),
       dt_(1.0 / script.physics_rate),
       total_steps_(std::lround(script.duration * script.physics_rate)),
-      vehicle_(plant_, script_.world.world, Pose2::Zero(), dt_),
+      vehicle_(plant_, script_.world.world, Pose2::Zero(), dt_, start_steer(script)),
       mode_(script.controller),
       encoders_(plant_.sensors, plant_.geometry, params_.geometry),
       trajectory_(script.trajectory.empty()
@@ -130,15 +138,15 @@ void Simulation::apply_events() {
       plant_.controller = set->plant.controller;
     }
     if (e.reset) {
-      rebuild(Pose2::Zero());
+      rebuild(Pose2::Zero(), start_steer(script_));
     } else if (set && set->changes_design) {
       rebuild(last_.state.pose);
     }
   }
 }
 
-void Simulation::rebuild(const Pose2& at) {
-  vehicle_ = Vehicle(plant_, script_.world.world, at, dt_);
+void Simulation::rebuild(const Pose2& at, const ModuleVector& steer) {
+  vehicle_ = Vehicle(plant_, script_.world.world, at, dt_, steer);
   const int n = params_.geometry.count;
   airborne_since_.assign(static_cast<std::size_t>(n), -1.0);
   odometry_ = OdometryEstimate{};

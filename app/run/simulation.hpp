@@ -119,7 +119,7 @@ class Simulation {
   void resolve_set(const ScriptEvent& event);
   void resolve_all_sets();  // every event's `set` again, in order, from the initial overrides
   void apply_events();
-  void rebuild(const Pose2& at);
+  void rebuild(const Pose2& at, const ModuleVector& steer = ModuleVector());
   // Advances the reference and commands the vehicle from the joints as read.
   ControlStep control(const VehicleState& measured, const JointReading& reading);
   // The internal forces and the fault isolation of the step just taken.

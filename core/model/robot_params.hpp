@@ -152,6 +152,9 @@ struct RobotParams {
   Suspension suspension;
   Sensors sensors;
   Motors motors;
+  // [footprint] polygon: the base's outline in {B} for routes, convex, counter-clockwise [m];
+  // empty: the hull of the wheels' swept discs (core/planning/keep_out.hpp)
+  std::vector<Eigen::Vector2d> footprint;
 };
 
 // The motor of core joint j (drive for even j, steer for odd), or null where the joint is ideal.

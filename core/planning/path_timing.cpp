@@ -18,7 +18,8 @@ bool bounds_w_alone(const TimingRow& row) {
 }
 
 // feasible_w over `rows` and up to two more (the next point's controllable set).
-std::optional<Interval> feasible_w_with(const PointRows& rows, const TimingRow* extra, int extras) {
+std::optional<SpeedSquaredRange> feasible_w_with(const PointRows& rows, const TimingRow* extra,
+                                                 int extras) {
   double lo = 0.0, hi = kInfinity;
   // u ≤ c' − b' w (a > 0) and u ≥ c'' − b'' w (a < 0), each normalised by |a|
   thread_local std::vector<std::pair<double, double>> upper, lower;
@@ -53,7 +54,7 @@ std::optional<Interval> feasible_w_with(const PointRows& rows, const TimingRow* 
   // a hair of rounding where the set is a single point (w = 0 at a stop)
   if (hi < lo && hi >= lo - 1e-12 * std::max(1.0, std::abs(lo))) hi = lo;
   if (!(lo <= hi)) return std::nullopt;
-  return Interval{lo, hi};
+  return SpeedSquaredRange{lo, hi};
 }
 
 // The least slack row at (u, w) relative to its size: what holds the point there.
@@ -87,7 +88,7 @@ const PointRows& interval_rows(const std::vector<PointRows>& rows, std::size_t i
 
 }  // namespace
 
-std::optional<Interval> feasible_w(const PointRows& rows) {
+std::optional<SpeedSquaredRange> feasible_w(const PointRows& rows) {
   return feasible_w_with(rows, nullptr, 0);
 }
 
@@ -96,10 +97,10 @@ TimingResult time_optimal_timing(const std::vector<double>& s, const std::vector
   expect(s.size() >= 2 && rows.size() == s.size(), "a grid of two points or more, rows at each");
   expect(start_w >= 0.0 && end_w >= 0.0, "ṡ² at the ends is not negative");
   const int m = static_cast<int>(s.size()) - 1;
-  std::vector<Interval> controllable(s.size());
+  std::vector<SpeedSquaredRange> controllable(s.size());
   // backward: the end's set, then each point's from the next
   const TimingRow at_end[2] = {{0.0, 1.0, end_w, -1}, {0.0, -1.0, -end_w, -1}};
-  const std::optional<Interval> last =
+  const std::optional<SpeedSquaredRange> last =
       feasible_w_with(rows[static_cast<std::size_t>(m)], at_end, 2);
   if (!last) return {std::nullopt, TimingFailure{m}};
   controllable[static_cast<std::size_t>(m)] = *last;
@@ -107,10 +108,11 @@ TimingResult time_optimal_timing(const std::vector<double>& s, const std::vector
     const auto I = static_cast<std::size_t>(i);
     const double delta = s[I + 1] - s[I];
     expect(delta > 0.0, "the grid increases");
-    const Interval next = controllable[I + 1];
+    const SpeedSquaredRange next = controllable[I + 1];
     const TimingRow reach[2] = {{2.0 * delta, 1.0, next.hi, -1},
                                 {-2.0 * delta, -1.0, -next.lo, -1}};
-    const std::optional<Interval> here = feasible_w_with(interval_rows(rows, I, delta), reach, 2);
+    const std::optional<SpeedSquaredRange> here =
+        feasible_w_with(interval_rows(rows, I, delta), reach, 2);
     if (!here) return {std::nullopt, TimingFailure{i}};
     controllable[I] = *here;
   }
@@ -128,7 +130,7 @@ TimingResult time_optimal_timing(const std::vector<double>& s, const std::vector
   for (int i = 0; i < m; ++i) {
     const auto I = static_cast<std::size_t>(i);
     const double delta = s[I + 1] - s[I], w = out.w[I];
-    const Interval next = controllable[I + 1];
+    const SpeedSquaredRange next = controllable[I + 1];
     double upper = (next.hi - w) / (2.0 * delta), lower = (next.lo - w) / (2.0 * delta);
     for (const TimingRow& row : interval_rows(rows, I, delta)) {
       if (bounds_w_alone(row)) continue;

@@ -29,11 +29,11 @@ struct TimingRow {
 using PointRows = std::vector<TimingRow>;
 
 // The range of w in which some u satisfies every row (and w ≥ 0); empty when there is none.
-struct Interval {
+struct SpeedSquaredRange {
   double lo;
   double hi;
 };
-std::optional<Interval> feasible_w(const PointRows& rows);
+std::optional<SpeedSquaredRange> feasible_w(const PointRows& rows);
 
 struct PathTiming {
   std::vector<double> w;     // ṡ² at each grid point

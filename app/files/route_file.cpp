@@ -1,0 +1,221 @@
+#include "app/files/route_file.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "app/files/demo_script.hpp"
+#include "app/files/robot_file.hpp"
+#include "app/files/toml_helpers.hpp"
+#include "core/base/units.hpp"
+#include "core/model/motion_ranges.hpp"
+
+namespace omnicaster {
+
+namespace {
+
+using namespace toml_helpers;
+
+constexpr std::array<std::string_view, 6> kTopLevelKeys = {"robot",     "world",    "controller",
+                                                           "clearance", "waypoint", "obstacle"};
+constexpr std::array<std::string_view, 5> kWaypointKeys = {"pose", "stop", "max_speed",
+                                                           "free_heading", "steer_deg"};
+constexpr std::array<std::string_view, 2> kObstacleKeys = {"circle", "polygon"};
+
+// The physical ranges of a route's own numbers.
+constexpr PhysicalRange kClearanceRange{0.0, 10.0, "m"};
+constexpr PhysicalRange kWaypointSpeedRange{0.0, 100.0, "m/s", true};
+constexpr PhysicalRange kObstacleRadiusRange{0.0, 1e4, "m", true};
+
+void check_keys(const toml::table& table, std::span<const std::string_view> known,
+                const std::string& where, const Locator& at) {
+  for (auto&& [key, node] : table) {
+    if (contains(known, key.str())) continue;
+    at.fail(&node, "unknown key " + in_quotes(key.str()) + where +
+                       did_you_mean_or(key.str(), known, " (known keys: " + join(known) + ")"));
+  }
+}
+
+bool boolean_of(const toml::node& node, const std::string& key, const Locator& at) {
+  const auto* b = node.as_boolean();
+  if (b == nullptr) at.fail(&node, key + ": expected true or false, got " + type_name(node));
+  return b->get();
+}
+
+const toml::array& tables_of(const toml::node& node, const std::string& key, const Locator& at) {
+  const toml::array* list = node.as_array();
+  if (list == nullptr || !list->is_array_of_tables()) {
+    at.fail(&node, key + ": expected [[" + key + "]] tables, got " + type_name(node));
+  }
+  return *list;
+}
+
+double number_in(const toml::node& node, const std::string& key, const PhysicalRange& range,
+                 const Locator& at) {
+  const double v = to_number(node, key, at);
+  if (const std::string problem = range_problem(v, range); !problem.empty())
+    at.fail(&node, key + ": " + problem);
+  return v;
+}
+
+RouteWaypoint read_waypoint(const toml::table& t, std::size_t k, int modules, Route& route,
+                            const Locator& at) {
+  const std::string name = "waypoint[" + std::to_string(k) + "]";
+  check_keys(t, kWaypointKeys, " in [[waypoint]]", at);
+  RouteWaypoint w;
+  const toml::node* pose = t.get("pose");
+  if (pose == nullptr) at.fail(&t, name + ": missing required key 'pose' = [x, y, theta_deg]");
+  const std::vector<double> p = [&] {
+    const toml::array* list = pose->as_array();
+    if (list == nullptr || list->size() != 3)
+      at.fail(pose, name + ".pose: expected 3 numbers (x, y, theta_deg)");
+    return std::vector<double>{number_in(*list->get(0), name + ".pose[0]", kPositionRange, at),
+                               number_in(*list->get(1), name + ".pose[1]", kPositionRange, at),
+                               number_in(*list->get(2), name + ".pose[2]", kHeadingRange, at)};
+  }();
+  w.pose = Pose2(p[0], p[1], deg_to_rad(p[2]));
+  if (const toml::node* stop = t.get("stop")) w.stop = boolean_of(*stop, name + ".stop", at);
+  if (const toml::node* speed = t.get("max_speed"))
+    w.max_speed = number_in(*speed, name + ".max_speed", kWaypointSpeedRange, at);
+  if (const toml::node* free = t.get("free_heading"))
+    w.free_heading = boolean_of(*free, name + ".free_heading", at);
+  if (const toml::node* steer = t.get("steer_deg")) {
+    if (k != 0) {
+      at.fail(steer, name +
+                         ".steer_deg: only the first waypoint sets the casters' angles (they "
+                         "follow the motion from there)");
+    }
+    const std::vector<double> angles =
+        numbers_of(*steer, name + ".steer_deg", static_cast<std::size_t>(modules),
+                   "one steer angle per module [deg]", kSteerAngleRange, at);
+    route.start_steer.resize(modules);
+    for (int i = 0; i < modules; ++i)
+      route.start_steer[i] = deg_to_rad(angles[static_cast<std::size_t>(i)]);
+  }
+  return w;
+}
+
+KeepOut read_obstacle(const toml::table& t, std::size_t k, const Locator& at) {
+  const std::string name = "obstacle[" + std::to_string(k) + "]";
+  check_keys(t, kObstacleKeys, " in [[obstacle]]", at);
+  const toml::node* circle = t.get("circle");
+  const toml::node* polygon = t.get("polygon");
+  if ((circle == nullptr) == (polygon == nullptr)) {
+    at.fail(&t, name + ": give one of circle = [x, y, radius] or polygon = [[x, y], ...]");
+  }
+  KeepOut o;
+  if (circle != nullptr) {
+    const toml::array* c = circle->as_array();
+    if (c == nullptr || c->size() != 3)
+      at.fail(circle, name + ".circle: expected 3 numbers (x, y, radius)");
+    o.centre = {number_in(*c->get(0), name + ".circle[0]", kPositionRange, at),
+                number_in(*c->get(1), name + ".circle[1]", kPositionRange, at)};
+    o.radius = number_in(*c->get(2), name + ".circle[2]", kObstacleRadiusRange, at);
+    return o;
+  }
+  const toml::array* list = polygon->as_array();
+  if (list == nullptr || list->size() < 3)
+    at.fail(polygon, name + ".polygon: expected 3 or more [x, y] corners");
+  for (std::size_t j = 0; j < list->size(); ++j) {
+    const std::string corner = name + ".polygon[" + std::to_string(j) + "]";
+    const toml::array* xy = list->get(j)->as_array();
+    if (xy == nullptr || xy->size() != 2) at.fail(list->get(j), corner + ": expected [x, y]");
+    o.polygon.emplace_back(number_in(*xy->get(0), corner + "[0]", kPositionRange, at),
+                           number_in(*xy->get(1), corner + "[1]", kPositionRange, at));
+  }
+  if (!is_convex(o.polygon)) std::reverse(o.polygon.begin(), o.polygon.end());
+  if (!is_convex(o.polygon)) {
+    at.fail(polygon, name +
+                         ".polygon: not a convex polygon (give a concave shape as several "
+                         "convex ones, corners in order around it)");
+  }
+  return o;
+}
+
+}  // namespace
+
+RouteFile parse_route_toml(std::string_view text, const std::string& source_name,
+                           const std::filesystem::path& route_dir,
+                           const std::string& robot_override, const std::string& world_override) {
+  const toml::table root = parse_document(text, source_name);
+  const Locator at(source_name);
+  check_keys(root, kTopLevelKeys, "", at);
+  RouteFile rf;
+  rf.source = source_name;
+  // the robot and the world, which must load
+  const toml::node* robot_node = root.get("robot");
+  if (robot_override.empty()) {
+    if (robot_node == nullptr) at.fail(nullptr, "missing required key 'robot'");
+    const std::string& robot = string_of(*robot_node, "robot", at);
+    rf.robot_path = resolve_robot_path(robot, route_dir);
+    check_robot_exists(robot, rf.robot_path, source_name, line_of(*robot_node), "robot");
+  } else {
+    rf.robot_path = resolve_robot_path(robot_override);
+    check_robot_exists(robot_override, rf.robot_path, "--robot", 0, "--robot");
+  }
+  rf.robot_path = std::filesystem::absolute(rf.robot_path).lexically_normal();
+  const RobotParams params = load_robot_file(rf.robot_path, {});
+  const toml::node* world_node = root.get("world");
+  if (!world_override.empty()) {
+    rf.world = load_world(world_override, {}, "--world", 0, "");
+    rf.world_name = world_override;
+  } else if (world_node != nullptr) {
+    rf.world_name = string_of(*world_node, "world", at);
+    rf.world = load_world(rf.world_name, route_dir, source_name, line_of(*world_node), "world");
+  } else {
+    rf.world = load_world(rf.world_name, route_dir, source_name, 0, "world");
+  }
+  if (rf.world_name.find('/') != std::string::npos || rf.world_name.ends_with(".toml")) {
+    const std::filesystem::path base = world_override.empty() ? route_dir : std::filesystem::path();
+    rf.world_name = std::filesystem::absolute(resolve_world_path(rf.world_name, base))
+                        .lexically_normal()
+                        .string();
+  }
+  if (const toml::node* mode = root.get("controller"))
+    rf.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
+  if (const toml::node* clearance = root.get("clearance"))
+    rf.clearance = number_in(*clearance, "clearance", kClearanceRange, at);
+  // the waypoints
+  const toml::node* waypoints = root.get("waypoint");
+  if (waypoints == nullptr)
+    at.fail(nullptr, "missing [[waypoint]] tables: a route needs two or more");
+  const toml::array& list = tables_of(*waypoints, "waypoint", at);
+  if (list.size() < 2) {
+    at.fail(waypoints,
+            "a route needs two [[waypoint]] tables or more, got " + std::to_string(list.size()));
+  }
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const toml::table& t = *list.get(k)->as_table();
+    rf.route.waypoints.push_back(read_waypoint(t, k, params.geometry.count, rf.route, at));
+    rf.waypoint_lines.push_back(line_of(t));
+    const Pose2& pose = rf.route.waypoints.back().pose;
+    if (k == 0 && (pose.norm() > 0.0)) {
+      at.fail(t.get("pose"),
+              "waypoint[0].pose: the first waypoint is where every run starts, the "
+              "origin at heading 0: [0, 0, 0]");
+    }
+    if (k > 0 && (pose - rf.route.waypoints[k - 1].pose).norm() < 1e-9) {
+      at.fail(t.get("pose"), "waypoint[" + std::to_string(k) + "].pose: repeats waypoint[" +
+                                 std::to_string(k - 1) + "] (remove one of them)");
+    }
+  }
+  // the obstacles
+  if (const toml::node* obstacles = root.get("obstacle")) {
+    const toml::array& os = tables_of(*obstacles, "obstacle", at);
+    for (std::size_t k = 0; k < os.size(); ++k) {
+      const toml::table& t = *os.get(k)->as_table();
+      rf.route.obstacles.push_back(read_obstacle(t, k, at));
+      rf.obstacle_lines.push_back(line_of(t));
+    }
+  }
+  return rf;
+}
+
+RouteFile load_route_file(const std::filesystem::path& path, const std::string& robot_override,
+                          const std::string& world_override) {
+  const std::string name = path.string();
+  return parse_route_toml(read_text_file(path, name, "route file"), name, path.parent_path(),
+                          robot_override, world_override);
+}
+
+}  // namespace omnicaster
