@@ -132,6 +132,12 @@ target_compile_definitions(test_bad_values PRIVATE
   OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_include_directories(test_bad_values PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_bad_values omnicaster)
+# routes: planned and driven on the Bullet vehicle, checked between the grid points, refused
+omnicaster_test(test_routes SOURCES test_routes.cpp LIBS omnicaster_reports)
+target_compile_definitions(test_routes PRIVATE
+  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_include_directories(test_routes PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_routes omnicaster)
 omnicaster_test(test_progress_line SOURCES test_progress_line.cpp LIBS omnicaster_cli)
 # calibration: core's fit, and plants with errors in every module recovered on the Bullet vehicle
 omnicaster_test(test_calibration SOURCES test_calibration.cpp LIBS omnicaster_reports)

@@ -93,11 +93,12 @@ std::string limit_text(const RobotParams& params, std::int32_t code) {
 
 }  // namespace
 
-RouteTiming time_path(const RobotParams& params, const World& world, const PosePath& path,
-                      const ModuleVector& start_steer, const std::vector<double>& speed_limits_s,
-                      const std::vector<double>& speed_limits, const TimingOptions& options) {
-  expect(speed_limits_s.size() == speed_limits.size(), "a speed for each place");
-  std::vector<double> grid = uniform_grid(path, options.grid_step);
+// The timing on `grid`, made finer first where the casters swing.
+static RouteTiming time_on_grid(const RobotParams& params, const World& world, const PosePath& path,
+                                const ModuleVector& start_steer,
+                                const std::vector<double>& speed_limits_s,
+                                const std::vector<double>& speed_limits,
+                                const TimingOptions& options, std::vector<double> grid) {
   std::vector<ModuleVector> steer = steer_along_path(params, path, grid, start_steer);
   // finer where the casters swing: no angle moves more than steer_step between two points
   for (int round = 0; round < 10; ++round) {
@@ -187,10 +188,11 @@ RouteTiming time_path(const RobotParams& params, const World& world, const PoseP
   return {std::move(out), std::nullopt};
 }
 
-TimingCheck check_timing(const RobotParams& params, const World& world, const PosePath& path,
-                         const TimedPath& timed, double rolling_resistance, int factor) {
-  expect(factor >= 1 && timed.points.size() >= 2, "a timed path and a factor ≥ 1");
-  TimingCheck c;
+// The excess of each limit at `factor` points of the interval from `a` to `next_s` (u constant,
+// w linear in s, φ integrated from a's), folded into `c`.
+static void check_interval(const RobotParams& params, const World& world, const PosePath& path,
+                           const TimedPoint& a, double next_s, double rolling_resistance,
+                           int factor, TimingCheck& c) {
   const Limits& limits = params.limits;
   const auto check_at = [&](const PathPoint& point, double u, double w) {
     const PlanGround ground = ground_at(params, world, point.pose, point.steer, rolling_resistance);
@@ -218,22 +220,62 @@ TimingCheck check_timing(const RobotParams& params, const World& world, const Po
                                v.acceleration.head<2>().norm() / limits.linear_acceleration - 1.0,
                                std::abs(v.acceleration[2]) / limits.angular_acceleration - 1.0});
   };
-  for (std::size_t k = 0; k + 1 < timed.points.size(); ++k) {
-    const TimedPoint& a = timed.points[k];
-    const double span = timed.points[k + 1].s - a.s;
-    ModuleVector steer = a.point.steer;
-    double s_last = a.s;
-    for (int j = 0; j < factor; ++j) {
-      const double s = a.s + span * j / factor;
-      if (j > 0) steer = steer_along_path(params, path, {s_last, s}, steer).back();
-      s_last = s;
-      PathPoint point = path.point(s);
-      point.steer = steer;
-      check_at(point, a.u, std::max(0.0, a.w + 2.0 * a.u * (s - a.s)));
+  const double span = next_s - a.s;
+  ModuleVector steer = a.point.steer;
+  double s_last = a.s;
+  for (int j = 0; j < factor; ++j) {
+    const double s = a.s + span * j / factor;
+    if (j > 0) steer = steer_along_path(params, path, {s_last, s}, steer).back();
+    s_last = s;
+    PathPoint point = path.point(s);
+    point.steer = steer;
+    check_at(point, a.u, std::max(0.0, a.w + 2.0 * a.u * (s - a.s)));
+  }
+}
+
+// How far past its limits an interval may go before the grid is made finer there: the [limits]
+// speeds and accelerations (which have no margin) by 0.2%, the rest not at all (their rows keep
+// a margin below the true bound).
+static bool interval_too_far(const TimingCheck& c) {
+  return c.acceleration > 2e-3 || c.speed > 2e-3 || c.rate > 2e-3 || c.torque > 0.0 || c.grip > 0.0;
+}
+
+RouteTiming time_path(const RobotParams& params, const World& world, const PosePath& path,
+                      const ModuleVector& start_steer, const std::vector<double>& speed_limits_s,
+                      const std::vector<double>& speed_limits, const TimingOptions& options) {
+  expect(speed_limits_s.size() == speed_limits.size(), "a speed for each place");
+  std::vector<double> grid = uniform_grid(path, options.grid_step);
+  RouteTiming timed;
+  // timed, checked between its points, and made finer where a limit is passed there
+  for (int round = 0; round < 4; ++round) {
+    timed =
+        time_on_grid(params, world, path, start_steer, speed_limits_s, speed_limits, options, grid);
+    if (!timed.path) return timed;
+    const std::vector<TimedPoint>& points = timed.path->points;
+    std::vector<double> finer{points.front().s};
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+      TimingCheck c;
+      check_interval(params, world, path, points[k], points[k + 1].s, options.rolling_resistance, 4,
+                     c);
+      if (interval_too_far(c)) finer.push_back(0.5 * (points[k].s + points[k + 1].s));
+      finer.push_back(points[k + 1].s);
     }
+    if (finer.size() == points.size()) break;
+    grid = std::move(finer);
+  }
+  return timed;
+}
+
+TimingCheck check_timing(const RobotParams& params, const World& world, const PosePath& path,
+                         const TimedPath& timed, double rolling_resistance, int factor) {
+  expect(factor >= 1 && timed.points.size() >= 2, "a timed path and a factor ≥ 1");
+  TimingCheck c;
+  for (std::size_t k = 0; k + 1 < timed.points.size(); ++k) {
+    check_interval(params, world, path, timed.points[k], timed.points[k + 1].s, rolling_resistance,
+                   factor, c);
   }
   const TimedPoint& end = timed.points.back();
-  check_at(end.point, end.u, end.w);
+  check_interval(params, world, path, end, end.s, rolling_resistance, 1, c);
   return c;
 }
 
