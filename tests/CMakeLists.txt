@@ -69,7 +69,7 @@ omnicaster_test(test_mujoco SOURCES test_mujoco.cpp
 if(OMNICASTER_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(omnicaster_bench benchmarks.cpp bench_vehicle.cpp bench_simulation.cpp
-                 bench_capacity.cpp)
+                 bench_capacity.cpp bench_planning.cpp)
   target_link_libraries(omnicaster_bench PRIVATE omnicaster_sim omnicaster_run benchmark::benchmark
                                                  omnicaster_warnings)
   target_compile_definitions(omnicaster_bench PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

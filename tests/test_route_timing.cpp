@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <glpk.h>
 
@@ -74,6 +75,44 @@ TEST(SteerAlongPath, TrailingCastersDoNotSteerAndTheAnglesFollowTheNoSlipRates) 
     const JointVector rates = inverse_kinematics(p, steer[k], path.point(grid[k]).tangent);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(slope[i], rates[steer_index(i)], 1e-3) << k;
   }
+}
+
+// The two-variable LP against Fourier–Motzkin's elimination written out here: every pair of rows
+// that bound u from either side gives a bound on w; random rows, feasible and not.
+TEST(PathTiming, TheFeasibleRangeOfWIsEveryPairsBound) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coefficient(-2.0, 2.0), offset(-0.2, 3.0);
+  int empty = 0, bounded = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    PointRows rows;
+    const int count = 2 + trial % 40;
+    for (int k = 0; k < count; ++k)
+      rows.push_back({coefficient(rng), coefficient(rng), offset(rng), k});
+    rows.push_back({0.0, 1.0, 5.0, -1});  // w ≤ 5, as a speed limit would
+    double lo = 0.0, hi = 5.0;
+    for (const TimingRow& p : rows) {
+      if (p.a == 0.0) continue;
+      for (const TimingRow& n : rows) {
+        if (!(p.a > 0.0 && n.a < 0.0)) continue;
+        const double beta = p.b / p.a - n.b / n.a, gamma = p.c / p.a - n.c / n.a;
+        if (beta > 0.0) hi = std::min(hi, gamma / beta);
+        if (beta < 0.0) lo = std::max(lo, gamma / beta);
+        if (beta == 0.0 && gamma < 0.0) hi = -1.0;
+      }
+    }
+    const std::optional<SpeedSquaredRange> range = feasible_w(rows);
+    if (lo > hi + 1e-9) {
+      EXPECT_FALSE(range) << trial;
+      ++empty;
+      continue;
+    }
+    ASSERT_TRUE(range) << trial;
+    EXPECT_NEAR(range->lo, lo, 1e-9 * (1.0 + lo)) << trial;
+    EXPECT_NEAR(range->hi, hi, 1e-9 * (1.0 + hi)) << trial;
+    ++bounded;
+  }
+  EXPECT_GT(empty, 100);
+  EXPECT_GT(bounded, 100);
 }
 
 // Acceptance 1: rest to rest along x, the drives' peak torque binding: accelerate at

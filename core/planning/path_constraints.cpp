@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
+#include <vector>
 
 #include "core/analyses/law_capacity.hpp"
 #include "core/base/check.hpp"
@@ -25,14 +27,25 @@ double sign_of(double x) {
   return x > kStillRate ? 1.0 : (x < -kStillRate ? -1.0 : 0.0);
 }
 
+// The unit normals of a regular polygon's sides, computed once per count of sides.
+const std::vector<Eigen::Vector2d>& polygon_normals(int sides) {
+  thread_local std::map<int, std::vector<Eigen::Vector2d>> known;
+  std::vector<Eigen::Vector2d>& normals = known[sides];
+  if (normals.empty()) {
+    for (int k = 0; k < sides; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / sides;
+      normals.emplace_back(std::cos(angle), std::sin(angle));
+    }
+  }
+  return normals;
+}
+
 // The rows |g_u u + g_w w| ≤ radius (a 2-vector) as an inscribed regular polygon of k sides,
 // the radius itself affine: radius0 + radius_u u + radius_w w.
 void disc_rows(PointRows& rows, const Eigen::Vector2d& g_u, const Eigen::Vector2d& g_w,
                double radius0, double radius_u, double radius_w, int sides, std::int32_t limit) {
   const double inscribed = std::cos(std::numbers::pi / sides);
-  for (int k = 0; k < sides; ++k) {
-    const double angle = 2.0 * std::numbers::pi * k / sides;
-    const Eigen::Vector2d n(std::cos(angle), std::sin(angle));
+  for (const Eigen::Vector2d& n : polygon_normals(sides)) {
     rows.push_back({n.dot(g_u) - inscribed * radius_u, n.dot(g_w) - inscribed * radius_w,
                     inscribed * radius0, limit});
   }

@@ -39,17 +39,57 @@ std::optional<SpeedSquaredRange> feasible_w_with(const PointRows& rows, const Ti
   };
   for (const TimingRow& row : rows) take(row);
   for (int k = 0; k < extras; ++k) take(extra[k]);
-  // every pair: c''_n − b''_n w ≤ c'_p − b'_p w, i.e. (b'_p − b''_n) w ≤ c'_p − c''_n
-  for (const auto& [cp, bp] : upper) {
-    for (const auto& [cn, bn] : lower) {
-      const double beta = bp - bn, gamma = cp - cn;
-      if (beta > 0.0)
-        hi = std::min(hi, gamma / beta);
-      else if (beta < 0.0)
-        lo = std::max(lo, gamma / beta);
-      else if (gamma < 0.0)
-        hi = -kInfinity;
+  if (!(lo <= hi)) return std::nullopt;
+  if (upper.empty() || lower.empty()) return SpeedSquaredRange{lo, hi};  // u is free: any w
+  // g(w) = min_p (c'_p − b'_p w) − max_n (c''_n − b''_n w) is concave and piecewise linear, and
+  // the w with some u are where g ≥ 0: an interval. Its ends by Newton's method from the ends of
+  // [lo, hi]: the rows active at w give a line above g, exact at w, whose root lies between w and
+  // g's, so a few steps (each a new pair of active rows) land on it exactly.
+  const auto g_at = [&](double w, double& slope, double& size) {
+    double least = kInfinity, most = -kInfinity, slope_upper = 0.0, slope_lower = 0.0;
+    for (const auto& [c, b] : upper) {
+      if (const double v = c - b * w; v < least) {
+        least = v;
+        slope_upper = -b;
+      }
     }
+    for (const auto& [c, b] : lower) {
+      if (const double v = c - b * w; v > most) {
+        most = v;
+        slope_lower = -b;
+      }
+    }
+    slope = slope_upper - slope_lower;
+    size = std::abs(least) + std::abs(most);
+    return least - most;
+  };
+  double slope = 0.0, size = 0.0;
+  const auto holds = [&](double w) {
+    const double g = g_at(w, slope, size);
+    return g >= -1e-12 * size;
+  };
+  double top = hi;
+  if (!std::isfinite(top)) {  // no row bounds w alone: look for where g turns negative
+    top = std::max(1.0, lo);
+    while (top < 1e30 && holds(top)) top *= 2.0;
+    if (top >= 1e30) return SpeedSquaredRange{lo, kInfinity};
+  }
+  for (int step = 0; !holds(top); ++step) {
+    const double g = g_at(top, slope, size);
+    if (!(slope < 0.0) || step == 100) return std::nullopt;  // g < 0 from here down
+    const double next = top - g / slope;
+    if (next <= lo) {
+      if (!holds(lo)) return std::nullopt;
+      top = lo;
+      break;
+    }
+    top = next;
+  }
+  hi = top;
+  for (int step = 0; !holds(lo); ++step) {
+    const double g = g_at(lo, slope, size);
+    if (!(slope > 0.0) || step == 100) return std::nullopt;
+    lo = std::min(lo - g / slope, hi);
   }
   // a hair of rounding where the set is a single point (w = 0 at a stop)
   if (hi < lo && hi >= lo - 1e-12 * std::max(1.0, std::abs(lo))) hi = lo;

@@ -7,8 +7,10 @@
 // gives the greatest w at every point and so the least time, T = Σ 2 Δ_i / (√w_i + √w_{i+1}).
 // Each interval keeps the rows of both its ends (TOPP-RA's first-order interpolation scheme), so
 // what lies between two points is kept to second order in the grid's spacing.
-// Each step is a linear program in two variables, solved exactly by eliminating u
-// (Fourier–Motzkin: every pair of rows bounding u from the two sides gives a bound on w).
+// Each step is a linear program in two variables, solved exactly: with u eliminated, the w that
+// some u satisfies are where a concave piecewise-linear function is ≥ 0, whose two roots Newton's
+// method finds in a few steps of O(rows) each (tests/test_route_timing.cpp checks it against
+// every pair of rows, Fourier–Motzkin's elimination, and the whole timing against GLPK).
 #pragma once
 
 #include <cstdint>
