@@ -84,14 +84,14 @@ case "${1:-}" in
     cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DOMNICASTER_SANITIZE=ON -DOMNICASTER_FUZZ=ON -DOMNICASTER_BENCHMARKS=OFF >/dev/null
     cmake --build build-fuzz -j "$jobs" --target fuzz_robot_file fuzz_demo_script fuzz_world_file \
-      fuzz_telemetry_csv
+      fuzz_telemetry_csv fuzz_route_file
     # new inputs go to a scratch corpus (the first directory); the shipped files and
     # tests/fuzz_seeds only seed it
     corpus=$(mktemp -d)
     trap 'rm -rf "$corpus"' EXIT
     declare -A shipped=([robot_file]=assets/robots [demo_script]=assets/demos
-                        [world_file]=assets/worlds)
-    for name in robot_file demo_script world_file telemetry_csv; do
+                        [world_file]=assets/worlds [route_file]=assets/routes)
+    for name in robot_file demo_script world_file telemetry_csv route_file; do
       seeds=()
       [[ -n ${shipped[$name]:-} ]] && seeds+=("${shipped[$name]}")
       [[ -d tests/fuzz_seeds/$name ]] && seeds+=("tests/fuzz_seeds/$name")

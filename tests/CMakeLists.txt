@@ -99,13 +99,15 @@ if(OMNICASTER_FUZZ)
     target_compile_definitions(${f} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
   endforeach()
   if(TARGET omnicaster_reports)
-    # `calibrate`'s telemetry: read, calibrated and written back as a robot file
-    add_executable(fuzz_telemetry_csv fuzz_telemetry_csv.cpp)
-    target_compile_options(fuzz_telemetry_csv PRIVATE -fsanitize=fuzzer)
-    target_link_options(fuzz_telemetry_csv PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(fuzz_telemetry_csv PRIVATE omnicaster_reports)
-    target_compile_definitions(fuzz_telemetry_csv PRIVATE
-      OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+    # `calibrate`'s telemetry: read, calibrated and written back as a robot file; route files,
+    # read and planned
+    foreach(f fuzz_telemetry_csv fuzz_route_file)
+      add_executable(${f} ${f}.cpp)
+      target_compile_options(${f} PRIVATE -fsanitize=fuzzer)
+      target_link_options(${f} PRIVATE -fsanitize=fuzzer)
+      target_link_libraries(${f} PRIVATE omnicaster_reports)
+      target_compile_definitions(${f} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+    endforeach()
   endif()
 endif()
 

@@ -680,11 +680,19 @@ TEST(BadScript, UnknownKeyWithSuggestion) {
                       "unknown key 'events' (did you mean 'event'?)"));
 }
 
+// the casters' angles at the start: one per module, each a steer angle
+TEST(BadScript, SteerAtTheStartIsOneAnglePerModule) {
+  EXPECT_TRUE(Refuses(with("physics_rate = 500", "steer_deg = [0.0, 10.0]"), 3,
+                      "steer_deg: expected 4 numbers (one steer angle per module [deg]), got 2"));
+  EXPECT_TRUE(Refuses(with("physics_rate = 500", "steer_deg = [0.0, 10.0, 1e9, 0.0]"), 3,
+                      "steer_deg[2]: must be within ±360° (a physical range), got 1e+09"));
+}
+
 TEST(BadScript, UnknownKeyWithoutANearOne) {
   EXPECT_TRUE(
       Refuses(with("physics_rate = 500", "colour = 3"), 3,
               "unknown key 'colour' (known keys: robot, plant, world, duration, physics_rate, "
-              "controller, event, trajectory, sample)"));
+              "controller, event, trajectory, sample, steer_deg)"));
   EXPECT_TRUE(Refuses(with("camera = \"top\"", "speed = 3"), 12,
                       "unknown key 'speed' in [[event]] (known keys: t, twist, frame, waypoint, "
                       "controller, set, reset, camera, panels, screenshot, caption, fault)"));

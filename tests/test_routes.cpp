@@ -4,6 +4,7 @@
 // refused at its line with nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -190,6 +191,39 @@ TEST_F(Routes, ThePlanIsAScriptAndAJsonDocument) {
   const nlohmann::json r = nlohmann::json::parse(route.out);
   EXPECT_EQ(r["state_hash"], d["state_hash"]) << "the route driven is its plan's script driven";
   EXPECT_NEAR(r["planned_time"].get<double>(), j["time"].get<double>(), 1e-12);
+}
+
+// The robot file's [footprint] is the outline a plan keeps clear: a 0.8 m doorway is too narrow
+// for the default one (the hull of the wheels' swept discs, 0.86 m across its circumscribed disc),
+// and open to a 0.5 m square; a footprint that is not convex is refused at its line.
+TEST_F(Routes, TheRobotsFootprintIsTheOutlineAPlanKeepsClear) {
+  const std::string route =
+      "robot = \"paper-4-motors\"\nclearance = 0.02\n[[waypoint]]\npose = [0.0, 0.0, 0.0]\n"
+      "[[waypoint]]\npose = [3.0, 0.0, 0.0]\n"
+      // a room about (3, 0), its door 0.8 m wide in the wall toward the start
+      "[[obstacle]]\npolygon = [[1.4, 0.4], [1.6, 0.4], [1.6, 1.6], [1.4, 1.6]]\n"
+      "[[obstacle]]\npolygon = [[1.4, -1.6], [1.6, -1.6], [1.6, -0.4], [1.4, -0.4]]\n"
+      "[[obstacle]]\npolygon = [[1.4, 1.6], [4.6, 1.6], [4.6, 1.8], [1.4, 1.8]]\n"
+      "[[obstacle]]\npolygon = [[1.4, -1.8], [4.6, -1.8], [4.6, -1.6], [1.4, -1.6]]\n"
+      "[[obstacle]]\npolygon = [[4.4, -1.6], [4.6, -1.6], [4.6, 1.6], [4.4, 1.6]]\n";
+  const fs::path file = write("door.toml", route);
+  expect_input_error(run("plan --route " + file.string()), "no way from waypoint 0 to waypoint 1");
+  const std::string robot = slurp(kAssets / "robots/paper-4-motors.toml");
+  const fs::path small = write("small.toml", robot +
+                                                 "\n[footprint]\npolygon = [[-0.25, -0.25], "
+                                                 "[0.25, -0.25], [0.25, 0.25], [-0.25, 0.25]]\n");
+  const CliRun planned =
+      run("plan --route " + file.string() + " --robot " + small.string() + " --json");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const nlohmann::json j = nlohmann::json::parse(planned.out);
+  EXPECT_GE(j["min_clearance"].get<double>(), 0.0);
+  EXPECT_EQ(j["footprint"].size(), 4u);
+  const int line = static_cast<int>(std::count(robot.begin(), robot.end(), '\n')) + 3;
+  const fs::path bent =
+      write("bent.toml", robot + "\n[footprint]\npolygon = [[0, 0], [1, 0], [0, 1], [1, 1]]\n");
+  expect_input_error(
+      run("plan --route " + file.string() + " --robot " + bent.string()),
+      "bent.toml:" + std::to_string(line) + ": footprint.polygon: not a convex polygon");
 }
 
 }  // namespace

@@ -195,3 +195,25 @@ TEST(Simulation, PerturbedWheelRaisesResidualAndTorque) {
 
 }  // namespace
 }  // namespace omnicaster
+
+namespace omnicaster {
+namespace {
+
+// A script's steer_deg starts the casters there (and a reset puts them back there); without it
+// every caster starts along its outward radial, as before.
+TEST(Simulation, ScriptsSteerAtTheStartIsWhereTheCastersStart) {
+  DemoScript script = load_demo_script(fs::path(OMNICASTER_ASSET_DIR) / "demos" / "spin.toml");
+  const Simulation radial(script, {});
+  EXPECT_LT(radial.last().state.steer.cwiseAbs().maxCoeff(), 1e-3);
+  script.start_steer = {0.5, -1.0, 2.0, 3.0};
+  const Simulation steered(script, {});
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(
+        wrap_angle(steered.last().state.steer[i] - script.start_steer[static_cast<std::size_t>(i)]),
+        0.0, 1e-3)
+        << i;
+  }
+}
+
+}  // namespace
+}  // namespace omnicaster

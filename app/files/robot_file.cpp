@@ -18,6 +18,7 @@
 #include <Eigen/Cholesky>
 #include "app/files/toml_helpers.hpp"
 #include "core/base/units.hpp"
+#include "core/planning/keep_out.hpp"
 
 #include "core/dynamics/internal_forces.hpp"
 #include "core/dynamics/platform_dynamics.hpp"
@@ -31,12 +32,12 @@ using namespace toml_helpers;  // the parsers' shared helpers
 
 // ---- the schema: every table and key a robot file may contain (documented in assets/robots/)
 
-constexpr std::array<std::string_view, 9> kTableNames = {
-    "geometry", "mass",   "limits",       "controller",  "suspension",
-    "sensors",  "motors", "motors.drive", "motors.steer"};
-constexpr std::array<std::string_view, 9> kTopLevelKeys = {"name",    "geometry",   "mass",
-                                                           "limits",  "controller", "suspension",
-                                                           "sensors", "motors",     "module"};
+constexpr std::array<std::string_view, 10> kTableNames = {
+    "geometry", "mass",   "limits",       "controller",   "suspension",
+    "sensors",  "motors", "motors.drive", "motors.steer", "footprint"};
+constexpr std::array<std::string_view, 10> kTopLevelKeys = {
+    "name",       "geometry", "mass",   "limits", "controller",
+    "suspension", "sensors",  "motors", "module", "footprint"};
 // [[module]]: one table per module, in index order, for the base as built
 constexpr std::array<std::string_view, 5> kModuleKeys = {"angle_deg", "radius", "wheel_radius",
                                                          "caster_offset", "steer_offset_deg"};
@@ -68,6 +69,7 @@ constexpr std::array<std::string_view, 4> kSuspensionKeys = {"enabled", "stiffne
                                                              "travel"};
 constexpr std::array<std::string_view, 2> kSensorsKeys = {"steer_counts", "drive_counts"};
 constexpr std::array<std::string_view, 3> kMotorsKeys = {"enabled", "drive", "steer"};
+constexpr std::array<std::string_view, 1> kFootprintKeys = {"polygon"};
 constexpr std::array<std::string_view, 9> kMotorKeys = {
     "gear_ratio",    "stall_torque", "peak_torque",     "continuous_torque", "no_load_speed",
     "rotor_inertia", "efficiency",   "torque_constant", "velocity_bandwidth"};
@@ -77,15 +79,16 @@ struct TableSchema {
   std::string_view name;
   std::span<const std::string_view> keys;
 };
-constexpr std::array<TableSchema, 9> kTables = {{{kTableNames[0], kGeometryKeys},
-                                                 {kTableNames[1], kMassKeys},
-                                                 {kTableNames[2], kLimitsKeys},
-                                                 {kTableNames[3], kControllerKeys},
-                                                 {kTableNames[4], kSuspensionKeys},
-                                                 {kTableNames[5], kSensorsKeys},
-                                                 {kTableNames[6], kMotorsKeys},
-                                                 {kTableNames[7], kMotorKeys},
-                                                 {kTableNames[8], kMotorKeys}}};
+constexpr std::array<TableSchema, 10> kTables = {{{kTableNames[0], kGeometryKeys},
+                                                  {kTableNames[1], kMassKeys},
+                                                  {kTableNames[2], kLimitsKeys},
+                                                  {kTableNames[3], kControllerKeys},
+                                                  {kTableNames[4], kSuspensionKeys},
+                                                  {kTableNames[5], kSensorsKeys},
+                                                  {kTableNames[6], kMotorsKeys},
+                                                  {kTableNames[7], kMotorKeys},
+                                                  {kTableNames[8], kMotorKeys},
+                                                  {kTableNames[9], kFootprintKeys}}};
 
 const TableSchema* find_schema(std::string_view table) {
   const auto it = std::ranges::find(kTables, table, &TableSchema::name);
@@ -418,6 +421,31 @@ Motor read_motor(const TableReader& t) {
   return m;
 }
 
+// [footprint] polygon = [[x, y], …]: three or more corners in {B}, a convex polygon (either
+// way round: kept counter-clockwise).
+std::vector<Eigen::Vector2d> read_footprint(const toml::table& root, const Locator& at) {
+  const toml::node* table = root.get("footprint");
+  if (table == nullptr) return {};
+  if (!table->is_table()) at.fail(table, "footprint: expected a table [footprint]");
+  const toml::node* polygon = table->as_table()->get("polygon");
+  if (polygon == nullptr) at.fail(table, "[footprint]: missing required key 'polygon'");
+  const toml::array* corners = polygon->as_array();
+  if (corners == nullptr || corners->size() < 3)
+    at.fail(polygon, "footprint.polygon: expected 3 or more [x, y] corners in {B}");
+  const PhysicalRange& range = robot_key_range("footprint.polygon");
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t k = 0; k < corners->size(); ++k) {
+    const std::string name = "footprint.polygon[" + std::to_string(k) + "]";
+    const std::vector<double> xy = numbers_of(*corners->get(k), name, 2, "x, y", range, at);
+    out.emplace_back(xy[0], xy[1]);
+  }
+  if (!is_convex(out)) std::reverse(out.begin(), out.end());
+  if (!is_convex(out)) {
+    at.fail(polygon, "footprint.polygon: not a convex polygon (its corners in order around it)");
+  }
+  return out;
+}
+
 Motors read_motors(const toml::table& root, const Locator& at) {
   const TableReader motors(root, "motors", at);
   Motors m;
@@ -491,6 +519,7 @@ RobotParams to_params(const toml::table& root, const Locator& at) {
   params.suspension = read_suspension(TableReader(root, "suspension", at));
   params.sensors = read_sensors(TableReader(root, "sensors", at));
   params.motors = read_motors(root, at);
+  params.footprint = read_footprint(root, at);
   return params;
 }
 

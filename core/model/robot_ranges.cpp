@@ -31,6 +31,7 @@ constexpr std::array kRanges = {
     KeyRange{"mass.chassis_yaw_inertia", {0.0, 1e6, "kg m²"}},
     KeyRange{"mass.chassis_offset", {-10.0, 10.0, "m"}},
     KeyRange{"mass.com_height", {0.001, 10.0, "m"}},
+    KeyRange{"footprint.polygon", {-100.0, 100.0, "m"}},
     KeyRange{"limits.steer_rate", {0.001, 1000.0, "rad/s"}},
     KeyRange{"limits.drive_rate", {0.001, 1e4, "rad/s"}},
     KeyRange{"limits.steer_torque", {0.001, 1e5, "N m"}},

@@ -34,8 +34,12 @@ PlanGround ground_at(const RobotParams& params, const World& world, const Pose2&
   return g;
 }
 
-// The grid: every knot, and points between at most `step` apart.
+// The most grid points a piece gets (a long piece is timed on a coarser grid, not for ever).
+constexpr std::size_t kMaxGridPoints = 20000;
+
+// The grid: every knot, and points between at most `step` apart (coarser on a long piece).
 std::vector<double> uniform_grid(const PosePath& path, double step) {
+  step = std::max(step, path.length() / (kMaxGridPoints / 4));
   std::vector<double> grid{0.0};
   const std::vector<double>& knots = path.knot_parameters();
   for (std::size_t k = 1; k < knots.size(); ++k) {
@@ -110,7 +114,7 @@ static RouteTiming time_on_grid(const RobotParams& params, const World& world, c
         finer.push_back(grid[k - 1] + (grid[k] - grid[k - 1]) * j / pieces);
       finer.push_back(grid[k]);
     }
-    if (finer.size() == grid.size()) break;
+    if (finer.size() == grid.size() || finer.size() > kMaxGridPoints) break;
     grid = std::move(finer);
     steer = steer_along_path(params, path, grid, start_steer);
   }
@@ -260,7 +264,7 @@ RouteTiming time_path(const RobotParams& params, const World& world, const PoseP
       if (interval_too_far(c)) finer.push_back(0.5 * (points[k].s + points[k + 1].s));
       finer.push_back(points[k + 1].s);
     }
-    if (finer.size() == points.size()) break;
+    if (finer.size() == points.size() || finer.size() > kMaxGridPoints) break;
     grid = std::move(finer);
   }
   return timed;
