@@ -183,7 +183,7 @@ endif()
 
 # the Python package (pytest): analyze, Simulation and the studies against the command line
 if(OMNICASTER_PYTHON)
-  foreach(part analyze simulation study bad_input)
+  foreach(part analyze simulation study bad_input plan)
     add_test(NAME python_${part}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      -W ignore::DeprecationWarning ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py

@@ -5,7 +5,7 @@
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(omnicaster_python MODULE NO_EXTRAS module.cpp to_python.cpp arguments.cpp inputs.cpp
-                    analysis.cpp simulation.cpp)
+                    analysis.cpp simulation.cpp plan.cpp)
 set_target_properties(omnicaster_python PROPERTIES
   OUTPUT_NAME _omnicaster
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/omnicaster)

@@ -7,6 +7,7 @@
 namespace omnicaster::python {
 void bind_analysis(pybind11::module_& m);
 void bind_simulation(pybind11::module_& m);
+void bind_plan(pybind11::module_& m);
 }  // namespace omnicaster::python
 
 PYBIND11_MODULE(_omnicaster, m) {
@@ -23,4 +24,5 @@ PYBIND11_MODULE(_omnicaster, m) {
   omnicaster::python::bind_inputs(m);
   omnicaster::python::bind_analysis(m);
   omnicaster::python::bind_simulation(m);
+  omnicaster::python::bind_plan(m);
 }

@@ -2,7 +2,8 @@
 
 The model in Python (app/python/README.md): robots, worlds and demo scripts as the command line
 reads them; the analyses of `analyze`, `sweep polar` and `design`; a Simulation stepped from
-Python with its telemetry, its summary and its frames; parameter studies in omnicaster.study.
+Python with its telemetry, its summary and its frames; routes planned as `plan` does; parameter
+studies in omnicaster.study.
 Bad input raises ValueError with the command line's one-line message.
 """
 
@@ -28,6 +29,7 @@ from ._omnicaster import (  # noqa: E402  (after the assets are known)
     inertias,
     inverse_jacobian,
     inverse_kinematics,
+    plan,
     polar_sweep,
 )
 from ._script import script_from_dict, script_from_trajectory  # noqa: E402
@@ -35,7 +37,7 @@ from ._script import script_from_dict, script_from_trajectory  # noqa: E402
 __all__ = [
     "Robot", "World", "Script", "Simulation", "analyze", "capacity", "internal_forces",
     "inverse_jacobian", "inverse_kinematics", "forward_jacobian", "forward_kinematics",
-    "inertias", "ellipses", "ellipsoids", "polar_sweep", "design_search", "simulate",
+    "inertias", "ellipses", "ellipsoids", "polar_sweep", "design_search", "simulate", "plan",
     "asset_dir",
 ]
 
