@@ -226,4 +226,55 @@ TEST_F(Routes, TheRobotsFootprintIsTheOutlineAPlanKeepsClear) {
       "bent.toml:" + std::to_string(line) + ": footprint.polygon: not a convex polygon");
 }
 
+// Acceptance 5: a swerve (ahead, a stop, sideways) at a 5 m/s² acceleration limit. A planner that
+// takes the base for a rigid body on wheel forces (no steer joints, no load transfer: the model of
+// swerve planners) plans it 0.6% faster, but its sideways start asks the casters 25% more steer
+// rate than they have and the steer motors more than their peak; driven, its steer motors
+// saturate and the wheels fight. The full plan keeps every limit and is tracked 4x closer.
+TEST(RoutesBeyondRigidBody, ARigidBodysSwerveAsksTheCastersMoreThanTheyHave) {
+  const RouteFile route = load_route_file(kAssets / "routes/swerve.toml");
+  const std::vector<std::string> overrides = {"limits.linear_acceleration=5"};
+  struct Outcome {
+    double time, rate_excess, torque_excess, twist_rms, internal, steer_torque;
+  };
+  const auto outcome = [&](PlanModel model) {
+    const RoutePlanReport plan = plan_route_file(route, overrides, model);
+    TimingCheck check;
+    for (const PlannedPiece& piece : plan.plan.pieces) {
+      const TimingCheck c = check_timing(plan.params, route.world.world, piece.path, piece.timed,
+                                         plan.rolling_resistance, 10);
+      check.rate = std::max(check.rate, c.rate);
+      check.torque = std::max(check.torque, c.torque);
+    }
+    const DemoScript script = parse_demo_script(
+        route_script(route, plan, ControllerMode::kinematic), route.source, kAssets / "routes");
+    ScriptedRun run(script, overrides, {}, 0);
+    while (!run.simulation().done()) run.step();
+    const RunStatistics& stats = run.statistics();
+    return Outcome{plan.plan.time,
+                   check.rate,
+                   check.torque,
+                   stats.linear_rms(),
+                   stats.max_internal_force,
+                   stats.max_steer_torque};
+  };
+  const Outcome full = outcome(PlanModel::powered_caster), rigid = outcome(PlanModel::rigid_body);
+  EXPECT_LT(rigid.time, full.time);
+  EXPECT_LE(full.rate_excess, 0.001);
+  EXPECT_LE(full.torque_excess, 0.01);
+  EXPECT_GT(rigid.rate_excess, 0.2) << "the steer rate the rigid body's plan asks, over its limit";
+  EXPECT_GT(rigid.torque_excess, 0.0);
+  const double steer_peak = 30.0 * 0.7 * 0.25;  // paper-4-motors' steer: G η τ_peak
+  EXPECT_GT(rigid.steer_torque, 0.999 * steer_peak);
+  EXPECT_LT(full.steer_torque, 0.99 * steer_peak);
+  EXPECT_GT(rigid.twist_rms, 3.0 * full.twist_rms);
+  EXPECT_GT(rigid.internal, 10.0 * full.internal);
+  for (const auto& [name, o] : {std::pair{"full", full}, std::pair{"rigid", rigid}}) {
+    RecordProperty(std::string(name) + "_time_s", std::to_string(o.time));
+    RecordProperty(std::string(name) + "_steer_rate_excess", std::to_string(o.rate_excess));
+    RecordProperty(std::string(name) + "_twist_rms_mm_s", std::to_string(o.twist_rms * 1000));
+    RecordProperty(std::string(name) + "_internal_force_max_N", std::to_string(o.internal));
+  }
+}
+
 }  // namespace

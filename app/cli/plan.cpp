@@ -20,12 +20,13 @@ struct Options {
   std::vector<std::string> overrides;
   std::string out_path;
   std::string controller;
+  std::string model = "powered_caster";
   bool json = false;
 };
 
 void run(const Options& o, std::ostream& out) {
   const RouteFile route = load_route_file(o.route, o.robot, o.world);
-  const RoutePlanReport report = plan_route_file(route, o.overrides);
+  const RoutePlanReport report = plan_route_file(route, o.overrides, *kPlanModels.find(o.model));
   if (!o.out_path.empty()) {
     const std::filesystem::path inputs[] = {o.route, route.robot_path};
     refuse_overwriting_inputs(o.out_path, "--out", inputs);
@@ -59,6 +60,11 @@ void add_plan_command(CLI::App& app, std::ostream& out) {
   cmd->add_option("--controller", options->controller,
                   "the mode the written script drives in (default: the route's, else the robot's)")
       ->check(CLI::IsMember(names_of(kControllerModes)));
+  cmd->add_option("--model", options->model,
+                  "what the plan knows of the base: powered_caster (all of it), or rigid_body (no "
+                  "steer joints, no load transfer: a swerve planner's model, to compare)")
+      ->check(CLI::IsMember(names_of(kPlanModels)))
+      ->capture_default_str();
   cmd->add_flag("--json", options->json, "print the plan as JSON");
   cmd->callback([options, &out] { run(*options, out); });
 }

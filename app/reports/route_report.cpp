@@ -46,13 +46,16 @@ std::string binding_name(std::int32_t code) {
 
 }  // namespace
 
-RoutePlanReport plan_route_file(const RouteFile& route, const std::vector<std::string>& overrides) {
+RoutePlanReport plan_route_file(const RouteFile& route, const std::vector<std::string>& overrides,
+                                PlanModel model) {
   RoutePlanReport report;
+  report.model = model;
   report.params = load_robot_file(route.robot_path, overrides);
   report.rolling_resistance = route.world.world.ground.rolling_resistance;
   PlanOptions options;
   options.clearance = route.clearance;
   options.timing.rolling_resistance = report.rolling_resistance;
+  options.timing.model = model;
   RoutePlanning planning = plan_route(report.params, route.world.world, route.route, options);
   if (!planning.plan) {
     const RouteProblem& p = *planning.problem;
@@ -112,6 +115,7 @@ nlohmann::json plan_json(const RoutePlanReport& report) {
   nlohmann::json binding = nlohmann::json::object();
   for (const auto& [name, seconds] : binding_seconds(plan)) binding[name] = seconds;
   return {{"time", plan.time},
+          {"model", std::string(kPlanModels.name(report.model))},
           {"min_clearance", json_number(plan.min_clearance)},
           {"footprint",
            [&] {

@@ -21,6 +21,7 @@ inline constexpr double kRouteSettleTime = 3.0;
 
 struct RoutePlanReport {
   RobotParams params;
+  PlanModel model = PlanModel::powered_caster;
   RoutePlan plan;
   double rolling_resistance = 0.0;
 };
@@ -28,7 +29,9 @@ struct RoutePlanReport {
 // The route's plan for its robot with `overrides` (--set).
 // @throws InputError naming the route file and the line of the waypoint a problem concerns (one
 //   inside an obstacle, no way around, a limit that cannot hold the base).
-RoutePlanReport plan_route_file(const RouteFile& route, const std::vector<std::string>& overrides);
+// `model` what the plan knows of the base (rigid_body: a swerve planner's, to compare).
+RoutePlanReport plan_route_file(const RouteFile& route, const std::vector<std::string>& overrides,
+                                PlanModel model = PlanModel::powered_caster);
 
 // A demo script that drives the plan: the route's robot and world, `mode` (the route's, else the
 // robot's), the casters' angles at the start, the trajectory, kRouteSettleTime past its end.

@@ -54,7 +54,8 @@ void disc_rows(PointRows& rows, const Eigen::Vector2d& g_u, const Eigen::Vector2
 }  // namespace
 
 std::optional<PointModel> point_model(const RobotParams& params, const PathPoint& point,
-                                      const PlanGround& ground) {
+                                      const PlanGround& ground, PlanModel plan_model) {
+  const bool full = plan_model == PlanModel::powered_caster;
   const int n = params.geometry.count, joints = 2 * n;
   expect(point.steer.size() == n && ground.friction.size() == n, "one entry per module");
   const std::optional<ContactForceMaps> maps = contact_force_maps(params, point.steer);
@@ -71,8 +72,8 @@ std::optional<PointModel> point_model(const RobotParams& params, const PathPoint
       wheel_loads(params, point.steer, Eigen::Vector2d(1.0, 0.0), ground.gravity) - m.load0;
   transfer.col(1) =
       wheel_loads(params, point.steer, Eigen::Vector2d(0.0, 1.0), ground.gravity) - m.load0;
-  m.load_u = transfer * point.tangent.head<2>();
-  m.load_w = transfer * point.origin_curvature;
+  m.load_u = full ? ModuleVector(transfer * point.tangent.head<2>()) : ModuleVector::Zero(n);
+  m.load_w = full ? ModuleVector(transfer * point.origin_curvature) : ModuleVector::Zero(n);
   // the torque law's forces at the static grips, the wrench Λ_aug ẍ
   const ModuleVector grip = ground.friction.cwiseProduct(m.load0.cwiseMax(0.0));
   const std::optional<TorqueLawMap> law = torque_law_map(params, point.steer, *maps, grip);
@@ -90,7 +91,7 @@ std::optional<PointModel> point_model(const RobotParams& params, const PathPoint
   for (int i = 0; i < n; ++i) {
     const ModuleGeometry g = module_geometry(params, i);
     for (const int j : {drive_index(i), steer_index(i)}) {
-      m.torque_w[j] += own_joint_inertia(inertia, g, j) * swing[j];
+      if (full) m.torque_w[j] += own_joint_inertia(inertia, g, j) * swing[j];
     }
     const double rolling =
         ground.rolling_resistance * g.wheel_radius * sign_of(m.rate[drive_index(i)]);
@@ -122,7 +123,8 @@ PointValues point_values(const PointModel& model, const PlanGround& ground, doub
 }
 
 PointRows point_rows(const RobotParams& params, const PointModel& model, const PlanGround& ground,
-                     const PlanMargins& margins, double tangent_w, double max_speed) {
+                     const PlanMargins& margins, double tangent_w, double max_speed,
+                     PlanModel plan_model) {
   expect(tangent_w > 0.0, "the stall lines' tangent point w̄ > 0");
   const int n = static_cast<int>(model.load0.size()), joints = 2 * n;
   const Limits& limits = params.limits;
@@ -149,6 +151,7 @@ PointRows point_rows(const RobotParams& params, const PointModel& model, const P
   const double tangent_speed = std::sqrt(tangent_w);
   for (int j = 0; j < joints; ++j) {
     const bool steer = j % 2 == 1;
+    if (steer && plan_model == PlanModel::rigid_body) continue;  // no steer joint in that model
     const Motor* motor = joint_motor(params, j);
     const double rate_limit = std::min(
         steer ? limits.steer_rate : limits.drive_rate,
@@ -182,8 +185,8 @@ PointRows point_rows(const RobotParams& params, const PointModel& model, const P
     disc_rows(rows, model.force_u.segment<2>(2 * i), model.force_w.segment<2>(2 * i),
               mu * model.load0[i], mu * model.load_u[i], mu * model.load_w[i],
               margins.polygon_sides, limit_code(PlanLimit::grip, i));
-    rows.push_back(
-        {-model.load_u[i], -model.load_w[i], model.load0[i], limit_code(PlanLimit::wheel_lift, i)});
+    rows.push_back({-model.load_u[i], -model.load_w[i], margins.load_drop * model.load0[i],
+                    limit_code(PlanLimit::wheel_lift, i)});
   }
   return rows;
 }

@@ -16,7 +16,7 @@
 // torque either way and, while driving, the stall line τ ≤ G η τ_s (1 − G |q̇| / ω₀) with √w
 // replaced by its tangent at a guess w̄ (above √w everywhere, so the row only tightens; the
 // planner iterates w̄); each wheel's force inside a regular polygon inscribed in its friction
-// disc of radius `grip_use` μ N; and no wheel lifting.
+// disc of radius `grip_use` μ N; and no wheel's load below (1 − `load_drop`) of its static load.
 #pragma once
 
 #include <cstdint>
@@ -70,11 +70,24 @@ struct PathPoint {
   ModuleVector steer;                                          // φ(s)
 };
 
+// What a plan knows of the base: all of it, or (to compare, as rigid-body swerve planners such as
+// Choreo's TrajoptLib do) a rigid body on wheel forces with no steer joints (no steer rate, no
+// steer torque, no caster swing) and no load transfer (each wheel's grip from its static load).
+enum class PlanModel { powered_caster, rigid_body };
+inline constexpr NameTable<PlanModel, 2> kPlanModels{{{
+    {PlanModel::powered_caster, "powered_caster"},
+    {PlanModel::rigid_body, "rigid_body"},
+}}};
+
 // How close to each limit a plan goes, and how the discs are made linear.
 struct PlanMargins {
   double grip_use = 0.9;   // of μ N: the controller's feedback and the loads' dynamics need room
   double torque = 0.95;    // of every torque limit: room for the velocity loops' corrections
   int polygon_sides = 16;  // the inscribed polygon's error is 1 − cos(π/k): 1.9% at 16
+  // how far a wheel's load may fall below its static value, as a share of it: the sprung chassis
+  // pitches and rolls past the quasi-static transfer when the acceleration changes at once (up to
+  // twice it, undamped), so half leaves the wheel on the ground
+  double load_drop = 0.5;
 };
 
 // The ground under the wheels: μ_i at each contact, c_rr, gravity in {B} (flat: (0, 0, −g)).
@@ -98,7 +111,8 @@ struct PointModel {
 // the maps are undefined (every contact point at one place).
 // @pre point.steer and ground.friction have one entry per module.
 std::optional<PointModel> point_model(const RobotParams& params, const PathPoint& point,
-                                      const PlanGround& ground);
+                                      const PlanGround& ground,
+                                      PlanModel model = PlanModel::powered_caster);
 
 // Everything the model gives at (u, w): what a plan reports and what a check resamples.
 struct PointValues {
@@ -112,6 +126,7 @@ PointValues point_values(const PointModel& model, const PlanGround& ground, doub
 // The rows at the point; `tangent_w` the guess w̄ for the stall lines (> 0), `max_speed` a
 // waypoint's speed limit there (+∞ for none).
 PointRows point_rows(const RobotParams& params, const PointModel& model, const PlanGround& ground,
-                     const PlanMargins& margins, double tangent_w, double max_speed);
+                     const PlanMargins& margins, double tangent_w, double max_speed,
+                     PlanModel plan_model = PlanModel::powered_caster);
 
 }  // namespace omnicaster

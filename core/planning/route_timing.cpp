@@ -130,7 +130,7 @@ static RouteTiming time_on_grid(const RobotParams& params, const World& world, c
     points[k].steer = steer[k];
     grounds.push_back(
         ground_at(params, world, points[k].pose, steer[k], options.rolling_resistance));
-    std::optional<PointModel> model = point_model(params, points[k], grounds.back());
+    std::optional<PointModel> model = point_model(params, points[k], grounds.back(), options.model);
     if (!model) {
       return {std::nullopt, TimingProblem{grid[k], points[k].pose,
                                           "every wheel's contact at one place: the base cannot "
@@ -148,8 +148,8 @@ static RouteTiming time_on_grid(const RobotParams& params, const World& world, c
   TimingResult result;
   for (int pass = 0; pass < std::max(1, options.passes); ++pass) {
     for (std::size_t k = 0; k < m; ++k) {
-      rows[k] =
-          point_rows(params, models[k], grounds[k], options.margins, tangent_w[k], max_speed[k]);
+      rows[k] = point_rows(params, models[k], grounds[k], options.margins, tangent_w[k],
+                           max_speed[k], options.model);
     }
     result = time_optimal_timing(grid, rows);
     if (!result.timing) break;
@@ -254,7 +254,8 @@ RouteTiming time_path(const RobotParams& params, const World& world, const PoseP
   for (int round = 0; round < 4; ++round) {
     timed =
         time_on_grid(params, world, path, start_steer, speed_limits_s, speed_limits, options, grid);
-    if (!timed.path) return timed;
+    // a rigid body's plan is checked by its own rows alone (the steer joints are not its)
+    if (!timed.path || options.model == PlanModel::rigid_body) return timed;
     const std::vector<TimedPoint>& points = timed.path->points;
     std::vector<double> finer{points.front().s};
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {

@@ -22,6 +22,7 @@ struct TimingOptions {
   double steer_step = 0.05;         // and at most this change of any φ between two points [rad]
   int passes = 3;                   // timings, each with the stall lines at the last one's speeds
   double rolling_resistance = 0.0;  // c_rr of the floor
+  PlanModel model = PlanModel::powered_caster;  // what the plan knows of the base
 };
 
 // One grid point of a timed path.
