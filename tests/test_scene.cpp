@@ -227,6 +227,42 @@ TEST_F(SceneTest, GridLinesAreWhereTheWorldsLinesProject) {
   EXPECT_GT(a.r, a.g + 40) << a.r << " " << a.g << " " << a.b;
 }
 
+// A planned route on the floor (top view): the path where it projects, teal where it is fast and
+// amber where it is slow; an obstacle filled dark where it stands; none of it without a route.
+TEST_F(SceneTest, ThePlannedRouteIsDrawnWhereItLies) {
+  Snapshot s = paper_snapshot(CameraMode::top);
+  const std::vector<unsigned char> without = render(gl, scene, s);
+  auto route = std::make_shared<RouteDrawing>();
+  // along y = pose.y + 0.55 (clear of the robot and its ellipses), slow at the left, fast at the
+  // right
+  for (int k = 0; k <= 40; ++k) {
+    route->path.emplace_back(s.pose.x() - 1.0 + 0.05 * k, s.pose.y() + 0.55);
+    route->speed.push_back(k < 20 ? 0.05 : 1.0);
+  }
+  route->top_speed = 1.0;
+  route->obstacles.push_back({{s.pose.x() + 0.7, s.pose.y() - 0.7},
+                              {s.pose.x() + 0.9, s.pose.y() - 0.7},
+                              {s.pose.x() + 0.9, s.pose.y() - 0.5},
+                              {s.pose.x() + 0.7, s.pose.y() - 0.5}});
+  s.route = route;
+  const std::vector<unsigned char> with = render(gl, scene, s);
+  const CameraMatrices camera = camera_matrices(s.camera, s.pose, kWidth, kHeight);
+  const auto at = [&](const std::vector<unsigned char>& rgb, double x, double y) {
+    const Eigen::Vector2d p = project_to_pixel(camera.view_proj, {x, y, 0.0}, kWidth, kHeight);
+    return pixel(rgb, kWidth, static_cast<int>(std::lround(p.x())),
+                 static_cast<int>(std::lround(p.y())));
+  };
+  const double y = s.pose.y() + 0.55;
+  const Rgb8 slow = at(with, s.pose.x() - 0.73, y), fast = at(with, s.pose.x() + 0.62, y);
+  EXPECT_GT(slow.r, slow.b + 60) << "amber: " << slow.r << " " << slow.g << " " << slow.b;
+  EXPECT_GT(fast.b, fast.r + 60) << "teal: " << fast.r << " " << fast.g << " " << fast.b;
+  const Rgb8 bare = at(without, s.pose.x() + 0.62, y);
+  EXPECT_LT(std::abs(bare.r - bare.b), 20) << "the floor there without the route";
+  const Rgb8 inside = at(with, s.pose.x() + 0.8, s.pose.y() - 0.6);
+  EXPECT_LT(luminance(inside), luminance(at(without, s.pose.x() + 0.8, s.pose.y() - 0.6)) - 40);
+  write_png("scene_test_route.png", with, kWidth, kHeight);
+}
+
 TEST_F(SceneTest, SameSnapshotSameBytes) {
   for (const CameraMode mode : {CameraMode::top, CameraMode::follow}) {
     Snapshot s = paper_snapshot(mode);

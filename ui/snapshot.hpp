@@ -29,6 +29,17 @@ namespace omnicaster {
 
 // One wheel module as the sensors see it (core/README.md, Conventions; rates in rad/s, torques in N
 // m).
+// A planned route as the floor shows it (app/cli/README.md, Routes): the path, its speed at each
+// point against the fastest anywhere on it, the obstacles' outlines and the footprint's outline
+// placed along the path, all in the world's xy.
+struct RouteDrawing {
+  std::vector<Eigen::Vector2d> path;
+  std::vector<double> speed;                             // [m/s], one per path point
+  double top_speed = 0.0;                                // [m/s]
+  std::vector<std::vector<Eigen::Vector2d>> obstacles;   // closed outlines
+  std::vector<std::vector<Eigen::Vector2d>> footprints;  // closed outlines, every 0.25 m of path
+};
+
 struct WheelSnapshot {
   double beta = 0;            // β_i, steer-axis angle in {B}
   double steer = 0;           // φ_i from the outward radial
@@ -177,6 +188,8 @@ struct Snapshot {
   double internal_force = 0;
   std::optional<int> suspect;
 
+  // the planned route, when the run drives one (null: none)
+  std::shared_ptr<const RouteDrawing> route;
   // trails (world xy), oldest first
   std::vector<Eigen::Vector2d> trail_truth;
   std::vector<Eigen::Vector2d> trail_odometry;

@@ -18,7 +18,9 @@
 #include "app/frames/design_analyses.hpp"
 #include "app/frames/frame_writer.hpp"
 #include "app/frames/headless_renderer.hpp"
+#include "app/frames/route_drawing.hpp"
 #include "app/frames/snapshot_recorder.hpp"
+#include "app/reports/route_report.hpp"
 #include "app/run/duty.hpp"
 #include "app/run/stop_signals.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
@@ -51,6 +53,7 @@ std::string frame_file(int k) {
 
 struct RenderOptions {
   std::string script;
+  std::string route;  // planned, then rendered driving it, instead of a script
   std::string robot;  // instead of the script's robot, when given
   std::vector<std::string> overrides;
   std::string out;
@@ -76,8 +79,21 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     throw InputError("--fps", 0, "must be a whole number from 1 to 240");
   std::optional<PanelVisibility> panels;
   if (!o.panels.empty()) panels = parse_panels(o.panels, "--panels");
-  DemoScript script = load_demo_script(o.script, o.robot);
-  if (!o.world.empty()) use_world(script, o.world);
+  if (o.script.empty() == o.route.empty())
+    throw InputError("--script", 0,
+                     "give a demo script (--script) or a route (--route), one of them");
+  // a route: planned, its plan driven, and drawn on the floor
+  DemoScript script;
+  std::shared_ptr<const RouteDrawing> drawing;
+  if (!o.route.empty()) {
+    const RouteFile route = load_route_file(o.route, o.robot, o.world);
+    const RoutePlanReport plan = plan_route_file(route, o.overrides);
+    script = planned_script(route, plan);
+    drawing = route_drawing(plan.plan, route.route.obstacles);
+  } else {
+    script = load_demo_script(o.script, o.robot);
+    if (!o.world.empty()) use_world(script, o.world);
+  }
   if (!o.plant.empty()) use_plant(script, o.plant);
   if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
   const fs::path dir = o.out;
@@ -87,6 +103,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   Simulation sim(script, o.overrides, o.faults.parse());
   SnapshotRecorder recorder(compute_design_analyses(sim.params()),
                             std::make_shared<const World>(script.world.world));
+  recorder.set_route(drawing);
   ViewState view;
   view.status_note = "headless (OSMesa)";
   if (panels) view.panels = *panels;
@@ -95,7 +112,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
 
   const int frames = static_cast<int>(std::floor(script.duration * o.fps + 1e-9)) + 1;
   const StopSignals signals;
-  ProgressLine progress("render " + fs::path(o.script).filename().string(), frames, "frames",
+  ProgressLine progress("render " + fs::path(script.source).filename().string(), frames, "frames",
                         !o.json && ProgressLine::stderr_is_terminal(), std::cerr);
   std::size_t next_event = 0;
   for (int k = 0; k < frames; ++k) {
@@ -117,7 +134,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     }
     if (sim.divergence()) {
       writer.finish();
-      throw std::runtime_error(o.script +
+      throw std::runtime_error(script.source +
                                ": diverged at t = " + std::to_string(sim.divergence()->t) +
                                " s: " + sim.divergence()->what);
     }
@@ -201,7 +218,9 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   auto render = std::make_shared<RenderOptions>();
   CLI::App* r =
       app.add_subcommand("render", "play a demo script headless: PNG frames, optional MP4");
-  r->add_option("--script", render->script, "demo script (TOML)")->required();
+  r->add_option("--script", render->script, "demo script (TOML)");
+  r->add_option("--route", render->route,
+                "route file (TOML): planned, then rendered driving it, the plan on the floor");
   r->add_option("--robot", render->robot,
                 "robot file, or a name in assets/robots/, instead of the script's robot");
   r->add_option("--set", render->overrides, "override a robot-file key: section.key=value")

@@ -99,10 +99,7 @@ void run(const Options& o, std::ostream& out) {
   if (!o.route.empty()) {
     route = load_route_file(o.route, o.robot, o.world);
     plan = plan_route_file(*route, o.overrides);
-    const ControllerMode mode =
-        route->controller ? *route->controller : plan->params.controller.mode;
-    script = parse_demo_script(route_script(*route, *plan, mode), o.route,
-                               std::filesystem::path(o.route).parent_path());
+    script = planned_script(*route, *plan);
   } else {
     script = load_demo_script(o.script, o.robot);
     if (!o.world.empty()) use_world(script, o.world);

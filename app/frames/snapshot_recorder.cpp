@@ -157,6 +157,7 @@ Snapshot SnapshotRecorder::snapshot(const Simulation& sim, const ViewState& view
   s.caption = view.caption;
   s.status_note = view.status_note;
   s.world = world_;
+  s.route = route_;
   s.pose = step.state.pose;
   s.height = step.state.height;
   s.roll = step.state.roll;

@@ -48,6 +48,9 @@ class SnapshotRecorder {
   // time series start again (the module count may have changed); the trails carry on.
   void restart(std::shared_ptr<const DesignAnalyses> design);
 
+  // A planned route to draw on the floor from now on (null: none).
+  void set_route(std::shared_ptr<const RouteDrawing> route) { route_ = std::move(route); }
+
   // The moment `step` as a snapshot, with the view and the figures of the status line.
   Snapshot snapshot(const Simulation& sim, const ViewState& view, double real_time_factor,
                     double frame_rate) const;
@@ -55,6 +58,7 @@ class SnapshotRecorder {
  private:
   std::shared_ptr<const DesignAnalyses> design_;
   std::shared_ptr<const World> world_;
+  std::shared_ptr<const RouteDrawing> route_;
   double series_window_;
   double next_trail_ = 0.0;
   double next_sample_ = 0.0;

@@ -89,6 +89,12 @@ std::string route_script(const RouteFile& route, const RoutePlanReport& report,
   return out;
 }
 
+DemoScript planned_script(const RouteFile& route, const RoutePlanReport& report) {
+  const ControllerMode mode = route.controller ? *route.controller : report.params.controller.mode;
+  return parse_demo_script(route_script(route, report, mode), route.source,
+                           std::filesystem::path(route.source).parent_path());
+}
+
 nlohmann::json plan_json(const RoutePlanReport& report) {
   const RoutePlan& plan = report.plan;
   nlohmann::json samples = nlohmann::json::array(), pieces = nlohmann::json::array();

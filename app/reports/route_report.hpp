@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/files/demo_script.hpp"
 #include "app/files/route_file.hpp"
 #include "core/planning/route_plan.hpp"
 
@@ -37,6 +38,10 @@ RoutePlanReport plan_route_file(const RouteFile& route, const std::vector<std::s
 // robot's), the casters' angles at the start, the trajectory, kRouteSettleTime past its end.
 std::string route_script(const RouteFile& route, const RoutePlanReport& report,
                          ControllerMode mode);
+
+// The plan's script, parsed: what `simulate --route` and `render --route` run (`mode` the route's
+// controller, else the robot's).
+DemoScript planned_script(const RouteFile& route, const RoutePlanReport& report);
 
 // `plan --json`: time, pieces, min_clearance, binding (the seconds each limit holds the plan) and
 // the samples (t, pose, twist, acceleration, steer, joint_rates, joint_torques, grip_use, binding).

@@ -25,6 +25,7 @@ constexpr double kTrailTolerance = 0.001;      // [m] (a third of a pixel at 3 m
 
 // heights of the layers [m]: each above the one before, all far below the wheel's contact
 constexpr double kShadowZ = 0.0006;
+constexpr double kRouteZ = 0.0009;
 constexpr double kTrailTruthZ = 0.0012;
 constexpr double kTrailOdometryZ = 0.0016;
 constexpr double kEllipseFillZ = 0.0020;
@@ -107,6 +108,38 @@ void build_trails(const Snapshot& s, LineMesh& lines) {
                  false);
   lines.polyline(decimated(s.trail_odometry), kTrailOdometryZ, 1.8f, palette::kTrailOdometry, 0.45f,
                  1.0f, false);
+}
+
+// The planned route under the trails: the obstacles filled and outlined, the footprint's outline
+// every quarter metre, and the path coloured from slow (amber) to fast (teal) in eight steps.
+void build_route(const RouteDrawing& r, FlatMesh& mesh, LineMesh& lines) {
+  for (const std::vector<Eigen::Vector2d>& o : r.obstacles) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : o) centre += p / static_cast<double>(o.size());
+    mesh.fan(centre, o, kShadowZ, palette::kKeepOut, 0.55f, 0.55f);
+    lines.polyline(o, kTrailTruthZ, 2.0f, palette::kKeepOut, 1.0f, 1.0f, true);
+  }
+  for (const std::vector<Eigen::Vector2d>& f : r.footprints) {
+    lines.polyline(f, kRouteZ, 1.0f, palette::kFootprint, 0.35f, 0.35f, true);
+  }
+  constexpr int kSteps = 8;
+  const auto step_of = [&](std::size_t k) {
+    const double f = r.top_speed > 0.0 ? r.speed[k] / r.top_speed : 0.0;
+    return std::clamp(static_cast<int>(f * kSteps), 0, kSteps - 1);
+  };
+  std::size_t start = 0;
+  for (std::size_t k = 1; k <= r.path.size(); ++k) {
+    if (k < r.path.size() && step_of(k) == step_of(start)) continue;
+    const float f = (static_cast<float>(step_of(start)) + 0.5f) / kSteps;
+    const palette::Rgb c = {
+        palette::kRouteSlow.r + f * (palette::kRouteFast.r - palette::kRouteSlow.r),
+        palette::kRouteSlow.g + f * (palette::kRouteFast.g - palette::kRouteSlow.g),
+        palette::kRouteSlow.b + f * (palette::kRouteFast.b - palette::kRouteSlow.b)};
+    const std::size_t end = std::min(k, r.path.size() - 1);  // runs share their end points
+    lines.polyline(std::span<const Eigen::Vector2d>(r.path.data() + start, end - start + 1),
+                   kRouteZ, 3.0f, c, 0.9f, 0.9f, false);
+    start = end;
+  }
 }
 
 void build_ellipse(const Snapshot& s, const Ellipse& ellipse, palette::Rgb colour, FlatMesh& mesh,
@@ -236,6 +269,7 @@ palette::Rgb truss_colour(double tension, double full_scale) {
 
 void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeometry& geometry) {
   build_shadows(snapshot, layout, geometry.floor_overlays);
+  if (snapshot.route) build_route(*snapshot.route, geometry.floor_overlays, geometry.floor_lines);
   build_trails(snapshot, geometry.floor_lines);
   build_ellipse(snapshot, snapshot.analysis.inertia(snapshot.metric), palette::kInertia,
                 geometry.floor_overlays, geometry.floor_lines);

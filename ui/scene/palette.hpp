@@ -30,9 +30,14 @@ inline constexpr Rgb kHub = {0.880f, 0.890f, 0.900f};          // wheel disc
 inline constexpr Rgb kSpoke = {0.180f, 0.190f, 0.210f};        // spokes (turn with ρ)
 
 // on the floor and the arrows
-inline constexpr Rgb kSteerArrow = {0.050f, 0.520f, 0.600f};       // along u_i at each wheel, teal
-inline constexpr Rgb kTrailTruth = {0.130f, 0.400f, 0.850f};       // ground-truth path, blue
-inline constexpr Rgb kTrailOdometry = {0.820f, 0.200f, 0.560f};    // odometry path, magenta
+inline constexpr Rgb kSteerArrow = {0.050f, 0.520f, 0.600f};     // along u_i at each wheel, teal
+inline constexpr Rgb kTrailTruth = {0.130f, 0.400f, 0.850f};     // ground-truth path, blue
+inline constexpr Rgb kTrailOdometry = {0.820f, 0.200f, 0.560f};  // odometry path, magenta
+// a planned route: slow to fast, the obstacles, the footprint along it
+inline constexpr Rgb kRouteSlow = {0.950f, 0.620f, 0.080f};  // amber
+inline constexpr Rgb kRouteFast = {0.050f, 0.550f, 0.700f};  // teal
+inline constexpr Rgb kKeepOut = {0.350f, 0.330f, 0.320f};
+inline constexpr Rgb kFootprint = {0.450f, 0.450f, 0.520f};
 inline constexpr Rgb kInertia = {0.150f, 0.600f, 0.330f};          // inertia ellipse, green
 inline constexpr Rgb kManeuverability = {0.470f, 0.330f, 0.820f};  // maneuverability, violet
 inline constexpr Rgb kForce = {0.850f, 0.120f, 0.180f};            // contact forces, crimson
