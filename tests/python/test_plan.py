@@ -51,3 +51,25 @@ def test_bad_waypoints_are_named():
         oc.plan([(0, 0, 0), (1, 0, 0)])
     with pytest.raises(ValueError, match=r"waypoint\[1\]: the footprint there overlaps obstacle 0"):
         oc.plan([(0, 0, 0), (2, 0, 0)], robot="paper-4", obstacles=[(2.0, 0.0, 0.3)])
+
+
+def test_a_study_of_routes_reports_each_rows_plan_time(tmp_path):
+    import omnicaster.study as study
+    plan = tmp_path / "plan.toml"
+    plan.write_text('robot = "paper-4-motors"\nroutes = ["swerve"]\n[grid]\n'
+                    '"limits.linear_acceleration" = [5.0]\n'
+                    '"geometry.caster_offset" = [0.01, 0.02, 0.04]\n')
+    rows = study.run(str(plan), str(tmp_path / "out"), workers=1, progress=False)
+    assert [r["error"] for r in rows] == ["", "", ""]
+    for r in rows:
+        robot = oc.Robot.load("paper-4-motors", {"limits.linear_acceleration": 5.0,
+                                                 "geometry.caster_offset": float(r["geometry.caster_offset"])})
+        expected = oc.plan(os.path.join(ASSETS, "routes", "swerve.toml"), robot=robot)["time"]
+        assert float(r["plan_time"]) == pytest.approx(expected, rel=1e-12)
+    times = [float(r["plan_time"]) for r in rows]
+    assert times[1] < times[0] and times[1] < times[2]  # b = 20 mm is the fastest of the three
+    assert (tmp_path / "out" / "plot.png").exists()
+    with pytest.raises(study.PlanError, match=r"give `scripts` \(runs\) or `routes` \(plans\)"):
+        bad = tmp_path / "bad.toml"
+        bad.write_text('robot = "paper-4"\nscripts = ["spin"]\nroutes = ["swerve"]\n')
+        study.load_plan(str(bad))

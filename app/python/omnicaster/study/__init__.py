@@ -171,5 +171,5 @@ def run(plan, out="out/study", *, workers=None, client=None, scheduler=None, res
     rows = results.read()
     x, y = plan.plot
     plot(os.path.join(out, "plot.png"), [rows[k] for k in order], plan.columns(), x, y,
-         ["script", "world", "fault"])
+         plan.series())
     return [dict(zip(plan.columns(), rows[k])) for k in order]

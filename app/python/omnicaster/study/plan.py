@@ -1,5 +1,5 @@
-"""A study plan (app/python/README.md, Studies): a TOML file naming a robot, scripts, optional
-worlds and faults, and a [grid] of overrides (every combination is run) or a [random] sample of
+"""A study plan (app/python/README.md, Studies): a TOML file naming a robot, scripts (runs) or
+routes (plans), optional worlds and faults, and a [grid] of overrides (every combination is run) or a [random] sample of
 them. Expanded into runs, each keyed by a hash of its inputs."""
 
 import hashlib
@@ -12,9 +12,9 @@ import tomllib
 
 import numpy as np
 
-from .runner import FIGURES
+from .runner import FIGURES, PLAN_FIGURES
 
-TOP_KEYS = ("robot", "scripts", "worlds", "faults", "grid", "random", "plot")
+TOP_KEYS = ("robot", "scripts", "routes", "worlds", "faults", "grid", "random", "plot")
 FAULT_KEYS = ("drive", "steer")
 # The most runs a plan may make (scripts x worlds x faults x combinations): a million runs of a
 # second's simulation are days of a machine's time, and a grid of ten keys of ten values each
@@ -97,11 +97,18 @@ class Plan:
                 raise where.error(key, f"unknown key '{key}' (known: {', '.join(TOP_KEYS)})")
         if "robot" not in data or not isinstance(data["robot"], str):
             raise where.error("robot", "needs `robot`, a robot name or a path")
-        scripts = data.get("scripts")
+        # runs of demo scripts, or plans of routes (each row its plan's figures)
+        self.kind = "routes" if "routes" in data else "scripts"
+        if "routes" in data and "scripts" in data:
+            raise where.error("routes", "give `scripts` (runs) or `routes` (plans), not both")
+        if self.kind == "routes" and "faults" in data:
+            raise where.error("faults", "`faults` are for runs of scripts, not for plans of routes")
+        scripts = data.get(self.kind)
         if not isinstance(scripts, list) or not scripts or not all(isinstance(s, str) for s in scripts):
-            raise where.error("scripts", "needs `scripts`, a list of demo scripts (names or paths)")
+            raise where.error(self.kind, "needs `scripts`, a list of demo scripts, or `routes`, a "
+                              "list of route files (names or paths)")
         if (s := _repeat(scripts)) is not None:
-            raise where.error("scripts", f"`scripts` names '{s}' twice (remove the repeat)")
+            raise where.error(self.kind, f"`{self.kind}` names '{s}' twice (remove the repeat)")
         worlds = data.get("worlds", [None])
         if not isinstance(worlds, list) or not worlds or not all(
                 w is None or isinstance(w, str) for w in worlds):
@@ -136,8 +143,9 @@ class Plan:
         if plot is not None and not (isinstance(plot, list) and len(plot) == 2 and
                                      all(isinstance(p, str) for p in plot)):
             raise where.error("plot", "`plot` is [X, Y], two column names of results.csv")
-        self.plot = plot or ([self.keys[0], "twist_rms_error.linear"] if self.keys else
-                             ["sim_seconds", "twist_rms_error.linear"])
+        y = "plan_time" if self.kind == "routes" else "twist_rms_error.linear"
+        first = "plan_length" if self.kind == "routes" else "sim_seconds"
+        self.plot = plot or ([self.keys[0], y] if self.keys else [first, y])
         for name in self.plot:
             if name not in self.columns():
                 raise where.error("plot", f"plot: '{name}' is not a column of results.csv "
@@ -145,7 +153,13 @@ class Plan:
 
     def columns(self):
         """results.csv's header."""
+        if self.kind == "routes":
+            return ["run_id", "robot", "route", "world", *self.keys, *PLAN_FIGURES, "error"]
         return ["run_id", "robot", "script", "world", "fault", *self.keys, *FIGURES, "error"]
+
+    def series(self):
+        """The columns that tell the plot's lines apart."""
+        return ["route", "world"] if self.kind == "routes" else ["script", "world", "fault"]
 
     def _overrides(self, data, where):
         if "grid" in data:
@@ -213,12 +227,16 @@ class Plan:
             omnicaster.Robot.load(self.robot_path())
         except ValueError as e:
             raise self._where.error("robot", f"robot: {e}") from None
-        scripts = [_resolve(s, os.path.join(asset_dir, "demos"), self.base) for s in self.scripts]
+        folder = os.path.join(asset_dir, "demos" if self.kind == "scripts" else "routes")
+        scripts = [_resolve(s, folder, self.base) for s in self.scripts]
         for script in scripts:
             try:
-                omnicaster.Script.load(script)
+                if self.kind == "scripts":
+                    omnicaster.Script.load(script)
+                else:
+                    omnicaster.plan(script, robot=self.robot_path())
             except ValueError as e:
-                raise self._where.error("scripts", f"scripts: {e}") from None
+                raise self._where.error(self.kind, f"{self.kind}: {e}") from None
         for world in self.worlds:
             try:
                 if world is not None:
@@ -257,6 +275,18 @@ class Plan:
         """Every run, in plan order: its columns (the plan's names and values) and the inputs the
         worker needs (paths resolved)."""
         out = []
+        if self.kind == "routes":
+            for route, world, overrides in itertools.product(self.scripts, self.worlds,
+                                                             self.combinations):
+                columns = {"robot": self.robot, "route": route, "world": world or "", **overrides}
+                inputs = {"robot": self.robot, "route": route, "world": world,
+                          "overrides": overrides}
+                spec = {"robot": self.robot_path(),
+                        "route": _resolve(route, os.path.join(asset_dir, "routes"), self.base),
+                        "world": None if world is None else _resolve(world, None, self.base),
+                        "overrides": overrides}
+                out.append({"run_id": run_id(inputs), "columns": columns, "spec": spec})
+            return out
         for script, world, fault, overrides in itertools.product(
                 self.scripts, self.worlds, self.faults, self.combinations):
             columns = {"robot": self.robot, "script": script, "world": world or "",

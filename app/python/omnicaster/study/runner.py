@@ -1,5 +1,6 @@
 """One run of a study, in whichever process runs it (this one, a pool's, a Dask worker's): the
-Simulation to the script's end, and the summary's figures as one row."""
+Simulation to the script's end, and the summary's figures as one row; or a route's plan, and its
+figures."""
 
 import math
 
@@ -18,6 +19,11 @@ FIGURES = [
     "duty.drive_peak_torque", "duty.steer_peak_torque", "duty.time_above_continuous",
     "state_hash",
 ]
+
+
+# A route study's figures in every row: the plan's time [s], its least clearance to an obstacle
+# [m] (empty without obstacles) and its path's length [m].
+PLAN_FIGURES = ["plan_time", "plan_min_clearance", "plan_length"]
 
 
 def _at(summary, path):
@@ -51,6 +57,19 @@ def run_one(spec):
     override, a divergence), so that the study goes on."""
     import omnicaster
 
+    if "route" in spec:
+        try:
+            robot = omnicaster.Robot.load(spec["robot"], spec["overrides"] or None)
+            plan = omnicaster.plan(spec["route"], robot=robot, world=spec["world"])
+            clearance = plan["min_clearance"]
+            row = {"plan_time": plan["time"],
+                   "plan_min_clearance": (clearance if clearance is not None and
+                                          math.isfinite(clearance) else None),
+                   "plan_length": sum(p["length"] for p in plan["pieces"]), "error": ""}
+        except ValueError as e:
+            row = {name: None for name in PLAN_FIGURES}
+            row["error"] = str(e).splitlines()[0] if str(e) else type(e).__name__
+        return row
     try:
         faults = {k: tuple(v) for k, v in spec["fault"].items()} or None
         sim = omnicaster.Simulation(spec["script"], robot=spec["robot"], world=spec["world"],
