@@ -174,7 +174,8 @@ void print_plan(std::ostream& out, const RouteFile& route, const RoutePlanReport
       << (plan.pieces.size() == 1 ? " piece" : " pieces") << " (" << length << " m of path, "
       << points << " grid points)\n";
   if (std::isfinite(plan.min_clearance))
-    out << "  least clearance to an obstacle " << plan.min_clearance << " m\n";
+    out << "  least clearance to an obstacle " << plan.min_clearance << " m (asked "
+        << route.clearance << " m)\n";
   out << "  binding:";
   for (const auto& [name, seconds] : binding_seconds(plan)) {
     out << " " << name << " " << std::setprecision(3) << seconds << " s ("

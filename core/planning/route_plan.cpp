@@ -223,7 +223,7 @@ RoutePlanning plan_route(const RobotParams& params, const World& world, const Ro
         if (!obstacles.empty() &&
             !straight_is_clear(plan.footprint, from, to, obstacles, options.clearance)) {
           const auto corners =
-              detour(from.head<2>(), to.head<2>(), obstacles, radius + 0.5 * options.clearance);
+              detour(from.head<2>(), to.head<2>(), obstacles, radius + options.clearance);
           if (!corners) {
             std::ostringstream why;
             why << "no way from waypoint " << k - 1 << " to waypoint " << k
