@@ -30,6 +30,25 @@ std::string numbers_text(const Eigen::VectorXd& v) {
   return out + "]";
 }
 
+// `[[table]]` tables from a Python sequence: each item a dict of the table's keys, or a sequence
+// of three numbers that is the table's `key` (named `name`[k] in errors).
+void append_tables(std::string& out, const py::handle& items, const std::string& table,
+                   const std::string& name, const std::string& key, const std::string& what) {
+  std::size_t k = 0;
+  for (const py::handle item : items.cast<py::sequence>()) {
+    const std::string item_name = name + "[" + std::to_string(k++) + "]";
+    out += "\n[[" + table + "]]\n";
+    if (!py::isinstance<py::dict>(item)) {
+      out += key + " = " + numbers_text(vector_argument(item, item_name, 3, what)) + "\n";
+      continue;
+    }
+    for (const auto& [field, value] : item.cast<py::dict>()) {
+      const std::string field_text = py::str(field);
+      out += field_text + " = " + toml_value(value, item_name + "." + field_text) + "\n";
+    }
+  }
+}
+
 // A route file's text from Python's waypoints ((x, y, theta_deg) or dicts of a [[waypoint]]'s
 // keys) and obstacles ((x, y, radius) or dicts with `circle` or `polygon`): the file's own
 // checks then apply to them, each named waypoint[k] or obstacle[k].
@@ -39,33 +58,9 @@ std::string route_text(const std::filesystem::path& robot, const py::handle& way
   if (!py::isinstance<py::sequence>(waypoints) || py::isinstance<py::str>(waypoints)) {
     throw InputError("route", 0, "a route file's path, or a list of waypoints");
   }
-  std::size_t k = 0;
-  for (const py::handle w : waypoints.cast<py::sequence>()) {
-    const std::string name = "route[" + std::to_string(k++) + "]";
-    out += "\n[[waypoint]]\n";
-    if (!py::isinstance<py::dict>(w)) {
-      out += "pose = " + numbers_text(vector_argument(w, name, 3, "x, y, theta_deg")) + "\n";
-      continue;
-    }
-    for (const auto& [key, value] : w.cast<py::dict>()) {
-      const std::string k_text = py::str(key);
-      out += k_text + " = " + toml_value(value, name + "." + k_text) + "\n";
-    }
-  }
-  if (obstacles.is_none()) return out;
-  k = 0;
-  for (const py::handle o : obstacles.cast<py::sequence>()) {
-    const std::string name = "obstacles[" + std::to_string(k++) + "]";
-    out += "\n[[obstacle]]\n";
-    if (!py::isinstance<py::dict>(o)) {
-      out += "circle = " + numbers_text(vector_argument(o, name, 3, "x, y, radius")) + "\n";
-      continue;
-    }
-    for (const auto& [key, value] : o.cast<py::dict>()) {
-      const std::string k_text = py::str(key);
-      out += k_text + " = " + toml_value(value, name + "." + k_text) + "\n";
-    }
-  }
+  append_tables(out, waypoints, "waypoint", "route", "pose", "x, y, theta_deg");
+  if (!obstacles.is_none())
+    append_tables(out, obstacles, "obstacle", "obstacles", "circle", "x, y, radius");
   return out;
 }
 
