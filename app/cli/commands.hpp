@@ -12,7 +12,7 @@ void add_analyze_command(CLI::App& app, std::ostream& out);
 void add_sweep_command(CLI::App& app, std::ostream& out);
 void add_design_command(CLI::App& app, std::ostream& out);
 void add_simulate_command(CLI::App& app, std::ostream& out);
-void add_plan_command(CLI::App& app, std::ostream& out);  // plan: a route, time-optimally
+void add_plan_command(CLI::App& app, std::ostream& out);       // plan: a route, time-optimally
 void add_export_command(CLI::App& app, std::ostream& out);     // export: URDF or MJCF
 void add_calibrate_command(CLI::App& app, std::ostream& out);  // calibrate: the base as built
 void add_render_commands(CLI::App& app, std::ostream& out);    // render, screenshot, figure, demo
