@@ -16,9 +16,9 @@
 #include <toml++/toml.h>
 
 #include <Eigen/Cholesky>
+#include "app/files/polygon_value.hpp"
 #include "app/files/toml_helpers.hpp"
 #include "core/base/units.hpp"
-#include "core/planning/keep_out.hpp"
 
 #include "core/dynamics/internal_forces.hpp"
 #include "core/dynamics/platform_dynamics.hpp"
@@ -429,21 +429,7 @@ std::vector<Eigen::Vector2d> read_footprint(const toml::table& root, const Locat
   if (!table->is_table()) at.fail(table, "footprint: expected a table [footprint]");
   const toml::node* polygon = table->as_table()->get("polygon");
   if (polygon == nullptr) at.fail(table, "[footprint]: missing required key 'polygon'");
-  const toml::array* corners = polygon->as_array();
-  if (corners == nullptr || corners->size() < 3)
-    at.fail(polygon, "footprint.polygon: expected 3 or more [x, y] corners in {B}");
-  const PhysicalRange& range = robot_key_range("footprint.polygon");
-  std::vector<Eigen::Vector2d> out;
-  for (std::size_t k = 0; k < corners->size(); ++k) {
-    const std::string name = "footprint.polygon[" + std::to_string(k) + "]";
-    const std::vector<double> xy = numbers_of(*corners->get(k), name, 2, "x, y", range, at);
-    out.emplace_back(xy[0], xy[1]);
-  }
-  if (!is_convex(out)) std::reverse(out.begin(), out.end());
-  if (!is_convex(out)) {
-    at.fail(polygon, "footprint.polygon: not a convex polygon (its corners in order around it)");
-  }
-  return out;
+  return convex_polygon_of(*polygon, "footprint.polygon", robot_key_range("footprint.polygon"), at);
 }
 
 Motors read_motors(const toml::table& root, const Locator& at) {

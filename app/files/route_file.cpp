@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "app/files/demo_script.hpp"
+#include "app/files/polygon_value.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/toml_helpers.hpp"
 #include "core/base/units.hpp"
@@ -113,22 +114,7 @@ KeepOut read_obstacle(const toml::table& t, std::size_t k, const Locator& at) {
     o.radius = number_in(*c->get(2), name + ".circle[2]", kObstacleRadiusRange, at);
     return o;
   }
-  const toml::array* list = polygon->as_array();
-  if (list == nullptr || list->size() < 3)
-    at.fail(polygon, name + ".polygon: expected 3 or more [x, y] corners");
-  for (std::size_t j = 0; j < list->size(); ++j) {
-    const std::string corner = name + ".polygon[" + std::to_string(j) + "]";
-    const toml::array* xy = list->get(j)->as_array();
-    if (xy == nullptr || xy->size() != 2) at.fail(list->get(j), corner + ": expected [x, y]");
-    o.polygon.emplace_back(number_in(*xy->get(0), corner + "[0]", kPositionRange, at),
-                           number_in(*xy->get(1), corner + "[1]", kPositionRange, at));
-  }
-  if (!is_convex(o.polygon)) std::reverse(o.polygon.begin(), o.polygon.end());
-  if (!is_convex(o.polygon)) {
-    at.fail(polygon, name +
-                         ".polygon: not a convex polygon (give a concave shape as several "
-                         "convex ones, corners in order around it)");
-  }
+  o.polygon = convex_polygon_of(*polygon, name + ".polygon", kPositionRange, at);
   return o;
 }
 
