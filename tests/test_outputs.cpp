@@ -34,9 +34,13 @@ using Outputs = CliFixture;
 
 const std::string kSpin = (fs::path(OMNICASTER_ASSETS_DIR) / "demos/spin.toml").string();
 
-// A character device of our own, as /dev/null (1, 3) or /dev/full (1, 7) are: needs root.
-bool make_device(const fs::path& path, unsigned minor) {
-  return ::mknod(path.c_str(), S_IFCHR | 0666, makedev(1, minor)) == 0;
+// A character device to write to: one of our own in `dir`, as /dev/null (1, 3) or /dev/full
+// (1, 7) are, where mknod may (as root: a regression then replaces our device, not the system's);
+// else the system's own, which a user who may not make devices cannot replace either.
+fs::path character_device(const fs::path& dir, const std::string& name, unsigned minor) {
+  const fs::path own = dir / name;
+  if (::mknod(own.c_str(), S_IFCHR | 0666, makedev(1, minor)) == 0) return own;
+  return fs::path("/dev") / name;
 }
 
 bool is_character_device(const fs::path& path) {
@@ -96,8 +100,8 @@ TEST_F(Outputs, EveryKindOfOutputGetsTheSameBytes) {
   EXPECT_EQ(piped.out.substr(0, expected.size()), expected);
 
   // a character device of our own: still the device afterwards, for every command that writes
-  if (!make_device(dir_ / "null", 3)) GTEST_SKIP() << "mknod needs root";
-  const std::string device = (dir_ / "null").string();
+  const fs::path null = character_device(dir_, "null", 3);
+  const std::string device = null.string();
   for (const std::string& command :
        {"simulate --script " + kSpin + " --telemetry " + device,
         "export --format urdf --out " + device, "export --format mjcf --out " + device,
@@ -106,14 +110,13 @@ TEST_F(Outputs, EveryKindOfOutputGetsTheSameBytes) {
     SCOPED_TRACE(command);
     const CliRun d = run(command);
     EXPECT_EQ(d.exit_code, 0) << d.err;
-    EXPECT_TRUE(is_character_device(dir_ / "null"));
+    EXPECT_TRUE(is_character_device(null));
   }
   EXPECT_TRUE(temporary_files(dir_).empty());
 }
 
 TEST_F(Outputs, AFailedWriteExitsOneWithOneLineAndLeavesNothing) {
-  if (!make_device(dir_ / "full", 7)) GTEST_SKIP() << "mknod needs root";
-  const std::string full = (dir_ / "full").string();
+  const std::string full = character_device(dir_, "full", 7).string();
   const auto before = files();
   for (const std::string& command :
        {"simulate --script " + kSpin + " --telemetry " + full, "export --format urdf --out " + full,
