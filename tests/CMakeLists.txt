@@ -91,23 +91,22 @@ if(OMNICASTER_BENCHMARKS)
 endif()
 
 if(OMNICASTER_FUZZ)
+  # a libFuzzer target linked with `lib`, which knows the assets
+  function(omnicaster_fuzzer name lib)
+    add_executable(${name} ${name}.cpp)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${name} PRIVATE ${lib})
+    target_compile_definitions(${name} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+  endfunction()
   foreach(f fuzz_robot_file fuzz_demo_script fuzz_world_file)
-    add_executable(${f} ${f}.cpp)
-    target_compile_options(${f} PRIVATE -fsanitize=fuzzer)
-    target_link_options(${f} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${f} PRIVATE omnicaster_files)
-    target_compile_definitions(${f} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+    omnicaster_fuzzer(${f} omnicaster_files)
   endforeach()
   if(TARGET omnicaster_reports)
     # `calibrate`'s telemetry: read, calibrated and written back as a robot file; route files,
     # read and planned
-    foreach(f fuzz_telemetry_csv fuzz_route_file)
-      add_executable(${f} ${f}.cpp)
-      target_compile_options(${f} PRIVATE -fsanitize=fuzzer)
-      target_link_options(${f} PRIVATE -fsanitize=fuzzer)
-      target_link_libraries(${f} PRIVATE omnicaster_reports)
-      target_compile_definitions(${f} PRIVATE OMNICASTER_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-    endforeach()
+    omnicaster_fuzzer(fuzz_telemetry_csv omnicaster_reports)
+    omnicaster_fuzzer(fuzz_route_file omnicaster_reports)
   endif()
 endif()
 
@@ -117,29 +116,24 @@ endif()
 
 # ---- the front end, the platform and the program
 
+# A test that runs the omnicaster binary (tests/support/cli_fixture.hpp): built after it, told
+# where it and the assets are.
+function(omnicaster_cli_test name)
+  omnicaster_test(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(${name} omnicaster)
+endfunction()
+
 # the binary end to end: JSON keys, CSV headers, exit codes, atomic writes, signals
-omnicaster_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli PRIVATE
-  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-add_dependencies(test_cli omnicaster)
-target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
+omnicaster_cli_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 # outputs of every kind (a device, a FIFO, a symlink, standard output), failed writes, signals
-omnicaster_test(test_outputs SOURCES test_outputs.cpp LIBS omnicaster_reports)
-target_compile_definitions(test_outputs PRIVATE
-  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-add_dependencies(test_outputs omnicaster)
+omnicaster_cli_test(test_outputs SOURCES test_outputs.cpp LIBS omnicaster_reports)
 # numbers beyond their physical ranges, cells a calibration cannot use, files that are not files
-omnicaster_test(test_bad_values SOURCES test_bad_values.cpp)
-target_compile_definitions(test_bad_values PRIVATE
-  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_include_directories(test_bad_values PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(test_bad_values omnicaster)
+omnicaster_cli_test(test_bad_values SOURCES test_bad_values.cpp)
 # routes: planned and driven on the Bullet vehicle, checked between the grid points, refused
-omnicaster_test(test_routes SOURCES test_routes.cpp LIBS omnicaster_reports)
-target_compile_definitions(test_routes PRIVATE
-  OMNICASTER_BIN="$<TARGET_FILE:omnicaster>" OMNICASTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_include_directories(test_routes PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(test_routes omnicaster)
+omnicaster_cli_test(test_routes SOURCES test_routes.cpp LIBS omnicaster_reports)
 omnicaster_test(test_progress_line SOURCES test_progress_line.cpp LIBS omnicaster_cli)
 # calibration: core's fit, and plants with errors in every module recovered on the Bullet vehicle
 omnicaster_test(test_calibration SOURCES test_calibration.cpp LIBS omnicaster_reports)

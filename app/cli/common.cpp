@@ -123,6 +123,25 @@ ModuleVector parse_steer(const std::string& steer_deg, std::optional<double> hea
   return steer;
 }
 
+ScriptToRun script_or_route(const std::string& script, const std::string& route,
+                            const std::string& robot, const std::string& world,
+                            const std::vector<std::string>& overrides) {
+  if (script.empty() == route.empty()) {
+    throw InputError("--script", 0,
+                     "give a demo script (--script) or a route (--route), one of them");
+  }
+  ScriptToRun out;
+  if (route.empty()) {
+    out.script = load_demo_script(script, robot);
+    if (!world.empty()) use_world(out.script, world);
+    return out;
+  }
+  out.route = load_route_file(route, robot, world);
+  out.plan = plan_route_file(*out.route, overrides);
+  out.script = planned_script(*out.route, *out.plan);
+  return out;
+}
+
 void write_output(const std::string& path, const std::string& content, std::ostream& out) {
   write_output_file(path, content, &out);
 }

@@ -13,6 +13,7 @@
 
 #include "app/files/demo_script.hpp"
 #include "app/reports/json_output.hpp"
+#include "app/reports/route_report.hpp"
 #include "core/analyses/design_search.hpp"
 #include "core/base/name_table.hpp"
 #include "core/base/types.hpp"
@@ -69,6 +70,19 @@ std::vector<std::string> names_of(const NameTable<Enum, N>& table) {
   const auto names = table.names();
   return {names.begin(), names.end()};
 }
+
+// What `simulate` and `render` run: a demo script (`--script`, with `--robot` and `--world` in
+// place of its own), or a route (`--route`) planned for them with `overrides` and its plan as the
+// script; the route and its plan kept for the figures and the drawing.
+struct ScriptToRun {
+  DemoScript script;
+  std::optional<RouteFile> route;
+  std::optional<RoutePlanReport> plan;
+};
+// @throws InputError unless exactly one of `script` and `route` is given, and as their loaders.
+ScriptToRun script_or_route(const std::string& script, const std::string& route,
+                            const std::string& robot, const std::string& world,
+                            const std::vector<std::string>& overrides);
 
 // Writes `content` to `path` atomically; "-" means standard output.
 void write_output(const std::string& path, const std::string& content, std::ostream& out);

@@ -20,7 +20,6 @@
 #include "app/frames/headless_renderer.hpp"
 #include "app/frames/route_drawing.hpp"
 #include "app/frames/snapshot_recorder.hpp"
-#include "app/reports/route_report.hpp"
 #include "app/run/duty.hpp"
 #include "app/run/stop_signals.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
@@ -79,21 +78,11 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
     throw InputError("--fps", 0, "must be a whole number from 1 to 240");
   std::optional<PanelVisibility> panels;
   if (!o.panels.empty()) panels = parse_panels(o.panels, "--panels");
-  if (o.script.empty() == o.route.empty())
-    throw InputError("--script", 0,
-                     "give a demo script (--script) or a route (--route), one of them");
   // a route: planned, its plan driven, and drawn on the floor
-  DemoScript script;
-  std::shared_ptr<const RouteDrawing> drawing;
-  if (!o.route.empty()) {
-    const RouteFile route = load_route_file(o.route, o.robot, o.world);
-    const RoutePlanReport plan = plan_route_file(route, o.overrides);
-    script = planned_script(route, plan);
-    drawing = route_drawing(plan.plan, route.route.obstacles);
-  } else {
-    script = load_demo_script(o.script, o.robot);
-    if (!o.world.empty()) use_world(script, o.world);
-  }
+  ScriptToRun to_run = script_or_route(o.script, o.route, o.robot, o.world, o.overrides);
+  DemoScript& script = to_run.script;
+  const std::shared_ptr<const RouteDrawing> drawing =
+      to_run.plan ? route_drawing(to_run.plan->plan, to_run.route->route.obstacles) : nullptr;
   if (!o.plant.empty()) use_plant(script, o.plant);
   if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
   const fs::path dir = o.out;

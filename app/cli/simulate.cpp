@@ -89,21 +89,9 @@ std::string duty_line(const DutyStatistics& duty) {
 void run(const Options& o, std::ostream& out) {
   if (o.telemetry_every < 1)
     throw InputError("--telemetry-every", 0, "must be a whole number >= 1");
-  if (o.script.empty() == o.route.empty())
-    throw InputError("--script", 0,
-                     "give a demo script (--script) or a route (--route), one of them");
   // a route: planned, and its plan driven as a script
-  std::optional<RouteFile> route;
-  std::optional<RoutePlanReport> plan;
-  DemoScript script;
-  if (!o.route.empty()) {
-    route = load_route_file(o.route, o.robot, o.world);
-    plan = plan_route_file(*route, o.overrides);
-    script = planned_script(*route, *plan);
-  } else {
-    script = load_demo_script(o.script, o.robot);
-    if (!o.world.empty()) use_world(script, o.world);
-  }
+  ScriptToRun to_run = script_or_route(o.script, o.route, o.robot, o.world, o.overrides);
+  DemoScript& script = to_run.script;
   if (!o.controller.empty()) script.controller = *kControllerModes.find(o.controller);
   if (!o.plant.empty()) use_plant(script, o.plant);
   ScriptedRun run(script, o.overrides, o.faults.parse(),
@@ -133,7 +121,7 @@ void run(const Options& o, std::ostream& out) {
                         !o.json && ProgressLine::stderr_is_terminal(), std::cerr);
   const auto start = std::chrono::steady_clock::now();
   std::optional<RouteProgress> progress_on_route;
-  if (route) progress_on_route.emplace(*route, *plan);
+  if (to_run.route) progress_on_route.emplace(*to_run.route, *to_run.plan);
   while (!sim.done() && signals.received() == 0) {
     run.step();
     if (progress_on_route)
