@@ -122,6 +122,11 @@ PointValues point_values(const PointModel& model, const PlanGround& ground, doub
   return v;
 }
 
+double joint_rate_limit(const RobotParams& params, int joint) {
+  return std::min(joint % 2 == 1 ? params.limits.steer_rate : params.limits.drive_rate,
+                  joint_top_speed(params, joint));
+}
+
 PointRows point_rows(const RobotParams& params, const PointModel& model, const PlanGround& ground,
                      const PlanMargins& margins, double tangent_w, double max_speed,
                      PlanModel plan_model) {
@@ -153,9 +158,7 @@ PointRows point_rows(const RobotParams& params, const PointModel& model, const P
     const bool steer = j % 2 == 1;
     if (steer && plan_model == PlanModel::rigid_body) continue;  // no steer joint in that model
     const Motor* motor = joint_motor(params, j);
-    const double rate_limit = std::min(
-        steer ? limits.steer_rate : limits.drive_rate,
-        motor ? motor->no_load_speed / motor->gear_ratio : std::numeric_limits<double>::infinity());
+    const double rate_limit = joint_rate_limit(params, j);
     const std::int32_t rate_code = limit_code(PlanLimit::joint_rate, j);
     rows.push_back({0.0, model.rate[j] * model.rate[j], rate_limit * rate_limit, rate_code});
     const std::int32_t torque_code = limit_code(PlanLimit::motor_torque, j);

@@ -123,6 +123,9 @@ struct PointValues {
 };
 PointValues point_values(const PointModel& model, const PlanGround& ground, double u, double w);
 
+// A joint's rate limit [rad/s]: its [limits] rate and, with a motor, its top speed ω₀ / G.
+double joint_rate_limit(const RobotParams& params, int joint);
+
 // The rows at the point; `tangent_w` the guess w̄ for the stall lines (> 0), `max_speed` a
 // waypoint's speed limit there (+∞ for none).
 PointRows point_rows(const RobotParams& params, const PointModel& model, const PlanGround& ground,

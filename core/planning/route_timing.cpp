@@ -50,12 +50,6 @@ std::vector<double> uniform_grid(const PosePath& path, double step) {
   return grid;
 }
 
-// Each joint's rate limit: [limits] and its motor's top speed.
-double rate_limit(const RobotParams& params, int joint) {
-  return std::min(joint % 2 == 1 ? params.limits.steer_rate : params.limits.drive_rate,
-                  joint_top_speed(params, joint));
-}
-
 // The largest w the speed and rate rows alone allow (the stall lines' first tangent point).
 double speed_curve(const RobotParams& params, const PointModel& model) {
   double w = kInfinity;
@@ -67,7 +61,7 @@ double speed_curve(const RobotParams& params, const PointModel& model) {
     w = std::min(w, params.limits.angular_speed * params.limits.angular_speed / angular);
   for (int j = 0; j < model.rate.size(); ++j) {
     const double a = model.rate[j] * model.rate[j];
-    if (a > 0.0) w = std::min(w, rate_limit(params, j) * rate_limit(params, j) / a);
+    if (a > 0.0) w = std::min(w, joint_rate_limit(params, j) * joint_rate_limit(params, j) / a);
   }
   return std::isfinite(w) ? w : 1.0;
 }
@@ -208,7 +202,7 @@ static void check_interval(const RobotParams& params, const World& world, const 
     const PointValues v = point_values(*model, ground, u, w);
     for (int j = 0; j < v.joint_rates.size(); ++j) {
       const double rate = v.joint_rates[j], torque = v.joint_torques[j];
-      c.rate = std::max(c.rate, std::abs(rate) / rate_limit(params, j) - 1.0);
+      c.rate = std::max(c.rate, std::abs(rate) / joint_rate_limit(params, j) - 1.0);
       const TorqueBounds bounds = joint_torque_bounds(params, j, rate);
       const double cap = j % 2 == 1 ? limits.steer_torque : limits.drive_torque;
       const double upper = std::min(bounds.upper, cap), lower = std::max(bounds.lower, -cap);
