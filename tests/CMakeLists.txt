@@ -148,6 +148,9 @@ include(ui_panels.cmake)
 
 # interactive driving: the session, teleoperation and a virtual SDL gamepad (no window)
 omnicaster_test(test_drive SOURCES test_drive.cpp LIBS omnicaster_session omnicaster_platform)
+# routes made in the window, without it: the route editor, a drive kept as a route, route files
+# written and read back
+omnicaster_test(test_route_editor SOURCES test_route_editor.cpp LIBS omnicaster_session)
 
 # the window end to end under an Xvfb the test starts (xvfb, xdotool), keys sent by xdotool.
 # Release only: under the sanitizers the X11/GLX driver stack leaks from libraries unloaded at

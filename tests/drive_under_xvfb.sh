@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The interactive window end to end, under an Xvfb this test starts itself, driven by xdotool:
 # record a drive (W 1 s, Q 1 s, F12, Esc), check the recording and the screenshot, simulate the
-# recording, replay it in the window at 20 and 60 fps (same final pose as simulate), press the
+# recording (and the route beside it), replay it in the window at 20 and 60 fps (same final pose
+# as simulate), make a route in the editor and drive it, press the
 # view and control keys during a replay, interrupt a recording drive with SIGINT (the file is
 # still written), and check `drive` without a display. Usage: drive_under_xvfb.sh OMNICASTER_BINARY WORK_DIR
 set -euo pipefail
@@ -63,6 +64,20 @@ for y in range(0, h, 8):
 print(f"screenshot {w}x{h}, {len(colours)} distinct colours sampled")
 assert (w, h) == (1280, 720), f"size {w}x{h}"
 assert len(colours) > 200, "a blank or nearly blank frame"
+PY
+
+# 2b. the drive kept as a route beside it: it plans, and ends where the drive did
+[ -f rec.route.toml ] || fail "no route beside the recording"
+"$bin" plan --route rec.route.toml --json >rec_plan.json || fail "the recorded route does not plan"
+python3 - <<'PY' || fail "the recorded route does not end where the drive did"
+import json, tomllib
+route = tomllib.load(open("rec.route.toml", "rb"))
+end = json.load(open("drive.json"))["final_pose"]
+last = route["waypoint"][-1]["pose"]
+plan = json.load(open("rec_plan.json"))
+print(f"recorded route: {len(route['waypoint'])} waypoints, planned {plan['time']:.2f} s")
+assert route["waypoint"][0]["pose"] == [0.0, 0.0, 0.0]
+assert abs(last[0] - end[0]) < 1e-3 and abs(last[1] - end[1]) < 1e-3
 PY
 
 # 3. simulating the recording ends ahead (+x) and rotated CCW
@@ -130,6 +145,33 @@ xdotool keyup d
 grep -q 'twist = \[0.0, -0.4, 0.0\]' interrupted.toml || fail "SIGINT lost the recording"
 "$bin" simulate --script interrupted.toml --json >/dev/null || fail "the interrupted recording does not load"
 echo "SIGINT: $(grep -c '^\[\[event\]\]' interrupted.toml) events recorded"
+
+# 7a. the route editor: G, two clicks on the floor, Ctrl+S saves it, Enter plans and drives it
+"$bin" drive --out routes --speed 2 --json >editor.json 2>editor.err &
+app=$!
+window=$(timeout 30 xdotool search --sync --name '^omnicaster$' | head -1) || fail "no window"
+xdotool windowfocus --sync "$window"
+sleep 1
+xdotool key g; sleep 0.5
+xdotool mousemove --window "$window" 500 200 click 1; sleep 0.3
+xdotool mousemove --window "$window" 560 80 click 1; sleep 0.3
+xdotool key ctrl+s; sleep 0.3
+xdotool key Return; sleep 5
+xdotool key Escape
+wait $app || fail "the editor's drive exited with $?: $(cat editor.err)"
+grep -q "route saved to routes/route-0001.toml" editor.err || fail "Ctrl+S saved no route: $(cat editor.err)"
+grep -q "route: driving the plan" editor.err || fail "Enter drove no plan: $(cat editor.err)"
+"$bin" plan --route routes/route-0001.toml --json >editor_plan.json || fail "the saved route does not plan"
+python3 - <<'PY' || fail "the editor's route was not driven to its last waypoint"
+import json, tomllib
+route = tomllib.load(open("routes/route-0001.toml", "rb"))
+end = json.load(open("editor.json"))["final_pose"]
+last = route["waypoint"][-1]["pose"]
+plan = json.load(open("editor_plan.json"))
+d = ((last[0] - end[0]) ** 2 + (last[1] - end[1]) ** 2) ** 0.5
+print(f"route editor: {len(route['waypoint'])} waypoints, planned {plan['time']:.2f} s, ended {1000 * d:.1f} mm from the last")
+assert len(route["waypoint"]) == 3 and d < 0.01
+PY
 
 # 7. no display: one line, exit 2
 set +e

@@ -832,7 +832,8 @@ TEST(BadScript, UnknownNames) {
   EXPECT_TRUE(Refuses(
       with("\"polar\"]", "\"map\"]"), 17,
       "panels[1]: unknown panel 'map' (expected 'wheels', 'ellipses', 'ellipsoids', 'polar', "
-      "'design', 'controller', 'timeseries', 'status', 'motors' or 'capacity')"));
+      "'design', 'controller', 'timeseries', 'status', 'motors', 'capacity' or "
+      "'plan')"));
   EXPECT_TRUE(
       Refuses(with("\"polar\"]", "\"wheels\"]"), 17, "panels[1]: 'wheels' is listed twice"));
 }

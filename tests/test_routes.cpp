@@ -83,7 +83,7 @@ TEST(RoutesDriven, TheCorridorIsDrivenAsPlanned) {
 // Acceptance 3 on every shipped route: resampled 10x, every limit within its bound (the torques
 // +1%) and the footprint clear of every obstacle at every millimetre of its paths.
 TEST(RoutesPlanned, EveryShippedRouteKeepsItsLimitsAndItsClearance) {
-  for (const char* name : {"corridor", "parking", "figure8"}) {
+  for (const char* name : {"corridor", "parking", "figure8", "warehouse"}) {
     const RouteFile route = load_route_file(kAssets / "routes" / (std::string(name) + ".toml"));
     const RoutePlanReport report = plan_route_file(route, {});
     for (const PlannedPiece& piece : report.plan.pieces) {
@@ -97,6 +97,8 @@ TEST(RoutesPlanned, EveryShippedRouteKeepsItsLimitsAndItsClearance) {
       for (double s = 0.0; s <= piece.path.length(); s += 0.001) {
         const Polygon at = placed(report.plan.footprint, piece.path.pose(s));
         for (const KeepOut& o : route.route.obstacles)
+          EXPECT_GE(clearance(at, o), 0.0) << name << " s " << s;
+        for (const KeepOut& o : route.world.keep_outs)  // the world's, as its file gives them
           EXPECT_GE(clearance(at, o), 0.0) << name << " s " << s;
       }
     }

@@ -146,6 +146,30 @@ TEST(SceneCamera, PixelConventionAndPointsBehind) {
   EXPECT_TRUE(project_to_pixel(c.view_proj, behind, kWidth, kHeight).hasNaN());
 }
 
+// The editor's picking: a floor point projected to its pixel and back is the same point, in every
+// mode and in a region; a pixel above the horizon has none.
+TEST(SceneCamera, APixelGoesBackToTheFloorPointItShows) {
+  const Pose2 pose(1.3, -0.7, deg(25));
+  for (const CameraMode mode : {CameraMode::follow, CameraMode::fixed, CameraMode::top}) {
+    for (const ViewRegion region : {ViewRegion{}, ViewRegion{0, 0, 420, 300}}) {
+      const CameraMatrices c = camera_matrices(view(mode), pose, kWidth, kHeight, region);
+      for (const Eigen::Vector2d& p :
+           {Eigen::Vector2d(1.3, -0.7), Eigen::Vector2d(2.0, 0.1), Eigen::Vector2d(0.4, -1.5)}) {
+        const Eigen::Vector2d px =
+            project_to_pixel(c.view_proj, Eigen::Vector3d(p.x(), p.y(), 0.0), kWidth, kHeight);
+        const std::optional<Eigen::Vector2d> back = floor_point(c.view_proj, px, kWidth, kHeight);
+        ASSERT_TRUE(back.has_value());
+        EXPECT_LT((*back - p).norm(), 1e-6) << static_cast<int>(mode);
+      }
+    }
+  }
+  CameraView low = view(CameraMode::fixed);
+  low.pitch = 0.05;  // nearly level: the top rows look above the horizon
+  const CameraMatrices c = camera_matrices(low, pose, kWidth, kHeight);
+  EXPECT_FALSE(floor_point(c.view_proj, Eigen::Vector2d(320, 1), kWidth, kHeight).has_value());
+  EXPECT_TRUE(floor_point(c.view_proj, Eigen::Vector2d(320, 470), kWidth, kHeight).has_value());
+}
+
 TEST(SceneCamera, BadInputsThrowAndPitchIsClamped) {
   EXPECT_THROW(camera_matrices({}, Pose2::Zero(), 0, 10), std::invalid_argument);
   EXPECT_THROW(camera_matrices({}, Pose2(std::nan(""), 0, 0), 10, 10), std::invalid_argument);

@@ -89,7 +89,7 @@ TEST(BadWorld, UnknownKindsAndKeysAreNamed) {
                       "obstacle[0].kind: unknown obstacle kind 'rmp' (did you mean 'ramp'?)"));
   EXPECT_TRUE(Refuses(replaced(kWorld, "kind = \"ramp\"", "kind = \"wall\""), 6,
                       "obstacle[0].kind: unknown obstacle kind 'wall' (known kinds: ramp, step, "
-                      "bump, patch)"));
+                      "bump, patch, keep_out)"));
   EXPECT_TRUE(Refuses(replaced(kWorld, "top = 0.5", "tpo = 0.5"), 10,
                       "unknown key 'tpo' in [[obstacle]] (did you mean 'top'?)"));
   EXPECT_TRUE(Refuses(replaced(kWorld, "top = 0.5", "radius = 0.5"), 10,
@@ -99,6 +99,37 @@ TEST(BadWorld, UnknownKindsAndKeysAreNamed) {
                       "unknown key 'wet' in [ground] (known keys: friction, rolling_resistance)"));
   EXPECT_TRUE(Refuses(replaced(kWorld, "name = \"test\"", "name = \"test\"\nsize = 3"), 2,
                       "unknown key 'size' (known keys: name, ground, obstacle)"));
+}
+
+// A keep_out obstacle is an area routes keep out of, not a body: it is kept apart from the solid
+// obstacles, whose errors still name their own [[obstacle]] index and line.
+TEST(WorldFile, KeepOutAreasAreReadApartFromTheSolidObstacles) {
+  const std::string keep_out =
+      "[[obstacle]]\n"                                 // 5
+      "kind = \"keep_out\"\n"                          // 6
+      "circle = [7.0, 0.0, 0.3]\n"                     // 7
+      "[[obstacle]]\n"                                 // 8
+      "kind = \"keep_out\"\n"                          // 9
+      "polygon = [[1, 1], [1, 2], [2, 2], [2, 1]]\n";  // 10: clockwise, kept CCW
+  const std::string text =
+      replaced(kWorld, "[[obstacle]]\nkind = \"ramp\"", keep_out + "[[obstacle]]\nkind = \"ramp\"");
+  const WorldFile f = parse_world_toml(text, "w.toml");
+  ASSERT_EQ(f.keep_outs.size(), 2u);
+  EXPECT_EQ(f.keep_outs[0].centre, Eigen::Vector2d(7.0, 0.0));
+  EXPECT_EQ(f.keep_outs[0].radius, 0.3);
+  EXPECT_TRUE(f.keep_outs[1].polygon.size() == 4 && is_convex(f.keep_outs[1].polygon));
+  EXPECT_EQ(f.keep_out_lines, (std::vector<int>{5, 8}));
+  ASSERT_EQ(f.world.obstacles.size(), 2u);  // the ramp and the patch
+  EXPECT_EQ(f.obstacle_lines, (std::vector<int>{11, 19}));
+  EXPECT_TRUE(Refuses(replaced(text, "height = 0.1", "height = 0"), 18,
+                      out_of_range("obstacle[2].height", "0")));
+  EXPECT_TRUE(Refuses(replaced(text, "circle = [7.0, 0.0, 0.3]", "circle = [7.0, 0.0]"), 7,
+                      "obstacle[0].circle: expected 3 numbers (x, y, radius)"));
+  EXPECT_TRUE(Refuses(replaced(text, "circle = [7.0, 0.0, 0.3]", "position = [7.0, 0.0]"), 7,
+                      "unknown key 'position' in a keep_out [[obstacle]] (known keys: kind, "
+                      "circle, polygon)"));
+  EXPECT_TRUE(Refuses(replaced(text, "[2, 2], [2, 1]", "[1.5, 1.5], [2, 2]"), 10,
+                      "obstacle[1].polygon: not a convex polygon", Match::prefix));
 }
 
 TEST(BadWorld, NonPositiveSizesAndFrictionAreRefusedAtTheirLine) {

@@ -7,3 +7,6 @@ omnicaster_test(test_panels SOURCES test_panels.cpp
 omnicaster_test(test_layout SOURCES test_layout.cpp LIBS omnicaster_ui_panels omnicaster_ui_scene)
 # the Ellipsoids panel's picture as geometry
 omnicaster_test(test_ellipsoid_plot SOURCES test_ellipsoid_plot.cpp LIBS omnicaster_ui_panels)
+# the Plan panel: the plan's position at the run's time, the window and its moving point
+omnicaster_test(test_plan_panel SOURCES test_plan_panel.cpp
+  LIBS omnicaster_ui_panels omnicaster_platform)

@@ -32,12 +32,35 @@ namespace omnicaster {
 // A planned route as the floor shows it (app/cli/README.md, Routes): the path, its speed at each
 // point against the fastest anywhere on it, the obstacles' outlines and the footprint's outline
 // placed along the path, all in the world's xy.
+// The plan's timing as the Plan panel shows it: along the whole route (its pieces end to end in
+// the path parameter s, arc length with the heading's turn weighted by h), the speed ṡ under the
+// phase plane's limit curve, and the share of each limit the plan uses against time.
+struct PlanProfile {
+  static constexpr std::size_t kUses = 5;  // torque, rate, grip, speed, acceleration
+  std::vector<double> s;                   // [m] from the route's start, one per grid point
+  std::vector<double> t;                   // [s] from the route's start
+  std::vector<double> speed;               // ṡ [m/s]
+  std::vector<double> limit;  // the largest ṡ each point's own limits allow [m/s] (+∞: none)
+  // of each limit, the largest share any joint or wheel uses (1: at its limit): joint torques
+  // (of the envelope at its speed), joint rates, grip, [limits] speeds, [limits] accelerations
+  std::array<std::vector<double>, kUses> use;
+  std::vector<double> stops;  // s of the stops between pieces
+  double time = 0.0;          // [s]
+  double start = 0.0;         // the run's time when the plan starts [s]
+};
+
 struct RouteDrawing {
   std::vector<Eigen::Vector2d> path;
   std::vector<double> speed;                             // [m/s], one per path point
   double top_speed = 0.0;                                // [m/s]
   std::vector<std::vector<Eigen::Vector2d>> obstacles;   // closed outlines
   std::vector<std::vector<Eigen::Vector2d>> footprints;  // closed outlines, every 0.25 m of path
+  struct Waypoint {
+    Pose2 pose;
+    bool stop;
+  };
+  std::vector<Waypoint> waypoints;  // the route's, the start first
+  PlanProfile profile;              // empty: not planned
 };
 
 struct WheelSnapshot {

@@ -29,9 +29,10 @@ struct PanelVisibility {
   bool status = true;
   bool motors = false;
   bool capacity = false;
+  bool plan = false;
 
   static constexpr PanelVisibility none() {
-    return {false, false, false, false, false, false, false, false, false, false};
+    return {false, false, false, false, false, false, false, false, false, false, false};
   }
   bool operator==(const PanelVisibility&) const = default;
 };
@@ -43,7 +44,7 @@ struct PanelName {
   bool PanelVisibility::*shown;
   const char* window;
 };
-inline constexpr std::array<PanelName, 10> kPanels = {{
+inline constexpr std::array<PanelName, 11> kPanels = {{
     {"wheels", &PanelVisibility::wheels, "Wheels"},
     {"ellipses", &PanelVisibility::ellipses, "Ellipses"},
     {"ellipsoids", &PanelVisibility::ellipsoids, "Ellipsoids"},
@@ -54,6 +55,7 @@ inline constexpr std::array<PanelName, 10> kPanels = {{
     {"status", &PanelVisibility::status, "Status"},
     {"motors", &PanelVisibility::motors, "Motors"},
     {"capacity", &PanelVisibility::capacity, "Capacity"},
+    {"plan", &PanelVisibility::plan, "Plan"},
 }};
 
 // The panel named `name` in kPanels, or null.

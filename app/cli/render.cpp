@@ -82,7 +82,8 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   ScriptToRun to_run = script_or_route(o.script, o.route, o.robot, o.world, o.overrides);
   DemoScript& script = to_run.script;
   const std::shared_ptr<const RouteDrawing> drawing =
-      to_run.plan ? route_drawing(to_run.plan->plan, to_run.route->route.obstacles) : nullptr;
+      to_run.plan ? route_drawing(to_run.plan->plan, to_run.route->route, to_run.plan->params)
+                  : nullptr;
   if (!o.plant.empty()) use_plant(script, o.plant);
   if (o.out.empty()) throw InputError("--out", 0, "needs an output directory");
   const fs::path dir = o.out;
@@ -221,7 +222,7 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
   r->add_option(
       "--panels", render->panels,
       "panels to show: wheels,ellipses,ellipsoids,polar,design,controller,timeseries,status,"
-      "motors,capacity");
+      "motors,capacity,plan");
   render->faults.add_to(*r);
   r->add_option("--plant", render->plant,
                 "the base as built: Bullet builds this robot file while the controller, odometry "

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/model/motion_ranges.hpp"
+
 namespace omnicaster {
 
 Polygon convex_polygon_of(const toml::node& node, const std::string& key,
@@ -22,6 +24,27 @@ Polygon convex_polygon_of(const toml::node& node, const std::string& key,
                        "shape as several convex ones)");
   }
   return out;
+}
+
+KeepOut keep_out_of(const toml::table& table, const std::string& name,
+                    const toml_helpers::Locator& at) {
+  constexpr PhysicalRange kRadiusRange{0.0, 1e4, "m", true};
+  const toml::node* circle = table.get("circle");
+  const toml::node* polygon = table.get("polygon");
+  if ((circle == nullptr) == (polygon == nullptr))
+    at.fail(&table, name + ": give one of circle = [x, y, radius] or polygon = [[x, y], ...]");
+  KeepOut o;
+  if (polygon != nullptr) {
+    o.polygon = convex_polygon_of(*polygon, name + ".polygon", kPositionRange, at);
+    return o;
+  }
+  const toml::array* c = circle->as_array();
+  if (c == nullptr || c->size() != 3)
+    at.fail(circle, name + ".circle: expected 3 numbers (x, y, radius)");
+  o.centre = {toml_helpers::number_in(*c->get(0), name + ".circle[0]", kPositionRange, at),
+              toml_helpers::number_in(*c->get(1), name + ".circle[1]", kPositionRange, at)};
+  o.radius = toml_helpers::number_in(*c->get(2), name + ".circle[2]", kRadiusRange, at);
+  return o;
 }
 
 }  // namespace omnicaster

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 
 #include "app/files/demo_script.hpp"
 #include "app/files/polygon_value.hpp"
@@ -26,7 +27,6 @@ constexpr std::array<std::string_view, 2> kObstacleKeys = {"circle", "polygon"};
 // The physical ranges of a route's own numbers.
 constexpr PhysicalRange kClearanceRange{0.0, 10.0, "m"};
 constexpr PhysicalRange kWaypointSpeedRange{0.0, 100.0, "m/s", true};
-constexpr PhysicalRange kObstacleRadiusRange{0.0, 1e4, "m", true};
 
 void check_keys(const toml::table& table, std::span<const std::string_view> known,
                 const std::string& where, const Locator& at) {
@@ -49,14 +49,6 @@ const toml::array& tables_of(const toml::node& node, const std::string& key, con
     at.fail(&node, key + ": expected [[" + key + "]] tables, got " + type_name(node));
   }
   return *list;
-}
-
-double number_in(const toml::node& node, const std::string& key, const PhysicalRange& range,
-                 const Locator& at) {
-  const double v = to_number(node, key, at);
-  if (const std::string problem = range_problem(v, range); !problem.empty())
-    at.fail(&node, key + ": " + problem);
-  return v;
 }
 
 RouteWaypoint read_waypoint(const toml::table& t, std::size_t k, int modules, Route& route,
@@ -94,28 +86,6 @@ RouteWaypoint read_waypoint(const toml::table& t, std::size_t k, int modules, Ro
       route.start_steer[i] = deg_to_rad(angles[static_cast<std::size_t>(i)]);
   }
   return w;
-}
-
-KeepOut read_obstacle(const toml::table& t, std::size_t k, const Locator& at) {
-  const std::string name = "obstacle[" + std::to_string(k) + "]";
-  check_keys(t, kObstacleKeys, " in [[obstacle]]", at);
-  const toml::node* circle = t.get("circle");
-  const toml::node* polygon = t.get("polygon");
-  if ((circle == nullptr) == (polygon == nullptr)) {
-    at.fail(&t, name + ": give one of circle = [x, y, radius] or polygon = [[x, y], ...]");
-  }
-  KeepOut o;
-  if (circle != nullptr) {
-    const toml::array* c = circle->as_array();
-    if (c == nullptr || c->size() != 3)
-      at.fail(circle, name + ".circle: expected 3 numbers (x, y, radius)");
-    o.centre = {number_in(*c->get(0), name + ".circle[0]", kPositionRange, at),
-                number_in(*c->get(1), name + ".circle[1]", kPositionRange, at)};
-    o.radius = number_in(*c->get(2), name + ".circle[2]", kObstacleRadiusRange, at);
-    return o;
-  }
-  o.polygon = convex_polygon_of(*polygon, name + ".polygon", kPositionRange, at);
-  return o;
 }
 
 }  // namespace
@@ -190,11 +160,61 @@ RouteFile parse_route_toml(std::string_view text, const std::string& source_name
     const toml::array& os = tables_of(*obstacles, "obstacle", at);
     for (std::size_t k = 0; k < os.size(); ++k) {
       const toml::table& t = *os.get(k)->as_table();
-      rf.route.obstacles.push_back(read_obstacle(t, k, at));
+      check_keys(t, kObstacleKeys, " in [[obstacle]]", at);
+      rf.route.obstacles.push_back(keep_out_of(t, "obstacle[" + std::to_string(k) + "]", at));
       rf.obstacle_lines.push_back(line_of(t));
     }
   }
+  // and the world's keep-out areas after the route's own
+  rf.route.obstacles.insert(rf.route.obstacles.end(), rf.world.keep_outs.begin(),
+                            rf.world.keep_outs.end());
   return rf;
+}
+
+std::string format_route_toml(const RouteFile& route, const std::string& robot_field,
+                              const std::string& comment) {
+  const auto rounded = [](double v, double unit) { return std::round(v / unit) * unit; };
+  const auto metres = [&](double v) { return float_text(rounded(v, 1e-4)); };
+  const auto degrees = [&](double radians) {
+    return float_text(rounded(rad_to_deg(radians), 0.01));
+  };
+  std::ostringstream out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << '\n';
+  out << "robot = " << toml_string(robot_field) << '\n';
+  out << "world = " << toml_string(route.world_name) << '\n';
+  if (route.controller)
+    out << "controller = \"" << kControllerModes.name(*route.controller) << "\"\n";
+  out << "clearance = " << float_text(route.clearance) << '\n';
+  for (std::size_t k = 0; k < route.route.waypoints.size(); ++k) {
+    const RouteWaypoint& w = route.route.waypoints[k];
+    out << "\n[[waypoint]]\npose = [" << metres(w.pose.x()) << ", " << metres(w.pose.y()) << ", "
+        << degrees(w.pose.z()) << "]\n";
+    if (w.stop && k > 0 && k + 1 < route.route.waypoints.size()) out << "stop = true\n";
+    if (std::isfinite(w.max_speed)) out << "max_speed = " << float_text(w.max_speed) << '\n';
+    if (w.free_heading) out << "free_heading = true\n";
+    if (k == 0 && route.route.start_steer.size() > 0) {
+      out << "steer_deg = [";
+      for (int i = 0; i < route.route.start_steer.size(); ++i)
+        out << (i ? ", " : "") << degrees(route.route.start_steer[i]);
+      out << "]\n";
+    }
+  }
+  for (std::size_t k = 0; k < route.obstacle_lines.size(); ++k) {
+    const KeepOut& o = route.route.obstacles[k];
+    out << "\n[[obstacle]]\n";
+    if (o.polygon.empty()) {
+      out << "circle = [" << metres(o.centre.x()) << ", " << metres(o.centre.y()) << ", "
+          << metres(o.radius) << "]\n";
+      continue;
+    }
+    out << "polygon = [";
+    for (std::size_t j = 0; j < o.polygon.size(); ++j)
+      out << (j ? ", " : "") << "[" << metres(o.polygon[j].x()) << ", " << metres(o.polygon[j].y())
+          << "]";
+    out << "]\n";
+  }
+  return out.str();
 }
 
 RouteFile load_route_file(const std::filesystem::path& path, const std::string& robot_override,

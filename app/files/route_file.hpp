@@ -10,7 +10,8 @@
 //                 free_heading = true; on the first only: steer_deg = [φ_1, …] (the casters at
 //                 the start; default: trailing the first motion). The first is the origin, at
 //                 heading 0, where every run starts; the first and the last are stops.
-//   [[obstacle]]  circle = [x, y, radius] or polygon = [[x, y], …] (convex, in order either way)
+//   [[obstacle]]  circle = [x, y, radius] or polygon = [[x, y], …] (convex, in order either way);
+//                 the world file's keep_out obstacles are kept out of as well
 #pragma once
 
 #include <filesystem>
@@ -30,10 +31,10 @@ struct RouteFile {
   std::string world_name = "flat";   // as given (a name, or an absolute path)
   WorldFile world;
   std::optional<ControllerMode> controller;
-  Route route;
+  Route route;  // its obstacles: the route's own [[obstacle]] tables, then the world's keep-outs
   double clearance = 0.05;
   std::vector<int> waypoint_lines;  // the line of each [[waypoint]] header
-  std::vector<int> obstacle_lines;
+  std::vector<int> obstacle_lines;  // of the route's own
 };
 
 // Parses the route file `text`; `source_name` names it in errors, `route_dir` is the folder a
@@ -48,6 +49,13 @@ struct RouteFile {
                                          const std::filesystem::path& route_dir,
                                          const std::string& robot_override = "",
                                          const std::string& world_override = "");
+// The route as a route file that parse_route_toml reads back: `robot_field` its robot (a name or
+// a path), its world, controller and clearance, every waypoint (positions to 0.1 mm, headings to
+// 0.01°), the first one's steer_deg, and the route's own obstacles (not the world's keep-outs,
+// which the world file keeps). `comment` opens it (each line as a # comment).
+std::string format_route_toml(const RouteFile& route, const std::string& robot_field,
+                              const std::string& comment = "");
+
 [[nodiscard]] RouteFile load_route_file(const std::filesystem::path& path,
                                         const std::string& robot_override = "",
                                         const std::string& world_override = "");

@@ -283,6 +283,15 @@ inline double to_number(const toml::node& node, const std::string& key, const Lo
   return *value;
 }
 
+// A finite number within `range` from `node`, the value of `key`.
+inline double number_in(const toml::node& node, const std::string& key, const PhysicalRange& range,
+                        const Locator& at) {
+  const double v = to_number(node, key, at);
+  if (const std::string problem = range_problem(v, range); !problem.empty())
+    at.fail(&node, key + ": " + problem);
+  return v;
+}
+
 // `count` finite numbers within `range` from the array `node` (the value of `key`); `what`
 // says what they are ("one steer angle per module"). An element's error names key[i].
 inline std::vector<double> numbers_of(const toml::node& node, const std::string& key,

@@ -6,6 +6,7 @@
 
 #include <toml++/toml.h>
 
+#include "app/files/polygon_value.hpp"
 #include "app/files/robot_file.hpp"
 #include "app/files/toml_helpers.hpp"
 #include "core/base/units.hpp"
@@ -20,6 +21,9 @@ using namespace toml_helpers;  // the parsers' shared helpers
 constexpr std::array<std::string_view, 3> kTopLevelKeys = {"name", "ground", "obstacle"};
 constexpr std::array<std::string_view, 2> kGroundKeys = {"friction", "rolling_resistance"};
 constexpr std::array<std::string_view, 3> kCommonObstacleKeys = {"kind", "position", "yaw_deg"};
+// an area routes keep out of: kind = "keep_out" and one shape
+constexpr std::string_view kKeepOutKind = "keep_out";
+constexpr std::array<std::string_view, 3> kKeepOutKeys = {"kind", "circle", "polygon"};
 
 // The keys each kind of obstacle takes besides the common ones; all required.
 struct KindSchema {
@@ -85,7 +89,9 @@ Obstacle read_obstacle(const toml::table& table, std::size_t index, const Locato
     at.fail(kind_node, prefix + "kind: expected a string, got " + type_name(*kind_node));
   const std::optional<ObstacleKind> kind = kObstacleKinds.find(kind_text->get());
   if (!kind) {
-    const auto names = kObstacleKinds.names();
+    const auto solid = kObstacleKinds.names();
+    std::vector<std::string_view> names(solid.begin(), solid.end());
+    names.push_back(kKeepOutKind);
     std::string message = prefix + "kind: unknown obstacle kind " + in_quotes(kind_text->get());
     if (const auto near = nearest(kind_text->get(), names)) {
       at.fail(kind_node, message + " (did you mean '" + std::string(*near) + "'?)");
@@ -148,8 +154,10 @@ Obstacle read_obstacle(const toml::table& table, std::size_t index, const Locato
   return o;
 }
 
-// The node a validate(World) key ("obstacle[2].height", "ground.friction") names.
-const toml::node* node_for(const toml::table& root, const std::string& key) {
+// The node a validate(World) key ("obstacle[2].height", "ground.friction") names; `index` is each
+// world obstacle's index among the file's [[obstacle]] tables.
+const toml::node* node_for(const toml::table& root, const std::string& key,
+                           const std::vector<std::size_t>& index) {
   if (key.rfind("ground.", 0) == 0) {
     const toml::table* ground = root.get_as<toml::table>("ground");
     const toml::node* node = ground ? ground->get(key.substr(7)) : nullptr;
@@ -157,12 +165,12 @@ const toml::node* node_for(const toml::table& root, const std::string& key) {
   }
   const std::size_t open = key.find('['), close = key.find(']');
   if (key.rfind("obstacle[", 0) != 0 || close == std::string::npos) return nullptr;
-  const std::size_t index = std::stoul(key.substr(open + 1, close - open - 1));
+  const std::size_t k = std::stoul(key.substr(open + 1, close - open - 1));
   const toml::array* list = root.get_as<toml::array>("obstacle");
-  if (list == nullptr || index >= list->size()) return nullptr;
-  const toml::table* table = list->get(index)->as_table();
+  if (list == nullptr || k >= index.size() || index[k] >= list->size()) return nullptr;
+  const toml::table* table = list->get(index[k])->as_table();
   const toml::node* node = table ? table->get(key.substr(close + 2)) : nullptr;
-  return node ? node : list->get(index);
+  return node ? node : list->get(index[k]);
 }
 
 }  // namespace
@@ -192,12 +200,24 @@ WorldFile parse_world_toml(std::string_view text, const std::string& source_name
         at.fail(list->get(i), "obstacle[" + std::to_string(i) + "]: expected a table, got " +
                                   type_name(*list->get(i)));
       }
+      const std::string name = "obstacle[" + std::to_string(i) + "]";
+      const toml::node* kind = table->get("kind");
+      if (kind != nullptr && kind->value<std::string_view>() == kKeepOutKind) {
+        for (auto&& [key, value] : *table) {
+          if (!contains(kKeepOutKeys, key.str()))
+            at.fail(&value, unknown_key(key.str(), kKeepOutKeys, " in a keep_out [[obstacle]]"));
+        }
+        out.keep_outs.push_back(keep_out_of(*table, name, at));
+        out.keep_out_lines.push_back(line_of(*table));
+        continue;
+      }
       out.world.obstacles.push_back(read_obstacle(*table, i, at));
       out.obstacle_lines.push_back(line_of(*table));
+      out.obstacle_index.push_back(i);
     }
   }
   if (const std::vector<ParamProblem> problems = validate(out.world); !problems.empty()) {
-    at.fail(node_for(root, problems.front().key),
+    at.fail(node_for(root, problems.front().key, out.obstacle_index),
             problems.front().key + ": " + problems.front().message);
   }
   return out;
@@ -236,7 +256,8 @@ void check_start_clear(const WorldFile& file, const RobotParams& params) {
   const double reach = g.base_radius + g.caster_offset + g.wheel_radius;
   if (const auto k = obstacle_near(file.world, Eigen::Vector2d::Zero(), reach)) {
     throw InputError(file.source, file.obstacle_lines[*k],
-                     "obstacle[" + std::to_string(*k) + "]: lies under the start pose (the " +
+                     "obstacle[" + std::to_string(file.obstacle_index[*k]) +
+                         "]: lies under the start pose (the " +
                          std::string(kObstacleKinds.name(file.world.obstacles[*k].kind)) +
                          " reaches within " + number_text(reach) +
                          " m of the origin, where the wheels stand at the start; move it away)");

@@ -10,15 +10,21 @@
 #include "app/files/input_error.hpp"
 #include "core/model/robot_params.hpp"
 #include "core/model/world.hpp"
+#include "core/planning/keep_out.hpp"
 
 namespace omnicaster {
 
-// A world as read from its file: where it came from, and the line of each obstacle's
-// [[obstacle]] header (for errors found later, such as an obstacle under the start pose).
+// A world as read from its file: where it came from, the line of each obstacle's [[obstacle]]
+// header and its index among them (for errors found later, such as an obstacle under the start
+// pose), and the areas routes keep out of (`kind = "keep_out"`: a pillar, a shelf, a no-go
+// zone), which the planner goes around and the physics does not hold (nothing there to hit).
 struct WorldFile {
   std::string source;  // the file's name in errors
   World world;
   std::vector<int> obstacle_lines;
+  std::vector<std::size_t> obstacle_index;
+  std::vector<KeepOut> keep_outs;
+  std::vector<int> keep_out_lines;
 };
 
 // Parses the world file `text`; `source_name` names it in errors.

@@ -1,5 +1,6 @@
 // A route's plan as the floor draws it (ui/snapshot.hpp, RouteDrawing): its path and speeds, the
-// obstacles' outlines (a circle as a 48-gon), the footprint every quarter metre along the path.
+// obstacles' outlines (a circle as a 48-gon), the footprint every quarter metre along the path;
+// and its timing for the Plan panel (the speed under its limit curve, each limit's share in use).
 #pragma once
 
 #include <memory>
@@ -10,7 +11,8 @@
 
 namespace omnicaster {
 
-std::shared_ptr<const RouteDrawing> route_drawing(const RoutePlan& plan,
-                                                  const std::vector<KeepOut>& obstacles);
+// `plan` may have no pieces (a route not planned yet): then the obstacles and waypoints alone.
+std::shared_ptr<const RouteDrawing> route_drawing(const RoutePlan& plan, const Route& route,
+                                                  const RobotParams& params);
 
 }  // namespace omnicaster

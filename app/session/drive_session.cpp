@@ -128,6 +128,7 @@ void DriveSession::set_camera(CameraMode mode) {
 
 void DriveSession::reset_pose() {
   take_over();
+  driven_.clear();  // from the origin again
   ScriptEvent e;
   e.reset = true;
   add_event(e);
@@ -182,6 +183,13 @@ bool DriveSession::step() {
   sim_->step();
   if (sim_->rebuilds() != rebuilds) recorder_->restart(nullptr);
   recorder_->observe(sim_->last());
+  constexpr long kDrivenEvery = 10;  // steps (10 ms at 1 kHz)
+  if (sim_->steps() % kDrivenEvery == 1 || driven_.empty()) {
+    const VehicleState& state = sim_->last().state;
+    const double h = sim_->params().geometry.base_radius;
+    const bool still = state.twist.head<2>().norm() < 0.01 && h * std::abs(state.twist[2]) < 0.01;
+    driven_.push_back({sim_->time(), state.pose, still});
+  }
   if (replaying_) {
     // a replay's view events (camera, panels, caption) as their time comes
     const double t = sim_->time();

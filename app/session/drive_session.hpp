@@ -16,6 +16,7 @@
 #include "app/files/demo_script.hpp"
 #include "app/frames/snapshot_recorder.hpp"
 #include "app/run/simulation.hpp"
+#include "core/planning/driven_route.hpp"
 #include "ui/panels/robot_editor.hpp"
 
 namespace omnicaster {
@@ -66,12 +67,17 @@ class DriveSession {
   // there), `duration` = now (at least one step).
   DemoScript recording() const;
   std::string recording_text() const;
+  // The base's poses every 10 ms since the session's start or its last reset (the origin), for a
+  // recording kept as a route (core/planning/driven_route.hpp).
+  const std::vector<DrivenPose>& driven() const { return driven_; }
   Snapshot snapshot(double real_time_factor, double frame_rate) const;
 
   const Simulation& simulation() const { return *sim_; }
   ViewState& view() { return view_; }
   const ViewState& view() const { return view_; }
   const Twist& commanded_twist() const { return twist_; }
+  // The robot as a recording names it (a name in assets/robots/ or an absolute path).
+  const std::string& robot_field() const { return robot_field_; }
   TwistFrame commanded_frame() const { return frame_; }
 
  private:
@@ -101,6 +107,7 @@ class DriveSession {
   Twist twist_ = Twist::Zero();
   TwistFrame frame_ = TwistFrame::base;
   ControllerMode mode_;
+  std::vector<DrivenPose> driven_;
 };
 
 // The overrides that set N modules, evenly spaced from β_0 = 0:

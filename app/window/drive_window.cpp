@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/files/asset_path.hpp"
 #include "app/files/input_error.hpp"
 #include "app/files/output_file.hpp"
 #include "app/platform/gamepads.hpp"
@@ -26,6 +27,7 @@
 #include "app/run/stop_signals.hpp"
 #include "app/session/drive_session.hpp"
 #include "app/session/teleop.hpp"
+#include "app/window/route_editing.hpp"
 #include "core/base/units.hpp"
 #include "core/estimation/odometry.hpp"
 #include "ui/imgui_frame.hpp"
@@ -143,6 +145,7 @@ struct DriveLoop {
   LayerCache layers;  // the plots' unchanging layers, as pictures
   RobotEditorState editor;
   std::string refusal;  // the last refused design edit
+  RouteEditing route;
   LoopState loop;
   FrameClock clock;
   StopSignals signals;
@@ -168,6 +171,8 @@ fs::path free_path(const fs::path& dir, const std::string& stem, const std::stri
   }
 }
 
+// The recording, and beside it the drive as a route file (NAME.route.toml) that `plan --route`
+// times and `simulate --route` drives again.
 void write_recording(const DriveLoop& d) {
   const fs::path& path = d.loop.recording_path;
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
@@ -175,6 +180,95 @@ void write_recording(const DriveLoop& d) {
   write_output_file(path.string(), d.session->recording_text());
   d.info << "recorded " << r.events.size() << " events over " << r.duration << " s to "
          << path.string() << '\n';
+  const std::vector<DrivenPose>& driven = d.session->driven();
+  if (driven.size() < 2) return;
+  RouteFile route;
+  route.world_name = r.world_name;
+  route.route.waypoints = route_from_drive(driven);
+  if (route.route.waypoints.size() < 2) {
+    d.info << "the drive went nowhere: no route written\n";
+    return;
+  }
+  route.route.waypoints.front().pose = Pose2::Zero();  // where the session started
+  fs::path route_path = path;
+  route_path.replace_extension(".route.toml");
+  write_output_file(
+      route_path.string(),
+      format_route_toml(route, d.session->robot_field(),
+                        "the drive recorded in " + path.filename().string() + ", as a route (" +
+                            std::to_string(route.route.waypoints.size()) + " waypoints)"));
+  d.info << "and its path as a route of " << route.route.waypoints.size() << " waypoints to "
+         << route_path.string() << '\n';
+}
+
+// G: the route editor opens (a new route for the session's robot and world) or closes; while it
+// is open, the Plan panel shows.
+void toggle_route_editor(DriveLoop& d) {
+  RouteEditing& r = d.route;
+  if (!r.editor) {
+    // the world by its name where it is a shipped one, else by its file's path
+    const DemoScript& script = d.session->simulation().script();
+    const std::string world = is_asset_name(script.world_name)
+                                  ? script.world_name
+                                  : fs::absolute(script.world.source).lexically_normal().string();
+    r.editor.emplace(d.session->robot_field(), world, d.options.overrides);
+  }
+  r.active = !r.active;
+  PanelVisibility& panels = d.session->view().panels;
+  if (r.active) {
+    // the route's workspace: the view from above, the Plan panel beside the Controller's
+    r.panels_before = panels;
+    panels = PanelVisibility::none();
+    panels.controller = panels.plan = panels.wheels = panels.status = true;
+    CameraView& camera = d.session->view().camera;
+    camera.distance = std::max(camera.distance, 12.0);
+    if (camera.mode != CameraMode::top) d.session->set_camera(CameraMode::top);
+  } else if (r.panels_before) {
+    panels = *r.panels_before;
+    panels.plan = panels.plan || r.shown != nullptr;
+    r.panels_before.reset();
+  }
+}
+
+// Enter in the editor: its plan driven from the start, as `simulate --route` drives it (a new
+// session replays the plan's script; driving takes it over). A recording so far is written first.
+void drive_route(DriveLoop& d) {
+  RouteEditing& r = d.route;
+  r.drive_requested = false;
+  if (!r.editor) return;
+  r.editor->replan();
+  if (r.editor->plan() == nullptr) {
+    r.note = r.editor->waypoints().size() < 2 ? "add a waypoint first" : "no plan to drive";
+    return;
+  }
+  if (d.loop.recording) {
+    write_recording(d);
+    d.loop.recording_path = free_path(d.options.out, "recording", ".toml");
+  }
+  const ViewState view = d.session->view();
+  d.session = std::make_unique<DriveSession>(r.editor->script(), d.options.overrides);
+  d.session->view() = view;
+  r.shown = r.editor->drawing();
+  r.active = false;
+  char note[96];
+  std::snprintf(note, sizeof note, "driving the plan: %.2f s", r.editor->plan()->plan.time);
+  r.note = note;
+  d.info << "route: " << note << '\n';
+}
+
+// Ctrl+S in the editor: the route as a route file in the output folder.
+void save_route(DriveLoop& d) {
+  RouteEditing& r = d.route;
+  r.save_requested = false;
+  if (!r.editor || r.editor->waypoints().size() < 2) {
+    r.note = "add a waypoint first";
+    return;
+  }
+  fs::create_directories(d.options.out);
+  const fs::path path = free_path(d.options.out, "route", ".toml");
+  write_output_file(path.string(), r.editor->route_text());
+  r.note = "saved " + path.filename().string();
+  d.info << "route saved to " << path.string() << '\n';
 }
 
 // ---- 1. events: keys that act once (held keys are read in phase 2), the mouse on the view
@@ -183,7 +277,11 @@ void handle_key(const SDL_KeyboardEvent& key, DriveLoop& d) {
   DriveSession& session = *d.session;
   LoopState& loop = d.loop;
   const bool ctrl = (key.keysym.mod & KMOD_CTRL) != 0;
+  if (route_key(d.route, key)) return;
   switch (key.keysym.sym) {
+    case SDLK_g:
+      toggle_route_editor(d);
+      break;
     case SDLK_ESCAPE:
       loop.quit = true;
       break;
@@ -265,13 +363,15 @@ void poll_events(DriveLoop& d) {
     if (e.type == SDL_QUIT) d.loop.quit = true;
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) d.loop.quit = true;
     if (e.type == SDL_KEYDOWN && !e.key.repeat && !io.WantCaptureKeyboard) handle_key(e.key, d);
+    const bool mouse = e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEWHEEL ||
+                       e.type == SDL_MOUSEMOTION || e.type == SDL_MOUSEBUTTONUP;
+    // the route editor takes clicks on the floor; else a panel under the mouse takes it, unless
+    // a drag on the view is under way
+    const bool on_view = !io.WantCaptureMouse || d.loop.dragging_orbit || d.loop.dragging_pan ||
+                         d.route.dragging.has_value();
+    if (mouse && on_view && route_mouse(d.route, e)) continue;
     if (e.type == SDL_MOUSEBUTTONUP) d.loop.dragging_orbit = d.loop.dragging_pan = false;
-    const bool mouse =
-        e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEWHEEL || e.type == SDL_MOUSEMOTION;
-    // a panel under the mouse takes it, unless a drag on the view is under way
-    if (mouse && (!io.WantCaptureMouse || d.loop.dragging_orbit || d.loop.dragging_pan)) {
-      handle_mouse(e, d);
-    }
+    if (mouse && e.type != SDL_MOUSEBUTTONUP && on_view) handle_mouse(e, d);
   }
 }
 
@@ -369,7 +469,7 @@ void drive_window(DriveLoop& d, float x, float y) {
     ImGui::TextDisabled("%s", d.window.description().c_str());
     ImGui::TextDisabled("W/S A/D Q/E drive, Shift fast, Space stop, F frame");
     ImGui::TextDisabled("Tab controller, C camera, R reset, F12 shot");
-    ImGui::TextDisabled("Ctrl+R record, +/- speed, Esc quit");
+    ImGui::TextDisabled("Ctrl+R record, +/- speed, G routes, Esc quit");
   }
   ImGui::End();
 }
@@ -404,7 +504,9 @@ void draw_frame(DriveLoop& d) {
   d.window.frame_size(w, h);
   const double fps = d.clock.frame_seconds.empty() ? 0.0 : 1.0 / std::max(d.clock.wall_dt, 1e-6);
   session.view().status_note = status_note(d);
-  const Snapshot snapshot = session.snapshot(d.loop.paused ? 0.0 : d.loop.speed, fps);
+  route_update(d.route);
+  Snapshot snapshot = session.snapshot(d.loop.paused ? 0.0 : d.loop.speed, fps);
+  if (d.route.shown) snapshot.route = d.route.shown;
   ImGui_ImplSDL2_NewFrame();
   d.ui.begin_frame(w, h, static_cast<float>(std::clamp(d.clock.wall_dt, 1e-4, 0.5)));
   // the 3D view framed in the region the panels' places leave free (they start there)
@@ -413,6 +515,13 @@ void draw_frame(DriveLoop& d) {
       panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w, h, em);
   const ViewRegion region{layout.scene.x, layout.scene.y, layout.scene.w, layout.scene.h};
   d.scene.draw(snapshot, w, h, region);
+  // the route editor finds the floor under the mouse through this frame's camera
+  int window_w = 0, window_h = 0;
+  SDL_GetWindowSize(d.window.sdl(), &window_w, &window_h);
+  d.route.camera = camera_matrices(snapshot.camera, snapshot.pose, w, h, region);
+  d.route.frame_width = w;
+  d.route.frame_height = h;
+  d.route.pixel_scale = window_w > 0 ? static_cast<double>(w) / window_w : 1.0;
   SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h, region);
   const PanelCommands commands = draw_panels(snapshot, d.panels, w, h, &d.layers);
   // the editor and the drive window start collapsed at the view's top right, out of the way
@@ -420,7 +529,10 @@ void draw_frame(DriveLoop& d) {
   const std::optional<DesignEdit> edit =
       draw_robot_editor(snapshot, d.editor, d.refusal, tools.x + 0.5f * em, tools.y);
   drive_window(d, tools.x + 0.5f * em, tools.y + 2.0f * em);
+  bool plan_panel = session.view().panels.plan;
+  route_window(d.route, tools.x + 0.5f * em, tools.y + 4.0f * em, plan_panel);
   d.ui.end_frame();
+  session.view().panels.plan = plan_panel;
   apply_panel_commands(d, commands, edit);
 }
 
@@ -511,8 +623,10 @@ void run_drive_window(const DriveWindowOptions& options, std::ostream& out) {
       command_from_input(d);  // 2
       step_physics(d);        // 3
       const auto draw_start = Clock::now();
-      draw_frame(d);       // 4
-      save_outputs(d);     // 5
+      draw_frame(d);    // 4
+      save_outputs(d);  // 5
+      if (d.route.save_requested) save_route(d);
+      if (d.route.drive_requested) drive_route(d);
       d.window.present();  // 6
       d.loop.draw_seconds = seconds(Clock::now() - draw_start);
       wait_for_next_frame(d);

@@ -181,6 +181,8 @@ static RouteTiming time_on_grid(const RobotParams& params, const World& world, c
     p.binding = result.timing->binding[k];
     p.stall_tangent = used_tangent[k];
     p.max_speed = max_speed[k];
+    const std::optional<SpeedSquaredRange> room = feasible_w(rows[k]);
+    p.limit_w = room ? room->hi : 0.0;
   }
   out.time = result.timing->time.back();
   return {std::move(out), std::nullopt};
@@ -191,7 +193,6 @@ static RouteTiming time_on_grid(const RobotParams& params, const World& world, c
 static void check_interval(const RobotParams& params, const World& world, const PosePath& path,
                            const TimedPoint& a, double next_s, double rolling_resistance,
                            int factor, TimingCheck& c) {
-  const Limits& limits = params.limits;
   const auto check_at = [&](const PathPoint& point, double u, double w) {
     const PlanGround ground = ground_at(params, world, point.pose, point.steer, rolling_resistance);
     const std::optional<PointModel> model = point_model(params, point, ground);
@@ -199,24 +200,7 @@ static void check_interval(const RobotParams& params, const World& world, const 
       c.grip = kInfinity;
       return;
     }
-    const PointValues v = point_values(*model, ground, u, w);
-    for (int j = 0; j < v.joint_rates.size(); ++j) {
-      const double rate = v.joint_rates[j], torque = v.joint_torques[j];
-      c.rate = std::max(c.rate, std::abs(rate) / joint_rate_limit(params, j) - 1.0);
-      const TorqueBounds bounds = joint_torque_bounds(params, j, rate);
-      const double cap = j % 2 == 1 ? limits.steer_torque : limits.drive_torque;
-      const double upper = std::min(bounds.upper, cap), lower = std::max(bounds.lower, -cap);
-      const double excess =
-          torque > 0.0 ? (upper > 0.0 ? torque / upper - 1.0 : kInfinity)
-                       : (lower < 0.0 ? torque / lower - 1.0 : (torque < 0.0 ? kInfinity : -1.0));
-      c.torque = std::max(c.torque, excess);
-    }
-    c.grip = std::max(c.grip, v.grip_use.maxCoeff() - 1.0);
-    c.speed = std::max({c.speed, v.twist.head<2>().norm() / limits.linear_speed - 1.0,
-                        std::abs(v.twist[2]) / limits.angular_speed - 1.0});
-    c.acceleration = std::max({c.acceleration,
-                               v.acceleration.head<2>().norm() / limits.linear_acceleration - 1.0,
-                               std::abs(v.acceleration[2]) / limits.angular_acceleration - 1.0});
+    c = worst(c, point_excess(params, point_values(*model, ground, u, w)));
   };
   const double span = next_s - a.s;
   ModuleVector steer = a.point.steer;
@@ -229,6 +213,33 @@ static void check_interval(const RobotParams& params, const World& world, const 
     point.steer = steer;
     check_at(point, a.u, std::max(0.0, a.w + 2.0 * a.u * (s - a.s)));
   }
+}
+
+TimingCheck point_excess(const RobotParams& params, const PointValues& v) {
+  const Limits& limits = params.limits;
+  TimingCheck c;
+  for (int j = 0; j < v.joint_rates.size(); ++j) {
+    const double rate = v.joint_rates[j], torque = v.joint_torques[j];
+    c.rate = std::max(c.rate, std::abs(rate) / joint_rate_limit(params, j) - 1.0);
+    const TorqueBounds bounds = joint_torque_bounds(params, j, rate);
+    const double cap = j % 2 == 1 ? limits.steer_torque : limits.drive_torque;
+    const double upper = std::min(bounds.upper, cap), lower = std::max(bounds.lower, -cap);
+    const double excess =
+        torque > 0.0 ? (upper > 0.0 ? torque / upper - 1.0 : kInfinity)
+                     : (lower < 0.0 ? torque / lower - 1.0 : (torque < 0.0 ? kInfinity : -1.0));
+    c.torque = std::max(c.torque, excess);
+  }
+  c.grip = v.grip_use.maxCoeff() - 1.0;
+  c.speed = std::max(v.twist.head<2>().norm() / limits.linear_speed - 1.0,
+                     std::abs(v.twist[2]) / limits.angular_speed - 1.0);
+  c.acceleration = std::max(v.acceleration.head<2>().norm() / limits.linear_acceleration - 1.0,
+                            std::abs(v.acceleration[2]) / limits.angular_acceleration - 1.0);
+  return c;
+}
+
+TimingCheck worst(const TimingCheck& a, const TimingCheck& b) {
+  return {std::max(a.torque, b.torque), std::max(a.rate, b.rate), std::max(a.grip, b.grip),
+          std::max(a.speed, b.speed), std::max(a.acceleration, b.acceleration)};
 }
 
 // How far past its limits an interval may go before the grid is made finer there: the [limits]

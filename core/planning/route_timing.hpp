@@ -36,6 +36,10 @@ struct TimedPoint {
   std::int32_t binding = -1;   // the row that holds it (path_constraints.hpp), −1 for none
   double stall_tangent = 0.0;  // w̄: where the last pass made the stall lines linear
   double max_speed = 0.0;      // a waypoint's speed limit here (+∞ for none)
+  // the largest ṡ² this point's own limits allow at some s̈: the phase plane's limit curve
+  // (+∞ where none bounds it); the timing stays below it, lower where braking or the casters'
+  // swing ahead ask for less
+  double limit_w = 0.0;
 };
 
 struct TimedPath {
@@ -70,6 +74,11 @@ struct TimingCheck {
   double speed = -1.0;         // max |v| / linear_speed − 1, |ω| / angular_speed − 1
   double acceleration = -1.0;  // the same for [limits] accelerations
 };
+// Each limit's excess at one point's values (the same measures as check_timing's).
+TimingCheck point_excess(const RobotParams& params, const PointValues& values);
+// The larger of each excess.
+TimingCheck worst(const TimingCheck& a, const TimingCheck& b);
+
 TimingCheck check_timing(const RobotParams& params, const World& world, const PosePath& path,
                          const TimedPath& timed, double rolling_resistance, int factor);
 

@@ -75,6 +75,7 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   if (visible.timeseries) side.push_back({&out.timeseries, 12.5f, 1.0f});
   if (visible.motors) side.push_back({&out.motors, 12.5f, 1.0f});
   if (visible.capacity) side.push_back({&out.capacity, 12.5f, 1.1f});
+  if (visible.plan) side.push_back({&out.plan, 14.0f, 1.2f});
   const int columns = static_cast<int>((side.size() + 2) / 3);
   const float column_w = columns == 0
                              ? 0.0f

@@ -19,6 +19,7 @@
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"
 #include "ui/panels/motor_plot.hpp"
+#include "ui/panels/plan_panel.hpp"
 #include "ui/panels/widgets.hpp"
 
 namespace omnicaster {
@@ -812,6 +813,8 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
         [&] { motors_panel(s, theme); });
   panel(v.capacity, &PanelVisibility::capacity, kCapacityWindow, layout.capacity, plot_flags,
         [&] { capacity_panel(s, theme); });
+  panel(v.plan, &PanelVisibility::plan, kPlanWindow, layout.plan, plot_flags,
+        [&] { plan_panel(s, theme); });
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding,
                       {ImGui::GetStyle().WindowPadding.x,
                        std::max(0.5f * (layout.status.h - ImGui::GetFrameHeight()), 0.0f)});

@@ -24,6 +24,7 @@ inline constexpr const char* kTimeSeriesWindow = "Time series";
 inline constexpr const char* kStatusWindow = "Status";
 inline constexpr const char* kMotorsWindow = "Motors";
 inline constexpr const char* kCapacityWindow = "Capacity";
+inline constexpr const char* kPlanWindow = "Plan";
 inline constexpr const char* kCaptionWindow = "Caption";  // shown while the caption is non-empty
 
 // Screen rectangles [px] of the panels for a frame size and visibility; width or height 0 for a
@@ -44,6 +45,7 @@ struct PanelLayout {
   PanelRect timeseries;
   PanelRect motors;
   PanelRect capacity;
+  PanelRect plan;
   PanelRect status;
   PanelRect caption;  // where the caption is centred (its top strip of the scene)
   PanelRect tools;    // the window's Robot and Drive windows at start-up (top right of the view)
@@ -51,7 +53,7 @@ struct PanelLayout {
 };
 // The status line along the bottom; the other panels stacked three to a column from the right
 // edge inwards (Controller, Ellipses, Ellipsoids, Polar, Design map, Time series, Motors,
-// Capacity, in that order),
+// Capacity, Plan, in that order),
 // the first column the full height, the inner ones above the Wheels table, which runs along the
 // bottom under the view, one line per module. The scene is the rectangle left at the top left,
 // which the camera frames; the caption is centred along its top. `em` is the font size [px].

@@ -147,4 +147,22 @@ Eigen::Vector2d project_to_pixel(const Eigen::Matrix4d& view_proj, const Eigen::
   return {(x_ndc + 1.0) * 0.5 * width, (1.0 - y_ndc) * 0.5 * height};
 }
 
+std::optional<Eigen::Vector2d> floor_point(const Eigen::Matrix4d& view_proj,
+                                           const Eigen::Vector2d& pixel, int width, int height) {
+  const Eigen::Matrix4d to_world = view_proj.inverse();
+  const double x_ndc = 2.0 * pixel.x() / width - 1.0, y_ndc = 1.0 - 2.0 * pixel.y() / height;
+  const auto unproject = [&](double z_ndc) {
+    const Eigen::Vector4d p = to_world * Eigen::Vector4d(x_ndc, y_ndc, z_ndc, 1.0);
+    return Eigen::Vector3d(p.head<3>() / p.w());
+  };
+  const Eigen::Vector3d near = unproject(-1.0), far = unproject(1.0);
+  const double dz = far.z() - near.z();
+  if (!(std::abs(dz) > 1e-12)) return std::nullopt;
+  const double f = -near.z() / dz;  // along the ray from the near plane
+  if (!(f >= 0.0)) return std::nullopt;
+  const Eigen::Vector3d hit = near + f * (far - near);
+  if (!hit.allFinite()) return std::nullopt;
+  return hit.head<2>().eval();
+}
+
 }  // namespace omnicaster

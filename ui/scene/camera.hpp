@@ -2,6 +2,8 @@
 // base pose, and the projection of world points to pixels. World frame: z up, metres.
 #pragma once
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "core/base/types.hpp"
@@ -70,5 +72,11 @@ Eigen::Matrix4d orthographic(double half_width, double half_height, double near_
 // (i + 0.5, j + 0.5). Points behind the eye (clip w ≤ 0) give (NaN, NaN).
 Eigen::Vector2d project_to_pixel(const Eigen::Matrix4d& view_proj, const Eigen::Vector3d& world,
                                  int width, int height);
+
+// The point of the floor (z = 0, world xy) under the pixel `pixel` of a width×height image (as
+// project_to_pixel's coordinates): where the ray from the eye through it meets the floor; none
+// where it does not (a pixel above the horizon).
+std::optional<Eigen::Vector2d> floor_point(const Eigen::Matrix4d& view_proj,
+                                           const Eigen::Vector2d& pixel, int width, int height);
 
 }  // namespace omnicaster

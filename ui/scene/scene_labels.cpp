@@ -186,6 +186,45 @@ void module_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& ca
   }
 }
 
+// a route's waypoints, numbered from 0 (the start), with a tick along each one's heading; a stop
+// is a square, a waypoint passed through a disc
+void waypoint_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& camera, int width,
+                     int height, const ViewRegion& region) {
+  if (!s.route) return;
+  const float size = ImGui::GetFontSize() * 0.8f;
+  ImFont* font = ImGui::GetFont();
+  for (std::size_t k = 0; k < s.route->waypoints.size(); ++k) {
+    const RouteDrawing::Waypoint& w = s.route->waypoints[k];
+    const Eigen::Vector2d p = project_to_pixel(
+        camera.view_proj, Eigen::Vector3d(w.pose.x(), w.pose.y(), 0.0), width, height);
+    if (!inside(p, region)) continue;
+    const Eigen::Vector2d ahead =
+        w.pose.head<2>() + 0.3 * Eigen::Vector2d(std::cos(w.pose.z()), std::sin(w.pose.z()));
+    const Eigen::Vector2d q = project_to_pixel(
+        camera.view_proj, Eigen::Vector3d(ahead.x(), ahead.y(), 0.0), width, height);
+    const ImVec2 centre(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    if (q.allFinite()) {
+      list->AddLine(centre, ImVec2(static_cast<float>(q.x()), static_cast<float>(q.y())),
+                    colour(palette::kFork, 0.9f), 2.5f);
+    }
+    const std::string text = std::to_string(k);
+    const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str());
+    const float r = 0.5f * std::max(extent.x, extent.y) + 3.0f;
+    const ImU32 fill = colour(palette::kRouteSlow, 0.95f);
+    if (w.stop) {
+      list->AddRectFilled(ImVec2(centre.x - r, centre.y - r), ImVec2(centre.x + r, centre.y + r),
+                          fill, 2.0f);
+      list->AddRect(ImVec2(centre.x - r, centre.y - r), ImVec2(centre.x + r, centre.y + r),
+                    colour(palette::kFork), 2.0f, 0, 1.5f);
+    } else {
+      list->AddCircleFilled(centre, r, fill, 16);
+      list->AddCircle(centre, r, colour(palette::kFork), 16, 1.5f);
+    }
+    list->AddText(font, size, ImVec2(centre.x - 0.5f * extent.x, centre.y - 0.5f * extent.y),
+                  colour(palette::kFork), text.c_str());
+  }
+}
+
 // each truss member's tension at its middle, in the member's colour, from a few newtons up
 void truss_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& camera, int width,
                   int height, const ViewRegion& region) {
@@ -215,14 +254,23 @@ void truss_labels(ImDrawList* list, const Snapshot& s, const CameraMatrices& cam
 
 // bottom left: what each colour is, and the scales of the ellipses and the force arrows
 Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
+  enum class Swatch { line, loop, gradient, area };  // an ellipse; slow to fast; a keep-out
   struct Row {
     palette::Rgb swatch;
-    bool loop;  // an ellipse swatch, else a line
+    Swatch kind;
     std::string text;
   };
   std::vector<Row> rows;
-  rows.push_back({palette::kTrailTruth, false, "ground-truth path"});
-  rows.push_back({palette::kTrailOdometry, false, "odometry path"});
+  rows.push_back({palette::kTrailTruth, Swatch::line, "ground-truth path"});
+  rows.push_back({palette::kTrailOdometry, Swatch::line, "odometry path"});
+  if (s.route && !s.route->path.empty()) {
+    rows.push_back({palette::kRouteSlow, Swatch::gradient,
+                    "planned path: amber at rest to teal at " +
+                        format_value("%.2f", s.route->top_speed) + " m/s"});
+    rows.push_back({palette::kFootprint, Swatch::line, "footprint along the plan"});
+  }
+  if (s.route && !s.route->obstacles.empty())
+    rows.push_back({palette::kKeepOut, Swatch::area, "kept out of"});
   const Ellipse& inertia = s.analysis.inertia(s.metric);
   const DrawnEllipse di = drawn_ellipse(inertia);
   std::string inertia_text =
@@ -230,7 +278,7 @@ Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
   inertia_text += di.valid ? ": 0.6 m \u2259 " + format_value("%.3g", inertia.semi_axes[0]) +
                                  " 1/kg, \u03ba " + format_value("%.3g", inertia.condition)
                            : ": degenerate";
-  rows.push_back({palette::kInertia, true, inertia_text});
+  rows.push_back({palette::kInertia, Swatch::loop, inertia_text});
   const Ellipse& maneuver = s.analysis.maneuverability;
   const DrawnEllipse dm = drawn_ellipse(maneuver);
   std::string maneuver_text = "maneuverability";
@@ -238,20 +286,20 @@ Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
                        ? ": 0.6 m \u2259 " + format_value("%.3g", maneuver.semi_axes[0]) +
                              " m/s per rad/s, \u03ba " + format_value("%.3g", maneuver.condition)
                        : ": degenerate";
-  rows.push_back({palette::kManeuverability, true, maneuver_text});
-  rows.push_back({palette::kSteerArrow, false, "steer direction (along u)"});
+  rows.push_back({palette::kManeuverability, Swatch::loop, maneuver_text});
+  rows.push_back({palette::kSteerArrow, Swatch::line, "steer direction (along u)"});
   if (s.overlays.loads) {
-    rows.push_back({palette::kForce, false,
+    rows.push_back({palette::kForce, Swatch::line,
                     "contact force: 0.3 m \u2259 " +
                         format_value("%.0f", nominal_wheel_load(s.params)) + " N"});
   }
   if (s.overlays.grip) {
     rows.push_back(
-        {palette::kGripLow, true, "grip ring: filled by |f| / \u03bcN, red when sliding"});
+        {palette::kGripLow, Swatch::loop, "grip ring: filled by |f| / \u03bcN, red when sliding"});
   }
   if (s.overlays.truss && !s.truss.empty()) {
     const std::string full = format_value("%.0f", truss_full_scale(s.params));
-    rows.push_back({palette::kTrussTension, false,
+    rows.push_back({palette::kTrussTension, Swatch::line,
                     "truss: red pulls apart, blue pushes, full at " + full + " N; internal " +
                         format_value("%.0f", s.internal_force) + " N"});
   }
@@ -272,7 +320,15 @@ Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const float y = top_left.y + pad + line * k;
     const ImVec2 mid(top_left.x + pad + 0.5f * swatch, y + 0.5f * line);
-    if (rows[k].loop) {  // ImGui 1.86 has no ellipse primitive: a squashed polygon
+    const ImVec2 left_end(mid.x - 0.5f * swatch, mid.y), right_end(mid.x + 0.5f * swatch, mid.y);
+    if (rows[k].kind == Swatch::gradient) {
+      list->AddLine(left_end, mid, colour(palette::kRouteSlow), 3.0f);
+      list->AddLine(mid, right_end, colour(palette::kRouteFast), 3.0f);
+    } else if (rows[k].kind == Swatch::area) {
+      list->AddRectFilled(ImVec2(left_end.x, mid.y - 0.3f * line),
+                          ImVec2(right_end.x, mid.y + 0.3f * line), colour(rows[k].swatch, 0.7f));
+    } else if (rows[k].kind == Swatch::loop) {
+      // ImGui 1.86 has no ellipse primitive: a squashed polygon
       std::array<ImVec2, 20> points;
       for (std::size_t j = 0; j < points.size(); ++j) {
         const float t = 6.2831853f * j / points.size();
@@ -282,8 +338,7 @@ Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
       list->AddPolyline(points.data(), static_cast<int>(points.size()), colour(rows[k].swatch),
                         ImDrawFlags_Closed, 2.0f);
     } else {
-      list->AddLine(ImVec2(mid.x - 0.5f * swatch, mid.y), ImVec2(mid.x + 0.5f * swatch, mid.y),
-                    colour(rows[k].swatch), 3.0f);
+      list->AddLine(left_end, right_end, colour(rows[k].swatch), 3.0f);
     }
     list->AddText(font, size, ImVec2(top_left.x + pad + swatch + 6.0f, y + 2.0f),
                   IM_COL32(40, 44, 52, 255), rows[k].text.c_str());
@@ -301,6 +356,7 @@ void SceneRenderer::draw_labels(ImDrawList* draw_list, const Snapshot& snapshot,
   const Box legend_box = legend(draw_list, snapshot, region);
   grid_labels(draw_list, snapshot, camera, width, height, region, legend_box);
   truss_labels(draw_list, snapshot, camera, width, height, region);
+  waypoint_labels(draw_list, snapshot, camera, width, height, region);
   module_labels(draw_list, snapshot, camera, width, height, region);
 }
 
