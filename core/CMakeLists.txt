@@ -38,6 +38,7 @@ set(OMNICASTER_CORE_SOURCES
   planning/pose_path.cpp
   planning/reference_pipeline.cpp
   planning/driven_route.cpp
+  planning/route_energy.cpp
   planning/route_plan.cpp
   planning/route_timing.cpp
   planning/steer_along_path.cpp

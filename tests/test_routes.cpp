@@ -14,6 +14,7 @@
 #include "app/reports/route_report.hpp"
 #include "app/reports/scripted_run.hpp"
 #include "core/base/units.hpp"
+#include "core/dynamics/mass_distribution.hpp"
 #include "core/math/se2.hpp"
 #include "core/planning/route_timing.hpp"
 #include "tests/support/cli_fixture.hpp"
@@ -277,6 +278,53 @@ TEST(RoutesBeyondRigidBody, ARigidBodysSwerveAsksTheCastersMoreThanTheyHave) {
     RecordProperty(std::string(name) + "_twist_rms_mm_s", std::to_string(o.twist_rms * 1000));
     RecordProperty(std::string(name) + "_internal_force_max_N", std::to_string(o.internal));
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The motors' energy against its closed form: with lossless gears (η = 1) rest to rest along a
+// straight line, what the drives give the base comes back when it brakes, and what is left is the
+// rolling resistance's work, c_rr m g d (the loads sum to m g on a level floor). With the real
+// gears (η < 1) it is more. And the energy objective: no slower or faster plan of the same family,
+// timed independently here with the [limits] speeds scaled through --set, costs less.
+TEST(RoutesEnergy, TheMotorsEnergyIsTheRollingWorkOnLosslessGearsAndTheObjectiveIsItsLeast) {
+  const std::string text =
+      "robot = \"paper-4-motors\"\n[[waypoint]]\npose = [0.0, 0.0, 0.0]\n"
+      "[[waypoint]]\npose = [3.0, 0.0, 0.0]\n";
+  const RouteFile route = parse_route_toml(text, "straight.toml", kAssets / "routes");
+  const std::vector<std::string> lossless = {"motors.drive.efficiency=1.0",
+                                             "motors.steer.efficiency=1.0"};
+  const RoutePlanReport ideal = plan_route_file(route, lossless);
+  const double c_rr = route.world.world.ground.rolling_resistance;
+  const double m =
+      mass_distribution(ideal.params, ModuleVector::Zero(ideal.params.geometry.count)).total_mass;
+  const double rolling = c_rr * m * 9.81 * 3.0;
+  EXPECT_NEAR(ideal.plan.energy, rolling, 0.01 * rolling);
+  const RoutePlanReport real = plan_route_file(route, {});
+  EXPECT_GT(real.plan.energy, rolling / 0.75 * 0.99);  // the drives' η = 0.75 on the way
+  RecordProperty("rolling_work_J", std::to_string(rolling));
+  RecordProperty("lossless_energy_J", std::to_string(ideal.plan.energy));
+  RecordProperty("energy_J", std::to_string(real.plan.energy));
+
+  RouteFile frugal = route;
+  frugal.objective = PlanObjective::energy;
+  frugal.weight = 10.0;
+  const RoutePlanReport best = plan_route_file(frugal, {});
+  const double cost = best.plan.energy + 10.0 * best.plan.time;
+  EXPECT_LT(best.plan.speed_scale, 1.0);
+  EXPECT_GT(best.plan.time, real.plan.time);
+  EXPECT_LT(best.plan.energy, real.plan.energy);
+  const Limits& limits = real.params.limits;
+  for (double k : {0.2, 0.4, 0.6, 0.8, 1.0}) {
+    const RoutePlanReport other = plan_route_file(
+        route, {"limits.linear_speed=" + std::to_string(k * limits.linear_speed),
+                "limits.angular_speed=" + std::to_string(k * limits.angular_speed)});
+    EXPECT_LE(cost, other.plan.energy + 10.0 * other.plan.time + 1e-3 * cost) << k;
+  }
+  RecordProperty("energy_objective_scale", std::to_string(best.plan.speed_scale));
+  RecordProperty("energy_objective_J", std::to_string(best.plan.energy));
 }
 
 }  // namespace

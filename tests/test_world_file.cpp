@@ -76,8 +76,8 @@ TEST(WorldFile, ShippedWorldsLoad) {
     EXPECT_EQ(f.world.name, entry.path().stem().string());
     names.insert(f.world.name);
   }
-  EXPECT_EQ(names,
-            (std::set<std::string>{"flat", "polished", "ramp", "threshold", "tour", "wet-floor"}));
+  EXPECT_EQ(names, (std::set<std::string>{"flat", "polished", "ramp", "threshold", "tour",
+                                          "warehouse", "wet-floor"}));
   // the ramp world's ramp is 5°
   const WorldFile ramp = load_world("ramp", {}, "test", 0, "world");
   EXPECT_NEAR(std::atan2(ramp.world.obstacles[0].height, ramp.world.obstacles[0].length),

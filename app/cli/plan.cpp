@@ -2,10 +2,12 @@
 // obstacles (app/cli/README.md, Routes); --out writes it as a script that drives it.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <ostream>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/common.hpp"
+#include "app/files/input_error.hpp"
 #include "app/files/output_file.hpp"
 #include "app/reports/route_report.hpp"
 
@@ -21,11 +23,21 @@ struct Options {
   std::string out_path;
   std::string controller;
   std::string model = "powered_caster";
+  std::string objective;
+  std::optional<double> weight;
   bool json = false;
 };
 
 void run(const Options& o, std::ostream& out) {
-  const RouteFile route = load_route_file(o.route, o.robot, o.world);
+  RouteFile route = load_route_file(o.route, o.robot, o.world);
+  if (!o.objective.empty()) route.objective = *kPlanObjectives.find(o.objective);
+  if (o.weight) {
+    if (route.objective != PlanObjective::energy)
+      throw InputError("--weight", 0, "only the energy objective has one (--objective energy)");
+    if (!(*o.weight >= 0.0 && *o.weight <= 1e6))
+      throw InputError("--weight", 0, "must be from 0 to 1e6 W");
+    route.weight = *o.weight;
+  }
   const RoutePlanReport report = plan_route_file(route, o.overrides, *kPlanModels.find(o.model));
   if (!o.out_path.empty()) {
     const std::filesystem::path inputs[] = {o.route, route.robot_path};
@@ -65,6 +77,13 @@ void add_plan_command(CLI::App& app, std::ostream& out) {
                   "steer joints, no load transfer: a swerve planner's model, to compare)")
       ->check(CLI::IsMember(names_of(kPlanModels)))
       ->capture_default_str();
+  cmd->add_option("--objective", options->objective,
+                  "what the plan makes least: time, or energy (the motors' energy plus --weight "
+                  "times the time; default: the route's objective, else time)")
+      ->check(CLI::IsMember(names_of(kPlanObjectives)));
+  cmd->add_option("--weight", options->weight,
+                  "energy objective: what a second is worth [W] (the base's standby power, say; "
+                  "default: the route's, else 20)");
   cmd->add_flag("--json", options->json, "print the plan as JSON");
   cmd->callback([options, &out] { run(*options, out); });
 }

@@ -18,14 +18,15 @@ namespace {
 
 using namespace toml_helpers;
 
-constexpr std::array<std::string_view, 6> kTopLevelKeys = {"robot",     "world",    "controller",
-                                                           "clearance", "waypoint", "obstacle"};
+constexpr std::array<std::string_view, 8> kTopLevelKeys = {
+    "robot", "world", "controller", "clearance", "objective", "weight", "waypoint", "obstacle"};
 constexpr std::array<std::string_view, 5> kWaypointKeys = {"pose", "stop", "max_speed",
                                                            "free_heading", "steer_deg"};
 constexpr std::array<std::string_view, 2> kObstacleKeys = {"circle", "polygon"};
 
 // The physical ranges of a route's own numbers.
 constexpr PhysicalRange kClearanceRange{0.0, 10.0, "m"};
+constexpr PhysicalRange kWeightRange{0.0, 1e6, "W"};
 constexpr PhysicalRange kWaypointSpeedRange{0.0, 100.0, "m/s", true};
 
 void check_keys(const toml::table& table, std::span<const std::string_view> known,
@@ -131,6 +132,13 @@ RouteFile parse_route_toml(std::string_view text, const std::string& source_name
     rf.controller = choice_of(*mode, "controller", "mode", kControllerModes, at);
   if (const toml::node* clearance = root.get("clearance"))
     rf.clearance = number_in(*clearance, "clearance", kClearanceRange, at);
+  if (const toml::node* objective = root.get("objective"))
+    rf.objective = choice_of(*objective, "objective", "objective", kPlanObjectives, at);
+  if (const toml::node* weight = root.get("weight")) {
+    rf.weight = number_in(*weight, "weight", kWeightRange, at);
+    if (rf.objective != PlanObjective::energy)
+      at.fail(weight, "weight: only the energy objective has one (objective = \"energy\")");
+  }
   // the waypoints
   const toml::node* waypoints = root.get("waypoint");
   if (waypoints == nullptr)
@@ -186,6 +194,8 @@ std::string format_route_toml(const RouteFile& route, const std::string& robot_f
   if (route.controller)
     out << "controller = \"" << kControllerModes.name(*route.controller) << "\"\n";
   out << "clearance = " << float_text(route.clearance) << '\n';
+  if (route.objective == PlanObjective::energy)
+    out << "objective = \"energy\"\nweight = " << float_text(route.weight) << '\n';
   for (std::size_t k = 0; k < route.route.waypoints.size(); ++k) {
     const RouteWaypoint& w = route.route.waypoints[k];
     out << "\n[[waypoint]]\npose = [" << metres(w.pose.x()) << ", " << metres(w.pose.y()) << ", "

@@ -6,6 +6,8 @@
 //   world = "flat"                   optional: the world it runs in
 //   controller = "operational_space" optional: the mode `simulate --route` drives it in
 //   clearance = 0.05                 optional: the least gap to an obstacle [m]
+//   objective = "time"               optional: "time", or "energy" (the motors' energy plus
+//   weight = 20.0                      weight [W] × the time), core/planning/route_plan.hpp
 //   [[waypoint]]  pose = [x, y, theta_deg]; stop = true; max_speed = 0.5 [m/s];
 //                 free_heading = true; on the first only: steer_deg = [φ_1, …] (the casters at
 //                 the start; default: trailing the first motion). The first is the origin, at
@@ -33,6 +35,8 @@ struct RouteFile {
   std::optional<ControllerMode> controller;
   Route route;  // its obstacles: the route's own [[obstacle]] tables, then the world's keep-outs
   double clearance = 0.05;
+  PlanObjective objective = PlanObjective::time;
+  double weight = 20.0;             // [W], of the energy objective
   std::vector<int> waypoint_lines;  // the line of each [[waypoint]] header
   std::vector<int> obstacle_lines;  // of the route's own
 };

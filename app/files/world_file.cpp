@@ -217,8 +217,16 @@ WorldFile parse_world_toml(std::string_view text, const std::string& source_name
     }
   }
   if (const std::vector<ParamProblem> problems = validate(out.world); !problems.empty()) {
+    // the key with the obstacle's index among the file's tables
+    std::string key = problems.front().key;
+    if (key.rfind("obstacle[", 0) == 0) {
+      const std::size_t close = key.find(']');
+      const std::size_t k = std::stoul(key.substr(9, close - 9));
+      if (k < out.obstacle_index.size())
+        key = "obstacle[" + std::to_string(out.obstacle_index[k]) + key.substr(close);
+    }
     at.fail(node_for(root, problems.front().key, out.obstacle_index),
-            problems.front().key + ": " + problems.front().message);
+            key + ": " + problems.front().message);
   }
   return out;
 }

@@ -54,6 +54,8 @@ RoutePlanReport plan_route_file(const RouteFile& route, const std::vector<std::s
   report.rolling_resistance = route.world.world.ground.rolling_resistance;
   PlanOptions options;
   options.clearance = route.clearance;
+  options.objective = report.objective = route.objective;
+  options.weight = report.weight = route.weight;
   options.timing.rolling_resistance = report.rolling_resistance;
   options.timing.model = model;
   RoutePlanning planning = plan_route(report.params, route.world.world, route.route, options);
@@ -120,8 +122,13 @@ nlohmann::json plan_json(const RoutePlanReport& report) {
   }
   nlohmann::json binding = nlohmann::json::object();
   for (const auto& [name, seconds] : binding_seconds(plan)) binding[name] = seconds;
+  const bool energy = report.objective == PlanObjective::energy;
   return {{"time", plan.time},
           {"model", std::string(kPlanModels.name(report.model))},
+          {"objective", std::string(kPlanObjectives.name(report.objective))},
+          {"weight", energy ? nlohmann::json(report.weight) : nlohmann::json(nullptr)},
+          {"energy", plan.energy},
+          {"speed_scale", plan.speed_scale},
           {"min_clearance", json_number(plan.min_clearance)},
           {"footprint",
            [&] {
@@ -176,7 +183,13 @@ void print_plan(std::ostream& out, const RouteFile& route, const RoutePlanReport
   if (std::isfinite(plan.min_clearance))
     out << "  least clearance to an obstacle " << plan.min_clearance << " m (asked "
         << route.clearance << " m)\n";
-  out << "  binding:";
+  out << "  the motors' energy " << plan.energy << " J";
+  if (report.objective == PlanObjective::energy) {
+    out << " (objective: energy + " << report.weight
+        << " W x time = " << plan.energy + report.weight * plan.time << " J, at "
+        << plan.speed_scale << " of the [limits] speeds)";
+  }
+  out << "\n  binding:";
   for (const auto& [name, seconds] : binding_seconds(plan)) {
     out << " " << name << " " << std::setprecision(3) << seconds << " s ("
         << 100.0 * seconds / plan.time << "%)";

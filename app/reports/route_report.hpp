@@ -25,6 +25,8 @@ struct RoutePlanReport {
   PlanModel model = PlanModel::powered_caster;
   RoutePlan plan;
   double rolling_resistance = 0.0;
+  PlanObjective objective = PlanObjective::time;
+  double weight = 0.0;  // [W] of the energy objective
 };
 
 // The route's plan for its robot with `overrides` (--set).
@@ -43,7 +45,8 @@ std::string route_script(const RouteFile& route, const RoutePlanReport& report,
 // controller, else the robot's).
 DemoScript planned_script(const RouteFile& route, const RoutePlanReport& report);
 
-// `plan --json`: time, pieces, min_clearance, binding (the seconds each limit holds the plan) and
+// `plan --json`: time, objective, weight (null for time), energy, speed_scale, pieces,
+// min_clearance, binding (the seconds each limit holds the plan) and
 // the samples (t, pose, twist, acceleration, steer, joint_rates, joint_torques, grip_use, binding).
 nlohmann::json plan_json(const RoutePlanReport& report);
 

@@ -7,7 +7,9 @@
 
 #include "core/base/check.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
+#include "core/math/golden_section.hpp"
 #include "core/math/se2.hpp"
+#include "core/planning/route_energy.hpp"
 #include "core/planning/steer_along_path.hpp"
 
 namespace omnicaster {
@@ -185,8 +187,9 @@ std::string pose_text(const Pose2& p) {
 
 }  // namespace
 
-RoutePlanning plan_route(const RobotParams& params, const World& world, const Route& route,
-                         const PlanOptions& options) {
+// The time-optimal plan.
+static RoutePlanning fastest_plan(const RobotParams& params, const World& world, const Route& route,
+                                  const PlanOptions& options) {
   const std::vector<RouteWaypoint>& wps = route.waypoints;
   expect(wps.size() >= 2, "a route of two waypoints or more");
   const int n = params.geometry.count;
@@ -322,6 +325,33 @@ RoutePlanning plan_route(const RobotParams& params, const World& world, const Ro
   }
   plan.time = plan.pieces.back().start_time + plan.pieces.back().timed.time;
   return {std::move(plan), std::nullopt};
+}
+
+RoutePlanning plan_route(const RobotParams& params, const World& world, const Route& route,
+                         const PlanOptions& options) {
+  expect(options.weight >= 0.0, "a weight ≥ 0");
+  // the fastest plan under the [limits] speeds scaled by k, its energy by the real motors
+  const auto at_scale = [&](double k) {
+    RobotParams scaled = params;
+    scaled.limits.linear_speed *= k;
+    scaled.limits.angular_speed *= k;
+    RoutePlanning r = fastest_plan(scaled, world, route, options);
+    if (r.plan) {
+      r.plan->speed_scale = k;
+      for (const PlannedPiece& piece : r.plan->pieces)
+        r.plan->energy += path_energy(params, piece.timed);
+    }
+    return r;
+  };
+  RoutePlanning fastest = at_scale(1.0);
+  if (options.objective == PlanObjective::time || !fastest.plan) return fastest;
+  const auto cost = [&](const RoutePlanning& r) {
+    return r.plan ? r.plan->energy + options.weight * r.plan->time : kInfinity;
+  };
+  const double k =
+      golden_section([&](double k) { return cost(at_scale(k)); }, kMinSpeedScale, 1.0, 16);
+  RoutePlanning best = at_scale(k);
+  return cost(best) < cost(fastest) ? std::move(best) : std::move(fastest);
 }
 
 std::vector<TrajectorySample> plan_trajectory(const RoutePlan& plan, double step) {

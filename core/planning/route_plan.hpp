@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/name_table.hpp"
 #include "core/model/robot_params.hpp"
 #include "core/model/world.hpp"
 #include "core/planning/keep_out.hpp"
@@ -39,9 +40,23 @@ struct Route {
   std::vector<KeepOut> obstacles;
 };
 
+// What a plan makes least: its time, or the motors' energy (core/planning/route_energy.hpp) plus
+// `weight` [W] times its time: the power a second of the route is worth (the base's own standby
+// draw, say, so that the sum is what the battery gives). For energy the route is timed
+// time-optimally with the [limits] speeds scaled by k ∈ [kMinSpeedScale, 1], and k chosen by
+// golden-section search: slower costs less kinetic energy lost in the gears and more seconds.
+enum class PlanObjective { time, energy };
+inline constexpr NameTable<PlanObjective, 2> kPlanObjectives{{{
+    {PlanObjective::time, "time"},
+    {PlanObjective::energy, "energy"},
+}}};
+inline constexpr double kMinSpeedScale = 0.1;
+
 struct PlanOptions {
   TimingOptions timing;
   double clearance = 0.05;  // the least gap between the footprint and an obstacle [m]
+  PlanObjective objective = PlanObjective::time;
+  double weight = 20.0;  // [W]: the energy objective's price of a second
 };
 
 struct PlannedPiece {
@@ -57,6 +72,8 @@ struct RoutePlan {
   double time = 0.0;                                               // [s]
   double min_clearance = std::numeric_limits<double>::infinity();  // [m], along every path
   Polygon footprint;
+  double energy = 0.0;       // the motors' electrical energy along it [J]
+  double speed_scale = 1.0;  // k: the share of the [limits] speeds it was timed under
 };
 
 // Why a route has no plan: the waypoint it concerns (−1: none in particular) and why.
@@ -70,7 +87,8 @@ struct RoutePlanning {
   std::optional<RouteProblem> problem;
 };
 
-// @pre two waypoints or more, each finite; start_steer empty or one angle per module.
+// @pre two waypoints or more, each finite; start_steer empty or one angle per module; a weight
+//   ≥ 0.
 RoutePlanning plan_route(const RobotParams& params, const World& world, const Route& route,
                          const PlanOptions& options);
 

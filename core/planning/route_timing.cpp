@@ -178,6 +178,8 @@ static RouteTiming time_on_grid(const RobotParams& params, const World& world, c
     p.u = result.timing->u[std::min(k, m - 2)];
     p.point = points[k];
     p.values = point_values(models[k], grounds[k], p.u, p.w);
+    p.values_before =
+        k == 0 ? p.values : point_values(models[k], grounds[k], result.timing->u[k - 1], p.w);
     p.binding = result.timing->binding[k];
     p.stall_tangent = used_tangent[k];
     p.max_speed = max_speed[k];

@@ -32,7 +32,8 @@ struct TimedPoint {
   double w = 0.0;  // ṡ²
   double u = 0.0;  // s̈ from here to the next point (the last point: the interval before it)
   PathPoint point;
-  PointValues values;
+  PointValues values;          // at (u, w)
+  PointValues values_before;   // at the s̈ of the interval before it (the first point: values)
   std::int32_t binding = -1;   // the row that holds it (path_constraints.hpp), −1 for none
   double stall_tangent = 0.0;  // w̄: where the last pass made the stall lines linear
   double max_speed = 0.0;      // a waypoint's speed limit here (+∞ for none)
