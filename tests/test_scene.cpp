@@ -238,6 +238,7 @@ TEST_F(SceneTest, ThePlannedRouteIsDrawnWhereItLies) {
   for (int k = 0; k <= 40; ++k) {
     route->path.emplace_back(s.pose.x() - 1.0 + 0.05 * k, s.pose.y() + 0.55);
     route->speed.push_back(k < 20 ? 0.05 : 1.0);
+    route->margin.push_back(k < 20 ? 0.8 : 0.0);  // the slow half has room, the fast is at a limit
   }
   route->top_speed = 1.0;
   route->obstacles.push_back({{s.pose.x() + 0.7, s.pose.y() - 0.7},
@@ -261,6 +262,13 @@ TEST_F(SceneTest, ThePlannedRouteIsDrawnWhereItLies) {
   const Rgb8 inside = at(with, s.pose.x() + 0.8, s.pose.y() - 0.6);
   EXPECT_LT(luminance(inside), luminance(at(without, s.pose.x() + 0.8, s.pose.y() - 0.6)) - 40);
   write_png("scene_test_route.png", with, kWidth, kHeight);
+  // coloured by margin: the other way round
+  s.overlays.margin = true;
+  const std::vector<unsigned char> by_margin = render(gl, scene, s);
+  const Rgb8 roomy = at(by_margin, s.pose.x() - 0.73, y),
+             tight = at(by_margin, s.pose.x() + 0.62, y);
+  EXPECT_GT(roomy.b, roomy.r + 60) << "teal: " << roomy.r << " " << roomy.g << " " << roomy.b;
+  EXPECT_GT(tight.r, tight.b + 60) << "amber: " << tight.r << " " << tight.g << " " << tight.b;
 }
 
 TEST_F(SceneTest, SameSnapshotSameBytes) {

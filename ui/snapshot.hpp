@@ -53,6 +53,8 @@ struct RouteDrawing {
   std::vector<Eigen::Vector2d> path;
   std::vector<double> speed;                             // [m/s], one per path point
   double top_speed = 0.0;                                // [m/s]
+  // per path point, 1 − the largest share of any limit in use (0: at a limit)
+  std::vector<double> margin;
   std::vector<std::vector<Eigen::Vector2d>> obstacles;   // closed outlines
   std::vector<std::vector<Eigen::Vector2d>> footprints;  // closed outlines, every 0.25 m of path
   struct Waypoint {
@@ -160,6 +162,7 @@ struct ViewOverlays {
   bool loads = true;  // the contact-force arrows: normal load and friction at each contact
   bool grip = true;   // the grip rings: |f| / (μ N) about each contact, red once sliding
   bool truss = true;  // the virtual truss between the contacts: tensions, internal force
+  bool margin = false;  // a planned path coloured by its limits' margin instead of its speed
   bool operator==(const ViewOverlays&) const = default;
 };
 

@@ -61,7 +61,8 @@ struct RenderOptions {
   std::string video;
   std::string panels;
   std::string world;
-  std::string plant;  // the base as built, when it is not the script's robot
+  std::string plant;          // the base as built, when it is not the script's robot
+  bool route_margin = false;  // a route's path coloured by its margin, not its speed
   FaultOptions faults;
   bool json = false;
 };
@@ -97,6 +98,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   ViewState view;
   view.status_note = "headless (OSMesa)";
   if (panels) view.panels = *panels;
+  view.overlays.margin = o.route_margin;
   HeadlessRenderer renderer(size.width, size.height);
   FrameWriter writer(size.width, size.height, o.fps, o.video);
 
@@ -223,6 +225,9 @@ void add_render_commands(CLI::App& app, std::ostream& out) {
       "--panels", render->panels,
       "panels to show: wheels,ellipses,ellipsoids,polar,design,controller,timeseries,status,"
       "motors,capacity,plan");
+  r->add_flag(
+      "--route-margin", render->route_margin,
+      "colour a route's path by its limits' margin (amber at a limit) instead of its speed");
   render->faults.add_to(*r);
   r->add_option("--plant", render->plant,
                 "the base as built: Bullet builds this robot file while the controller, odometry "

@@ -48,6 +48,10 @@ std::shared_ptr<const RouteDrawing> route_drawing(const RoutePlan& plan, const R
       out->path.push_back(p.point.pose.head<2>());
       const double speed = p.values.twist.head<2>().norm();
       out->speed.push_back(speed);
+      const TimingCheck excess = point_excess(params, p.values);
+      out->margin.push_back(std::clamp(
+          -std::max({excess.torque, excess.rate, excess.grip, excess.speed, excess.acceleration}),
+          0.0, 1.0));
       out->top_speed = std::max(out->top_speed, speed);
       if (p.s >= next_footprint) {
         out->footprints.push_back(placed(plan.footprint, p.point.pose));

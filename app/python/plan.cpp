@@ -79,7 +79,8 @@ py::object plan_arrays(const RoutePlanReport& report) {
 }
 
 py::object plan_py(const py::handle& route, const py::handle& robot, const py::handle& world,
-                   const py::handle& obstacles) {
+                   const py::handle& obstacles, const py::handle& objective,
+                   const py::handle& weight) {
   std::string robot_name, world_name;
   std::vector<std::string> overrides;
   std::filesystem::path robot_path;
@@ -107,6 +108,19 @@ py::object plan_py(const py::handle& route, const py::handle& robot, const py::h
     file = parse_route_toml(route_text(robot_path, route, obstacles), "route",
                             std::filesystem::current_path(), robot_name, world_name);
   }
+  if (!objective.is_none()) {
+    const std::string name = py::str(objective);
+    const std::optional<PlanObjective> o = kPlanObjectives.find(name);
+    if (!o) throw InputError("objective", 0, "must be 'time' or 'energy', got '" + name + "'");
+    file.objective = *o;
+  }
+  if (!weight.is_none()) {
+    if (file.objective != PlanObjective::energy)
+      throw InputError("weight", 0, "only the energy objective has one (objective='energy')");
+    const double w = number_argument(weight, "weight");
+    if (!(w >= 0.0 && w <= 1e6)) throw InputError("weight", 0, "must be from 0 to 1e6 W");
+    file.weight = w;
+  }
   RoutePlanReport report;
   {
     py::gil_scoped_release release;
@@ -120,9 +134,11 @@ py::object plan_py(const py::handle& route, const py::handle& robot, const py::h
 void bind_plan(py::module_& m) {
   m.def("plan", &plan_py, py::arg("route"), py::kw_only(), py::arg("robot") = py::none(),
         py::arg("world") = py::none(), py::arg("obstacles") = py::none(),
+        py::arg("objective") = py::none(), py::arg("weight") = py::none(),
         "The keys of `plan --json`, the samples as arrays: a route file's path, or waypoints "
         "((x, y, theta_deg) or dicts of a [[waypoint]]'s keys) for `robot`, with `obstacles` "
-        "((x, y, radius) or dicts with circle or polygon)");
+        "((x, y, radius) or dicts with circle or polygon); `objective` 'time' or 'energy' with "
+        "its `weight` [W] (default: the route's)");
 }
 
 }  // namespace omnicaster::python

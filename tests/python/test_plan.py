@@ -42,6 +42,22 @@ def test_waypoints_in_python_are_the_same_route_as_a_file(cli, tmp_path):
                                rtol=1e-12, atol=1e-12)
 
 
+def test_the_energy_objective_is_plan_json_and_trades_time_for_energy(cli):
+    expected = json.loads(cli("plan", "--route", CORRIDOR, "--objective", "energy", "--weight",
+                              "10", "--json").stdout)
+    got = oc.plan(CORRIDOR, objective="energy", weight=10)
+    fastest = oc.plan(CORRIDOR)
+    assert got["objective"] == "energy" and got["weight"] == 10
+    assert got["time"] == pytest.approx(expected["time"], rel=1e-12)
+    assert got["energy"] == pytest.approx(expected["energy"], rel=1e-12)
+    assert got["time"] > fastest["time"] and got["energy"] < fastest["energy"]
+    assert got["energy"] + 10 * got["time"] < fastest["energy"] + 10 * fastest["time"]
+    with pytest.raises(ValueError, match="weight"):
+        oc.plan(CORRIDOR, weight=10)
+    with pytest.raises(ValueError, match="objective"):
+        oc.plan(CORRIDOR, objective="speed")
+
+
 def test_bad_waypoints_are_named():
     with pytest.raises(ValueError, match=r"route\[1\]: expected x, y, theta_deg, got shape \(2,\)"):
         oc.plan([(0, 0, 0), (1, 2)], robot="paper-4")

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -701,11 +702,15 @@ void status_panel(const Snapshot& s, PanelCommands& commands) {
   const auto control_w = [&](const char* label) {
     return box + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x + style.ItemSpacing.x;
   };
-  constexpr std::array<std::pair<bool ViewOverlays::*, const char*>, 3> kOverlays = {{
+  // with a route, how its path is coloured: by speed, or by margin
+  constexpr std::array<std::pair<bool ViewOverlays::*, const char*>, 4> kAll = {{
       {&ViewOverlays::loads, "loads"},
       {&ViewOverlays::grip, "grip"},
       {&ViewOverlays::truss, "truss"},
+      {&ViewOverlays::margin, "margin"},
   }};
+  const std::span<const std::pair<bool ViewOverlays::*, const char*>> kOverlays(
+      kAll.data(), s.route && !s.route->path.empty() ? 4 : 3);
   float width = ImGui::CalcTextSize("camera").x + control_w("follow") + control_w("fixed") +
                 control_w("top") + 1.5f * ImGui::GetFontSize();
   for (const auto& [flag, label] : kOverlays) width += control_w(label);

@@ -92,7 +92,7 @@ struct PanelState {
 struct PanelCommands {
   std::optional<InertiaMetric> metric;                    // Ellipses/Polar/Design metric selector
   std::optional<CameraMode> camera_mode;                  // Status line camera buttons
-  std::optional<ViewOverlays> overlays;                   // Status line: loads, grip, truss
+  std::optional<ViewOverlays> overlays;  // Status line: loads, grip, truss (a route's margin)
   std::optional<PanelVisibility> panels;                  // a window's close button
   std::optional<TorqueDistribution> torque_distribution;  // Controller panel's torque law
   bool any() const { return metric || camera_mode || overlays || panels || torque_distribution; }

@@ -111,8 +111,9 @@ void build_trails(const Snapshot& s, LineMesh& lines) {
 }
 
 // The planned route under the trails: the obstacles filled and outlined, the footprint's outline
-// every quarter metre, and the path coloured from slow (amber) to fast (teal) in eight steps.
-void build_route(const RouteDrawing& r, FlatMesh& mesh, LineMesh& lines) {
+// every quarter metre, and the path coloured from slow (amber) to fast (teal) in eight steps, or
+// with `by_margin` from at a limit (amber) to half of every limit to spare (teal).
+void build_route(const RouteDrawing& r, bool by_margin, FlatMesh& mesh, LineMesh& lines) {
   for (const std::vector<Eigen::Vector2d>& o : r.obstacles) {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const Eigen::Vector2d& p : o) centre += p / static_cast<double>(o.size());
@@ -124,7 +125,9 @@ void build_route(const RouteDrawing& r, FlatMesh& mesh, LineMesh& lines) {
   }
   constexpr int kSteps = 8;
   const auto step_of = [&](std::size_t k) {
-    const double f = r.top_speed > 0.0 ? r.speed[k] / r.top_speed : 0.0;
+    const double f = by_margin && k < r.margin.size() ? 2.0 * r.margin[k]
+                     : r.top_speed > 0.0              ? r.speed[k] / r.top_speed
+                                                      : 0.0;
     return std::clamp(static_cast<int>(f * kSteps), 0, kSteps - 1);
   };
   std::size_t start = 0;
@@ -269,7 +272,10 @@ palette::Rgb truss_colour(double tension, double full_scale) {
 
 void build_floor(const Snapshot& snapshot, const RobotLayout& layout, SceneGeometry& geometry) {
   build_shadows(snapshot, layout, geometry.floor_overlays);
-  if (snapshot.route) build_route(*snapshot.route, geometry.floor_overlays, geometry.floor_lines);
+  if (snapshot.route) {
+    build_route(*snapshot.route, snapshot.overlays.margin, geometry.floor_overlays,
+                geometry.floor_lines);
+  }
   build_trails(snapshot, geometry.floor_lines);
   build_ellipse(snapshot, snapshot.analysis.inertia(snapshot.metric), palette::kInertia,
                 geometry.floor_overlays, geometry.floor_lines);

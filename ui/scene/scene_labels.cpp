@@ -265,8 +265,10 @@ Box legend(ImDrawList* list, const Snapshot& s, const ViewRegion& region) {
   rows.push_back({palette::kTrailOdometry, Swatch::line, "odometry path"});
   if (s.route && !s.route->path.empty()) {
     rows.push_back({palette::kRouteSlow, Swatch::gradient,
-                    "planned path: amber at rest to teal at " +
-                        format_value("%.2f", s.route->top_speed) + " m/s"});
+                    s.overlays.margin ? std::string("planned path: amber at a limit to teal with "
+                                                    "half of every limit to spare")
+                                      : "planned path: amber at rest to teal at " +
+                                            format_value("%.2f", s.route->top_speed) + " m/s"});
     rows.push_back({palette::kFootprint, Swatch::line, "footprint along the plan"});
   }
   if (s.route && !s.route->obstacles.empty())
