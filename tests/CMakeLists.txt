@@ -82,6 +82,11 @@ if(OMNICASTER_BENCHMARKS)
     target_compile_definitions(omnicaster_bench PRIVATE OMNICASTER_BIN="$<TARGET_FILE:omnicaster>")
     add_dependencies(omnicaster_bench omnicaster)
   endif()
+  if(TARGET omnicaster_session)
+    # the window's route editor replanning as a waypoint is dragged
+    target_sources(omnicaster_bench PRIVATE bench_route_editor.cpp)
+    target_link_libraries(omnicaster_bench PRIVATE omnicaster_session)
+  endif()
   # the figure-8 on Bullet and on MuJoCo side by side (README.md, Export)
   add_executable(omnicaster_bench_mujoco bench_mujoco.cpp)
   target_link_libraries(omnicaster_bench_mujoco PRIVATE omnicaster_export omnicaster_run

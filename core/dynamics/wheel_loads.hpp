@@ -22,4 +22,13 @@ ModuleVector wheel_loads(const RobotParams& params, const ModuleVector& steer,
                          const Eigen::Vector2d& acceleration = Eigen::Vector2d::Zero(),
                          const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81));
 
+// The same loads as an affine function of the acceleration, N(a) = base + per_acceleration · a
+// (exact: the balance is linear in a), from one mass distribution and one solve.
+struct WheelLoadModel {
+  ModuleVector base;
+  Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxModules, 2> per_acceleration;
+};
+WheelLoadModel wheel_load_model(const RobotParams& params, const ModuleVector& steer,
+                                const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81));
+
 }  // namespace omnicaster

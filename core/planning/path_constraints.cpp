@@ -65,13 +65,10 @@ std::optional<PointModel> point_model(const RobotParams& params, const PathPoint
   m.curvature = point.curvature;
   const InverseJacobian inverse = augmented_inverse_jacobian(params, point.steer);
   m.rate = inverse * point.tangent;
-  // loads: affine in the origin's acceleration (two unit accelerations give the map)
-  m.load0 = wheel_loads(params, point.steer, Eigen::Vector2d::Zero(), ground.gravity);
-  Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxModules, 2> transfer(n, 2);
-  transfer.col(0) =
-      wheel_loads(params, point.steer, Eigen::Vector2d(1.0, 0.0), ground.gravity) - m.load0;
-  transfer.col(1) =
-      wheel_loads(params, point.steer, Eigen::Vector2d(0.0, 1.0), ground.gravity) - m.load0;
+  // loads: affine in the origin's acceleration
+  const WheelLoadModel loads = wheel_load_model(params, point.steer, ground.gravity);
+  m.load0 = loads.base;
+  const auto& transfer = loads.per_acceleration;
   m.load_u = full ? ModuleVector(transfer * point.tangent.head<2>()) : ModuleVector::Zero(n);
   m.load_w = full ? ModuleVector(transfer * point.origin_curvature) : ModuleVector::Zero(n);
   // the torque law's forces at the static grips, the wrench Λ_aug ẍ
