@@ -177,10 +177,9 @@ void fig5(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
       .smooth = true,
       .colour_label = "κ  (log scale of κ − 1)",
       .ideal_ratio = d.ideal_optimal_ratio,
-      .ideal_label = d.ideal_optimal_ratio
-                         ? "ideal joints (the paper's model): b = r/" +
-                               format_value("%.2f", 1.0 / *d.ideal_optimal_ratio)
-                         : "",
+      .ideal_label = d.ideal_optimal_ratio ? "ideal joints (the paper's model): b = r/" +
+                                                 format_value("%.2f", 1.0 / *d.ideal_optimal_ratio)
+                                           : "",
       .contours = d.contours};
   widgets::design_map_plot(list, theme, area, in, widgets::LegendAt::bottom);
 }
@@ -217,8 +216,9 @@ void fig6(ImDrawList* list, const draw::Theme& theme, const plot::Box& frame, co
   const float half = 0.5f * area.width();
   const plot::Box left{area.min, {area.min.x + half - 0.5f * em, area.max.y}};
   const plot::Box right{{area.min.x + half + 0.5f * em, area.min.y}, area.max};
-  for (const auto& [box, text] : {std::pair{left, std::string("on its motors")},
-                                  std::pair{right, std::string("on ideal joints (the paper's model)")}}) {
+  for (const auto& [box, text] :
+       {std::pair{left, std::string("on its motors")},
+        std::pair{right, std::string("on ideal joints (the paper's model)")}}) {
     draw::text(list, theme, {box.centre().x, box.min.y}, text, theme.text, Align::centre,
                Align::start);
   }

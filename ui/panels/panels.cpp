@@ -17,10 +17,12 @@
 #include "core/base/units.hpp"
 #include "core/dynamics/motors.hpp"
 #include "ui/panels/capacity_plot.hpp"
+#include "ui/panels/controller_panel.hpp"
 #include "ui/panels/draw.hpp"
 #include "ui/panels/ellipsoids_panel.hpp"
 #include "ui/panels/motor_plot.hpp"
 #include "ui/panels/plan_panel.hpp"
+#include "ui/panels/status_line.hpp"
 #include "ui/panels/widgets.hpp"
 
 namespace omnicaster {
@@ -48,17 +50,6 @@ widgets::LegendAt legend_side(const plot::Box& box) {
 }
 
 // Right-aligned text in the current table cell (or item width).
-void text_right(const std::string& s, bool dim = false) {
-  const float w = ImGui::CalcTextSize(s.c_str()).x;
-  const float avail = ImGui::GetContentRegionAvail().x;
-  if (avail > w) ImGui::SetCursorPosX(ImGui::GetCursorPosX() + avail - w);
-  if (dim) {
-    ImGui::TextDisabled("%s", s.c_str());
-  } else {
-    ImGui::TextUnformatted(s.c_str());
-  }
-}
-
 // A draw-list callback: clears each of the fill's rectangles of the framebuffer to its colour.
 void clear_backgrounds(const ImDrawList*, const ImDrawCmd* cmd) {
   const auto& fill = *static_cast<const PanelState::BackgroundFill*>(cmd->UserCallbackData);
@@ -161,7 +152,7 @@ void wheels_panel(const Snapshot& s, const draw::Theme& theme) {
       ImGui::TableNextColumn();
       ImGui::SetCursorPosY(y0 + 0.5f * (row_h - line) - 2.0f);
       if (warn) ImGui::PushStyleColor(ImGuiCol_Text, red);
-      text_right(value, dim);
+      widgets::text_right(value, dim);
       if (warn) ImGui::PopStyleColor();
     };
     // the module's number (circled red when the fault isolation names it) and dial
@@ -387,96 +378,6 @@ void design_panel(const Snapshot& s, const draw::Theme& theme, PanelState& state
               plot::format_kappa(o.worst_condition).c_str());
 }
 
-// --- Controller --------------------------------------------------------------------------------
-
-void controller_panel(const Snapshot& s, PanelCommands& commands) {
-  const ControllerGains& g = s.params.controller;
-  const Limits& l = s.params.limits;
-  const bool osc = s.mode == ControllerMode::operational_space;
-  ImGui::Text("mode: %s", osc ? "operational space (torque)" : "kinematic (resolved rate)");
-  // the gains, the ones in use bright
-  const auto gain = [](bool used, const std::string& text) {
-    if (used) {
-      ImGui::TextUnformatted(text.c_str());
-    } else {
-      ImGui::TextDisabled("%s", text.c_str());
-    }
-  };
-  gain(osc, "kp " + format_value("%.1f", g.kp) + " 1/s²");
-  ImGui::SameLine();
-  gain(osc, "  kv " + format_value("%.1f", g.kv) + " 1/s");
-  ImGui::SameLine();
-  gain(!osc, "  pose " + format_value("%.1f", g.pose_gain) + " 1/s");
-  ImGui::TextDisabled("≤ %.2f m/s, %.2f rad/s; %.2f m/s², %.2f rad/s²", l.linear_speed,
-                      l.angular_speed, l.linear_acceleration, l.angular_acceleration);
-  ImGui::TextDisabled("φ̇ ≤ %.1f, ρ̇ ≤ %.1f rad/s; τ ≤ %.0f, %.0f N m", l.steer_rate, l.drive_rate,
-                      l.steer_torque, l.drive_torque);
-  // the torque law (operational space only) and how hard the wheels push against each other
-  gain(osc, "torque law:");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(-1.0f);
-  const std::string current(kTorqueDistributions.name(g.torque_distribution));
-  if (ImGui::BeginCombo("##torque law", current.c_str())) {
-    for (const TorqueDistribution d :
-         {TorqueDistribution::zero_internal, TorqueDistribution::min_torque,
-          TorqueDistribution::grip_balanced}) {
-      const std::string name(kTorqueDistributions.name(d));
-      if (ImGui::Selectable(name.c_str(), g.torque_distribution == d) &&
-          g.torque_distribution != d) {
-        commands.torque_distribution = d;
-      }
-    }
-    ImGui::EndCombo();
-  }
-
-  // reference versus measured twist, in {B}
-  const ImGuiTableFlags flags =
-      ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg;
-  if (ImGui::BeginTable("twist", 4, flags)) {
-    ImGui::TableSetupColumn("{B}", ImGuiTableColumnFlags_WidthStretch, 1.2f);
-    for (const char* h : {"reference", "measured", "error"}) {
-      ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthStretch, 1.0f);
-    }
-    ImGui::TableHeadersRow();
-    const char* names[3] = {"vx [m/s]", "vy [m/s]", "ω [rad/s]"};
-    for (int k = 0; k < 3; ++k) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(names[k]);
-      for (const double v : {s.reference_twist[k], s.twist[k], s.twist[k] - s.reference_twist[k]}) {
-        ImGui::TableNextColumn();
-        text_right(format_value("%.3f", v));
-      }
-    }
-    ImGui::EndTable();
-  }
-  const double pos_err =
-      std::hypot(s.pose[0] - s.reference_pose[0], s.pose[1] - s.reference_pose[1]);
-  const double yaw_err = std::remainder(s.pose[2] - s.reference_pose[2], 2 * kPi);
-  const double drift = std::hypot(s.odometry_pose[0] - s.pose[0], s.odometry_pose[1] - s.pose[1]);
-  ImGui::Text("pose error %s mm, %s° · internal force %s N",
-              format_value("%.1f", pos_err * 1000.0).c_str(),
-              format_value("%.2f", rad_to_deg(yaw_err)).c_str(),
-              format_value("%.0f", s.internal_force).c_str());
-  ImGui::Text("odometry drift %s mm, residual %s rad/s",
-              format_value("%.1f", drift * 1000.0).c_str(),
-              format_value("%.4f", s.odometry_residual).c_str());
-  // what keeps the reference from the request: now, and how long each limit has so far
-  ImGui::TextUnformatted(
-      s.reference_limit == ReferenceLimit::none
-          ? "reference as asked"
-          : ("reference held by " + std::string(kReferenceLimits.name(s.reference_limit))).c_str());
-  std::string held;
-  for (const auto& [limit, name] : kReferenceLimits.entries) {
-    const double seconds = s.reference_limit_seconds[static_cast<std::size_t>(limit)];
-    if (limit == ReferenceLimit::none || seconds <= 0.0) continue;
-    held +=
-        (held.empty() ? "" : ", ") + std::string(name) + " " + format_value("%.1f", seconds) + " s";
-  }
-  ImGui::SameLine();
-  ImGui::TextDisabled("· so far %s", held.empty() ? "none" : held.c_str());
-}
-
 // --- Time series -------------------------------------------------------------------------------
 
 constexpr const char* kSeriesPages[] = {"twist", "joint rates", "torques"};
@@ -681,79 +582,6 @@ void capacity_panel(const Snapshot& s, const draw::Theme& theme) {
   in.commanded = c.commanded;
   in.measured = c.measured;
   widgets::capacity_plot(ImGui::GetWindowDrawList(), theme, box_of(origin, avail), in, true);
-}
-
-// --- Status line and caption ---------------------------------------------------------------------
-
-void status_panel(const Snapshot& s, PanelCommands& commands) {
-  ImGui::AlignTextToFramePadding();
-  ImGui::Text("t %.2f s", s.time);
-  ImGui::SameLine(0, 2.0f * ImGui::GetFontSize());
-  ImGui::Text("%.2f× real time", s.real_time_factor);
-  ImGui::SameLine(0, 2.0f * ImGui::GetFontSize());
-  ImGui::Text("%.1f frames/s", s.frame_rate);
-  if (!s.status_note.empty()) {
-    ImGui::SameLine(0, 2.0f * ImGui::GetFontSize());
-    ImGui::TextDisabled("%s", s.status_note.c_str());
-  }
-  // the view's bar at the right end: the camera, then what is drawn over the robot
-  const ImGuiStyle& style = ImGui::GetStyle();
-  const float box = ImGui::GetFrameHeight();
-  const auto control_w = [&](const char* label) {
-    return box + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x + style.ItemSpacing.x;
-  };
-  // with a route, how its path is coloured: by speed, or by margin
-  constexpr std::array<std::pair<bool ViewOverlays::*, const char*>, 4> kAll = {{
-      {&ViewOverlays::loads, "loads"},
-      {&ViewOverlays::grip, "grip"},
-      {&ViewOverlays::truss, "truss"},
-      {&ViewOverlays::margin, "margin"},
-  }};
-  const std::span<const std::pair<bool ViewOverlays::*, const char*>> kOverlays(
-      kAll.data(), s.route && !s.route->path.empty() ? 4 : 3);
-  float width = ImGui::CalcTextSize("camera").x + control_w("follow") + control_w("fixed") +
-                control_w("top") + 1.5f * ImGui::GetFontSize();
-  for (const auto& [flag, label] : kOverlays) width += control_w(label);
-  ImGui::SameLine(std::max(ImGui::GetWindowContentRegionMax().x - width, ImGui::GetCursorPosX()));
-  ImGui::TextUnformatted("camera");
-  for (const auto& [mode, label] :
-       {std::pair{CameraMode::follow, "follow"}, std::pair{CameraMode::fixed, "fixed"},
-        std::pair{CameraMode::top, "top"}}) {
-    ImGui::SameLine();
-    if (ImGui::RadioButton(label, s.camera.mode == mode) && s.camera.mode != mode) {
-      commands.camera_mode = mode;
-    }
-  }
-  ImGui::SameLine(0, 1.5f * ImGui::GetFontSize());
-  ViewOverlays overlays = s.overlays;
-  for (const auto& [flag, label] : kOverlays) {
-    if (flag != kOverlays.front().first) ImGui::SameLine();
-    if (ImGui::Checkbox(label, &(overlays.*flag))) commands.overlays = overlays;
-  }
-}
-
-void caption_window(const Snapshot& s, const PanelRect& rect) {
-  constexpr float kScale = 1.5f;
-  const float em = ImGui::GetFontSize();
-  const float wrap = std::max(rect.w - 3.0f * em, 8.0f * em);
-  const ImVec2 text = ImGui::CalcTextSize(s.caption.c_str(), nullptr, false, wrap / kScale);
-  const ImVec2 pad = ImGui::GetStyle().WindowPadding;
-  const ImVec2 size{text.x * kScale + 2.0f * pad.x + 2.0f, text.y * kScale + 2.0f * pad.y};
-  ImGui::SetNextWindowPos({rect.x + 0.5f * (rect.w - size.x), rect.y + 0.6f * em},
-                          ImGuiCond_Always);
-  ImGui::SetNextWindowSize(size, ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.55f);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav |
-                                 ImGuiWindowFlags_NoFocusOnAppearing;
-  if (ImGui::Begin(kCaptionWindow, nullptr, flags)) {
-    ImGui::SetWindowFontScale(kScale);
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(s.caption.c_str());
-    ImGui::PopTextWrapPos();
-    ImGui::SetWindowFontScale(1.0f);
-  }
-  ImGui::End();
 }
 
 }  // namespace

@@ -90,10 +90,10 @@ struct PanelState {
 // What the user asked for this frame; empty fields: nothing. The caller applies them to the next
 // snapshot (the panels never change the snapshot or the run).
 struct PanelCommands {
-  std::optional<InertiaMetric> metric;                    // Ellipses/Polar/Design metric selector
-  std::optional<CameraMode> camera_mode;                  // Status line camera buttons
-  std::optional<ViewOverlays> overlays;  // Status line: loads, grip, truss (a route's margin)
-  std::optional<PanelVisibility> panels;                  // a window's close button
+  std::optional<InertiaMetric> metric;    // Ellipses/Polar/Design metric selector
+  std::optional<CameraMode> camera_mode;  // Status line camera buttons
+  std::optional<ViewOverlays> overlays;   // Status line: loads, grip, truss (a route's margin)
+  std::optional<PanelVisibility> panels;  // a window's close button
   std::optional<TorqueDistribution> torque_distribution;  // Controller panel's torque law
   bool any() const { return metric || camera_mode || overlays || panels || torque_distribution; }
 };

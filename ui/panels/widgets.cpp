@@ -502,9 +502,9 @@ void design_map_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box
   // half a decade above it (closer to a κ = 1 valley the grid does not resolve them: they break
   // into loops around single nodes)
   const bool exact = !in.contours.empty();
-  for (const double level : plot::contour_levels(
-           {colours.level.lo + (exact ? 1e-6 : 0.5), colours.level.hi},
-           in.contour_threes && !in.compact)) {
+  for (const double level :
+       plot::contour_levels({colours.level.lo + (exact ? 1e-6 : 0.5), colours.level.hi},
+                            in.contour_threes && !in.compact)) {
     std::vector<plot::Segment> segments;
     if (exact) {
       const double kappa = plot::level_to_kappa(level);
@@ -696,6 +696,17 @@ void wheel_dial(ImDrawList* list, const draw::Theme& theme, ImVec2 c, float radi
   }
   if (!wheel.in_contact) {
     draw::text(list, theme, c, "air", theme.series[4], Align::centre, Align::centre);
+  }
+}
+
+void text_right(const std::string& s, bool dim) {
+  const float w = ImGui::CalcTextSize(s.c_str()).x;
+  const float avail = ImGui::GetContentRegionAvail().x;
+  if (avail > w) ImGui::SetCursorPosX(ImGui::GetCursorPosX() + avail - w);
+  if (dim) {
+    ImGui::TextDisabled("%s", s.c_str());
+  } else {
+    ImGui::TextUnformatted(s.c_str());
   }
 }
 

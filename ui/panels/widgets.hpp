@@ -127,4 +127,7 @@ void time_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
 void wheel_dial(ImDrawList* list, const draw::Theme& theme, ImVec2 centre, float radius,
                 const WheelSnapshot& wheel, const Limits& limits, ImU32 colour);
 
+// Text at the right of what is left of the line (dim: disabled text's colour).
+void text_right(const std::string& s, bool dim = false);
+
 }  // namespace omnicaster::widgets
