@@ -480,4 +480,8 @@ std::vector<double> Vehicle::state_vector() const {
   return x;
 }
 
+SolverStatistics Vehicle::solver_statistics() const {
+  return world_->solver->statistics();
+}
+
 }  // namespace omnicaster

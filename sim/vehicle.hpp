@@ -11,6 +11,7 @@
 #include "core/control/joint_servo.hpp"
 #include "core/model/robot_params.hpp"
 #include "core/model/world.hpp"
+#include "sim/solver_statistics.hpp"
 #include "sim/vehicle_masses.hpp"
 
 namespace omnicaster {
@@ -120,6 +121,8 @@ class Vehicle {
   ActuationMode mode() const { return mode_; }
   // The last command: joint rates in velocity mode, torques (before clamping) in torque mode.
   const JointVector& joint_command() const { return command_; }
+  // The solver's rows and iterations over every step so far, the settling's included.
+  SolverStatistics solver_statistics() const;
 
  private:
   void settle();

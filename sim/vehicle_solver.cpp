@@ -25,6 +25,10 @@ btScalar VehicleSolver::solveGroupCacheFriendlySetup(
   if (armature_ != nullptr) armature_->correct_free_motion();
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  statistics_.steps += 1;
+  statistics_.joint_rows += m_multiBodyNonContactConstraints.size();
+  statistics_.normal_rows += m_multiBodyNormalContactConstraints.size();
+  statistics_.friction_rows += m_multiBodyFrictionContactConstraints.size();
   // and every row's response (before the friction's warm start, which uses them)
   if (armature_ != nullptr) {
     armature_->correct_rows(
@@ -63,6 +67,17 @@ btScalar VehicleSolver::solveGroupCacheFriendlySetup(
     }
   }
   return result;
+}
+
+btScalar VehicleSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
+                                             int numBodies, btPersistentManifold** manifolds,
+                                             int numManifolds, btTypedConstraint** constraints,
+                                             int numConstraints, const btContactSolverInfo& info,
+                                             btIDebugDraw* debugDrawer) {
+  statistics_.iterations += 1;
+  return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds,
+                                                           numManifolds, constraints,
+                                                           numConstraints, info, debugDrawer);
 }
 
 }  // namespace omnicaster::sim_detail

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/joint_armature.hpp"
+#include "sim/solver_statistics.hpp"
 
 namespace omnicaster::sim_detail {
 
@@ -25,6 +26,12 @@ class VehicleSolver : public btMultiBodyConstraintSolver {
                                         btTypedConstraint** constraints, int numConstraints,
                                         const btContactSolverInfo& info,
                                         btIDebugDraw* debugDrawer) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                btPersistentManifold** manifolds, int numManifolds,
+                                btTypedConstraint** constraints, int numConstraints,
+                                const btContactSolverInfo& info,
+                                btIDebugDraw* debugDrawer) override;
+  const SolverStatistics& statistics() const { return statistics_; }
 
  private:
   struct LastFriction {
@@ -33,6 +40,7 @@ class VehicleSolver : public btMultiBodyConstraintSolver {
   };
   std::vector<LastFriction> last_;  // reused between steps
   JointArmature* armature_ = nullptr;
+  SolverStatistics statistics_;
 };
 
 }  // namespace omnicaster::sim_detail

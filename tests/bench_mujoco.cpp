@@ -4,13 +4,16 @@
 // file's with stiffer velocity actuators). Both loops are the same: the reference, the controller
 // (q̇ = J_aug⁻¹(φ) ẋ_cmd with pose feedback on odometry), the engine's step, the joints read back,
 // the odometry. One iteration is the whole 20 s run; the settling before t = 0 is not timed.
-// Counters: steps_per_second, real_time_factor and the twist RMS error against the reference
-// (twist_rms_mm_s linear, twist_rms_mrad_s angular).
+// Counters: steps_per_second, real_time_factor, the twist RMS error against the reference
+// (twist_rms_mm_s linear, twist_rms_mrad_s angular), and per step the solver's rows (the
+// contacts', the joints' own) and its iterations. On ideal joints (paper-4, the script's) and on
+// paper-4-motors.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "app/export/mjcf_export.hpp"
 #include "app/files/demo_script.hpp"
@@ -27,8 +30,10 @@ namespace {
 using testing::MujocoRunResult;
 using testing::MujocoSettings;
 
-DemoScript figure_8() {
-  return load_demo_script(std::filesystem::path(OMNICASTER_ASSET_DIR) / "demos/figure8.toml");
+// The figure-8 on `robot`: paper-4 (the script's, ideal joints) or paper-4-motors.
+DemoScript figure_8(const std::string& robot = "") {
+  return load_demo_script(std::filesystem::path(OMNICASTER_ASSET_DIR) / "demos/figure8.toml",
+                          robot);
 }
 
 RobotParams robot_of(const DemoScript& script) {
@@ -48,6 +53,7 @@ MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& param
   std::size_t next_event = 0;
   double linear_sq = 0.0, angular_sq = 0.0;
   VehicleState s = vehicle.state();
+  const SolverStatistics before = vehicle.solver_statistics();
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -76,6 +82,12 @@ MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& param
   MujocoRunResult out;
   out.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const SolverStatistics after = vehicle.solver_statistics();
+  const double per_step = 1.0 / static_cast<double>(after.steps - before.steps);
+  out.contact_rows = per_step * static_cast<double>(after.normal_rows - before.normal_rows +
+                                                    after.friction_rows - before.friction_rows);
+  out.other_rows = per_step * static_cast<double>(after.joint_rows - before.joint_rows);
+  out.iterations = per_step * static_cast<double>(after.iterations - before.iterations);
   out.steps = steps;
   out.final_pose = s.pose;
   out.linear_rms = std::sqrt(linear_sq / static_cast<double>(steps));
@@ -90,10 +102,13 @@ void report(benchmark::State& state, const MujocoRunResult& r, double sim_second
   state.counters["real_time_factor"] = sim_seconds * iterations / wall_total;
   state.counters["twist_rms_mm_s"] = 1e3 * r.linear_rms;
   state.counters["twist_rms_mrad_s"] = 1e3 * r.angular_rms;
+  state.counters["contact_rows"] = r.contact_rows;
+  state.counters["joint_rows"] = r.other_rows;
+  state.counters["iterations"] = r.iterations;
 }
 
-void BM_Figure8Bullet(benchmark::State& state) {
-  const DemoScript script = figure_8();
+void run_bullet(benchmark::State& state, const std::string& robot) {
+  const DemoScript script = figure_8(robot);
   const RobotParams params = robot_of(script);
   MujocoRunResult r;
   double wall = 0.0;
@@ -104,10 +119,20 @@ void BM_Figure8Bullet(benchmark::State& state) {
   }
   report(state, r, script.duration, wall);
 }
+
+void BM_Figure8Bullet(benchmark::State& state) {
+  run_bullet(state, "");
+}
 BENCHMARK(BM_Figure8Bullet)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
-void run_mujoco(benchmark::State& state, MujocoSettings settings) {
-  const DemoScript script = figure_8();
+// with paper-4-motors' motors: the rotors' armature on every row, the velocity loops' rows
+void BM_Figure8BulletMotors(benchmark::State& state) {
+  run_bullet(state, "paper-4-motors");
+}
+BENCHMARK(BM_Figure8BulletMotors)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void run_mujoco(benchmark::State& state, MujocoSettings settings, const std::string& robot = "") {
+  const DemoScript script = figure_8(robot);
   const RobotParams params = robot_of(script);
   testing::Mujoco mj = testing::load_mujoco(mjcf_text(params, script.world.world));
   if (!mj.model) {
@@ -134,6 +159,16 @@ void BM_Figure8MujocoExported(benchmark::State& state) {
   run_mujoco(state, MujocoSettings::exported);
 }
 BENCHMARK(BM_Figure8MujocoExported)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// the exported paper-4-motors: its rotors as the joints' armature; the velocity actuators' gains
+// are the export's (the loaded inertia over two steps), not the project's PI loops
+void BM_Figure8MujocoExportedMotors(benchmark::State& state) {
+  run_mujoco(state, MujocoSettings::exported, "paper-4-motors");
+}
+BENCHMARK(BM_Figure8MujocoExportedMotors)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_Figure8MujocoStiffActuators(benchmark::State& state) {
   run_mujoco(state, MujocoSettings::stiff_actuators);

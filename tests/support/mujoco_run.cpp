@@ -173,6 +173,13 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
         control_step(params, ControllerMode::kinematic, reference.reference, reading);
     for (int j = 0; j < 2 * n; ++j) d->ctrl[j] = command->rates[j];
     mj_step2(m, d);
+    for (int r = 0; r < d->nefc; ++r) {
+      const bool contact = d->efc_type[r] == mjCNSTR_CONTACT_FRICTIONLESS ||
+                           d->efc_type[r] == mjCNSTR_CONTACT_PYRAMIDAL ||
+                           d->efc_type[r] == mjCNSTR_CONTACT_ELLIPTIC;
+      (contact ? out.contact_rows : out.other_rows) += 1.0;
+    }
+    out.iterations += d->solver_iter;
     mj_step1(m, d);  // positions, velocities and sensors of the new state
     read(steer, rates);
     odometry = update_odometry(params, odometry, steer, rates, dt);
@@ -186,6 +193,9 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
   out.final_pose = mujoco_pose(mj);
   out.linear_rms = std::sqrt(linear_sq / static_cast<double>(steps));
   out.angular_rms = std::sqrt(angular_sq / static_cast<double>(steps));
+  out.contact_rows /= static_cast<double>(steps);
+  out.other_rows /= static_cast<double>(steps);
+  out.iterations /= static_cast<double>(steps);
   return out;
 }
 

@@ -60,6 +60,11 @@ struct MujocoRunResult {
   double angular_rms = 0.0;  // [rad/s]
   long steps = 0;
   double wall_seconds = 0.0;  // the stepping and the controller only (after settling)
+  // per step: the constraint rows the solver solved, the contacts' and the rest (joints'
+  // own: equality, limits, friction loss), and its iterations
+  double contact_rows = 0.0;
+  double other_rows = 0.0;
+  double iterations = 0.0;
 };
 
 // The script's twist events (body frame) at its physics rate, kinematic controller: each step
