@@ -23,7 +23,8 @@ ModuleVector wheel_loads(const RobotParams& params, const ModuleVector& steer,
                          const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81));
 
 // The same loads as an affine function of the acceleration, N(a) = base + per_acceleration · a
-// (exact: the balance is linear in a), from one mass distribution and one solve.
+// (exact: the balance is linear in a): the loads at rest and per unit acceleration along x and y,
+// from one mass distribution and one factorisation (each as wheel_loads gives it, to the bit).
 struct WheelLoadModel {
   ModuleVector base;
   Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxModules, 2> per_acceleration;
