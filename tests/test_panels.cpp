@@ -21,6 +21,7 @@
 #include "core/analyses/ellipses.hpp"
 #include "core/analyses/sweeps.hpp"
 #include "core/kinematics/platform_kinematics.hpp"
+#include "tests/support/frame_change.hpp"
 #include "tests/support/robots_for_tests.hpp"
 #include "ui/imgui_frame.hpp"
 #include "ui/panels/draw.hpp"
@@ -755,18 +756,10 @@ TEST(Panels, CapacityPanelDrawsTheSetsAndMarksTheCommandedAcceleration) {
   Snapshot t = s;
   t.capacity = moved;
   const std::vector<unsigned char> b = frame_of(gl, ui, t, state, nullptr);
-  long changed = 0, outside = 0;
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) {
-      const std::size_t k = 3 * (static_cast<std::size_t>(y) * kWidth + x);
-      if (a[k] == b[k] && a[k + 1] == b[k + 1] && a[k + 2] == b[k + 2]) continue;
-      ++changed;
-      const PanelRect& r = layout.capacity;
-      if (!(x >= r.x && x < r.x + r.w && y >= r.y && y < r.y + r.h)) ++outside;
-    }
-  }
-  EXPECT_GT(changed, 50);
-  EXPECT_EQ(outside, 0);
+  const testing::FrameChange change =
+      testing::frame_change(a, b, kWidth, kHeight, {layout.capacity});
+  EXPECT_GT(change.changed, 50);
+  EXPECT_EQ(change.outside, 0);
   // without the sets (forward kinematics undefined) the window says so
   Snapshot none = s;
   none.capacity = nullptr;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/platform/osmesa_context.hpp"
+#include "tests/support/frame_change.hpp"
 #include "tests/support/robots_for_tests.hpp"
 #include "ui/imgui_frame.hpp"
 #include "ui/panels/panels.hpp"
@@ -91,22 +92,11 @@ TEST(PlanPanel, TheCurrentPointMovesWithTheRunInsideThePanel) {
   EXPECT_FLOAT_EQ(w->Size.y, layout.plan.h);
   s.time = 3.0;
   const std::vector<unsigned char> b = frame(gl, ui, s, state);
-  long changed = 0, outside = 0;
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) {
-      const std::size_t k = 3 * (static_cast<std::size_t>(y) * kWidth + x);
-      if (a[k] == b[k] && a[k + 1] == b[k + 1] && a[k + 2] == b[k + 2]) continue;
-      ++changed;
-      const PanelRect &r = layout.plan, &status = layout.status;
-      const bool in = [&](const PanelRect& q) {
-        return x >= q.x && x < q.x + q.w && y >= q.y && y < q.y + q.h;
-      }(r);
-      const bool in_status = x >= status.x && x < status.x + status.w && y >= status.y;
-      if (!in && !in_status) ++outside;  // the status line prints the time
-    }
-  }
-  EXPECT_GT(changed, 100);
-  EXPECT_EQ(outside, 0);
+  // the status line prints the time: a change there is expected too
+  const testing::FrameChange change =
+      testing::frame_change(a, b, kWidth, kHeight, {layout.plan, layout.status});
+  EXPECT_GT(change.changed, 100);
+  EXPECT_EQ(change.outside, 0);
   // without a route: the window says so, and draws no plot
   Snapshot none = s;
   none.route = nullptr;

@@ -51,8 +51,8 @@ struct PlanProfile {
 
 struct RouteDrawing {
   std::vector<Eigen::Vector2d> path;
-  std::vector<double> speed;                             // [m/s], one per path point
-  double top_speed = 0.0;                                // [m/s]
+  std::vector<double> speed;  // [m/s], one per path point
+  double top_speed = 0.0;     // [m/s]
   // per path point, 1 − the largest share of any limit in use (0: at a limit)
   std::vector<double> margin;
   std::vector<std::vector<Eigen::Vector2d>> obstacles;   // closed outlines
@@ -159,9 +159,9 @@ struct CapacitySnapshot {
 
 // What the 3D view draws over the robot, each switched in the view bar (the status line).
 struct ViewOverlays {
-  bool loads = true;  // the contact-force arrows: normal load and friction at each contact
-  bool grip = true;   // the grip rings: |f| / (μ N) about each contact, red once sliding
-  bool truss = true;  // the virtual truss between the contacts: tensions, internal force
+  bool loads = true;    // the contact-force arrows: normal load and friction at each contact
+  bool grip = true;     // the grip rings: |f| / (μ N) about each contact, red once sliding
+  bool truss = true;    // the virtual truss between the contacts: tensions, internal force
   bool margin = false;  // a planned path coloured by its limits' margin instead of its speed
   bool operator==(const ViewOverlays&) const = default;
 };

@@ -23,6 +23,7 @@
 #include "ui/panels/motor_plot.hpp"
 #include "ui/panels/plan_panel.hpp"
 #include "ui/panels/status_line.hpp"
+#include "ui/panels/wheel_dial.hpp"
 #include "ui/panels/widgets.hpp"
 
 namespace omnicaster {

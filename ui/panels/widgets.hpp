@@ -120,13 +120,6 @@ void time_plot(ImDrawList* list, const draw::Theme& theme, const plot::Box& box,
                std::span<const double> t, std::span<const TimeLine> lines, const std::string& title,
                bool x_labels);
 
-// --- wheel dial ----------------------------------------------------------------------------------
-
-// A module seen from above in {B}: its steer-axis direction β (tick on the rim), the wheel along
-// ψ = β + φ, an arrow ∝ ρ̇ / ρ̇max along ±u, and an arc ∝ φ̇ / φ̇max at the rim.
-void wheel_dial(ImDrawList* list, const draw::Theme& theme, ImVec2 centre, float radius,
-                const WheelSnapshot& wheel, const Limits& limits, ImU32 colour);
-
 // Text at the right of what is left of the line (dim: disabled text's colour).
 void text_right(const std::string& s, bool dim = false);
 
