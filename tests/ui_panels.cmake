@@ -3,6 +3,9 @@
 omnicaster_test(test_panels SOURCES test_panels.cpp
   LIBS omnicaster_ui_panels omnicaster_platform)
 
+# the plots' geometry against the analyses, without GL
+omnicaster_test(test_plot_geometry SOURCES test_plot_geometry.cpp LIBS omnicaster_ui_panels)
+
 # the headless layout: the view's share of the frame, panels at the edges, the vehicle uncovered
 omnicaster_test(test_layout SOURCES test_layout.cpp LIBS omnicaster_ui_panels omnicaster_ui_scene)
 # the Ellipsoids panel's picture as geometry
