@@ -33,15 +33,6 @@ RouteEditor::RouteEditor(const std::string& robot, const std::string& world,
   changed();
 }
 
-RouteEditor::RouteEditor(const RouteFile& route, const std::string& robot_field,
-                         std::vector<std::string> overrides)
-    : robot_field_(robot_field),
-      overrides_(std::move(overrides)),
-      file_(route),
-      params_(load_robot_file(file_.robot_path, overrides_)) {
-  changed();
-}
-
 void RouteEditor::changed() {
   dirty_ = true;
   plan_.reset();

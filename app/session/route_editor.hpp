@@ -23,9 +23,6 @@ class RouteEditor {
   // @throws InputError where the robot or the world does not load.
   RouteEditor(const std::string& robot, const std::string& world,
               std::vector<std::string> overrides = {});
-  // The route file's route, to edit (its own obstacles kept).
-  RouteEditor(const RouteFile& route, const std::string& robot_field,
-              std::vector<std::string> overrides = {});
 
   // ---- edits (each marks the route to plan again; the start, waypoint 0, never moves)
   // A waypoint at the end, at `at` (world xy), facing as the last one does.
