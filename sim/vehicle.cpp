@@ -122,8 +122,8 @@ JointVector applied_joint_torques(const VehicleState& state) {
 }
 
 Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& start, double dt,
-                 const ModuleVector& start_steer)
-    : params_(params), dt_(dt) {
+                 const ModuleVector& start_steer, const StepOptions& options)
+    : params_(params), dt_(dt), options_(options) {
   if (const auto problems = validate(params); !problems.empty()) {
     throw std::invalid_argument("Vehicle: " + problems.front().key + " " +
                                 problems.front().message);
@@ -145,6 +145,8 @@ Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& sta
   last_normal_ = ModuleVector::Zero(params_.geometry.count);
   const int joints = 2 * params_.geometry.count;
   servo_integral_ = JointVector::Zero(joints);
+  applied_torque_ = JointVector::Zero(joints);
+  servo_wanted_ = JointVector::Zero(joints);
   feedforward_ = JointVector::Zero(joints);
   servo_integral_gain_ = JointVector::Zero(joints);
   servo_lower_ = JointVector::Zero(joints);
@@ -155,6 +157,14 @@ Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& sta
       const double inertia = loaded_joint_inertia(params_, kind, ground);
       servo_inertia_[kind][ground] = inertia;
       if (motor) servo_gains_[kind][ground] = velocity_servo_gains(*motor, inertia, dt_);
+    }
+    // explicit where every step is a contraction: the ground's gain on the airborne joint (the
+    // step after a wheel leaves the floor) keeps its pole 1 − h K' / I_air ≥ 0
+    if (motor && options_.explicit_servos) {
+      const ServoGains& g = servo_gains_[kind][true];
+      const double gain = g.proportional + dt_ * g.integral;
+      const double explicit_gain = gain / (1.0 + dt_ * gain / servo_inertia_[kind][true]);
+      servo_explicit_[kind] = dt_ * explicit_gain / servo_inertia_[kind][false] <= 1.0;
     }
   }
   // motors hold every joint still until the first command
@@ -191,7 +201,7 @@ void Vehicle::command_joint_rates(const JointVector& rates, const JointVector& f
   command_ = rates;
   feedforward_ = with_feedforward ? feedforward : JointVector::Zero(joints);
   for (int j = 0; j < joints; ++j) {
-    // a joint with a motor gets its loop's row for each step (prepare_actuators)
+    // a joint with a motor gets its loop (a row or a torque) for each step (prepare_actuators)
     if (joint_motor(params_, j) != nullptr) continue;
     world_->motors[static_cast<std::size_t>(j)]->set_target(rates[j],
                                                             torque_limit(params_.limits, j) * dt_);
@@ -237,6 +247,17 @@ void Vehicle::prepare_actuators() {
     servo_integral_gain_[j] = gains.integral;
     servo_lower_[j] = bounds.lower;
     servo_upper_[j] = bounds.upper;
+    if (servo_explicit_[kind]) {
+      // the implicit loop's torque solved with the joint's model inertia I instead of by the
+      // solver: τ = (K (q̇_cmd − q̇) + e^{−dt/T} τ_I + τ_ff) / (1 + dt K / I) from the step's start
+      // rate q̇, the same per-step pole 1 / (1 + dt K / I), and one row fewer
+      const double stiffness = 1.0 + dt_ * gain / servo_inertia_[kind][ground];
+      servo_wanted_[j] =
+          (gain * (command_[j] - speed) + servo_integral_[j] + feedforward_[j]) / stiffness;
+      applied_torque_[j] = std::clamp(servo_wanted_[j], bounds.lower, bounds.upper);
+      w.motors[static_cast<std::size_t>(j)]->set_target(0.0, 0.0);  // no row
+      continue;
+    }
     w.motors[static_cast<std::size_t>(j)]->set_servo(
         command_[j] + (servo_integral_[j] + feedforward_[j]) / gain, 1.0 / (dt_ * gain),
         bounds.lower * dt_, bounds.upper * dt_);
@@ -248,7 +269,9 @@ void Vehicle::update_servo_integrals() {
   sim_detail::BulletWorld& w = *world_;
   for (int j = 0; j < command_.size(); ++j) {
     if (joint_motor(params_, j) == nullptr) continue;
-    const double torque = w.motors[static_cast<std::size_t>(j)]->applied_impulse() / dt_;
+    const double torque = servo_explicit_[j % 2]
+                              ? servo_wanted_[j]
+                              : w.motors[static_cast<std::size_t>(j)]->applied_impulse() / dt_;
     const double lower = servo_lower_[j], upper = servo_upper_[j];
     const double tolerance = 1e-9 * std::max({1.0, std::abs(lower), std::abs(upper)});
     // no integration against a bound (anti-windup), and never past one
@@ -264,10 +287,9 @@ void Vehicle::step() {
   sim_detail::BulletWorld& w = *world_;
   prepare_actuators();
   // the step clears joint torques: apply them again every time
-  if (mode_ == ActuationMode::torque) {
-    for (int j = 0; j < applied_torque_.size(); ++j) {
+  for (int j = 0; j < applied_torque_.size(); ++j) {
+    if (mode_ == ActuationMode::torque || (mode_ == ActuationMode::velocity && servo_explicit_[j % 2]))
       w.body->addJointTorque(w.layout.joint(j), applied_torque_[j]);
-    }
   }
   // rolling resistance, c_rr N r against each wheel's spin (N from the last step). Under torque
   // control it is Coulomb friction on the drive joint, solved implicitly by the idle drive motor
@@ -330,11 +352,13 @@ VehicleState Vehicle::state() const {
     s.drive_rate[i] = body.getJointVel(layout.wheel(i));
     if (layout.suspension) s.suspension[i] = body.getJointPos(layout.strut(i));
     if (mode_ == ActuationMode::velocity) {
-      // what the motor applied during the last step
-      s.drive_torque[i] =
-          w.motors[static_cast<std::size_t>(drive_index(i))]->applied_impulse() / dt_;
-      s.steer_torque[i] =
-          w.motors[static_cast<std::size_t>(steer_index(i))]->applied_impulse() / dt_;
+      // what the motor applied during the last step: its loop's torque or its row's impulse
+      const auto applied = [&](int j) {
+        if (servo_explicit_[j % 2]) return applied_torque_[j];
+        return w.motors[static_cast<std::size_t>(j)]->applied_impulse() / dt_;
+      };
+      s.drive_torque[i] = applied(drive_index(i));
+      s.steer_torque[i] = applied(steer_index(i));
     } else {
       s.drive_torque[i] = applied_torque_[drive_index(i)];
       s.steer_torque[i] = applied_torque_[steer_index(i)];

@@ -66,6 +66,15 @@ struct KineticEnergies {
   double planar = 0.0;  // [J]
 };
 
+// How the step is computed (sim/README.md, Step cost): each switch trades a constraint row of the
+// solver for an explicit force with the same per-step pole. The defaults are the fast ones; the
+// benchmark (omnicaster_bench_mujoco) runs the others beside them.
+struct StepOptions {
+  // velocity loops of joints with motors as joint torques from the step's start rate, their
+  // gains such that the per-step pole is the implicit row's; false: one soft row per loop
+  bool explicit_servos = true;
+};
+
 class Vehicle {
  public:
   // The base at rest at `start` (x, y, θ of {B}) in `world`, its steer angles φ_i `start_steer`
@@ -75,7 +84,7 @@ class Vehicle {
   //   validate(World) refuses, dt ≤ 0, or steer angles that are not N finite numbers.
   Vehicle(const RobotParams& params, const World& world = World{},
           const Pose2& start = Pose2::Zero(), double dt = 1e-3,
-          const ModuleVector& start_steer = ModuleVector());
+          const ModuleVector& start_steer = ModuleVector(), const StepOptions& options = {});
   ~Vehicle();
   Vehicle(Vehicle&&) noexcept;
   Vehicle& operator=(Vehicle&&) noexcept;
@@ -134,10 +143,14 @@ class Vehicle {
   RobotParams params_;
   VehicleMasses masses_;
   double dt_;
+  StepOptions options_;
   long long steps_ = 0;
   ActuationMode mode_ = ActuationMode::velocity;
   JointVector command_;
-  JointVector applied_torque_;  // torque mode: the clamped torques applied every step
+  // torque mode: the clamped torques applied every step; velocity mode with explicit servos: the
+  // loops' torques of this step (joints with motors)
+  JointVector applied_torque_;
+  JointVector servo_wanted_;  // explicit servos: each loop's torque before its clamp
   ModuleVector last_normal_;    // the normal forces of the last step, for the rolling resistance
   // the velocity loops of the joints with motors (kinematic mode): each one's integral τ_I [N m],
   // and this step's gains and torque bounds [N m]
@@ -150,6 +163,7 @@ class Vehicle {
   // moves and its gains at this dt
   double servo_inertia_[2][2] = {};
   ServoGains servo_gains_[2][2] = {};
+  bool servo_explicit_[2] = {};  // per kind: the loop is a torque (StepOptions::explicit_servos)
   std::unique_ptr<sim_detail::BulletWorld> world_;
 };
 

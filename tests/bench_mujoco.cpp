@@ -41,9 +41,10 @@ RobotParams robot_of(const DemoScript& script) {
 }
 
 // the loop of testing::run_script_in_mujoco, on the Bullet vehicle
-MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& params) {
+MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& params,
+                              const StepOptions& options) {
   const double dt = 1.0 / script.physics_rate;
-  Vehicle vehicle(params, script.world.world, Pose2::Zero(), dt);  // settles 0.3 s
+  Vehicle vehicle(params, script.world.world, Pose2::Zero(), dt, {}, options);  // settles 0.3 s
   const int n = params.geometry.count;
   MotionRequest request;
   ReferenceState reference;
@@ -107,13 +108,14 @@ void report(benchmark::State& state, const MujocoRunResult& r, double sim_second
   state.counters["iterations"] = r.iterations;
 }
 
-void run_bullet(benchmark::State& state, const std::string& robot) {
+void run_bullet(benchmark::State& state, const std::string& robot,
+                const StepOptions& options = {}) {
   const DemoScript script = figure_8(robot);
   const RobotParams params = robot_of(script);
   MujocoRunResult r;
   double wall = 0.0;
   for (auto _ : state) {
-    r = run_in_bullet(script, params);
+    r = run_in_bullet(script, params, options);
     state.SetIterationTime(r.wall_seconds);
     wall += r.wall_seconds;
   }
@@ -126,6 +128,14 @@ void BM_Figure8Bullet(benchmark::State& state) {
 BENCHMARK(BM_Figure8Bullet)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // with paper-4-motors' motors: the rotors' armature on every row, the velocity loops' rows
+void BM_Figure8BulletMotorsRows(benchmark::State& state) {
+  run_bullet(state, "paper-4-motors", {.explicit_servos = false});
+}
+BENCHMARK(BM_Figure8BulletMotorsRows)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
 void BM_Figure8BulletMotors(benchmark::State& state) {
   run_bullet(state, "paper-4-motors");
 }

@@ -182,9 +182,10 @@ double bandwidth_of_step(const std::vector<double>& step, double dt) {
 // Every drive stepped to `rate` from rest with the casters trailing along x (on the ground, the
 // base moves with them) or with the base lifted 3 m (in the air, each wheel spins alone); wheel 0's
 // rate over `seconds`, as a fraction of the step.
-std::vector<double> drive_step(double dt, bool in_the_air, double rate, double seconds) {
+std::vector<double> drive_step(double dt, bool in_the_air, double rate, double seconds,
+                               const StepOptions& options = {}) {
   const RobotParams p = robot();
-  Vehicle v(p, World{}, Pose2::Zero(), dt);
+  Vehicle v(p, World{}, Pose2::Zero(), dt, {}, options);
   ModuleVector steer(4);
   for (int i = 0; i < 4; ++i) steer[i] = -p.geometry.beta[static_cast<std::size_t>(i)];
   v.set_motion(Pose2::Zero(), steer, Twist::Zero(), JointVector::Zero(8), in_the_air ? 3.0 : 0.0);
@@ -231,6 +232,39 @@ TEST(Motors, TheVelocityLoopIsStableAtEveryPhysicsRate) {
       EXPECT_LT(std::abs(step.back() - step[step.size() - tail]), 0.01);
     }
   }
+}
+
+// The loops as explicit torques (the default) against the same loops as soft solver rows: the
+// same step response to 4% of the step, on the ground (where the base's coupling makes the inertia
+// the model's only on average) and in the air (whose first steps still take the ground's gains,
+// from the contact before the lift, where a row and a torque differ most); one row a
+// step per loop fewer where the step allows it (1 kHz), the rows kept where it does not (100 Hz,
+// where the ground's gain would overshoot a joint that just left the floor).
+TEST(Motors, TheVelocityLoopsAreTorquesWhereTheStepAllowsTheRowsElsewhere) {
+  for (const bool air : {false, true}) {
+    SCOPED_TRACE(air ? "in the air" : "on the ground");
+    const std::vector<double> torques = drive_step(1e-3, air, 4.0, 0.3);
+    const std::vector<double> rows = drive_step(1e-3, air, 4.0, 0.3, {.explicit_servos = false});
+    double worst = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      worst = std::max(worst, std::abs(torques[k] - rows[k]));
+    EXPECT_LT(worst, 0.04);
+    EXPECT_GT(torques[torques.size() / 2], 0.5);  // both really moved
+  }
+  const auto joint_rows_per_step = [](double dt, const StepOptions& options) {
+    Vehicle v(robot(), World{}, Pose2::Zero(), dt, {}, options);
+    JointVector command = JointVector::Zero(8);
+    command[drive_index(0)] = 2.0;
+    v.command_joint_rates(command);
+    const SolverStatistics before = v.solver_statistics();
+    for (int k = 0; k < 50; ++k) v.step();
+    const SolverStatistics after = v.solver_statistics();
+    return static_cast<double>(after.joint_rows - before.joint_rows) /
+           static_cast<double>(after.steps - before.steps);
+  };
+  EXPECT_EQ(joint_rows_per_step(1e-3, {}), 4.0);  // the springs' rows only
+  EXPECT_EQ(joint_rows_per_step(1e-3, {.explicit_servos = false}), 12.0);
+  EXPECT_EQ(joint_rows_per_step(1e-2, {}), 12.0);  // the loops' rows are back
 }
 
 // ---- 5. the swerve: the wheels do not fight

@@ -140,15 +140,18 @@ TEST(Simulation, SameScriptSameStateHash) {
 // The ideal joints' hashes are the first releases': motors.enabled = false is exactly the model
 // that had no motors (and paper-4 itself). The kinematic run on motors moved when its velocity
 // loops took the reference's feedforward (7aa688acc0557547 before); the reference pipeline's
-// swing bound and capacity do not bind on the figure-8, so the other three did not move.
+// swing bound and capacity do not bind on the figure-8, so the other three did not move. Both runs
+// on motors moved when the velocity loops became explicit torques instead of soft rows
+// (StepOptions::explicit_servos; 496602b66cace517 and 4fae8bef526d38ea before): the ideal
+// joints' rigid rows are unchanged, and so are their hashes.
 TEST(Simulation, PinnedFigure8Hashes) {
   DemoScript kinematic = demo("figure8", "paper-4-motors");
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8", "paper-4-motors");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "496602b66cace517")
+  EXPECT_EQ(run(kinematic).hash, "ac528f0d809cc1c4")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "4fae8bef526d38ea")
+  EXPECT_EQ(run(osc).hash, "8433d9bd1e74cf15")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
   EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "466a703271f72089")
       << "the kinematic figure-8 on ideal joints moved";
