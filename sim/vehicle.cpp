@@ -288,7 +288,8 @@ void Vehicle::step() {
   prepare_actuators();
   // the step clears joint torques: apply them again every time
   for (int j = 0; j < applied_torque_.size(); ++j) {
-    if (mode_ == ActuationMode::torque || (mode_ == ActuationMode::velocity && servo_explicit_[j % 2]))
+    if (mode_ == ActuationMode::torque ||
+        (mode_ == ActuationMode::velocity && servo_explicit_[j % 2]))
       w.body->addJointTorque(w.layout.joint(j), applied_torque_[j]);
   }
   // rolling resistance, c_rr N r against each wheel's spin (N from the last step). Under torque

@@ -151,7 +151,7 @@ class Vehicle {
   // loops' torques of this step (joints with motors)
   JointVector applied_torque_;
   JointVector servo_wanted_;  // explicit servos: each loop's torque before its clamp
-  ModuleVector last_normal_;    // the normal forces of the last step, for the rolling resistance
+  ModuleVector last_normal_;  // the normal forces of the last step, for the rolling resistance
   // the velocity loops of the joints with motors (kinematic mode): each one's integral τ_I [N m],
   // and this step's gains and torque bounds [N m]
   JointVector servo_integral_;
