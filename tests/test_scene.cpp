@@ -288,6 +288,41 @@ TEST_F(SceneTest, SameSnapshotSameBytes) {
   }
 }
 
+// Headless the panels are opaque, so the view is drawn inside their free region only: there it is
+// the whole frame's to the byte, and outside it the floor's clear colour alone.
+TEST_F(SceneTest, TheRegionAloneIsDrawnWherePanelsCoverTheRest) {
+  for (const CameraMode mode : {CameraMode::top, CameraMode::follow}) {
+    Snapshot s = paper_snapshot(mode);
+    s.overlays = ViewOverlays{};
+    const ViewRegion region{0.0, 0.0, 0.6 * kWidth, 0.7 * kHeight};  // the top left
+    scene.draw(s, kWidth, kHeight, region);
+    const std::vector<unsigned char> whole = gl.read_rgb();
+    scene.draw(s, kWidth, kHeight, region, SceneRenderer::ScenePixels::region);
+    const std::vector<unsigned char> clipped = gl.read_rgb();
+    const auto channel = [](float c) { return static_cast<int>(std::lround(255.0f * c)); };
+    const Rgb8 floor{channel(palette::kFloor.r), channel(palette::kFloor.g),
+                     channel(palette::kFloor.b)};
+    int inside_differ = 0, outside_drawn = 0, inside_not_floor = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        const Rgb8 a = pixel(whole, kWidth, x, y), b = pixel(clipped, kWidth, x, y);
+        const bool same = a.r == b.r && a.g == b.g && a.b == b.b;
+        const bool is_floor = std::abs(b.r - floor.r) <= 1 && std::abs(b.g - floor.g) <= 1 &&
+                              std::abs(b.b - floor.b) <= 1;
+        if (x < region.w && y < region.h) {
+          inside_differ += !same;
+          inside_not_floor += !is_floor;
+        } else {
+          outside_drawn += !is_floor;
+        }
+      }
+    }
+    EXPECT_EQ(inside_differ, 0);
+    EXPECT_EQ(outside_drawn, 0);
+    EXPECT_GT(inside_not_floor, 1000);  // the view is there
+  }
+}
+
 TEST_F(SceneTest, SupersampledRobotAgreesWithTheWholeFrameMultisampled) {
   // two independent anti-aliasing paths — the robot's rectangle drawn at 2×2 samples and
   // averaged, and the whole frame multisampled by GL and resolved — give nearly the same frame;

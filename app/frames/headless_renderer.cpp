@@ -43,7 +43,8 @@ std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, fl
                                       h, ImGui::GetFontSize())
                              .scene;
   const ViewRegion region{free.x, free.y, free.w, free.h};
-  parts_->scene.draw(snapshot, w, h, region);
+  // headless, the panels are opaque: the view is drawn where they leave it free
+  parts_->scene.draw(snapshot, w, h, region, SceneRenderer::ScenePixels::region);
   SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h, region);
   draw_panels(snapshot, parts_->panels, w, h, &parts_->layers);
   parts_->ui.end_frame();

@@ -105,6 +105,23 @@ Rect robot_rect(const SceneGeometry& geometry, const CameraMatrices& camera, int
   return r;
 }
 
+Rect intersection(const Rect& a, const Rect& b) {
+  const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const int x1 = std::min(a.x + a.width, b.x + b.width);
+  const int y1 = std::min(a.y + a.height, b.y + b.height);
+  if (x1 <= x0 || y1 <= y0) return {};
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// `region` (top-down pixels) in GL's bottom-up rows, whole pixels covering it
+Rect region_rect(const ViewRegion& region, int height) {
+  const int x0 = static_cast<int>(std::floor(region.x));
+  const int x1 = static_cast<int>(std::ceil(region.x + region.w));
+  const int top = static_cast<int>(std::floor(region.y));
+  const int bottom = static_cast<int>(std::ceil(region.y + region.h));
+  return {x0, height - bottom, x1 - x0, bottom - top};
+}
+
 }  // namespace
 
 struct SceneRenderer::Gl {
@@ -390,8 +407,8 @@ SceneRenderer::SceneRenderer(const SceneRendererOptions& options)
 
 SceneRenderer::~SceneRenderer() = default;
 
-void SceneRenderer::draw(const Snapshot& snapshot, int width, int height,
-                         const ViewRegion& region) {
+void SceneRenderer::draw(const Snapshot& snapshot, int width, int height, const ViewRegion& region,
+                         ScenePixels pixels) {
   // the camera first: it checks the size, pose and view
   const CameraMatrices camera =
       camera_matrices(snapshot.camera, snapshot.pose, width, height, region);
@@ -403,6 +420,11 @@ void SceneRenderer::draw(const Snapshot& snapshot, int width, int height,
                      g.backdrop.fog.triangle_count();
   const Rect frame{0, 0, width, height};
   const bool whole_frame = g.antialiasing == Antialiasing::frame;
+  // what is drawn after the clear: the frame, or the region alone where the panels hide the rest
+  // (GL's rows count from the bottom); the multisampled frame resolves whole
+  const Rect drawn = pixels == ScenePixels::region && !region.empty() && !whole_frame
+                         ? intersection(frame, region_rect(region, height))
+                         : frame;
   if (whole_frame) g.reserve_target(width, height);
 
   // the floor, into the multisampled target (frame) or straight into framebuffer 0
@@ -416,11 +438,12 @@ void SceneRenderer::draw(const Snapshot& snapshot, int width, int height,
   glClearColor(palette::kFloor.r, palette::kFloor.g, palette::kFloor.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glScissor(drawn.x, drawn.y, drawn.width, drawn.height);
   g.draw_floor(camera, width, height);
 
   // the robot
   if (g.antialiasing == Antialiasing::robot) {
-    const Rect r = robot_rect(g.geometry, camera, width, height);
+    const Rect r = intersection(robot_rect(g.geometry, camera, width, height), drawn);
     stats_.antialiased_pixels = static_cast<long>(r.width) * r.height;
     if (!r.empty()) g.draw_robot_supersampled(camera, r, width, height);
   } else {

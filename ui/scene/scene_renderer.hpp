@@ -64,8 +64,12 @@ class SceneRenderer {
   // @throws std::invalid_argument for a non-positive size, a size beyond GL_MAX_RENDERBUFFER_SIZE,
   //   or a non-finite pose or camera; std::runtime_error if a framebuffer is incomplete.
   // With a `region` (the panels' free region), the camera frames that region
-  // (camera_matrices); the whole frame is still drawn.
-  void draw(const Snapshot& snapshot, int width, int height, const ViewRegion& region = {});
+  // (camera_matrices); the whole frame is cleared, and drawn (ScenePixels::frame: translucent
+  // panels show it) or only inside the region (ScenePixels::region: opaque panels cover the rest,
+  // which keeps the floor's colour; on llvmpipe the region is what the frame costs).
+  enum class ScenePixels { frame, region };
+  void draw(const Snapshot& snapshot, int width, int height, const ViewRegion& region = {},
+            ScenePixels pixels = ScenePixels::frame);
 
   // Text for the view, drawn into `draw_list` (ImGui's background list, inside an ImGui frame):
   // a legend (the region's bottom left) with the trails' colours and the ellipses' and force
