@@ -1,7 +1,10 @@
 """Benchmarks of the Python package (./run.sh bench; medians of 5, JSON in out/bench_python.json):
   - the figure-8 stepped from Python in chunks of 100 steps against `omnicaster simulate`, each
     pinned to one core (taskset -c 0);
-  - a 16-run study (the figure-8 over caster offsets) on a pool of two workers against one.
+  - a 128-run study (the figure-8 over 16 caster offsets and 8 wheel radii) on a pool of two
+    workers against one (medians of 3, interleaved): each worker runs 64 or 128 rows, so that the study's own
+    start-up (the interpreter, the workers' spawn, the plot: about a second) is amortised;
+    reported whole and per worker.
     python3 tests/python/bench_python.py BUILD_DIR OUT.json"""
 
 import json
@@ -39,18 +42,25 @@ def python_rate(env):
     return float(out)
 
 
+STUDY_OFFSETS = [0.005 * k for k in range(1, 17)]
+STUDY_RADII = [0.04, 0.045, 0.05, 0.055, 0.06, 0.065, 0.07, 0.075]
+STUDY_RUNS = len(STUDY_OFFSETS) * len(STUDY_RADII)
+STUDY_REPETITIONS = 3
+
+
 def study_rate(workers, env):
-    plan = {"robot": "paper-4", "scripts": [FIGURE8],
-            "grid": {"geometry.caster_offset": [0.005 * k for k in range(1, 17)]}}
+    """Runs a second of the whole study (`python3 -m omnicaster.study`, its start and plot
+    included)."""
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "plan.toml")
         with open(path, "w") as f:
             f.write(f'robot = "paper-4"\nscripts = ["{FIGURE8}"]\n[grid]\n'
-                    f'"geometry.caster_offset" = {plan["grid"]["geometry.caster_offset"]}\n')
+                    f'"geometry.caster_offset" = {STUDY_OFFSETS}\n'
+                    f'"geometry.wheel_radius" = {STUDY_RADII}\n')
         start = time.perf_counter()
         subprocess.run([sys.executable, "-m", "omnicaster.study", path, "--out", folder,
                         "--workers", str(workers)], check=True, env=env, capture_output=True)
-        return 16 / (time.perf_counter() - start)
+        return STUDY_RUNS / (time.perf_counter() - start)
 
 
 def main():
@@ -59,15 +69,19 @@ def main():
     binary = os.path.join(build, "app", "omnicaster")
     cli = [cli_rate(binary) for _ in range(REPETITIONS)]
     py = [python_rate(env) for _ in range(REPETITIONS)]
-    one = [study_rate(1, env) for _ in range(REPETITIONS)]
-    two = [study_rate(2, env) for _ in range(REPETITIONS)]
+    one, two = [], []
+    for _ in range(STUDY_REPETITIONS):  # interleaved: the machine's drift hits both alike
+        one.append(study_rate(1, env))
+        two.append(study_rate(2, env))
     result = {
         "figure8_steps_per_second": {"cli_median": statistics.median(cli),
                                      "python_chunks_of_100_median": statistics.median(py),
                                      "python_over_cli": statistics.median(py) / statistics.median(cli),
                                      "cli": cli, "python": py},
-        "study_runs_per_second": {"one_worker_median": statistics.median(one),
+        "study_runs_per_second": {"runs": STUDY_RUNS,
+                                  "one_worker_median": statistics.median(one),
                                   "two_workers_median": statistics.median(two),
+                                  "two_workers_per_worker": statistics.median(two) / 2,
                                   "two_over_one": statistics.median(two) / statistics.median(one),
                                   "one_worker": one, "two_workers": two},
     }
