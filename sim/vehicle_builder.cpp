@@ -11,6 +11,7 @@
 #include "core/dynamics/suspension.hpp"
 #include "core/kinematics/module_kinematics.hpp"
 #include "sim/bullet_world.hpp"
+#include "sim/vehicle_dynamics_world.hpp"
 #include "sim/world_builder.hpp"
 
 namespace omnicaster::sim_detail {
@@ -18,8 +19,9 @@ namespace omnicaster::sim_detail {
 namespace {
 
 constexpr double kMaxCoordinateVelocity = 1000.0;  // [rad/s]; Bullet's default 100 clamps silently
-// The PGS solver: at most kSolverIterations per step, stopping early once the sum of squared
-// impulse changes over an iteration is below (kSolverForceTolerance · dt)². Most steps of a smooth
+// The PGS solver: at most kSolverIterations per step, stopping early once the largest squared
+// impulse change of any row over an iteration is below (kSolverForceTolerance · dt)² (Bullet
+// 3.24's multibody solver takes the maximum over its rows, not their sum). Most steps of a smooth
 // run converge in a few iterations from the last step's impulses: Bullet's articulated warm
 // starting for the normal contacts, VehicleSolver's for their friction. Measured on the
 // paper base's 20 s figure-8 in velocity mode, with the suspension: 7.8 iterations a step on
@@ -183,8 +185,8 @@ std::unique_ptr<BulletWorld> build_world(const RobotParams& params, const Vehicl
   w->dispatcher = std::make_unique<FrictionDispatcher>(w->configuration.get(), &w->world);
   w->broadphase = std::make_unique<btDbvtBroadphase>();
   w->solver = std::make_unique<VehicleSolver>();
-  w->dynamics = std::make_unique<btMultiBodyDynamicsWorld>(w->dispatcher.get(), w->broadphase.get(),
-                                                           w->solver.get(), w->configuration.get());
+  w->dynamics = std::make_unique<VehicleDynamicsWorld>(w->dispatcher.get(), w->broadphase.get(),
+                                                       w->solver.get(), w->configuration.get());
   w->dynamics->setGravity(btVector3(0, 0, -kGravity));
   w->dynamics->getSolverInfo().m_solverMode |=
       SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_USE_ARTICULATED_WARMSTARTING;
