@@ -248,12 +248,10 @@ void Vehicle::prepare_actuators() {
     servo_lower_[j] = bounds.lower;
     servo_upper_[j] = bounds.upper;
     if (servo_explicit_[kind]) {
-      // the implicit loop's torque solved with the joint's model inertia I instead of by the
-      // solver: τ = (K (q̇_cmd − q̇) + e^{−dt/T} τ_I + τ_ff) / (1 + dt K / I) from the step's start
-      // rate q̇, the same per-step pole 1 / (1 + dt K / I), and one row fewer
-      const double stiffness = 1.0 + dt_ * gain / servo_inertia_[kind][ground];
-      servo_wanted_[j] =
-          (gain * (command_[j] - speed) + servo_integral_[j] + feedforward_[j]) / stiffness;
+      // solved with the joint's model inertia instead of by the solver: the same per-step pole
+      // on that inertia, and one row fewer
+      servo_wanted_[j] = servo_torque(gains, servo_inertia_[kind][ground], dt_, command_[j], speed,
+                                      servo_integral_[j], feedforward_[j]);
       applied_torque_[j] = std::clamp(servo_wanted_[j], bounds.lower, bounds.upper);
       w.motors[static_cast<std::size_t>(j)]->set_target(0.0, 0.0);  // no row
       continue;
@@ -272,14 +270,10 @@ void Vehicle::update_servo_integrals() {
     const double torque = servo_explicit_[j % 2]
                               ? servo_wanted_[j]
                               : w.motors[static_cast<std::size_t>(j)]->applied_impulse() / dt_;
-    const double lower = servo_lower_[j], upper = servo_upper_[j];
-    const double tolerance = 1e-9 * std::max({1.0, std::abs(lower), std::abs(upper)});
-    // no integration against a bound (anti-windup), and never past one
-    if (torque > lower + tolerance && torque < upper - tolerance) {
-      const double rate = w.body->getJointVel(w.layout.joint(j));
-      servo_integral_[j] += dt_ * servo_integral_gain_[j] * (command_[j] - rate);
-    }
-    servo_integral_[j] = std::clamp(servo_integral_[j], std::min(lower, 0.0), std::max(upper, 0.0));
+    const double rate = w.body->getJointVel(w.layout.joint(j));
+    servo_integral_[j] =
+        servo_integral_after(servo_integral_gain_[j], dt_, servo_integral_[j], torque,
+                             servo_lower_[j], servo_upper_[j], command_[j] - rate);
   }
 }
 

@@ -54,6 +54,7 @@ MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& param
   std::size_t next_event = 0;
   double linear_sq = 0.0, angular_sq = 0.0;
   VehicleState s = vehicle.state();
+  const double rest_load_error = testing::rest_load_error(params, s.steer, s.normal_force);
   const SolverStatistics before = vehicle.solver_statistics();
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
@@ -90,6 +91,7 @@ MujocoRunResult run_in_bullet(const DemoScript& script, const RobotParams& param
   out.other_rows = per_step * static_cast<double>(after.joint_rows - before.joint_rows);
   out.iterations = per_step * static_cast<double>(after.iterations - before.iterations);
   out.steps = steps;
+  out.rest_load_error = rest_load_error;
   out.final_pose = s.pose;
   out.linear_rms = std::sqrt(linear_sq / static_cast<double>(steps));
   out.angular_rms = std::sqrt(angular_sq / static_cast<double>(steps));
@@ -106,6 +108,7 @@ void report(benchmark::State& state, const MujocoRunResult& r, double sim_second
   state.counters["contact_rows"] = r.contact_rows;
   state.counters["joint_rows"] = r.other_rows;
   state.counters["iterations"] = r.iterations;
+  state.counters["rest_load_error_pct"] = 100.0 * r.rest_load_error;
 }
 
 void run_bullet(benchmark::State& state, const std::string& robot,
@@ -141,7 +144,8 @@ void BM_Figure8BulletMotors(benchmark::State& state) {
 }
 BENCHMARK(BM_Figure8BulletMotors)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
-void run_mujoco(benchmark::State& state, MujocoSettings settings, const std::string& robot = "") {
+void run_mujoco(benchmark::State& state, MujocoSettings settings, const std::string& robot = "",
+                testing::MujocoServos servos = testing::MujocoServos::velocity_actuators) {
   const DemoScript script = figure_8(robot);
   const RobotParams params = robot_of(script);
   testing::Mujoco mj = testing::load_mujoco(mjcf_text(params, script.world.world));
@@ -153,7 +157,7 @@ void run_mujoco(benchmark::State& state, MujocoSettings settings, const std::str
   MujocoRunResult r;
   double wall = 0.0;
   for (auto _ : state) {
-    r = testing::run_script_in_mujoco(mj, script, params);
+    r = testing::run_script_in_mujoco(mj, script, params, servos);
     state.SetIterationTime(r.wall_seconds);
     wall += r.wall_seconds;
   }
@@ -179,6 +183,13 @@ BENCHMARK(BM_Figure8MujocoExportedMotors)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+
+// the exported paper-4-motors driven by the project's PI loops (the Bullet vehicle's explicit
+// loops: the same gains, bandwidths and feedforward) through its motor actuators
+void BM_Figure8MujocoPiLoops(benchmark::State& state) {
+  run_mujoco(state, MujocoSettings::pi_loops, "paper-4-motors", testing::MujocoServos::pi_loops);
+}
+BENCHMARK(BM_Figure8MujocoPiLoops)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_Figure8MujocoStiffActuators(benchmark::State& state) {
   run_mujoco(state, MujocoSettings::stiff_actuators);

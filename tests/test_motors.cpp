@@ -191,6 +191,39 @@ TEST(JointServo, StableAtTheSlowestPhysicsRate) {
   for (const double v : step) EXPECT_LT(v, 1.5);
 }
 
+// servo_torque is the implicit step solved: on the inertia it is given, the torque it returns
+// and the rate it leads to satisfy τ = K (q̇_cmd − q̇') + τ_I + τ_ff with q̇' = q̇ + dt τ / I; and
+// stepped on a free inertia it gives the implicit loop's step response above, to rounding.
+TEST(JointServo, TheTorqueIsTheImplicitStepSolved) {
+  Motor m = datasheet_motor();
+  m.velocity_bandwidth = 20.0;
+  const double inertia = 0.13, dt = 1e-3;
+  const ServoGains k = velocity_servo_gains(m, inertia, dt);
+  const double gain = k.proportional + dt * k.integral;
+  for (const double rate : {-3.0, 0.0, 2.5}) {
+    const double tau = servo_torque(k, inertia, dt, 1.7, rate, 0.4, -0.25);
+    const double end_rate = rate + dt * tau / inertia;
+    EXPECT_NEAR(tau, gain * (1.7 - end_rate) + 0.4 - 0.25, 1e-12);
+  }
+  const std::vector<double> implicit = servo_step_response(k, inertia, dt, 1.0);
+  double rate = 0.0, integral = 0.0;
+  for (const double expected : implicit) {
+    integral *= std::exp(-dt / k.leak_time);
+    const double tau = servo_torque(k, inertia, dt, 1.0, rate, integral, 0.0);
+    rate += dt * tau / inertia;
+    integral = servo_integral_after(k.integral, dt, integral, tau, -1e9, 1e9, 1.0 - rate);
+    ASSERT_NEAR(rate, expected, 1e-9);
+  }
+}
+
+// Against a bound the integral stops (anti-windup), and it is never past one.
+TEST(JointServo, TheIntegralHoldsAtABound) {
+  EXPECT_EQ(servo_integral_after(100.0, 1e-3, 0.5, 2.0, -2.0, 2.0, 1.0), 0.5);  // at upper
+  EXPECT_EQ(servo_integral_after(100.0, 1e-3, 0.5, 3.0, -2.0, 2.0, 1.0), 0.5);  // beyond it
+  EXPECT_NEAR(servo_integral_after(100.0, 1e-3, 0.5, 1.0, -2.0, 2.0, 1.0), 0.6, 1e-12);
+  EXPECT_EQ(servo_integral_after(100.0, 1e-3, 1.95, 1.0, -2.0, 2.0, 1.0), 2.0);  // clamped
+}
+
 TEST(JointServo, LoadedInertiaCarriesTheRotorAndTheBase) {
   RobotParams p = paper_robot();
   p.motors.drive = datasheet_motor();

@@ -1,5 +1,6 @@
 #include "core/control/joint_servo.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -34,6 +35,21 @@ ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double
   // implicit step: q̇' = (I q̇ + dt K_p q̇_cmd) / (I + dt K_p), pole 1 / (1 + dt K_p / I)
   const double proportional = joint_inertia * std::expm1(alpha * omega * dt) / dt;
   return {proportional, beta * joint_inertia * omega * omega, 2.0 / (beta * omega)};
+}
+
+double servo_torque(const ServoGains& gains, double inertia, double dt, double command, double rate,
+                    double integral, double feedforward) {
+  expect(inertia > 0.0 && dt > 0.0, "a positive inertia and step");
+  const double gain = gains.proportional + dt * gains.integral;  // K
+  return (gain * (command - rate) + integral + feedforward) / (1.0 + dt * gain / inertia);
+}
+
+double servo_integral_after(double integral_gain, double dt, double integral, double wanted,
+                            double lower, double upper, double error) {
+  const double tolerance = 1e-9 * std::max({1.0, std::abs(lower), std::abs(upper)});
+  if (wanted > lower + tolerance && wanted < upper - tolerance)
+    integral += dt * integral_gain * error;
+  return std::clamp(integral, std::min(lower, 0.0), std::max(upper, 0.0));
 }
 
 }  // namespace omnicaster

@@ -1,7 +1,8 @@
 // The velocity loop of a joint with a motor, in kinematic mode (README.md, Motors; sim/README.md,
 // Motors): a PI controller on the joint rate whose gains follow from the motor's
 // velocity_bandwidth and the inertia the joint moves, with its torque clamped to the envelope
-// (core/dynamics/motors.hpp). The loop runs at the physics step; sim/ solves it implicitly.
+// (core/dynamics/motors.hpp). The loop runs at the physics step, implicit in the step's end rate:
+// as a torque solved with the joint's model inertia (servo_torque), or as a solver row (sim/).
 #pragma once
 
 #include "core/base/types.hpp"
@@ -35,5 +36,20 @@ struct ServoGains {
 };
 inline constexpr double kServoIntegralRatio = 0.1;  // β
 ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double dt);
+
+// The loop's torque over one step of dt: the backward Euler τ = K (q̇_cmd − q̇') + τ_I + τ_ff at
+// the step's end rate q̇' = q̇ + dt τ / I, with K = K_p + dt K_i (the integral's own increment
+// included), solved for a joint of inertia I: τ = (K (q̇_cmd − q̇) + τ_I + τ_ff) / (1 + dt K / I)
+// from the step's start rate q̇. Its pole is 1 / (1 + dt K / I) (0 to 1) on that inertia, and
+// 1 − dt K' / I' on another I', K' = K / (1 + dt K / I): below 0 once I' < dt K' (the caller
+// keeps that from happening). `integral` is τ_I already leaked over the step.
+double servo_torque(const ServoGains& gains, double inertia, double dt, double command, double rate,
+                    double integral, double feedforward);
+
+// The integral after a step of dt whose end rate q̇' missed the command by `error` = q̇_cmd − q̇',
+// the loop having wanted `wanted` of torque within [lower, upper]: it grows by dt K_i error
+// unless the torque sat on a bound (anti-windup), and never past one.
+double servo_integral_after(double integral_gain, double dt, double integral, double wanted,
+                            double lower, double upper, double error);
 
 }  // namespace omnicaster

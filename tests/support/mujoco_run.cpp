@@ -11,6 +11,9 @@
 #include <stdexcept>
 
 #include "core/control/control_step.hpp"
+#include "core/control/joint_servo.hpp"
+#include "core/dynamics/motors.hpp"
+#include "core/dynamics/wheel_loads.hpp"
 #include "core/estimation/odometry.hpp"
 #include "core/math/se2.hpp"
 #include "core/model/robot_params.hpp"
@@ -107,26 +110,108 @@ void apply_settings(Mujoco& mj, MujocoSettings settings) {
       m->geom_solref[mjNREF * g] = 0.02;
       m->geom_solref[mjNREF * g + 1] = 1.0;
     }
-  } else if (settings == MujocoSettings::stiff_actuators) {
+  } else if (settings == MujocoSettings::stiff_actuators || settings == MujocoSettings::pi_loops) {
+    const double scale = settings == MujocoSettings::pi_loops ? 0.0 : 2.0;
     for (int k = 0; k < m->nu; ++k) {
       if (m->actuator_biasprm[mjNBIAS * k + 2] == 0.0) continue;  // a motor
-      m->actuator_gainprm[mjNGAIN * k] *= 2.0;
-      m->actuator_biasprm[mjNBIAS * k + 2] *= 2.0;
+      m->actuator_gainprm[mjNGAIN * k] *= scale;
+      m->actuator_biasprm[mjNBIAS * k + 2] *= scale;
     }
   }
 }
 
+double rest_load_error(const RobotParams& params, const ModuleVector& steer,
+                       const ModuleVector& normal) {
+  const ModuleVector statics = wheel_loads(params, steer);
+  return ((normal - statics).array().abs() / statics.array()).maxCoeff();
+}
+
+namespace {
+
+// Σ of the contacts' normal forces on each wheel's body [N]
+ModuleVector mujoco_wheel_loads(const Mujoco& mj, int n) {
+  const mjModel* m = mj.model.get();
+  const mjData* d = mj.data.get();
+  ModuleVector out = ModuleVector::Zero(n);
+  for (int c = 0; c < d->ncon; ++c) {
+    mjtNum force[6];
+    mj_contactForce(m, d, c, force);
+    for (int i = 0; i < n; ++i) {
+      const int wheel_body = m->dof_bodyid[mj.wheel_dof[static_cast<std::size_t>(i)]];
+      if (m->geom_bodyid[d->contact[c].geom1] == wheel_body ||
+          m->geom_bodyid[d->contact[c].geom2] == wheel_body)
+        out[i] += force[0];
+    }
+  }
+  return out;
+}
+
+// the project's velocity loops on MuJoCo's motor actuators (MujocoServos::pi_loops)
+struct PiLoops {
+  JointVector integral, wanted, lower, upper;
+  std::vector<ServoGains> gains;
+  std::vector<double> inertia;
+};
+
+}  // namespace
+
 MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
-                                     const RobotParams& params) {
+                                     const RobotParams& params, MujocoServos servos) {
   mjModel* m = mj.model.get();
   mjData* d = mj.data.get();
   const int n = params.geometry.count;
   const double dt = m->opt.timestep;
+  const bool pi = servos == MujocoServos::pi_loops;
+  if (pi && (drive_motor(params) == nullptr || steer_motor(params) == nullptr))
+    throw std::invalid_argument("run_script_in_mujoco: PI loops need a robot with motors");
+  PiLoops loops{JointVector::Zero(2 * n),
+                JointVector::Zero(2 * n),
+                JointVector::Zero(2 * n),
+                JointVector::Zero(2 * n),
+                {},
+                {}};
+  for (int j = 0; pi && j < 2 * n; ++j) {
+    // on the ground: the inertia each joint moves with the base (the figure-8 never lifts a wheel)
+    loops.inertia.push_back(loaded_joint_inertia(params, j, true));
+    loops.gains.push_back(velocity_servo_gains(*joint_motor(params, j), loops.inertia.back(), dt));
+  }
+  const auto joint_rate = [&](int j) {
+    const std::size_t i = static_cast<std::size_t>(j / 2);
+    return d->qvel[j % 2 == 0 ? mj.wheel_dof[i] : mj.steer_dof[i]];
+  };
+  // the loops' torques for rates `command` (and feedforward) into the motor actuators
+  const auto drive_joints = [&](const JointVector& command, const JointVector& feedforward) {
+    for (int j = 0; j < 2 * n; ++j) {
+      const ServoGains& g = loops.gains[static_cast<std::size_t>(j)];
+      const double rate = joint_rate(j);
+      const TorqueBounds bounds = joint_torque_bounds(params, j, rate);
+      loops.integral[j] *= std::exp(-dt / g.leak_time);
+      loops.wanted[j] =
+          servo_torque(g, loops.inertia[static_cast<std::size_t>(j)], dt, command[j], rate,
+                       loops.integral[j], feedforward.size() == 2 * n ? feedforward[j] : 0.0);
+      loops.lower[j] = bounds.lower;
+      loops.upper[j] = bounds.upper;
+      d->ctrl[j] = 0.0;
+      d->ctrl[2 * n + j] = std::clamp(loops.wanted[j], bounds.lower, bounds.upper);
+    }
+  };
+  const auto update_integrals = [&](const JointVector& command) {
+    for (int j = 0; j < 2 * n; ++j) {
+      loops.integral[j] = servo_integral_after(
+          loops.gains[static_cast<std::size_t>(j)].integral, dt, loops.integral[j], loops.wanted[j],
+          loops.lower[j], loops.upper[j], command[j] - joint_rate(j));
+    }
+  };
   mj_resetData(m, d);
   // settle on the springs with every rate held at 0
   for (int k = 0; k < m->nu; ++k) d->ctrl[k] = 0.0;
   const long settle = std::lround(0.3 / dt);
-  for (long k = 0; k < settle; ++k) mj_step(m, d);
+  const JointVector still = JointVector::Zero(2 * n);
+  for (long k = 0; k < settle; ++k) {
+    if (pi) drive_joints(still, {});
+    mj_step(m, d);
+    if (pi) update_integrals(still);
+  }
 
   // the joints as read: sensors per module (suspension pos, vel,) steer pos, vel, wheel pos, vel
   const int per_module = mj.suspension_qpos[0] < 0 ? 4 : 6;
@@ -141,6 +226,13 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
   };
 
   MujocoRunResult out;
+  mj_forward(m, d);  // the contacts' forces of the settled state
+  {
+    ModuleVector settled(n);
+    for (int i = 0; i < n; ++i)
+      settled[i] = wrap_angle(d->qpos[mj.steer_qpos[static_cast<std::size_t>(i)]]);
+    out.rest_load_error = rest_load_error(params, settled, mujoco_wheel_loads(mj, n));
+  }
   MotionRequest request;
   ReferenceState reference;
   reference.reference.pose = mujoco_pose(mj);
@@ -171,7 +263,11 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
                                  {},    {},    nullptr};
     const auto command =
         control_step(params, ControllerMode::kinematic, reference.reference, reading);
-    for (int j = 0; j < 2 * n; ++j) d->ctrl[j] = command->rates[j];
+    if (pi) {
+      drive_joints(command->rates, command->feedforward);
+    } else {
+      for (int j = 0; j < 2 * n; ++j) d->ctrl[j] = command->rates[j];
+    }
     mj_step2(m, d);
     for (int r = 0; r < d->nefc; ++r) {
       const bool contact = d->efc_type[r] == mjCNSTR_CONTACT_FRICTIONLESS ||
@@ -182,6 +278,7 @@ MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
     out.iterations += d->solver_iter;
     mj_step1(m, d);  // positions, velocities and sensors of the new state
     read(steer, rates);
+    if (pi) update_integrals(command->rates);
     odometry = update_odometry(params, odometry, steer, rates, dt);
     const Twist e = mujoco_twist(mj) - reference.reference.twist;
     linear_sq += e.head<2>().squaredNorm();

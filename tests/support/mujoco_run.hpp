@@ -46,11 +46,12 @@ std::vector<std::string> take_mujoco_warning_texts();
 Pose2 mujoco_pose(const Mujoco& mj);
 Twist mujoco_twist(const Mujoco& mj);
 
-// The settings a run uses, applied to the loaded model (README.md, Export: the benchmark table).
+// The settings a run uses, applied to the loaded model (app/cli/README.md, the race with MuJoCo).
 enum class MujocoSettings {
   exported,         // the file's: elliptic cones, 10 noslip iterations, contacts of two steps
   mujoco_defaults,  // MuJoCo's defaults instead: pyramidal cones, no noslip, solref 0.02 1
   stiff_actuators,  // the file's with the velocity actuators' kv doubled (kv dt / I = 1)
+  pi_loops,         // the file's with the velocity actuators off (kv 0), for MujocoServos::pi_loops
 };
 void apply_settings(Mujoco& mj, MujocoSettings settings);
 
@@ -65,13 +66,28 @@ struct MujocoRunResult {
   double contact_rows = 0.0;
   double other_rows = 0.0;
   double iterations = 0.0;
+  // at rest after settling: the largest |N_i − N_static_i| / N_static_i over the wheels, against
+  // the statics of core/dynamics/wheel_loads.hpp at the settled steer angles
+  double rest_load_error = 0.0;
 };
+
+// How the joints follow the controller's rates: through the file's velocity actuators (kv, a
+// proportional loop), or through its motor actuators driven by the project's PI loops, torques
+// from core/control/joint_servo.hpp (servo_torque, the gains and the loaded inertia of each
+// joint, clamped to its envelope at its speed, the feedforward of control_step), as the Bullet
+// vehicle's own explicit loops; needs MujocoSettings::pi_loops and a robot with motors.
+enum class MujocoServos { velocity_actuators, pi_loops };
+
+// The largest |N_i − N_static_i| / N_static_i of the loads `normal` on the wheels at `steer`.
+double rest_load_error(const RobotParams& params, const ModuleVector& steer,
+                       const ModuleVector& normal);
 
 // The script's twist events (body frame) at its physics rate, kinematic controller: each step
 // mj_step1, the joints read from the sensors, the reference advanced, q̇ = J_aug⁻¹(φ) ẋ_cmd with
 // pose feedback on odometry (as app/run/simulation.cpp), ctrl set, mj_step2. Settles 0.3 s first
 // with every rate held at 0, as the Bullet vehicle does.
 MujocoRunResult run_script_in_mujoco(Mujoco& mj, const DemoScript& script,
-                                     const RobotParams& params);
+                                     const RobotParams& params,
+                                     MujocoServos servos = MujocoServos::velocity_actuators);
 
 }  // namespace omnicaster::testing
