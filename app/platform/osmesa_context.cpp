@@ -139,7 +139,7 @@ void OsmesaContext::read_rgb(std::vector<unsigned char>& rgb) const {
   // glReadPixels waits for llvmpipe; glFinish and a copy out of buffer_ would cost OSMesa's copy
   // of the whole frame into buffer_ first (2 ms of CPU a frame). Read as RGBA, the framebuffer's
   // own layout, which Mesa copies as it is, and drop the alpha here: Mesa's packing to GL_RGB
-  // took longer than both (all panels at 1280×720: 39–43 → 44–46 frames/s, the same bytes).
+  // took longer than both (the same bytes).
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   rgba_.resize(pixels * 4);
   rgb.resize(pixels * 3);
