@@ -136,6 +136,7 @@ void OsmesaContext::resize(int width, int height) {
 }
 
 void OsmesaContext::read_rgb(std::vector<unsigned char>& rgb) const {
+<<<<<<< HEAD
   // glReadPixels waits for llvmpipe; glFinish and a copy out of buffer_ would cost OSMesa's copy
   // of the whole frame into buffer_ first (2 ms of CPU a frame). Read as RGBA, the framebuffer's
   // own layout, which Mesa copies as it is, and drop the alpha here: Mesa's packing to GL_RGB
@@ -143,18 +144,16 @@ void OsmesaContext::read_rgb(std::vector<unsigned char>& rgb) const {
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   rgba_.resize(pixels * 4);
   rgb.resize(pixels * 3);
+=======
+  // glReadPixels waits for llvmpipe and converts to RGB itself; glFinish and a copy out of
+  // buffer_ would cost OSMesa's copy of the whole frame into buffer_ first (2 ms of CPU a frame)
+  rgb.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
+>>>>>>> parent of 55c0661 (render: the frame read as RGBA and its alpha dropped here (Mesa's packing to RGB was slower; the same bytes))
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(kPackInvertMesa, 1);  // rows top-down
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
   glPixelStorei(kPackInvertMesa, 0);
-  const unsigned char* in = rgba_.data();
-  unsigned char* out = rgb.data();
-  for (std::size_t i = 0; i < pixels; ++i, in += 4, out += 3) {
-    out[0] = in[0];
-    out[1] = in[1];
-    out[2] = in[2];
-  }
 }
 
 std::vector<unsigned char> OsmesaContext::read_rgb() const {

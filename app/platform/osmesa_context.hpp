@@ -59,8 +59,6 @@ class OsmesaContext {
   int buffer_width_ = 0;  // the default framebuffer, ≥ the frame
   int buffer_height_ = 0;
   std::vector<unsigned char> buffer_;  // buffer_width_×buffer_height_×4, RGBA, rows top-down
-  mutable std::vector<unsigned char>
-      rgba_;  // read_rgb's scratch: the frame as glReadPixels gives it
   static constexpr unsigned kPackInvertMesa = 0x8758;  // GL_MESA_pack_invert: rows top-down
 };
 
