@@ -136,19 +136,9 @@ void OsmesaContext::resize(int width, int height) {
 }
 
 void OsmesaContext::read_rgb(std::vector<unsigned char>& rgb) const {
-<<<<<<< HEAD
-  // glReadPixels waits for llvmpipe; glFinish and a copy out of buffer_ would cost OSMesa's copy
-  // of the whole frame into buffer_ first (2 ms of CPU a frame). Read as RGBA, the framebuffer's
-  // own layout, which Mesa copies as it is, and drop the alpha here: Mesa's packing to GL_RGB
-  // took longer than both (the same bytes).
-  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-  rgba_.resize(pixels * 4);
-  rgb.resize(pixels * 3);
-=======
   // glReadPixels waits for llvmpipe and converts to RGB itself; glFinish and a copy out of
   // buffer_ would cost OSMesa's copy of the whole frame into buffer_ first (2 ms of CPU a frame)
   rgb.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
->>>>>>> parent of 55c0661 (render: the frame read as RGBA and its alpha dropped here (Mesa's packing to RGB was slower; the same bytes))
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(kPackInvertMesa, 1);  // rows top-down
