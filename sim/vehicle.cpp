@@ -161,10 +161,9 @@ Vehicle::Vehicle(const RobotParams& params, const World& world, const Pose2& sta
     // explicit where every step is a contraction: the ground's gain on the airborne joint (the
     // step after a wheel leaves the floor) keeps its pole 1 − h K' / I_air ≥ 0
     if (motor && options_.explicit_servos) {
-      const ServoGains& g = servo_gains_[kind][true];
-      const double gain = g.proportional + dt_ * g.integral;
-      const double explicit_gain = gain / (1.0 + dt_ * gain / servo_inertia_[kind][true]);
-      servo_explicit_[kind] = dt_ * explicit_gain / servo_inertia_[kind][false] <= 1.0;
+      const double gain =
+          servo_step_gain(servo_gains_[kind][true], servo_inertia_[kind][true], dt_);
+      servo_explicit_[kind] = dt_ * gain / servo_inertia_[kind][false] <= 1.0;
     }
   }
   // motors hold every joint still until the first command

@@ -44,6 +44,11 @@ double servo_torque(const ServoGains& gains, double inertia, double dt, double c
   return (gain * (command - rate) + integral + feedforward) / (1.0 + dt * gain / inertia);
 }
 
+double servo_step_gain(const ServoGains& gains, double inertia, double dt) {
+  const double gain = gains.proportional + dt * gains.integral;
+  return gain / (1.0 + dt * gain / inertia);
+}
+
 double servo_integral_after(double integral_gain, double dt, double integral, double wanted,
                             double lower, double upper, double error) {
   const double tolerance = 1e-9 * std::max({1.0, std::abs(lower), std::abs(upper)});

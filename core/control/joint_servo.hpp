@@ -45,6 +45,8 @@ ServoGains velocity_servo_gains(const Motor& motor, double joint_inertia, double
 // keeps that from happening). `integral` is τ_I already leaked over the step.
 double servo_torque(const ServoGains& gains, double inertia, double dt, double command, double rate,
                     double integral, double feedforward);
+// That torque's gain on the rate error, K' = K / (1 + dt K / I) [N m s/rad].
+double servo_step_gain(const ServoGains& gains, double inertia, double dt);
 
 // The integral after a step of dt whose end rate q̇' missed the command by `error` = q̇_cmd − q̇',
 // the loop having wanted `wanted` of torque within [lower, upper]: it grows by dt K_i error

@@ -132,12 +132,14 @@ namespace {
 ModuleVector mujoco_wheel_loads(const Mujoco& mj, int n) {
   const mjModel* m = mj.model.get();
   const mjData* d = mj.data.get();
+  std::vector<int> wheel_bodies;
+  for (const int dof : mj.wheel_dof) wheel_bodies.push_back(m->dof_bodyid[dof]);
   ModuleVector out = ModuleVector::Zero(n);
   for (int c = 0; c < d->ncon; ++c) {
     mjtNum force[6];
     mj_contactForce(m, d, c, force);
     for (int i = 0; i < n; ++i) {
-      const int wheel_body = m->dof_bodyid[mj.wheel_dof[static_cast<std::size_t>(i)]];
+      const int wheel_body = wheel_bodies[static_cast<std::size_t>(i)];
       if (m->geom_bodyid[d->contact[c].geom1] == wheel_body ||
           m->geom_bodyid[d->contact[c].geom2] == wheel_body)
         out[i] += force[0];
