@@ -15,8 +15,8 @@
 #include "core/base/types.hpp"
 #include "core/model/robot_params.hpp"
 #include "core/model/world.hpp"
-#include "sim/joint_armature.hpp"
 #include "sim/joint_constraint.hpp"
+#include "sim/joint_space_inertia.hpp"
 #include "sim/suspension_constraint.hpp"
 #include "sim/vehicle_masses.hpp"
 #include "sim/vehicle_solver.hpp"
@@ -64,8 +64,9 @@ struct BulletWorld {
   std::vector<std::unique_ptr<btSphereShape>> wheel_shapes;  // one per wheel (r_i as built)
   std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btMultiBody> body;
-  // the motors' rotors on their joints (none without motors), applied by the solver
-  std::unique_ptr<JointArmature> armature;
+  // the step's mass matrix and the motors' rotors on their joints (none without motors), for
+  // the solver and the joint rows
+  std::unique_ptr<JointSpaceInertia> inertia;
   std::unique_ptr<btMultiBodyLinkCollider> chassis_collider;              // touches nothing
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> wheel_colliders;  // per module
   // per core joint; in torque mode a drive joint's motor holds the rolling resistance

@@ -2,6 +2,8 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <stdexcept>
+
 namespace omnicaster::sim_detail {
 
 JointConstraint::JointConstraint(btMultiBody* body, int link, int rows)
@@ -33,11 +35,55 @@ void JointConstraint::soften(btMultiBodySolverConstraint& row, double target, do
   row.m_cfm = softness * row.m_jacDiagABInv;
 }
 
+void JointConstraint::fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobianData& data,
+                               const btScalar* jacobian, double target, double lower,
+                               double upper) {
+  if (inertia_ == nullptr || inertia_->body() != m_bodyA) {
+    throw std::logic_error("JointConstraint: a row before its body's inertia was set");
+  }
+  const int n = 6 + m_bodyA->getNumDofs();
+  c.m_multiBodyA = m_bodyA;
+  c.m_multiBodyB = nullptr;
+  c.m_linkA = m_linkA;
+  c.m_linkB = -1;
+  // the body's slot in the solver's velocity changes, made by its first row
+  c.m_deltaVelAindex = m_bodyA->getCompanionId();
+  if (c.m_deltaVelAindex < 0) {
+    c.m_deltaVelAindex = data.m_deltaVelocities.size();
+    m_bodyA->setCompanionId(c.m_deltaVelAindex);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
+  }
+  c.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(data.m_jacobians.size() + n);
+  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + n);
+  btScalar* stored = &data.m_jacobians[c.m_jacAindex];
+  btScalar* response = &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex];
+  for (int i = 0; i < n; ++i) stored[i] = jacobian[i];
+  inertia_->response(stored, response);
+  double mobility = 0.0;  // J M⁻¹ Jᵀ
+  double rate = 0.0;      // J v
+  const btScalar* v = m_bodyA->getVelocityVector();
+  for (int i = 0; i < n; ++i) {
+    mobility += stored[i] * response[i];
+    rate += stored[i] * v[i];
+  }
+  c.m_jacDiagABInv = mobility > SIMD_EPSILON ? 1.0 / mobility : 0.0;
+  c.m_angularComponentA.setZero();
+  c.m_angularComponentB.setZero();  // the fixed body's side moves nothing
+  c.m_friction = 0;
+  c.m_appliedImpulse = 0;
+  c.m_appliedPushImpulse = 0;
+  c.m_rhs = (target - rate) * c.m_jacDiagABInv;
+  c.m_rhsPenetration = 0;
+  c.m_cfm = 0;
+  c.m_lowerLimit = lower;
+  c.m_upperLimit = upper;
+}
+
 btMultiBodySolverConstraint& JointConstraint::add_row(int row, double sign, double target,
                                                       double lower, double upper,
                                                       btMultiBodyConstraintArray& rows,
-                                                      btMultiBodyJacobianData& data,
-                                                      const btContactSolverInfo& info) {
+                                                      btMultiBodyJacobianData& data) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
   const int offset = 6 + m_bodyA->getLink(m_linkA).m_dofOffset;
   jacobianA(row)[offset] = sign;
@@ -45,9 +91,7 @@ btMultiBodySolverConstraint& JointConstraint::add_row(int row, double sign, doub
   // no second body: the solver takes the fixed body's place (as Bullet's own one-body rows do)
   c.m_solverBodyIdA = data.m_fixedBodyId;
   c.m_solverBodyIdB = data.m_fixedBodyId;
-  const btVector3 none(0, 0, 0);
-  fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, none, none, none, none, 0.0, info,
-                          lower, upper, false, 1.0, false, target);
+  fill_row(c, data, jacobianA(row), target, lower, upper);
   c.m_orgConstraint = this;
   c.m_orgDofIndex = row;
   // the joint's axis in the world, for Bullet's bookkeeping of constraint forces
@@ -66,11 +110,10 @@ btMultiBodySolverConstraint& JointConstraint::add_row(int row, double sign, doub
 }
 
 void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows,
-                                      btMultiBodyJacobianData& data,
-                                      const btContactSolverInfo& info) {
+                                      btMultiBodyJacobianData& data, const btContactSolverInfo&) {
   if (!active()) return;
   btMultiBodySolverConstraint& row =
-      add_row(0, 1.0, target_, lower_, m_maxAppliedImpulse, rows, data, info);
+      add_row(0, 1.0, target_, lower_, m_maxAppliedImpulse, rows, data);
   if (softness_ > 0 && row.m_jacDiagABInv > 0) soften(row, target_, softness_);
 }
 

@@ -2,11 +2,14 @@
 // and its suspension (sim/README.md, Actuation). Bullet's own btMultiBodyJointMotor is a
 // constraint between the joint's link and its parent in the same multibody, so every row also
 // carries a second, all-zero Jacobian that the solver works through at every iteration; these rows
-// have the joint's coordinate alone, which halves their cost.
+// have the joint's coordinate alone, which halves their cost, and their responses come from the
+// step's factorised mass matrix (joint_space_inertia.hpp) instead of a sweep each.
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+
+#include "sim/joint_space_inertia.hpp"
 
 namespace omnicaster::sim_detail {
 
@@ -14,6 +17,9 @@ class JointConstraint : public btMultiBodyConstraint {
  public:
   // `rows` rows on the coordinate of `link` (a revolute or prismatic joint).
   JointConstraint(btMultiBody* body, int link, int rows);
+
+  // The body's joint-space inertia, which gives every row its response; it outlives this.
+  void set_inertia(JointSpaceInertia* inertia) { inertia_ = inertia; }
 
   void finalizeMultiDof() override;
   // A row is solved only in the island of a collider: the multibody's first one (the chassis's).
@@ -28,10 +34,18 @@ class JointConstraint : public btMultiBodyConstraint {
   // `sign` (+1: the impulse raises q̇, −1: it lowers it).
   btMultiBodySolverConstraint& add_row(int row, double sign, double target, double lower,
                                        double upper, btMultiBodyConstraintArray& rows,
-                                       btMultiBodyJacobianData& data,
-                                       const btContactSolverInfo& info);
+                                       btMultiBodyJacobianData& data);
   // Makes a row soft: q̇' = target − softness · λ (impulse-scaled constraint-force mixing γ).
   static void soften(btMultiBodySolverConstraint& row, double target, double softness);
+
+ private:
+  // What Bullet's fillMultiBodyConstraint sets for a row on body A alone, with no position error:
+  // the Jacobian and its response stored for the solver, the effective mass, J v, the velocity
+  // error times that mass as the right-hand side, no CFM, the impulse's bounds.
+  void fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobianData& data,
+                const btScalar* jacobian, double target, double lower, double upper);
+
+  JointSpaceInertia* inertia_ = nullptr;
 };
 
 // A velocity motor: q̇ → a target rate, with at most a given impulse per step; rigid (an ideal

@@ -34,7 +34,7 @@ void SuspensionConstraint::createConstraintRows(btMultiBodyConstraintArray& rows
   const double softness = 1.0 / (h * (damping_ + h * stiffness_));      // γ
   const double target = -stiffness_ * q / (damping_ + h * stiffness_);  // v*
   btMultiBodySolverConstraint& spring =
-      add_row(kSpringRow, 1.0, target, -kUnbounded, kUnbounded, rows, data, info);
+      add_row(kSpringRow, 1.0, target, -kUnbounded, kUnbounded, rows, data);
   if (spring.m_jacDiagABInv > 0) soften(spring, target, softness);
 
   // a stop, when this step could reach it
@@ -48,7 +48,7 @@ void SuspensionConstraint::createConstraintRows(btMultiBodyConstraintArray& rows
   const double gap = stop_sign_ > 0 ? q - lower_ : upper_ - q;  // < 0 past the stop
   // approach at most to the stop within this step; a penetration is removed gradually
   const double stop_target = gap >= 0 ? -gap / h : -kStopCorrection * gap / h;
-  add_row(kStopRow, stop_sign_, stop_target, 0.0, kUnbounded, rows, data, info);
+  add_row(kStopRow, stop_sign_, stop_target, 0.0, kUnbounded, rows, data);
 }
 
 double SuspensionConstraint::spring_force(double dt) {

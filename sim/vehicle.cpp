@@ -299,7 +299,7 @@ void Vehicle::step() {
       w.body->addJointTorque(w.layout.wheel(i), -torque * std::tanh(rate / kResistanceRate));
     }
   }
-  if (w.armature) w.armature->begin_step();
+  w.inertia->begin_step();
   w.dynamics->stepSimulation(dt_, 0);  // exactly one fixed step of dt
   ++steps_;
   update_servo_integrals();
@@ -475,11 +475,9 @@ KineticEnergies Vehicle::kinetic_energies() const {
     add(k, body.getLinkMass(k), body.getLinkInertia(k), wheel);
   }
   // the steer motors' rotors (the drives' turn in their wheels)
-  if (w.armature) {
-    const double rotors = w.armature->kinetic_energy();
-    out.total += rotors;
-    out.planar += rotors;
-  }
+  const double rotors = world_->inertia->kinetic_energy();
+  out.total += rotors;
+  out.planar += rotors;
   return out;
 }
 

@@ -148,19 +148,20 @@ void add_constraints(BulletWorld& w, const RobotParams& params) {
   }
 }
 
-// the steer motors' rotors, G² J on each steer coordinate, for the solver to apply (the drives'
-// are in their wheels, add_links)
-void add_armature(BulletWorld& w, const RobotParams& params) {
+// the step's joint-space inertia, with the steer motors' rotors (G² J on each steer coordinate;
+// the drives' are in their wheels, add_links), for the solver and every joint row
+void add_inertia(BulletWorld& w, const RobotParams& params) {
   const ModuleInertia m = resolve_module_inertia(params);
-  if (m.steer_rotor_inertia == 0.0) return;
   std::vector<int> links;
   std::vector<double> inertias;
   for (int i = 0; i < params.geometry.count; ++i) {
     links.push_back(w.layout.steer(i));
     inertias.push_back(m.steer_rotor_inertia);
   }
-  w.armature = std::make_unique<JointArmature>(w.body.get(), links, inertias);
-  w.solver->set_armature(w.armature.get());
+  w.inertia = std::make_unique<JointSpaceInertia>(w.body.get(), links, inertias);
+  w.solver->set_inertia(w.inertia.get());
+  for (auto& motor : w.motors) motor->set_inertia(w.inertia.get());
+  for (auto& spring : w.springs) spring->set_inertia(w.inertia.get());
 }
 
 }  // namespace
@@ -211,7 +212,7 @@ std::unique_ptr<BulletWorld> build_world(const RobotParams& params, const Vehicl
   add_wheel_colliders(*w, params);
   add_chassis_collider(*w, params);
   add_constraints(*w, params);
-  add_armature(*w, params);
+  add_inertia(*w, params);
   return w;
 }
 

@@ -21,21 +21,24 @@ btScalar VehicleSolver::solveGroupCacheFriendlySetup(
                                p.m_appliedImpulseLateral2 * p.m_lateralFrictionDir2});
     }
   }
-  // the rotors: the free motion as the armature makes it, before any row reads the velocities
-  if (armature_ != nullptr) armature_->correct_free_motion();
+  // the mass matrix for the joint rows, and the free motion as the rotors' armature makes it,
+  // before any row reads the velocities
+  if (inertia_ != nullptr) inertia_->prepare_step();
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
   statistics_.steps += 1;
   statistics_.joint_rows += m_multiBodyNonContactConstraints.size();
   statistics_.normal_rows += m_multiBodyNormalContactConstraints.size();
   statistics_.friction_rows += m_multiBodyFrictionContactConstraints.size();
-  // and every row's response (before the friction's warm start, which uses them)
-  if (armature_ != nullptr) {
-    armature_->correct_rows(
+  // and the contacts' responses (before the friction's warm start, which uses them); the joint
+  // rows have theirs from the factor, armature included, and Bullet warm started them with those
+  if (inertia_ != nullptr) {
+    inertia_->correct_rows(
         m_data,
-        {&m_multiBodyNonContactConstraints, &m_multiBodyNormalContactConstraints,
-         &m_multiBodyFrictionContactConstraints, &m_multiBodyTorsionalFrictionContactConstraints,
-         &m_multiBodySpinningFrictionContactConstraints});
+        {&m_multiBodyNormalContactConstraints, &m_multiBodyFrictionContactConstraints,
+         &m_multiBodyTorsionalFrictionContactConstraints,
+         &m_multiBodySpinningFrictionContactConstraints},
+        m_multiBodyNonContactConstraints);
   }
   if (!(info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING)) return result;
 

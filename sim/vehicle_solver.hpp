@@ -1,6 +1,7 @@
 // Internal to sim/: Bullet's multibody solver with two additions (sim/README.md, Solver).
-// - The motors' rotors as an armature on their joints (joint_armature.hpp), in the free motion and
-//   in every row's response, before the iterations.
+// - The step's joint-space inertia (joint_space_inertia.hpp): the mass matrix factorised before
+//   any row is built, for the joint rows' responses; the motors' rotors as an armature on their
+//   joints, in the free motion and in every row's response, before the iterations.
 // - The contacts' friction warm started. Bullet starts each normal contact at its last impulse but
 //   every friction row at zero, so a wheel that carries a steady side force (in a turn, under
 //   acceleration) has it rebuilt by the iterations of every step: on a smooth figure-8 that took
@@ -11,15 +12,15 @@
 
 #include <vector>
 
-#include "sim/joint_armature.hpp"
+#include "sim/joint_space_inertia.hpp"
 #include "sim/solver_statistics.hpp"
 
 namespace omnicaster::sim_detail {
 
 class VehicleSolver : public btMultiBodyConstraintSolver {
  public:
-  // The armature to apply in every solve (none: null); it outlives the solver's use of it.
-  void set_armature(JointArmature* armature) { armature_ = armature; }
+  // The vehicle's joint-space inertia, prepared in every solve; it outlives the solver's use of it.
+  void set_inertia(JointSpaceInertia* inertia) { inertia_ = inertia; }
 
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
                                         btPersistentManifold** manifolds, int numManifolds,
@@ -39,7 +40,7 @@ class VehicleSolver : public btMultiBodyConstraintSolver {
     btVector3 impulse;  // the friction impulse on body A in the last step, world
   };
   std::vector<LastFriction> last_;  // reused between steps
-  JointArmature* armature_ = nullptr;
+  JointSpaceInertia* inertia_ = nullptr;
   SolverStatistics statistics_;
 };
 

@@ -38,6 +38,11 @@ omnicaster_test(test_route_timing SOURCES test_route_timing.cpp LIBS omnicaster_
 target_include_directories(test_route_timing PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(test_capacity PRIVATE ${GLPK_INCLUDE_DIR})
 omnicaster_test(test_vehicle SOURCES test_vehicle.cpp LIBS omnicaster_sim)
+# the step's mass matrix against Bullet's own sweep, inside sim/ (links Bullet itself)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+omnicaster_test(test_mass_matrix SOURCES test_mass_matrix.cpp
+  LIBS omnicaster_sim omnicaster_files PkgConfig::BULLET)
 omnicaster_test(test_robot_file SOURCES test_robot_file.cpp LIBS omnicaster_files)
 omnicaster_test(test_demo_script SOURCES test_demo_script.cpp test_bad_scripts.cpp LIBS omnicaster_files)
 omnicaster_test(test_world_file SOURCES test_world_file.cpp LIBS omnicaster_files)

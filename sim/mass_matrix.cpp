@@ -1,0 +1,122 @@
+#include "sim/mass_matrix.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Geometry>
+
+namespace omnicaster::sim_detail {
+
+namespace {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+Eigen::Vector3d eigen(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& c) {
+  Eigen::Matrix3d m;
+  m << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+  return m;
+}
+
+// The rotation that takes a body's axes to the world's, for its world-to-local quaternion.
+Eigen::Matrix3d to_world(const btQuaternion& world_to_local) {
+  const btMatrix3x3 r(world_to_local.inverse());
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
+  }
+  return m;
+}
+
+// A body's spatial inertia for (ω, v of the point p0), world axes: its mass, its rotational
+// inertia about its centre of mass, and that centre relative to p0. The momentum is m (v + ω × c),
+// the angular momentum about p0 is I ω + c × m (v + ω × c).
+Matrix6 spatial_inertia(double mass, const Eigen::Matrix3d& inertia, const Eigen::Vector3d& c) {
+  const Eigen::Matrix3d cx = cross_matrix(c);
+  Matrix6 s;
+  s.topLeftCorner<3, 3>() = inertia - mass * cx * cx;
+  s.topRightCorner<3, 3>() = mass * cx;
+  s.bottomLeftCorner<3, 3>() = -mass * cx;
+  s.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+  return s;
+}
+
+}  // namespace
+
+void mass_matrix(const btMultiBody& body, MassMatrix& m) {
+  const int links = body.getNumLinks();
+  if (body.isBaseStaticOrKinematic() || links > kMaxLinks) {
+    throw std::invalid_argument("mass_matrix: a moving base and at most " +
+                                std::to_string(kMaxLinks) + " links, got " + std::to_string(links));
+  }
+  const int n = 6 + body.getNumDofs();
+  m.setZero(n, n);
+
+  // each body's orientation and centre of mass, composed from the base as Bullet composes its
+  // colliders' poses; its spatial inertia about the base's centre p0; each joint's motion for a
+  // unit rate, (ω, v of the point at p0)
+  std::array<btQuaternion, kMaxLinks + 1> world_to_local;
+  std::array<btVector3, kMaxLinks + 1> origin;
+  std::array<Matrix6, kMaxLinks + 1> composite;  // of each body and, below, all it carries
+  std::array<Vector6, kMaxLinks> motion;
+  world_to_local[0] = body.getWorldToBaseRot();
+  origin[0] = body.getBasePos();
+  const Eigen::Vector3d p0 = eigen(origin[0]);
+  const Eigen::Matrix3d base_axes = to_world(world_to_local[0]);
+  composite[0] =
+      spatial_inertia(body.getBaseMass(),
+                      base_axes * eigen(body.getBaseInertia()).asDiagonal() * base_axes.transpose(),
+                      Eigen::Vector3d::Zero());
+  for (int k = 0; k < links; ++k) {
+    const btMultibodyLink& link = body.getLink(k);
+    if (link.m_dofCount > 1) {
+      throw std::invalid_argument("mass_matrix: link " + std::to_string(k) + " has " +
+                                  std::to_string(link.m_dofCount) + " degrees of freedom");
+    }
+    const int parent = body.getParent(k);
+    world_to_local[k + 1] = body.getParentToLocalRot(k) * world_to_local[parent + 1];
+    origin[k + 1] =
+        origin[parent + 1] + quatRotate(world_to_local[k + 1].inverse(), body.getRVector(k));
+    const Eigen::Matrix3d axes = to_world(world_to_local[k + 1]);
+    const Eigen::Vector3d c = eigen(origin[k + 1]) - p0;
+    composite[k + 1] =
+        spatial_inertia(body.getLinkMass(k),
+                        axes * eigen(body.getLinkInertia(k)).asDiagonal() * axes.transpose(), c);
+    if (link.m_dofCount == 1) {
+      // Bullet's joint axis: angular (top) and the linear velocity of the link's centre (bottom),
+      // in the link's axes; the point at p0 moves with v + ω × (p0 − c)
+      const Eigen::Vector3d w = axes * eigen(link.m_axes[0].m_topVec);
+      const Eigen::Vector3d v = axes * eigen(link.m_axes[0].m_bottomVec) - w.cross(c);
+      motion[static_cast<std::size_t>(k)] << w, v;
+    }
+  }
+  // the composite inertias, leaves first (a parent's index is below its children's)
+  for (int k = links - 1; k >= 0; --k) {
+    composite[static_cast<std::size_t>(body.getParent(k) + 1)] +=
+        composite[static_cast<std::size_t>(k + 1)];
+  }
+  m.topLeftCorner<6, 6>() = composite[0];
+  // a joint's column: the force F = I_c S its unit acceleration needs from the subtree it moves,
+  // read by the base and by every joint between it and the base
+  for (int k = 0; k < links; ++k) {
+    if (body.getLink(k).m_dofCount != 1) continue;
+    const int i = 6 + body.getLink(k).m_dofOffset;
+    const Vector6 force =
+        composite[static_cast<std::size_t>(k + 1)] * motion[static_cast<std::size_t>(k)];
+    m(i, i) = motion[static_cast<std::size_t>(k)].dot(force);
+    m.block<6, 1>(0, i) = force;
+    m.block<1, 6>(i, 0) = force.transpose();
+    for (int a = body.getParent(k); a >= 0; a = body.getParent(a)) {
+      if (body.getLink(a).m_dofCount != 1) continue;
+      const int j = 6 + body.getLink(a).m_dofOffset;
+      m(i, j) = m(j, i) = motion[static_cast<std::size_t>(a)].dot(force);
+    }
+  }
+}
+
+}  // namespace omnicaster::sim_detail

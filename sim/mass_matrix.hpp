@@ -1,0 +1,28 @@
+// Internal to sim/: the joint-space mass matrix of a btMultiBody by the composite-rigid-body
+// method (sim/README.md, Step cost). M(q) gives the kinetic energy ½ uᵀ M u of Bullet's
+// generalised velocity u = (base ω, base v at its centre of mass, both in world axes, then each
+// joint's rate): the vector every solver row's Jacobian acts on, so M⁻¹ Jᵀ is a row's response to
+// a unit impulse, what Bullet computes with one articulated-body sweep per row. Bullet 3.24 has
+// no composite-rigid-body pass for a btMultiBody.
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <Eigen/Core>
+
+#include "core/base/types.hpp"
+
+namespace omnicaster::sim_detail {
+
+inline constexpr int kMaxLinks = 3 * kMaxModules;     // a strut, a fork and a wheel per module
+inline constexpr int kMaxVelocities = 6 + kMaxLinks;  // one degree of freedom per link at most
+using MassMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVelocities, kMaxVelocities>;
+
+// M at the configuration of the body's cached joint transforms (those of its last
+// articulated-body pass or position step, which its unit responses use too).
+// @throws std::invalid_argument for a static or kinematic base, more than kMaxLinks links, or a
+//   link of more than one degree of freedom.
+void mass_matrix(const btMultiBody& body, MassMatrix& m);
+
+}  // namespace omnicaster::sim_detail
