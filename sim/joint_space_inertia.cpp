@@ -2,49 +2,74 @@
 
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 namespace omnicaster::sim_detail {
 
 JointSpaceInertia::JointSpaceInertia(btMultiBody* body, const std::vector<int>& links,
                                      const std::vector<double>& inertias)
     : body_(body) {
-  std::vector<double> kept;
   for (std::size_t k = 0; k < links.size(); ++k) {
     if (!(inertias[k] > 0.0)) continue;
     dofs_.push_back(body->getLink(links[k]).m_dofOffset);
-    kept.push_back(inertias[k]);
+    inertia_.push_back(inertias[k]);
   }
-  const auto k = static_cast<Eigen::Index>(kept.size());
-  inertia_ = Eigen::Map<const Eigen::VectorXd>(kept.data(), k);
-  start_rates_ = Vector::Zero(k);
-  selected_ = Vector::Zero(k);
-  weights_ = Vector::Zero(k);
   size_ = 6 + body->getNumDofs();
   if (size_ > kMaxVelocities) throw std::invalid_argument("JointSpaceInertia: too many joints");
-  response_.assign(dofs_.size() * static_cast<std::size_t>(size_), 0.0);
-  correction_.assign(static_cast<std::size_t>(size_), 0.0);
+  start_ = Velocities::Zero(size_);
+  free_motion_ = Velocities::Zero(size_);
   column_ = Velocities::Zero(size_);
+  find_modules();
 }
 
-void JointSpaceInertia::solve(int first) {
-  // L y = x (x zero before `first`), then Lᵀ z = y; L's columns are contiguous
-  const MassMatrix& l = factor_.matrixLLT();
-  for (int i = first; i < size_; ++i) {
-    double sum = column_[i];
-    for (int j = first; j < i; ++j) sum -= l(i, j) * column_[j];
-    column_[i] = sum / l(i, i);
+void JointSpaceInertia::find_modules() {
+  // a link's module: the child of the base it hangs from; its dofs must be contiguous
+  std::array<int, kMaxLinks> root{};
+  for (int k = 0; k < body_->getNumLinks(); ++k) {
+    const int parent = body_->getParent(k);
+    root[static_cast<std::size_t>(k)] = parent < 0 ? k : root[static_cast<std::size_t>(parent)];
+    if (body_->getLink(k).m_dofCount == 0) continue;
+    const int dof = 6 + body_->getLink(k).m_dofOffset;
+    const bool same = modules_ > 0 && root[static_cast<std::size_t>(k)] ==
+                                          root[static_cast<std::size_t>(module_root_)];
+    if (!same) {
+      if (modules_ == kMaxModules)
+        throw std::invalid_argument("JointSpaceInertia: too many modules");
+      module_first_[static_cast<std::size_t>(modules_)] = dof;
+      module_size_[static_cast<std::size_t>(modules_)] = 0;
+      module_root_ = k;
+      ++modules_;
+    }
+    const auto m = static_cast<std::size_t>(modules_ - 1);
+    if (dof != module_first_[m] + module_size_[m] || module_size_[m] == kMaxModuleDofs) {
+      throw std::invalid_argument("JointSpaceInertia: a module's joints must follow each other");
+    }
+    ++module_size_[m];
   }
-  for (int i = size_ - 1; i >= 0; --i) {
-    double sum = column_[i];
-    for (int j = i + 1; j < size_; ++j) sum -= l(j, i) * column_[j];
-    column_[i] = sum / l(i, i);
+}
+
+void JointSpaceInertia::solve() {
+  double* x = column_.data();
+  Vector6 base = Eigen::Map<const Vector6>(x);
+  std::array<ModuleVector, kMaxModules> force;
+  for (int m = 0; m < modules_; ++m) {
+    const auto i = static_cast<std::size_t>(m);
+    force[i].setZero();
+    for (int d = 0; d < module_size_[i]; ++d) force[i][d] = x[module_first_[i] + d];
+    if (!force[i].isZero()) base.noalias() -= weighted_[i] * force[i];
+  }
+  const Vector6 base_rate = schur_inverse_ * base;
+  Eigen::Map<Vector6>{x} = base_rate;
+  for (int m = 0; m < modules_; ++m) {
+    const auto i = static_cast<std::size_t>(m);
+    const ModuleVector rate = block_inverse_[i] * force[i] - weighted_[i].transpose() * base_rate;
+    for (int d = 0; d < module_size_[i]; ++d) x[module_first_[i] + d] = rate[d];
   }
 }
 
 void JointSpaceInertia::begin_step() {
   const btScalar* v = body_->getVelocityVector();
-  for (std::size_t k = 0; k < dofs_.size(); ++k) {
-    start_rates_[static_cast<Eigen::Index>(k)] = v[6 + dofs_[k]];
-  }
+  for (int i = 0; i < size_; ++i) start_[i] = v[i];
   pending_ = true;
   prepared_ = false;
 }
@@ -52,122 +77,79 @@ void JointSpaceInertia::begin_step() {
 void JointSpaceInertia::prepare_step() {
   if (!pending_) return;
   pending_ = false;
-  mass_matrix(*body_, mass_);
-  factor_.compute(mass_);
-  if (factor_.info() != Eigen::Success) {
+  mass_matrix(*body_, mass_, motions_);
+  // M̃ = M + E X Eᵀ
+  with_rotors_ = mass_;
+  for (std::size_t k = 0; k < dofs_.size(); ++k) {
+    with_rotors_(6 + dofs_[k], 6 + dofs_[k]) += inertia_[k];
+  }
+  // the block arrow's factors (each module's block a 3 × 3, padded with the identity)
+  Matrix6 schur = with_rotors_.topLeftCorner<6, 6>();
+  for (int m = 0; m < modules_; ++m) {
+    const auto i = static_cast<std::size_t>(m);
+    const int first = module_first_[i], size = module_size_[i];
+    Block block = Block::Identity();
+    block.topLeftCorner(size, size) = with_rotors_.block(first, first, size, size);
+    block_inverse_[i] = block.inverse();
+    coupling_[i].setZero();
+    coupling_[i].leftCols(size) = with_rotors_.block(0, first, 6, size);
+    weighted_[i].noalias() = coupling_[i] * block_inverse_[i];
+    schur.noalias() -= weighted_[i] * coupling_[i].transpose();
+  }
+  bool finite = true;
+  for (int m = 0; m < modules_; ++m)
+    finite = finite && block_inverse_[static_cast<std::size_t>(m)].allFinite();
+  const Eigen::LLT<Matrix6> factor(schur);
+  if (factor.info() != Eigen::Success || !finite) {
     throw std::runtime_error("the vehicle's mass matrix is not positive definite");
   }
+  schur_inverse_ = factor.solve(Matrix6::Identity());
   prepared_ = true;
   if (dofs_.empty()) return;
 
-  // M⁻¹E from the factor, and S
-  const auto k = static_cast<Eigen::Index>(dofs_.size());
-  Matrix mobility(k, k);  // EᵀM⁻¹E
-  for (Eigen::Index a = 0; a < k; ++a) {
-    column_.setZero();
-    column_[6 + dofs_[static_cast<std::size_t>(a)]] = 1.0;
-    solve(6 + dofs_[static_cast<std::size_t>(a)]);
-    btScalar* response = &response_[static_cast<std::size_t>(a * size_)];
-    for (int i = 0; i < size_; ++i) response[i] = column_[i];
-    for (Eigen::Index b = 0; b < k; ++b)
-      mobility(b, a) = column_[6 + dofs_[static_cast<std::size_t>(b)]];
-  }
-  mobility.diagonal() += inertia_.cwiseInverse();
-  coupling_ = mobility.ldlt().solve(Matrix::Identity(k, k));
-
-  // the free motion changed the rates by u = M⁻¹ h f; with the armature it is
-  // (M + E X Eᵀ)⁻¹ h f = u − M⁻¹E S Eᵀu, and Eᵀu is the armature joints' change
+  // the free motion changed the velocities by u = M⁻¹ h f; with the rotors it is M̃⁻¹ M u
   const btScalar* v = body_->getVelocityVector();
-  for (Eigen::Index a = 0; a < k; ++a) {
-    selected_[a] = v[6 + dofs_[static_cast<std::size_t>(a)]] - start_rates_[a];
+  for (int i = 0; i < size_; ++i) free_motion_[i] = v[i] - start_[i];
+  column_.noalias() = mass_ * free_motion_;
+  solve();
+  for (int i = 0; i < size_; ++i) {
+    correction_[static_cast<std::size_t>(i)] = column_[i] - free_motion_[i];
   }
-  weights_ = coupling_ * selected_;
-  correction_.assign(correction_.size(), 0.0);
-  subtract_responses(correction_.data());
   body_->applyDeltaVeeMultiDof(correction_.data(), 1.0);
 }
 
 void JointSpaceInertia::response(const btScalar* jacobian, btScalar* out) {
   if (!prepared_) throw std::logic_error("JointSpaceInertia::response before prepare_step");
-  int first = 0;  // the Jacobian's first non-zero
-  while (first < size_ && jacobian[first] == 0) ++first;
   for (int i = 0; i < size_; ++i) column_[i] = jacobian[i];
-  solve(first);
+  solve();
   for (int i = 0; i < size_; ++i) out[i] = column_[i];
-  if (!dofs_.empty()) project(out);
 }
 
-void JointSpaceInertia::subtract_responses(btScalar* delta) const {
-  for (Eigen::Index a = 0; a < weights_.size(); ++a) {
-    const btScalar* column = &response_[static_cast<std::size_t>(a * size_)];
-    for (int i = 0; i < size_; ++i) delta[i] -= column[i] * weights_[a];
+void JointSpaceInertia::contact_jacobian(int link, const btVector3& point,
+                                         const btVector3& direction, btScalar* out) const {
+  if (!prepared_) throw std::logic_error("JointSpaceInertia::contact_jacobian before prepare_step");
+  const Eigen::Vector3d n(direction.x(), direction.y(), direction.z());
+  const Eigen::Vector3d arm =
+      (Eigen::Vector3d(point.x(), point.y(), point.z()) - motions_.base_centre).cross(n);
+  // the base's (ω, v) and each joint's motion (ω, v at the base's centre) seen at the point:
+  // n · (v + ω × r) = ω · (r × n) + v · n
+  for (int i = 0; i < size_; ++i) out[i] = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    out[i] = arm[i];
+    out[3 + i] = n[i];
   }
-}
-
-void JointSpaceInertia::project(btScalar* delta) {
-  for (Eigen::Index a = 0; a < selected_.size(); ++a) {
-    selected_[a] = delta[6 + dofs_[static_cast<std::size_t>(a)]];
+  for (int k = link; k >= 0; k = body_->getParent(k)) {
+    if (body_->getLink(k).m_dofCount != 1) continue;
+    const auto& motion = motions_.motion[static_cast<std::size_t>(k)];
+    out[6 + body_->getLink(k).m_dofOffset] = motion.head<3>().dot(arm) + motion.tail<3>().dot(n);
   }
-  weights_ = coupling_ * selected_;
-  subtract_responses(delta);
-}
-void JointSpaceInertia::correct_rows(btMultiBodyJacobianData& data,
-                                     std::initializer_list<btMultiBodyConstraintArray*> rows,
-                                     const btMultiBodyConstraintArray& exact) {
-  if (dofs_.empty() || body_->getCompanionId() < 0) return;
-  // every row on this body: its unit response r → r − M⁻¹E S Eᵀ r, its effective mass from the
-  // new J r, its right-hand side (a velocity error times that mass) and CFM rescaled
-  for (btMultiBodyConstraintArray* array : rows) {
-    for (int c = 0; c < array->size(); ++c) {
-      btMultiBodySolverConstraint& row = (*array)[c];
-      const bool on_a = row.m_multiBodyA == body_;
-      const bool on_b = row.m_multiBodyB == body_;
-      if (on_a == on_b) continue;  // not ours (or on ours twice: none of this vehicle's rows)
-      const int index = on_a ? row.m_jacAindex : row.m_jacBindex;
-      btScalar* response = &data.m_deltaVelocitiesUnitImpulse[index];
-      const btScalar* jacobian = &data.m_jacobians[index];
-      if (!(row.m_jacDiagABInv > 0)) continue;
-      const double softness = row.m_cfm / row.m_jacDiagABInv;  // the row's raw CFM
-      project(response);
-      double effective = softness;
-      for (int i = 0; i < size_; ++i) effective += jacobian[i] * response[i];
-      if (!(effective > SIMD_EPSILON)) continue;
-      const double scale = (1.0 / effective) / row.m_jacDiagABInv;
-      row.m_jacDiagABInv = 1.0 / effective;
-      row.m_rhs *= scale;
-      row.m_rhsPenetration *= scale;
-      row.m_cfm = softness * row.m_jacDiagABInv;
-    }
-  }
-  // what the setup's warm start applied through the old responses is linear in them: project
-  // that part of its sum the same way, in the solver's copy and in the multibody's; the part
-  // applied through the exact rows' responses stays
-  btScalar* applied = &data.m_deltaVelocities[body_->getCompanionId()];
-  column_.setZero();  // the exact rows' part
-  for (int c = 0; c < exact.size(); ++c) {
-    const btMultiBodySolverConstraint& row = exact[c];
-    if (row.m_multiBodyA != body_ || row.m_appliedImpulse == 0) continue;
-    const btScalar* response = &data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    for (int i = 0; i < size_; ++i) column_[i] += row.m_appliedImpulse * response[i];
-  }
-  for (int i = 0; i < size_; ++i) {
-    correction_[static_cast<std::size_t>(i)] = applied[i];
-    applied[i] -= column_[i];
-  }
-  project(applied);
-  for (int i = 0; i < size_; ++i) {
-    applied[i] += column_[i];
-    correction_[static_cast<std::size_t>(i)] =
-        applied[i] - correction_[static_cast<std::size_t>(i)];
-  }
-  body_->applyDeltaVeeMultiDof2(correction_.data(), 1.0);
 }
 
 double JointSpaceInertia::kinetic_energy() const {
   const btScalar* v = body_->getVelocityVector();
   double energy = 0.0;
   for (std::size_t k = 0; k < dofs_.size(); ++k) {
-    energy += 0.5 * inertia_[static_cast<Eigen::Index>(k)] * v[6 + dofs_[k]] * v[6 + dofs_[k]];
+    energy += 0.5 * inertia_[k] * v[6 + dofs_[k]] * v[6 + dofs_[k]];
   }
   return energy;
 }

@@ -1,25 +1,31 @@
 // Internal to sim/: a step's joint-space inertia (sim/README.md, Step cost and Motors). Once per
-// step, before the solver builds its rows, the mass matrix M (mass_matrix.hpp) is factorised;
-// every joint row's response to a unit impulse is then M⁻¹ Jᵀ from that factor instead of one
-// articulated-body sweep of Bullet's per row.
+// step, before the solver builds its rows, the mass matrix M (mass_matrix.hpp) is assembled with
+// the motors' rotors on its diagonal and factorised; every row's response to a unit impulse
+// (contacts and joint rows) is then M̃⁻¹ Jᵀ from that factor instead of one articulated-body
+// sweep of Bullet's per row.
 //
-// The motors' rotors are an armature, an inertia X = G² J on a joint's own coordinate. Bullet's
-// btMultiBody has none; a soft row that resisted the joint's acceleration would be exact once
-// converged, but the other rows (the wheel's friction above all) would see the joint without it
-// and the solver would crawl. So the armature goes into the mass matrix that every row sees: with
-// E the armature joints' columns,
-//   (M + E X Eᵀ)⁻¹ = M⁻¹ − M⁻¹E S EᵀM⁻¹,   S = (X⁻¹ + EᵀM⁻¹E)⁻¹   (Woodbury),
-// applied to the step's free motion, to the joint rows' responses and to those of the contact
-// rows, which Bullet's setup computes.
+// The solve uses the tree's shape: the modules hang from the base and share nothing else, so M̃
+// is a block arrow, [C B; Bᵀ A] with C the base's 6 × 6, A one small block per module (its strut,
+// fork and wheel) and B their couplings to the base. With W_i = B_i A_i⁻¹ and the base's Schur
+// complement S = C − Σ W_i B_iᵀ, M̃ x = f is x_base = S⁻¹ (f_base − Σ W_i f_i),
+// x_i = A_i⁻¹ f_i − W_iᵀ x_base: a few small fixed-size products, where a dense Cholesky
+// substitution walks the whole 18 × 18 triangle twice.
+//
+// The rotors are an armature, an inertia X = G² J on a joint's own coordinate: M̃ = M + E X Eᵀ
+// with E the armature joints' columns. Bullet's btMultiBody has none; a soft row that resisted the
+// joint's acceleration would be exact once converged, but the other rows (the wheel's friction
+// above all) would see the joint without it and the solver would crawl. So the armature is in the
+// mass matrix that every row sees, and in the step's free motion: Bullet's articulated-body pass
+// gives u = M⁻¹ h f, the step takes M̃⁻¹ h f = M̃⁻¹ M u.
 #pragma once
 
-#include <initializer_list>
+#include <array>
 #include <vector>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "sim/mass_matrix.hpp"
 
@@ -35,55 +41,60 @@ class JointSpaceInertia {
   bool has_armature() const { return !dofs_.empty(); }
   const btMultiBody* body() const { return body_; }
 
-  // Before the step: the joints' rates at its start.
+  // Before the step: the velocities at its start.
   void begin_step();
   // In the solver, before its setup builds any row (the multibody then holds the velocities of
-  // the step's free motion, v0 + M⁻¹ h f): M factorised, and those velocities as
-  // (M + E X Eᵀ)⁻¹ gives them. Once per step; a later call in the same step does nothing.
+  // the step's free motion, v0 + M⁻¹ h f): M̃ factorised, and those velocities as M̃⁻¹ gives
+  // them. Once per step; a later call in the same step does nothing.
   void prepare_step();
-  // A row's response to a unit impulse, (M + E X Eᵀ)⁻¹ Jᵀ, for its Jacobian over the body's
-  // 6 + dofs velocities. @pre prepare_step() in this step.
+  // A row's response to a unit impulse, M̃⁻¹ Jᵀ, for its Jacobian over the body's 6 + dofs
+  // velocities. @pre prepare_step() in this step.
   void response(const btScalar* jacobian, btScalar* out);
-  // After the setup: every row of this body in `rows` (those whose responses Bullet computed, as
-  // M⁻¹ Jᵀ), its response and effective mass with the armature, and what the setup's warm start
-  // already applied through those old responses (the `exact` rows' warm start, through responses
-  // from response(), is left as it is). Nothing without an armature.
-  void correct_rows(btMultiBodyJacobianData& data,
-                    std::initializer_list<btMultiBodyConstraintArray*> rows,
-                    const btMultiBodyConstraintArray& exact);
+  // The Jacobian of a row pushing the body along `direction` at `point` (world) on `link` (−1:
+  // the base): J u is the point's velocity along the direction. @pre prepare_step() in this step.
+  void contact_jacobian(int link, const btVector3& point, const btVector3& direction,
+                        btScalar* out) const;
 
   // ½ Σ X q̇² [J], at the body's current rates.
   double kinetic_energy() const;
 
  private:
-  static constexpr int kMaxArmatures = 16;  // every joint of an eight-module base
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxArmatures, 1>;
-  using Matrix =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxArmatures, kMaxArmatures>;
   using Velocities = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxVelocities, 1>;
 
-  // column_ → M⁻¹ column_ from the factor, its entries before `first` zero
-  void solve(int first);
-  // delta → delta − M⁻¹E S Eᵀ delta, for a generalised velocity change (6 + dofs entries)
-  void project(btScalar* delta);
-  // delta → delta − M⁻¹E weights_
-  void subtract_responses(btScalar* delta) const;
+  static constexpr int kMaxModuleDofs = 3;  // a strut, a fork and a wheel
+  using Block = Eigen::Matrix<double, kMaxModuleDofs, kMaxModuleDofs>;
+  using Coupling = Eigen::Matrix<double, 6, kMaxModuleDofs>;
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  using ModuleVector = Eigen::Matrix<double, kMaxModuleDofs, 1>;
+
+  // the modules' dofs: each link's chain down from the base, one block each
+  void find_modules();
+  // column_ → M̃⁻¹ column_ from the step's factors
+  void solve();
 
   btMultiBody* body_;
-  std::vector<int> dofs_;  // the armature joints' dof indices
-  Vector inertia_;         // X, one per dof
-  Vector start_rates_;     // their rates at the start of the step
-  bool pending_ = false;   // prepare_step() not yet called in this step
-  bool prepared_ = false;  // the factor is this step's
-  int size_ = 0;           // 6 + dofs: Bullet's generalised vector
-  MassMatrix mass_;
-  Eigen::LLT<MassMatrix> factor_;
-  std::vector<btScalar> response_;  // M⁻¹E, column k at k · size_
-  Matrix coupling_;                 // S
-  // scratch, kept between steps
-  Vector selected_, weights_;
-  Velocities column_;
-  std::vector<btScalar> correction_;
+  std::vector<int> dofs_;        // the armature joints' dof indices
+  std::vector<double> inertia_;  // X, one per dof
+  bool pending_ = false;         // prepare_step() not yet called in this step
+  bool prepared_ = false;        // the factor is this step's
+  int size_ = 0;                 // 6 + dofs: Bullet's generalised vector
+  Velocities start_;             // the velocities at the start of the step
+  MassMatrix mass_;              // M, without the armature
+  MassMatrix with_rotors_;       // M̃
+  JointMotions motions_;
+  int modules_ = 0;
+  int module_root_ = -1;                         // while finding them: the last module's first link
+  std::array<int, kMaxModules> module_first_{};  // index of a module's first dof in u
+  std::array<int, kMaxModules> module_size_{};
+  // the step's factors: A_i⁻¹, B_i and W_i (unused rows and columns zero), S⁻¹
+  std::array<Block, kMaxModules> block_inverse_{};
+  std::array<Coupling, kMaxModules> coupling_{};
+  std::array<Coupling, kMaxModules> weighted_{};
+  Matrix6 schur_inverse_ = Matrix6::Zero();
+  // scratch
+  Velocities column_, free_motion_;
+  std::array<double, kMaxVelocities> correction_{};
 };
 
 }  // namespace omnicaster::sim_detail

@@ -48,7 +48,7 @@ Matrix6 spatial_inertia(double mass, const Eigen::Matrix3d& inertia, const Eigen
 
 }  // namespace
 
-void mass_matrix(const btMultiBody& body, MassMatrix& m) {
+void mass_matrix(const btMultiBody& body, MassMatrix& m, JointMotions& motions) {
   const int links = body.getNumLinks();
   if (body.isBaseStaticOrKinematic() || links > kMaxLinks) {
     throw std::invalid_argument("mass_matrix: a moving base and at most " +
@@ -63,10 +63,11 @@ void mass_matrix(const btMultiBody& body, MassMatrix& m) {
   std::array<btQuaternion, kMaxLinks + 1> world_to_local;
   std::array<btVector3, kMaxLinks + 1> origin;
   std::array<Matrix6, kMaxLinks + 1> composite;  // of each body and, below, all it carries
-  std::array<Vector6, kMaxLinks> motion;
+  std::array<Vector6, kMaxLinks>& motion = motions.motion;
   world_to_local[0] = body.getWorldToBaseRot();
   origin[0] = body.getBasePos();
   const Eigen::Vector3d p0 = eigen(origin[0]);
+  motions.base_centre = p0;
   const Eigen::Matrix3d base_axes = to_world(world_to_local[0]);
   composite[0] =
       spatial_inertia(body.getBaseMass(),
@@ -87,6 +88,7 @@ void mass_matrix(const btMultiBody& body, MassMatrix& m) {
     composite[k + 1] =
         spatial_inertia(body.getLinkMass(k),
                         axes * eigen(body.getLinkInertia(k)).asDiagonal() * axes.transpose(), c);
+    motion[static_cast<std::size_t>(k)].setZero();
     if (link.m_dofCount == 1) {
       // Bullet's joint axis: angular (top) and the linear velocity of the link's centre (bottom),
       // in the link's axes; the point at p0 moves with v + ω × (p0 − c)

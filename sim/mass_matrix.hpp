@@ -9,6 +9,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <Eigen/Core>
+#include <array>
 
 #include "core/base/types.hpp"
 
@@ -19,10 +20,18 @@ inline constexpr int kMaxVelocities = 6 + kMaxLinks;  // one degree of freedom p
 using MassMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVelocities, kMaxVelocities>;
 
+// What a unit rate of each joint does, from the same pass: the spatial velocity (ω, v of the point
+// at the base's centre of mass), world axes; zero for a link without a degree of freedom.
+struct JointMotions {
+  Eigen::Vector3d base_centre = Eigen::Vector3d::Zero();
+  std::array<Eigen::Matrix<double, 6, 1>, kMaxLinks> motion{};
+};
+
 // M at the configuration of the body's cached joint transforms (those of its last
-// articulated-body pass or position step, which its unit responses use too).
+// articulated-body pass or position step, which its unit responses use too), and the joints'
+// motions there.
 // @throws std::invalid_argument for a static or kinematic base, more than kMaxLinks links, or a
 //   link of more than one degree of freedom.
-void mass_matrix(const btMultiBody& body, MassMatrix& m);
+void mass_matrix(const btMultiBody& body, MassMatrix& m, JointMotions& motions);
 
 }  // namespace omnicaster::sim_detail

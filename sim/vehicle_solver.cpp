@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace omnicaster::sim_detail {
 
@@ -21,25 +22,16 @@ btScalar VehicleSolver::solveGroupCacheFriendlySetup(
                                p.m_appliedImpulseLateral2 * p.m_lateralFrictionDir2});
     }
   }
-  // the mass matrix for the joint rows, and the free motion as the rotors' armature makes it,
-  // before any row reads the velocities
-  if (inertia_ != nullptr) inertia_->prepare_step();
+  // the mass matrix for every row's response, and the free motion as the rotors' armature makes
+  // it, before any row reads the velocities
+  if (inertia_ == nullptr) throw std::logic_error("VehicleSolver: no joint-space inertia set");
+  inertia_->prepare_step();
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
   statistics_.steps += 1;
   statistics_.joint_rows += m_multiBodyNonContactConstraints.size();
   statistics_.normal_rows += m_multiBodyNormalContactConstraints.size();
   statistics_.friction_rows += m_multiBodyFrictionContactConstraints.size();
-  // and the contacts' responses (before the friction's warm start, which uses them); the joint
-  // rows have theirs from the factor, armature included, and Bullet warm started them with those
-  if (inertia_ != nullptr) {
-    inertia_->correct_rows(
-        m_data,
-        {&m_multiBodyNormalContactConstraints, &m_multiBodyFrictionContactConstraints,
-         &m_multiBodyTorsionalFrictionContactConstraints,
-         &m_multiBodySpinningFrictionContactConstraints},
-        m_multiBodyNonContactConstraints);
-  }
   if (!(info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING)) return result;
 
   // each friction row starts at the last impulse along its new direction, inside its cone

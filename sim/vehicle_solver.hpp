@@ -1,7 +1,9 @@
-// Internal to sim/: Bullet's multibody solver with two additions (sim/README.md, Solver).
+// Internal to sim/: Bullet's multibody solver with three changes (sim/README.md, Solver).
 // - The step's joint-space inertia (joint_space_inertia.hpp): the mass matrix factorised before
-//   any row is built, for the joint rows' responses; the motors' rotors as an armature on their
-//   joints, in the free motion and in every row's response, before the iterations.
+//   any row is built, and the motors' rotors as an armature on their joints in the free motion.
+// - The contact rows set up here (contact_rows.cpp) as Bullet sets them up for a multibody on a
+//   static collider, with their responses from that factor instead of one sweep each; the joint
+//   rows have theirs from it too (joint_constraint.hpp).
 // - The contacts' friction warm started. Bullet starts each normal contact at its last impulse but
 //   every friction row at zero, so a wheel that carries a steady side force (in a turn, under
 //   acceleration) has it rebuilt by the iterations of every step: on a smooth figure-8 that took
@@ -34,7 +36,21 @@ class VehicleSolver : public btMultiBodyConstraintSolver {
                                 btIDebugDraw* debugDrawer) override;
   const SolverStatistics& statistics() const { return statistics_; }
 
+ protected:
+  // Every contact is one of the vehicle's colliders on a static one (the floor, an obstacle):
+  // @throws std::logic_error otherwise, or for a contact with rolling or spinning friction, its
+  //   own CFM, ERP or stiffness, or anisotropic friction, which this setup does not make.
+  void convertContacts(btPersistentManifold** manifolds, int count,
+                       const btContactSolverInfo& info) override;
+
  private:
+  // The normal row and the two friction rows of each touching point of a manifold.
+  void convert_manifold(btPersistentManifold& manifold, const btContactSolverInfo& info);
+  // One row along `direction` at the point, its Jacobian and response, effective mass,
+  // right-hand side, bounds and (a normal row) warm start; `row` names its bodies already.
+  void setup_contact_row(btMultiBodySolverConstraint& row, const btVector3& direction,
+                         btManifoldPoint& point, const btContactSolverInfo& info, bool friction);
+
   struct LastFriction {
     const btManifoldPoint* point;
     btVector3 impulse;  // the friction impulse on body A in the last step, world

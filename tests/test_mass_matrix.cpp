@@ -66,7 +66,8 @@ TEST(MassMatrix, ItsInverseIsBulletsResponseToEveryForce) {
     const Moving m = moving(robot);
     const btMultiBody& body = *m.world->body;
     MassMatrix mass;
-    sim_detail::mass_matrix(body, mass);
+    sim_detail::JointMotions motions;
+    sim_detail::mass_matrix(body, mass, motions);
     const int n = 6 + body.getNumDofs();
     ASSERT_EQ(mass.rows(), n);
     EXPECT_LT((mass - mass.transpose()).norm(), 1e-12 * mass.norm());
@@ -101,7 +102,8 @@ TEST(MassMatrix, AJointRowsResponseCarriesTheArmature) {
   inertia.prepare_step();  // no free motion since begin_step: nothing to correct
 
   MassMatrix mass;
-  sim_detail::mass_matrix(body, mass);
+  sim_detail::JointMotions motions;
+  sim_detail::mass_matrix(body, mass, motions);
   for (std::size_t k = 0; k < links.size(); ++k) {
     const int i = 6 + body.getLink(links[k]).m_dofOffset;
     mass(i, i) += inertias[k];
@@ -120,6 +122,32 @@ TEST(MassMatrix, AJointRowsResponseCarriesTheArmature) {
     inertia.response(jacobian.data(), ours.data());
     const Eigen::VectorXd expected = with_rotors.solve(jacobian);
     EXPECT_LT((ours - expected).norm(), 1e-10 * expected.norm()) << "row " << trial;
+  }
+}
+
+TEST(MassMatrix, AContactsJacobianIsBullets) {
+  const Moving m = moving();
+  btMultiBody& body = *m.world->body;
+  const int n = 6 + body.getNumDofs();
+  sim_detail::JointSpaceInertia inertia(&body, {}, {});
+  inertia.begin_step();
+  inertia.prepare_step();
+  std::mt19937 random(5);
+  std::normal_distribution<double> normal;
+  btAlignedObjectArray<btScalar> r;
+  btAlignedObjectArray<btVector3> v;
+  btAlignedObjectArray<btMatrix3x3> mats;
+  for (int link = -1; link < body.getNumLinks(); ++link) {
+    const btVector3 centre =
+        link < 0 ? body.getBasePos() : body.getLink(link).m_cachedWorldTransform.getOrigin();
+    const btVector3 point =
+        centre + btVector3(normal(random), normal(random), normal(random)) * 0.1;
+    const btVector3 direction =
+        btVector3(normal(random), normal(random), normal(random)).normalized();
+    Eigen::VectorXd ours(n), bullets(n);
+    inertia.contact_jacobian(link, point, direction, ours.data());
+    body.fillContactJacobianMultiDof(link, point, direction, bullets.data(), r, v, mats);
+    EXPECT_LT((ours - bullets).norm(), 1e-12 * bullets.norm()) << "link " << link;
   }
 }
 

@@ -143,22 +143,23 @@ TEST(Simulation, SameScriptSameStateHash) {
 // swing bound and capacity do not bind on the figure-8, so the other three did not move. Both runs
 // on motors moved when the velocity loops became explicit torques instead of soft rows
 // (StepOptions::explicit_servos; 496602b66cace517 and 4fae8bef526d38ea before): the ideal
-// joints' rigid rows are unchanged, and so are their hashes. All four moved when the joint rows'
-// responses came from the factorised mass matrix instead of Bullet's sweeps (the same responses
-// to within rounding, sim/README.md, Step cost; ac528f0d809cc1c4, 8433d9bd1e74cf15,
-// 466a703271f72089 and a33bceb9f1090ddb before).
+// joints' rigid rows are unchanged, and so are their hashes. All four moved when every row's
+// response (contacts, joint rows) and the rotors' armature came from the step's factorised mass
+// matrix instead of Bullet's articulated-body sweeps (the same responses to within rounding,
+// sim/README.md, Step cost; ac528f0d809cc1c4, 8433d9bd1e74cf15, 466a703271f72089 and
+// a33bceb9f1090ddb before).
 TEST(Simulation, PinnedFigure8Hashes) {
   DemoScript kinematic = demo("figure8", "paper-4-motors");
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8", "paper-4-motors");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "5cee9043be1829f0")
+  EXPECT_EQ(run(kinematic).hash, "be304624dffd0936")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "533d24716392ce59")
+  EXPECT_EQ(run(osc).hash, "694c13c0dcc207bb")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "0ee5e466114de43f")
+  EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "453c6ed2dfb77306")
       << "the kinematic figure-8 on ideal joints moved";
-  EXPECT_EQ(run(osc, {}, kIdealJoints).hash, "fbd570f404c72e85")
+  EXPECT_EQ(run(osc, {}, kIdealJoints).hash, "9e8d77fa1ff1516d")
       << "the operational-space figure-8 on ideal joints moved";
 }
 
