@@ -25,19 +25,19 @@ JointSpaceInertia::JointSpaceInertia(btMultiBody* body, const std::vector<int>& 
 void JointSpaceInertia::find_modules() {
   // a link's module: the child of the base it hangs from; its dofs must be contiguous
   std::array<int, kMaxLinks> root{};
+  int last_root = -1;  // the last module's
   for (int k = 0; k < body_->getNumLinks(); ++k) {
     const int parent = body_->getParent(k);
     root[static_cast<std::size_t>(k)] = parent < 0 ? k : root[static_cast<std::size_t>(parent)];
     if (body_->getLink(k).m_dofCount == 0) continue;
     const int dof = 6 + body_->getLink(k).m_dofOffset;
-    const bool same = modules_ > 0 && root[static_cast<std::size_t>(k)] ==
-                                          root[static_cast<std::size_t>(module_root_)];
+    const bool same = root[static_cast<std::size_t>(k)] == last_root;
     if (!same) {
       if (modules_ == kMaxModules)
         throw std::invalid_argument("JointSpaceInertia: too many modules");
       module_first_[static_cast<std::size_t>(modules_)] = dof;
       module_size_[static_cast<std::size_t>(modules_)] = 0;
-      module_root_ = k;
+      last_root = root[static_cast<std::size_t>(k)];
       ++modules_;
     }
     const auto m = static_cast<std::size_t>(modules_ - 1);
@@ -49,6 +49,7 @@ void JointSpaceInertia::find_modules() {
 }
 
 void JointSpaceInertia::solve() {
+  // x_base = S⁻¹ (f_base − Σ W_i f_i), then x_i = A_i⁻¹ f_i − W_iᵀ x_base
   double* x = column_.data();
   Vector6 base = Eigen::Map<const Vector6>(x);
   std::array<ModuleVector, kMaxModules> force;

@@ -84,7 +84,6 @@ class JointSpaceInertia {
   MassMatrix with_rotors_;       // M̃
   JointMotions motions_;
   int modules_ = 0;
-  int module_root_ = -1;                         // while finding them: the last module's first link
   std::array<int, kMaxModules> module_first_{};  // index of a module's first dof in u
   std::array<int, kMaxModules> module_size_{};
   // the step's factors: A_i⁻¹, B_i and W_i (unused rows and columns zero), S⁻¹

@@ -10,7 +10,6 @@ namespace omnicaster::sim_detail {
 
 namespace {
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 Eigen::Vector3d eigen(const btVector3& v) {
@@ -33,16 +32,37 @@ Eigen::Matrix3d to_world(const btQuaternion& world_to_local) {
   return m;
 }
 
-// A body's spatial inertia for (ω, v of the point p0), world axes: its mass, its rotational
-// inertia about its centre of mass, and that centre relative to p0. The momentum is m (v + ω × c),
-// the angular momentum about p0 is I ω + c × m (v + ω × c).
-Matrix6 spatial_inertia(double mass, const Eigen::Matrix3d& inertia, const Eigen::Vector3d& c) {
-  const Eigen::Matrix3d cx = cross_matrix(c);
-  Matrix6 s;
-  s.topLeftCorner<3, 3>() = inertia - mass * cx * cx;
-  s.topRightCorner<3, 3>() = mass * cx;
-  s.bottomLeftCorner<3, 3>() = -mass * cx;
-  s.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+// A body's spatial inertia about the point p0, world axes, in its compact form: for the motion
+// (ω, v of the point at p0) its momentum is m v − h × ω and its angular momentum about p0 is
+// J ω + h × v, with h = m c the first moment (c its centre of mass relative to p0) and J its
+// rotational inertia about p0, I + m (|c|² 1 − c cᵀ).
+struct SpatialInertia {
+  double mass = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
+
+  SpatialInertia& operator+=(const SpatialInertia& o) {
+    mass += o.mass;
+    moment += o.moment;
+    rotational += o.rotational;
+    return *this;
+  }
+  // the force (torque about p0, force) that the motion s = (ω, v) needs per unit rate
+  Vector6 operator*(const Vector6& s) const {
+    const Eigen::Vector3d w = s.head<3>(), v = s.tail<3>();
+    Vector6 f;
+    f << rotational * w + moment.cross(v), mass * v - moment.cross(w);
+    return f;
+  }
+};
+
+SpatialInertia spatial_inertia(double mass, const Eigen::Matrix3d& axes,
+                               const Eigen::Vector3d& principal, const Eigen::Vector3d& c) {
+  SpatialInertia s;
+  s.mass = mass;
+  s.moment = mass * c;
+  s.rotational = axes * principal.asDiagonal() * axes.transpose();
+  s.rotational += mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   return s;
 }
 
@@ -62,17 +82,15 @@ void mass_matrix(const btMultiBody& body, MassMatrix& m, JointMotions& motions) 
   // unit rate, (ω, v of the point at p0)
   std::array<btQuaternion, kMaxLinks + 1> world_to_local;
   std::array<btVector3, kMaxLinks + 1> origin;
-  std::array<Matrix6, kMaxLinks + 1> composite;  // of each body and, below, all it carries
+  std::array<SpatialInertia, kMaxLinks + 1> composite;  // of each body and, below, all it carries
   std::array<Vector6, kMaxLinks>& motion = motions.motion;
   world_to_local[0] = body.getWorldToBaseRot();
   origin[0] = body.getBasePos();
   const Eigen::Vector3d p0 = eigen(origin[0]);
   motions.base_centre = p0;
   const Eigen::Matrix3d base_axes = to_world(world_to_local[0]);
-  composite[0] =
-      spatial_inertia(body.getBaseMass(),
-                      base_axes * eigen(body.getBaseInertia()).asDiagonal() * base_axes.transpose(),
-                      Eigen::Vector3d::Zero());
+  composite[0] = spatial_inertia(body.getBaseMass(), base_axes, eigen(body.getBaseInertia()),
+                                 Eigen::Vector3d::Zero());
   for (int k = 0; k < links; ++k) {
     const btMultibodyLink& link = body.getLink(k);
     if (link.m_dofCount > 1) {
@@ -85,9 +103,8 @@ void mass_matrix(const btMultiBody& body, MassMatrix& m, JointMotions& motions) 
         origin[parent + 1] + quatRotate(world_to_local[k + 1].inverse(), body.getRVector(k));
     const Eigen::Matrix3d axes = to_world(world_to_local[k + 1]);
     const Eigen::Vector3d c = eigen(origin[k + 1]) - p0;
-    composite[k + 1] =
-        spatial_inertia(body.getLinkMass(k),
-                        axes * eigen(body.getLinkInertia(k)).asDiagonal() * axes.transpose(), c);
+    composite[static_cast<std::size_t>(k + 1)] =
+        spatial_inertia(body.getLinkMass(k), axes, eigen(body.getLinkInertia(k)), c);
     motion[static_cast<std::size_t>(k)].setZero();
     if (link.m_dofCount == 1) {
       // Bullet's joint axis: angular (top) and the linear velocity of the link's centre (bottom),
@@ -102,7 +119,11 @@ void mass_matrix(const btMultiBody& body, MassMatrix& m, JointMotions& motions) 
     composite[static_cast<std::size_t>(body.getParent(k) + 1)] +=
         composite[static_cast<std::size_t>(k + 1)];
   }
-  m.topLeftCorner<6, 6>() = composite[0];
+  const SpatialInertia& all = composite[0];
+  m.topLeftCorner<3, 3>() = all.rotational;
+  m.block<3, 3>(0, 3) = cross_matrix(all.moment);
+  m.block<3, 3>(3, 0) = -cross_matrix(all.moment);
+  m.block<3, 3>(3, 3) = all.mass * Eigen::Matrix3d::Identity();
   // a joint's column: the force F = I_c S its unit acceleration needs from the subtree it moves,
   // read by the base and by every joint between it and the base
   for (int k = 0; k < links; ++k) {

@@ -153,13 +153,13 @@ TEST(Simulation, PinnedFigure8Hashes) {
   kinematic.controller = ControllerMode::kinematic;
   DemoScript osc = demo("figure8", "paper-4-motors");
   osc.controller = ControllerMode::operational_space;
-  EXPECT_EQ(run(kinematic).hash, "be304624dffd0936")
+  EXPECT_EQ(run(kinematic).hash, "d2df0c80f0e3e32a")
       << "the kinematic figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(osc).hash, "694c13c0dcc207bb")
+  EXPECT_EQ(run(osc).hash, "9abed914118a340e")
       << "the operational-space figure-8 moved: if on purpose, update the pinned hash (see above)";
-  EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "453c6ed2dfb77306")
+  EXPECT_EQ(run(kinematic, {}, kIdealJoints).hash, "1ec634a2bb3183db")
       << "the kinematic figure-8 on ideal joints moved";
-  EXPECT_EQ(run(osc, {}, kIdealJoints).hash, "9e8d77fa1ff1516d")
+  EXPECT_EQ(run(osc, {}, kIdealJoints).hash, "aac58298eda84a08")
       << "the operational-space figure-8 on ideal joints moved";
 }
 
