@@ -22,9 +22,7 @@ Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& c) {
   return m;
 }
 
-// The rotation that takes a body's axes to the world's, for its world-to-local quaternion.
-Eigen::Matrix3d to_world(const btQuaternion& world_to_local) {
-  const btMatrix3x3 r(world_to_local.inverse());
+Eigen::Matrix3d eigen(const btMatrix3x3& r) {
   Eigen::Matrix3d m;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
@@ -77,32 +75,24 @@ void mass_matrix(const btMultiBody& body, MassMatrix& m, JointMotions& motions) 
   const int n = 6 + body.getNumDofs();
   m.setZero(n, n);
 
-  // each body's orientation and centre of mass, composed from the base as Bullet composes its
-  // colliders' poses; its spatial inertia about the base's centre p0; each joint's motion for a
-  // unit rate, (ω, v of the point at p0)
-  std::array<btQuaternion, kMaxLinks + 1> world_to_local;
-  std::array<btVector3, kMaxLinks + 1> origin;
+  // each body's spatial inertia about the base's centre p0, and each joint's motion for a unit
+  // rate, (ω, v of the point at p0), from the poses of the links' centres of mass
   std::array<SpatialInertia, kMaxLinks + 1> composite;  // of each body and, below, all it carries
   std::array<Vector6, kMaxLinks>& motion = motions.motion;
-  world_to_local[0] = body.getWorldToBaseRot();
-  origin[0] = body.getBasePos();
-  const Eigen::Vector3d p0 = eigen(origin[0]);
+  const btTransform base = body.getBaseWorldTransform();
+  const Eigen::Vector3d p0 = eigen(base.getOrigin());
   motions.base_centre = p0;
-  const Eigen::Matrix3d base_axes = to_world(world_to_local[0]);
-  composite[0] = spatial_inertia(body.getBaseMass(), base_axes, eigen(body.getBaseInertia()),
-                                 Eigen::Vector3d::Zero());
+  composite[0] = spatial_inertia(body.getBaseMass(), eigen(base.getBasis()),
+                                 eigen(body.getBaseInertia()), Eigen::Vector3d::Zero());
   for (int k = 0; k < links; ++k) {
     const btMultibodyLink& link = body.getLink(k);
     if (link.m_dofCount > 1) {
       throw std::invalid_argument("mass_matrix: link " + std::to_string(k) + " has " +
                                   std::to_string(link.m_dofCount) + " degrees of freedom");
     }
-    const int parent = body.getParent(k);
-    world_to_local[k + 1] = body.getParentToLocalRot(k) * world_to_local[parent + 1];
-    origin[k + 1] =
-        origin[parent + 1] + quatRotate(world_to_local[k + 1].inverse(), body.getRVector(k));
-    const Eigen::Matrix3d axes = to_world(world_to_local[k + 1]);
-    const Eigen::Vector3d c = eigen(origin[k + 1]) - p0;
+    const btTransform& pose = link.m_cachedWorldTransform;
+    const Eigen::Matrix3d axes = eigen(pose.getBasis());
+    const Eigen::Vector3d c = eigen(pose.getOrigin()) - p0;
     composite[static_cast<std::size_t>(k + 1)] =
         spatial_inertia(body.getLinkMass(k), axes, eigen(body.getLinkInertia(k)), c);
     motion[static_cast<std::size_t>(k)].setZero();

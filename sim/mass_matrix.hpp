@@ -27,9 +27,9 @@ struct JointMotions {
   std::array<Eigen::Matrix<double, 6, 1>, kMaxLinks> motion{};
 };
 
-// M at the configuration of the body's cached joint transforms (those of its last
-// articulated-body pass or position step, which its unit responses use too), and the joints'
-// motions there.
+// M at the links' poses of the body's last forwardKinematics (which Bullet's multibody world runs
+// at the start of every step's free motion, from the joint positions its articulated-body pass
+// then uses), and the joints' motions there.
 // @throws std::invalid_argument for a static or kinematic base, more than kMaxLinks links, or a
 //   link of more than one degree of freedom.
 void mass_matrix(const btMultiBody& body, MassMatrix& m, JointMotions& motions);

@@ -44,7 +44,11 @@ Moving moving(const std::string& robot = "paper-4-motors") {
     m.world->inertia->begin_step();
     m.world->dynamics->stepSimulation(1e-3, 0);
   }
-  // the articulated-body factors at this configuration, the velocities left as they are
+  // the links' poses and the articulated-body factors at this configuration, as a step's free
+  // motion makes them, the velocities left as they are
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  body.forwardKinematics(world_to_local, local_origin);
   btAlignedObjectArray<btScalar> r;
   btAlignedObjectArray<btVector3> v;
   btAlignedObjectArray<btMatrix3x3> mats;
