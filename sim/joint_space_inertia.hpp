@@ -38,7 +38,6 @@ class JointSpaceInertia {
   JointSpaceInertia(btMultiBody* body, const std::vector<int>& links,
                     const std::vector<double>& inertias);
 
-  bool has_armature() const { return !dofs_.empty(); }
   const btMultiBody* body() const { return body_; }
 
   // Before the step: the velocities at its start.

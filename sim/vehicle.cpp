@@ -475,7 +475,7 @@ KineticEnergies Vehicle::kinetic_energies() const {
     add(k, body.getLinkMass(k), body.getLinkInertia(k), wheel);
   }
   // the steer motors' rotors (the drives' turn in their wheels)
-  const double rotors = world_->inertia->kinetic_energy();
+  const double rotors = w.inertia->kinetic_energy();
   out.total += rotors;
   out.planar += rotors;
   return out;
