@@ -8,6 +8,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "sim/vehicle_solver.hpp"
@@ -28,6 +29,11 @@ constexpr int kUnsupportedPoint = BT_CONTACT_FLAG_HAS_CONTACT_CFM |
 
 void VehicleSolver::convertContacts(btPersistentManifold** manifolds, int count,
                                     const btContactSolverInfo& info) {
+  // Bullet's other ways of choosing and caching the friction directions are not made here
+  if (info.m_solverMode & (SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
+                           SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION)) {
+    unsupported("cached or fixed friction directions");
+  }
   for (int m = 0; m < count; ++m) convert_manifold(*manifolds[m], info);
   // then the joint rows and their warm start, as Bullet makes them after its contacts
   btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);
@@ -64,7 +70,7 @@ void VehicleSolver::convert_manifold(btPersistentManifold& manifold,
   };
   for (int j = 0; j < manifold.getNumContacts(); ++j) {
     btManifoldPoint& point = manifold.getContactPoint(j);
-    if (point.getDistance() > manifold.getContactProcessingThreshold()) {
+    if (!(point.getDistance() <= manifold.getContactProcessingThreshold())) {
       point.m_appliedImpulse = 0;  // apart: no rows, and no warm start next time
       point.m_prevRHS = 0;
       continue;
@@ -105,7 +111,7 @@ void VehicleSolver::setup_contact_row(btMultiBodySolverConstraint& row, const bt
   const btSolverBody& fixed = m_tmpSolverBodyPool[on_a ? row.m_solverBodyIdB : row.m_solverBodyIdA];
   const btVector3& fixed_at = on_a ? point.getPositionWorldOnB() : point.getPositionWorldOnA();
   const double dt = info.m_timeStep;
-  const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) / dt;
+  const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) * (1.0 / dt);
   const double erp = friction ? info.m_frictionERP : info.m_erp2;
   const int n = 6 + body->getNumDofs();
 

@@ -15,7 +15,9 @@ JointSpaceInertia::JointSpaceInertia(btMultiBody* body, const std::vector<int>& 
     inertia_.push_back(inertias[k]);
   }
   size_ = 6 + body->getNumDofs();
-  if (size_ > kMaxVelocities) throw std::invalid_argument("JointSpaceInertia: too many joints");
+  if (size_ > kMaxVelocities || body->getNumLinks() > kMaxLinks) {
+    throw std::invalid_argument("JointSpaceInertia: too many joints");
+  }
   start_ = Velocities::Zero(size_);
   free_motion_ = Velocities::Zero(size_);
   column_ = Velocities::Zero(size_);
@@ -33,11 +35,17 @@ void JointSpaceInertia::find_modules() {
     const int dof = 6 + body_->getLink(k).m_dofOffset;
     const bool same = root[static_cast<std::size_t>(k)] == last_root;
     if (!same) {
+      for (int m = 0; m < modules_; ++m) {
+        if (module_root_[static_cast<std::size_t>(m)] == root[static_cast<std::size_t>(k)]) {
+          throw std::invalid_argument("JointSpaceInertia: a module's links must follow each other");
+        }
+      }
       if (modules_ == kMaxModules)
         throw std::invalid_argument("JointSpaceInertia: too many modules");
       module_first_[static_cast<std::size_t>(modules_)] = dof;
       module_size_[static_cast<std::size_t>(modules_)] = 0;
       last_root = root[static_cast<std::size_t>(k)];
+      module_root_[static_cast<std::size_t>(modules_)] = last_root;
       ++modules_;
     }
     const auto m = static_cast<std::size_t>(modules_ - 1);
@@ -57,7 +65,7 @@ void JointSpaceInertia::solve() {
     const auto i = static_cast<std::size_t>(m);
     force[i].setZero();
     for (int d = 0; d < module_size_[i]; ++d) force[i][d] = x[module_first_[i] + d];
-    if (!force[i].isZero()) base.noalias() -= weighted_[i] * force[i];
+    if ((force[i].array() != 0.0).any()) base.noalias() -= weighted_[i] * force[i];
   }
   const Vector6 base_rate = schur_inverse_ * base;
   Eigen::Map<Vector6>{x} = base_rate;

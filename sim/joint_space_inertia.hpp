@@ -46,6 +46,9 @@ class JointSpaceInertia {
   // the step's free motion, v0 + M⁻¹ h f): M̃ factorised, and those velocities as M̃⁻¹ gives
   // them. Once per step; a later call in the same step does nothing.
   void prepare_step();
+  // After the solver's setup: the factor is not used again (a step without begin_step() then
+  // has none, and its rows fail loudly instead of using the last step's).
+  void end_setup() { prepared_ = false; }
   // A row's response to a unit impulse, M̃⁻¹ Jᵀ, for its Jacobian over the body's 6 + dofs
   // velocities. @pre prepare_step() in this step.
   void response(const btScalar* jacobian, btScalar* out);
@@ -85,6 +88,7 @@ class JointSpaceInertia {
   int modules_ = 0;
   std::array<int, kMaxModules> module_first_{};  // index of a module's first dof in u
   std::array<int, kMaxModules> module_size_{};
+  std::array<int, kMaxModules> module_root_{};  // the link it hangs from the base by
   // the step's factors: A_i⁻¹, B_i and W_i (unused rows and columns zero), S⁻¹
   std::array<Block, kMaxModules> block_inverse_{};
   std::array<Coupling, kMaxModules> coupling_{};

@@ -28,6 +28,7 @@ btScalar VehicleSolver::solveGroupCacheFriendlySetup(
   inertia_->prepare_step();
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  inertia_->end_setup();  // its factor serves this setup's rows alone
   statistics_.steps += 1;
   statistics_.joint_rows += m_multiBodyNonContactConstraints.size();
   statistics_.normal_rows += m_multiBodyNormalContactConstraints.size();

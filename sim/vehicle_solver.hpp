@@ -39,7 +39,8 @@ class VehicleSolver : public btMultiBodyConstraintSolver {
  protected:
   // Every contact is one of the vehicle's colliders on a static one (the floor, an obstacle):
   // @throws std::logic_error otherwise, or for a contact with rolling or spinning friction, its
-  //   own CFM, ERP or stiffness, or anisotropic friction, which this setup does not make.
+  //   own CFM, ERP or stiffness, anisotropic friction, or cached friction directions, which
+  //   this setup does not make.
   void convertContacts(btPersistentManifold** manifolds, int count,
                        const btContactSolverInfo& info) override;
 
