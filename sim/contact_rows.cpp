@@ -113,25 +113,14 @@ void VehicleSolver::setup_contact_row(btMultiBodySolverConstraint& row, const bt
   const double dt = info.m_timeStep;
   const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) * (1.0 / dt);
   const double erp = friction ? info.m_frictionERP : info.m_erp2;
-  const int n = 6 + body->getNumDofs();
 
-  // the body's slot in the solver's velocity changes, the row's Jacobian (the impulse pushes body
-  // A along the direction and body B against it) and its response from the factor
-  int& slot = on_a ? row.m_deltaVelAindex : row.m_deltaVelBindex;
-  slot = body->getCompanionId();
-  if (slot < 0) {
-    slot = m_data.m_deltaVelocities.size();
-    body->setCompanionId(slot);
-    m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + n);
-  }
-  int& index = on_a ? row.m_jacAindex : row.m_jacBindex;
-  index = m_data.m_jacobians.size();
-  m_data.m_jacobians.resize(m_data.m_jacobians.size() + n);
-  m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + n);
-  btScalar* jacobian = &m_data.m_jacobians[index];
-  btScalar* response = &m_data.m_deltaVelocitiesUnitImpulse[index];
-  inertia_->contact_jacobian(link, at, on_a ? direction : -direction, jacobian);
-  inertia_->response(jacobian, response);
+  // the row's Jacobian (the impulse pushes body A along the direction and body B against it) and
+  // its response from the factor
+  const JointSpaceInertia::RowStorage stored = inertia_->reserve_row(m_data);
+  (on_a ? row.m_deltaVelAindex : row.m_deltaVelBindex) = stored.slot;
+  (on_a ? row.m_jacAindex : row.m_jacBindex) = stored.index;
+  inertia_->contact_jacobian(link, at, on_a ? direction : -direction, stored.jacobian);
+  inertia_->response(stored.jacobian, stored.response);
 
   // the lever arms, for Bullet's bookkeeping of the two sides; the fixed side moves nothing
   const btVector3 arm =
@@ -145,13 +134,7 @@ void VehicleSolver::setup_contact_row(btMultiBodySolverConstraint& row, const bt
   row.m_angularComponentB.setZero();
 
   // effective mass (with CFM), and the velocity along the row now
-  double mobility = 0.0;
-  double rate = 0.0;
-  const btScalar* v = body->getVelocityVector();
-  for (int i = 0; i < n; ++i) {
-    mobility += jacobian[i] * response[i];
-    rate += v[i] * jacobian[i];
-  }
+  const auto [mobility, rate] = inertia_->mobility(stored.jacobian, stored.response);
   const double denominator = mobility + cfm;
   row.m_jacDiagABInv = denominator > SIMD_EPSILON ? info.m_sor / denominator : 0.0;
   row.m_friction = point.m_combinedFriction;
@@ -193,8 +176,8 @@ void VehicleSolver::setup_contact_row(btMultiBodySolverConstraint& row, const bt
   row.m_appliedImpulse = std::max(
       0.0, point.m_appliedImpulse / last * row.m_rhs * info.m_articulatedWarmstartingFactor);
   if (row.m_appliedImpulse == 0) return;
-  body->applyDeltaVeeMultiDof2(response, row.m_appliedImpulse);
-  applyDeltaVee(response, row.m_appliedImpulse, slot, n);
+  body->applyDeltaVeeMultiDof2(stored.response, row.m_appliedImpulse);
+  applyDeltaVee(stored.response, row.m_appliedImpulse, stored.slot, inertia_->size());
 }
 
 }  // namespace omnicaster::sim_detail

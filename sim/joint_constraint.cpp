@@ -41,32 +41,16 @@ void JointConstraint::fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobi
   if (inertia_ == nullptr || inertia_->body() != m_bodyA) {
     throw std::logic_error("JointConstraint: a row before its body's inertia was set");
   }
-  const int n = 6 + m_bodyA->getNumDofs();
   c.m_multiBodyA = m_bodyA;
   c.m_multiBodyB = nullptr;
   c.m_linkA = m_linkA;
   c.m_linkB = -1;
-  // the body's slot in the solver's velocity changes, made by its first row
-  c.m_deltaVelAindex = m_bodyA->getCompanionId();
-  if (c.m_deltaVelAindex < 0) {
-    c.m_deltaVelAindex = data.m_deltaVelocities.size();
-    m_bodyA->setCompanionId(c.m_deltaVelAindex);
-    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
-  }
-  c.m_jacAindex = data.m_jacobians.size();
-  data.m_jacobians.resize(data.m_jacobians.size() + n);
-  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + n);
-  btScalar* stored = &data.m_jacobians[c.m_jacAindex];
-  btScalar* response = &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex];
-  for (int i = 0; i < n; ++i) stored[i] = jacobian[i];
-  inertia_->response(stored, response);
-  double mobility = 0.0;  // J M⁻¹ Jᵀ
-  double rate = 0.0;      // J v
-  const btScalar* v = m_bodyA->getVelocityVector();
-  for (int i = 0; i < n; ++i) {
-    mobility += stored[i] * response[i];
-    rate += stored[i] * v[i];
-  }
+  const JointSpaceInertia::RowStorage stored = inertia_->reserve_row(data);
+  c.m_deltaVelAindex = stored.slot;
+  c.m_jacAindex = stored.index;
+  for (int i = 0; i < inertia_->size(); ++i) stored.jacobian[i] = jacobian[i];
+  inertia_->response(stored.jacobian, stored.response);
+  const auto [mobility, rate] = inertia_->mobility(stored.jacobian, stored.response);
   c.m_jacDiagABInv = mobility > SIMD_EPSILON ? 1.0 / mobility : 0.0;
   c.m_angularComponentA.setZero();
   c.m_angularComponentB.setZero();  // the fixed body's side moves nothing

@@ -1,5 +1,7 @@
 #include "sim/joint_space_inertia.hpp"
 
+#include "sim/eigen_from_bullet.hpp"
+
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -134,12 +136,38 @@ void JointSpaceInertia::response(const btScalar* jacobian, btScalar* out) {
   for (int i = 0; i < size_; ++i) out[i] = column_[i];
 }
 
+JointSpaceInertia::RowStorage JointSpaceInertia::reserve_row(btMultiBodyJacobianData& data) {
+  RowStorage r{};
+  r.slot = body_->getCompanionId();
+  if (r.slot < 0) {
+    r.slot = data.m_deltaVelocities.size();
+    body_->setCompanionId(r.slot);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + size_);
+  }
+  r.index = data.m_jacobians.size();
+  data.m_jacobians.resize(data.m_jacobians.size() + size_);
+  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + size_);
+  r.jacobian = &data.m_jacobians[r.index];
+  r.response = &data.m_deltaVelocitiesUnitImpulse[r.index];
+  return r;
+}
+
+JointSpaceInertia::RowMobility JointSpaceInertia::mobility(const btScalar* jacobian,
+                                                           const btScalar* response) const {
+  RowMobility m{0.0, 0.0};
+  const btScalar* v = body_->getVelocityVector();
+  for (int i = 0; i < size_; ++i) {
+    m.mobility += jacobian[i] * response[i];
+    m.rate += jacobian[i] * v[i];
+  }
+  return m;
+}
+
 void JointSpaceInertia::contact_jacobian(int link, const btVector3& point,
                                          const btVector3& direction, btScalar* out) const {
   if (!prepared_) throw std::logic_error("JointSpaceInertia::contact_jacobian before prepare_step");
-  const Eigen::Vector3d n(direction.x(), direction.y(), direction.z());
-  const Eigen::Vector3d arm =
-      (Eigen::Vector3d(point.x(), point.y(), point.z()) - motions_.base_centre).cross(n);
+  const Eigen::Vector3d n = eigen(direction);
+  const Eigen::Vector3d arm = (eigen(point) - motions_.base_centre).cross(n);
   // the base's (ω, v) and each joint's motion (ω, v at the base's centre) seen at the point:
   // n · (v + ω × r) = ω · (r × n) + v · n
   for (int i = 0; i < size_; ++i) out[i] = 0.0;

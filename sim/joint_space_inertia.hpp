@@ -23,6 +23,7 @@
 #include <vector>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -52,6 +53,24 @@ class JointSpaceInertia {
   // A row's response to a unit impulse, M̃⁻¹ Jᵀ, for its Jacobian over the body's 6 + dofs
   // velocities. @pre prepare_step() in this step.
   void response(const btScalar* jacobian, btScalar* out);
+  // Room in the solver's data for one more row on the body: the body's slot in its velocity
+  // changes (made by the body's first row) and the row's Jacobian and response (`size()` each).
+  struct RowStorage {
+    int slot;   // m_deltaVelAindex or m_deltaVelBindex
+    int index;  // m_jacAindex or m_jacBindex
+    btScalar* jacobian;
+    btScalar* response;
+  };
+  RowStorage reserve_row(btMultiBodyJacobianData& data);
+  // J M̃⁻¹ Jᵀ (the row's inverse effective mass before CFM) and J v (its velocity now), of a
+  // stored row.
+  struct RowMobility {
+    double mobility;
+    double rate;
+  };
+  RowMobility mobility(const btScalar* jacobian, const btScalar* response) const;
+  int size() const { return size_; }
+
   // The Jacobian of a row pushing the body along `direction` at `point` (world) on `link` (−1:
   // the base): J u is the point's velocity along the direction. @pre prepare_step() in this step.
   void contact_jacobian(int link, const btVector3& point, const btVector3& direction,

@@ -1,5 +1,7 @@
 #include "sim/mass_matrix.hpp"
 
+#include "sim/eigen_from_bullet.hpp"
+
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -12,21 +14,9 @@ namespace {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-Eigen::Vector3d eigen(const btVector3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& c) {
   Eigen::Matrix3d m;
   m << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
-  return m;
-}
-
-Eigen::Matrix3d eigen(const btMatrix3x3& r) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
-  }
   return m;
 }
 

@@ -12,6 +12,7 @@
 #include "core/kinematics/module_kinematics.hpp"
 #include "core/math/se2.hpp"
 #include "sim/bullet_world.hpp"
+#include "sim/eigen_from_bullet.hpp"
 
 namespace omnicaster {
 
@@ -20,10 +21,6 @@ namespace {
 constexpr double kSettleSeconds = 0.3;  // on the suspension, every joint held, before t = 0
 // under velocity control the rolling resistance reaches 76% of c_rr N r at kResistanceRate (as
 // the controller's compensation, core/control/controllers.hpp), so that it changes sign smoothly
-
-Eigen::Vector3d eig(const btVector3& v) {
-  return {v.x(), v.y(), v.z()};
-}
 
 double torque_limit(const Limits& limits, int joint) {
   return joint % 2 == 0 ? limits.drive_torque : limits.steer_torque;
@@ -85,13 +82,14 @@ WheelContacts read_contacts(const sim_detail::BulletWorld& w, int n, double dt) 
       const btManifoldPoint& point = manifold.getContactPoint(k);
       const double normal = point.getAppliedImpulse() / dt;
       c.normal[i] += normal;
-      c.force.col(i) += sign *
-                        (eig(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
-                         eig(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2) /
-                        dt;
+      c.force.col(i) +=
+          sign *
+          (sim_detail::eigen(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
+           sim_detail::eigen(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2) /
+          dt;
       if (normal > largest[i]) {
         largest[i] = normal;
-        c.point.col(i) = eig(point.getPositionWorldOnB());
+        c.point.col(i) = sim_detail::eigen(point.getPositionWorldOnB());
         c.friction[i] = point.m_combinedFriction;
       }
     }
@@ -386,7 +384,7 @@ VehicleState Vehicle::state() const {
     const int k = layout.wheel(i);
     const btVector3 centre =
         w.wheel_colliders[static_cast<std::size_t>(i)]->getWorldTransform().getOrigin();
-    s.wheel_centre.col(i) = eig(centre);
+    s.wheel_centre.col(i) = sim_detail::eigen(centre);
     const btVector3 w_wheel = body.localDirToWorld(k, v.omega[k + 1]);
     const btVector3 v_wheel = body.localDirToWorld(k, v.vel[k + 1]);
     btVector3 arm(0, 0, -r);
