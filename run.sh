@@ -23,7 +23,7 @@ packages=(
   libgtest-dev libbenchmark-dev     # tests, benchmarks
   libimgui-dev python3-glad         # the front end: Dear ImGui, GL loader generated at build time
   libosmesa6-dev libpng-dev         # headless rendering on the CPU, PNG frames
-  libdeflate-dev                    # PNG compression, 1.5x faster than zlib at a smaller size
+  libisal-dev                       # PNG compression: Intel ISA-L igzip, 4x libdeflate at level 1
   fonts-dejavu-core ffmpeg          # UI font, video encoding
   libsdl2-dev                       # the window (SDL2 also opens libGL for us)
   xvfb xdotool libgl1-mesa-dri      # window tests: a virtual X server with GLX, keys sent to it

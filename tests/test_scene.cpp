@@ -500,12 +500,16 @@ TEST_F(SceneTest, BadInputsThrowAndTheStateIsLeftClean) {
   s = paper_snapshot(CameraMode::follow);
   s.wheels[1].steer = std::nan("");  // drawn as φ = 0
   s.wheels.pop_back();               // drawn at φ = 0, ρ = 0
+  // the output is the framebuffer bound before: the headless frame's own, not 0
+  GLint output = -1;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &output);
+  EXPECT_NE(output, 0);
   scene.draw(s, kWidth, kHeight);
   GLint value = -1;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &value);
-  EXPECT_EQ(value, 0);
+  EXPECT_EQ(value, output);
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &value);
-  EXPECT_EQ(value, 0);
+  EXPECT_EQ(value, output);
   glGetIntegerv(GL_CURRENT_PROGRAM, &value);
   EXPECT_EQ(value, 0);
   EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));

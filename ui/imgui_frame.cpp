@@ -109,6 +109,7 @@ void ImguiFrame::begin_frame(int width, int height, float dt_s) {
                                 " s");
   }
   ImGui::SetCurrentContext(context_);
+  laid_out_ = false;  // a frame laid out and not drawn is dropped
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
@@ -119,10 +120,22 @@ void ImguiFrame::begin_frame(int width, int height, float dt_s) {
 }
 
 void ImguiFrame::end_frame() {
-  if (!in_frame_) throw std::logic_error("ImguiFrame::end_frame outside a frame");
+  end_layout();
+  draw();
+}
+
+void ImguiFrame::end_layout() {
+  if (!in_frame_) throw std::logic_error("ImguiFrame::end_layout outside a frame");
   ImGui::SetCurrentContext(context_);
   in_frame_ = false;
   ImGui::Render();
+  laid_out_ = true;
+}
+
+void ImguiFrame::draw() {
+  if (!laid_out_) throw std::logic_error("ImguiFrame::draw without a frame laid out");
+  ImGui::SetCurrentContext(context_);
+  laid_out_ = false;
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 

@@ -37,6 +37,11 @@ class ImguiFrame {
   // backend saves and restores the GL state it touches).
   // @throws std::logic_error outside a frame.
   void end_frame();
+  // end_frame in two steps: ImGui::Render (the draw lists, no GL), then their drawing, so a
+  // caller can lay the next frame out while the GL still works on the last one.
+  // @throws std::logic_error outside a frame / without a frame laid out.
+  void end_layout();
+  void draw();
 
   ImGuiContext* context() const { return context_; }
 
@@ -44,6 +49,7 @@ class ImguiFrame {
   std::vector<unsigned char> font_data_;  // the TTF file; the atlas points into it
   ImGuiContext* context_ = nullptr;
   bool in_frame_ = false;
+  bool laid_out_ = false;  // ImGui::Render done, its draw data not drawn yet
 };
 
 }  // namespace omnicaster

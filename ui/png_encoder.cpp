@@ -1,12 +1,13 @@
 #include "ui/png_encoder.hpp"
 
-#include <libdeflate.h>
+#include <isa-l/igzip_lib.h>
 #include <png.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <memory>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -43,17 +44,18 @@ void on_write(png_structp png, png_bytep data, std::size_t size) {
 void on_flush(png_structp) {}
 
 // The image data: each row unfiltered (a leading filter byte 0, then its bytes; PNG spec §9.2),
-// the whole compressed as one zlib stream by libdeflate at level 1. On the tour's frames, flat
-// colours over large areas, this is 25% faster than the SUB filter at level 2 and 10% smaller:
+// the whole compressed as one zlib stream by Intel's ISA-L (igzip) at level 1. On the figure-8's
+// frames with every panel this takes 2.1 ms where libdeflate's level 1 took 8.9 ms (which costs
+// the same per byte even on a frame of zeros), for a file 6% larger. Unfiltered rows, because
 // runs of one colour are runs of bytes for the match finder, while SUB turns them into runs of
-// zeros broken at every edge.
-// Buffers and the compressor, kept per thread from frame to frame: fresh megabytes each frame cost
-// as much kernel time (page faults) as libdeflate saves. Caches only: no result depends on them.
+// zeros broken at every edge (10% smaller at the same speed).
+// Buffers kept per thread from frame to frame: fresh megabytes each frame cost as much kernel time
+// (page faults) as the compression. Caches only: no result depends on them.
 struct Scratch {
   std::vector<unsigned char> rows;  // each with its filter byte
-  std::vector<unsigned char> idat;
-  std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor{
-      nullptr, libdeflate_free_compressor};
+  std::vector<unsigned char> idat;  // sized for the worst case, `idat_size` of it used
+  std::size_t idat_size = 0;
+  std::vector<unsigned char> level_buffer;  // igzip's hash tables for level 1
 };
 
 Scratch& thread_scratch() {
@@ -61,29 +63,56 @@ Scratch& thread_scratch() {
   return scratch;
 }
 
-bool compress_rows(const unsigned char* rgb, int width, int height, Scratch& scratch) {
+// `channels`: 3 (RGB) or 4 (RGBA, the alpha dropped)
+bool compress_rows(const unsigned char* pixels, int channels, int width, int height,
+                   Scratch& scratch) {
   const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  const std::size_t in_stride =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
   std::vector<unsigned char>& rows = scratch.rows;
-  rows.resize((stride + 1) * static_cast<std::size_t>(height));
+  rows.resize((stride + 1) * static_cast<std::size_t>(height) + 1);  // + 1: see below
   for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y) {
-    const unsigned char* in = rgb + y * stride;
+    const unsigned char* in = pixels + y * in_stride;
     unsigned char* out = rows.data() + y * (stride + 1);
     out[0] = 0;  // None
-    std::memcpy(out + 1, in, stride);
+    if (channels == 3) {
+      std::memcpy(out + 1, in, stride);
+    } else {
+      // four bytes copied per pixel, three kept: the fourth is overwritten by the next pixel
+      // (after the last one, by the next row's filter byte or the spare byte at the end)
+      for (std::size_t x = 0; x < static_cast<std::size_t>(width); ++x) {
+        std::memcpy(out + 1 + 3 * x, in + 4 * x, 4);
+      }
+    }
   }
-  if (!scratch.compressor) scratch.compressor.reset(libdeflate_alloc_compressor(1));
-  if (!scratch.compressor) return false;
-  std::vector<unsigned char>& idat = scratch.idat;
-  idat.resize(libdeflate_zlib_compress_bound(scratch.compressor.get(), rows.size()));
-  const std::size_t size = libdeflate_zlib_compress(scratch.compressor.get(), rows.data(),
-                                                    rows.size(), idat.data(), idat.size());
-  idat.resize(size);
-  return size > 0;
+  rows.pop_back();
+  // stateless compression needs room for all of it: at worst stored blocks (5 bytes of header
+  // each 64 KiB) within the zlib header and trailer
+  const std::size_t bound = rows.size() + 5 * (rows.size() / 65535 + 1) + 64;
+  if (bound > std::numeric_limits<std::uint32_t>::max()) return false;  // igzip counts in 32 bits
+  if (scratch.idat.size() < bound) scratch.idat.resize(bound);
+  // cleared each time: igzip's stateless level 1 reads hash entries it has not written this call
+  // (valid output either way, but the bytes would depend on the frame before)
+  scratch.level_buffer.assign(ISAL_DEF_LVL1_DEFAULT, 0);
+  isal_zstream stream;
+  isal_deflate_stateless_init(&stream);
+  stream.level = 1;
+  stream.level_buf = scratch.level_buffer.data();
+  stream.level_buf_size = static_cast<std::uint32_t>(scratch.level_buffer.size());
+  stream.gzip_flag = IGZIP_ZLIB;
+  stream.next_in = rows.data();
+  stream.avail_in = static_cast<std::uint32_t>(rows.size());
+  stream.next_out = scratch.idat.data();
+  stream.avail_out = static_cast<std::uint32_t>(scratch.idat.size());
+  if (isal_deflate_stateless(&stream) != COMP_OK) return false;
+  scratch.idat_size = stream.total_out;
+  return true;
 }
 
 // libpng writes the signature, the header and the chunks (with their CRCs); its setjmp error
 // handling is kept free of objects with destructors; false on failure
-bool write_png(int width, int height, const std::vector<unsigned char>& idat, Sink* sink) {
+bool write_png(int width, int height, const unsigned char* idat, std::size_t idat_size,
+               Sink* sink) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, on_error, on_warning);
   if (png == nullptr) return false;
   png_infop info = png_create_info_struct(png);
@@ -102,16 +131,15 @@ bool write_png(int width, int height, const std::vector<unsigned char>& idat, Si
   png_write_info(png, info);
   // the compressed rows as one IDAT chunk, then IEND (png_write_end would expect the rows
   // written through libpng)
-  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat.data(), idat.size());
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat, idat_size);
   png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   png_destroy_write_struct(&png, &info);
   return true;
 }
 
-}  // namespace
-
-void encode_png(const unsigned char* rgb, int width, int height, std::vector<unsigned char>& png) {
-  if (rgb == nullptr) throw std::invalid_argument("encode_png: null pixels");
+void encode(const unsigned char* pixels, int channels, int width, int height,
+            std::vector<unsigned char>& png) {
+  if (pixels == nullptr) throw std::invalid_argument("encode_png: null pixels");
   if (width < 1 || height < 1 || width > (1 << 24) || height > (1 << 24)) {
     throw std::invalid_argument("encode_png: bad size " + std::to_string(width) + "x" +
                                 std::to_string(height));
@@ -120,14 +148,25 @@ void encode_png(const unsigned char* rgb, int width, int height, std::vector<uns
   png.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));  // ~1/3 of raw
   Sink sink{&png, false, "libpng could not allocate its structures"};
   Scratch& scratch = thread_scratch();
-  if (!compress_rows(rgb, width, height, scratch)) {
+  if (!compress_rows(pixels, channels, width, height, scratch)) {
     png.clear();
-    throw std::runtime_error("PNG encoding failed: libdeflate could not compress the rows");
+    throw std::runtime_error("PNG encoding failed: igzip could not compress the rows");
   }
-  if (!write_png(width, height, scratch.idat, &sink)) {
+  if (!write_png(width, height, scratch.idat.data(), scratch.idat_size, &sink)) {
     png.clear();
     throw std::runtime_error(std::string("PNG encoding failed: ") + sink.message);
   }
+}
+
+}  // namespace
+
+void encode_png(const unsigned char* rgb, int width, int height, std::vector<unsigned char>& png) {
+  encode(rgb, 3, width, height, png);
+}
+
+void encode_png_from_rgba(const unsigned char* rgba, int width, int height,
+                          std::vector<unsigned char>& png) {
+  encode(rgba, 4, width, height, png);
 }
 
 std::vector<unsigned char> encode_png(const unsigned char* rgb, int width, int height) {

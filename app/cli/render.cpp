@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/cli/commands.hpp"
@@ -100,13 +101,24 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
   if (panels) view.panels = *panels;
   view.overlays.margin = o.route_margin;
   HeadlessRenderer renderer(size.width, size.height);
-  FrameWriter writer(size.width, size.height, o.fps, o.video);
+  FrameWriter writer(size.width, size.height, o.fps, o.video, /*rgba=*/true);
 
   const int frames = static_cast<int>(std::floor(script.duration * o.fps + 1e-9)) + 1;
   const StopSignals signals;
   ProgressLine progress("render " + fs::path(script.source).filename().string(), frames, "frames",
                         !o.json && ProgressLine::stderr_is_terminal(), std::cerr);
   std::size_t next_event = 0;
+  // the renderer is pipelined: a frame's pixels come back with the next frame's call, while
+  // llvmpipe rasterises one frame and this thread steps the physics and lays out the next
+  std::vector<std::string> due_screenshots;  // the frame drawn and not yet read back
+  int due_frame = -1;
+  std::vector<unsigned char> rgb;
+  const auto write_due = [&](bool read) {
+    if (!read) return;
+    for (const std::string& name : due_screenshots) writer.add(rgb, dir / name);
+    writer.add(std::move(rgb), dir / frame_file(due_frame));
+    rgb = writer.spare_buffer();
+  };
   for (int k = 0; k < frames; ++k) {
     progress.update(k);
     if (const int signal = signals.received()) {
@@ -125,6 +137,7 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
       recorder.observe(sim.last());
     }
     if (sim.divergence()) {
+      write_due(renderer.finish_pipeline(rgb));
       writer.finish();
       throw std::runtime_error(script.source +
                                ": diverged at t = " + std::to_string(sim.divergence()->t) +
@@ -139,11 +152,12 @@ RenderResult render_script(const RenderOptions& o, std::ostream& out) {
       if (e.screenshot) screenshots.push_back(*e.screenshot);
     }
     // the video plays at real time: report that, not the wall clock, so frames are reproducible
-    std::vector<unsigned char> rgb =
-        renderer.render(recorder.snapshot(sim, view, 1.0, o.fps), 1.0f / static_cast<float>(o.fps));
-    for (const std::string& name : screenshots) writer.add(rgb, dir / name);
-    writer.add(std::move(rgb), dir / frame_file(k));
+    write_due(renderer.render_pipelined(recorder.snapshot(sim, view, 1.0, o.fps),
+                                        1.0f / static_cast<float>(o.fps), rgb));
+    due_screenshots = std::move(screenshots);
+    due_frame = k;
   }
+  write_due(renderer.finish_pipeline(rgb));
   writer.finish();
   progress.finish();
   const double wall =

@@ -30,7 +30,7 @@ constexpr std::size_t kMaxQueued = 4;  // frames waiting for the encoder
 // ffmpeg reading raw RGB frames on its standard input, writing `out`: H.264, yuv420p (plays
 // everywhere).
 std::vector<std::string> ffmpeg_arguments(const std::string& ffmpeg, int width, int height, int fps,
-                                          const std::string& out) {
+                                          bool rgba, const std::string& out) {
   return {ffmpeg,
           "-hide_banner",
           "-loglevel",
@@ -39,7 +39,7 @@ std::vector<std::string> ffmpeg_arguments(const std::string& ffmpeg, int width, 
           "-f",
           "rawvideo",
           "-pix_fmt",
-          "rgb24",
+          rgba ? "rgba" : "rgb24",
           "-s",
           std::to_string(width) + "x" + std::to_string(height),
           "-r",
@@ -86,8 +86,9 @@ std::optional<std::filesystem::path> find_in_path(const std::string& name) {
   return std::nullopt;
 }
 
-FrameWriter::FrameWriter(int width, int height, int fps, const std::filesystem::path& video)
-    : width_(width), height_(height), video_(video) {
+FrameWriter::FrameWriter(int width, int height, int fps, const std::filesystem::path& video,
+                         bool rgba)
+    : width_(width), height_(height), rgba_(rgba), video_(video) {
   if (!video_.empty()) {
     const auto ffmpeg = find_in_path("ffmpeg");
     if (!ffmpeg)
@@ -106,7 +107,7 @@ FrameWriter::FrameWriter(int width, int height, int fps, const std::filesystem::
     video_temp_ = place.parent_path() / ("." + place.filename().string() + "." +
                                          std::to_string(::getpid()) + ".partial.mp4");
     std::vector<std::string> args =
-        ffmpeg_arguments(ffmpeg->string(), width, height, fps, video_temp_.string());
+        ffmpeg_arguments(ffmpeg->string(), width, height, fps, rgba, video_temp_.string());
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -173,11 +174,17 @@ void FrameWriter::work() {
     }
     changed_.notify_all();
     try {
-      const std::vector<unsigned char> png = encode_png(job.rgb.data(), width_, height_);
+      std::vector<unsigned char> png;
+      if (rgba_) {
+        encode_png_from_rgba(job.rgb.data(), width_, height_, png);
+      } else {
+        encode_png(job.rgb.data(), width_, height_, png);
+      }
       write_output_file(job.png.string(),
                         std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
       std::lock_guard lock(mutex_);
       ++written_;
+      if (spare_.size() < kMaxSpare) spare_.push_back(std::move(job.rgb));
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!failure_) failure_ = std::current_exception();
@@ -186,6 +193,14 @@ void FrameWriter::work() {
       return;
     }
   }
+}
+
+std::vector<unsigned char> FrameWriter::spare_buffer() {
+  std::lock_guard lock(mutex_);
+  if (spare_.empty()) return {};
+  std::vector<unsigned char> buffer = std::move(spare_.back());
+  spare_.pop_back();
+  return buffer;
 }
 
 int FrameWriter::pngs_written() {

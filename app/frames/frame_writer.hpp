@@ -19,12 +19,15 @@ class FrameWriter {
  public:
   // `video`: an .mp4 path, or empty for none. @throws std::runtime_error when ffmpeg is missing
   // (naming the Debian package) or cannot be started.
-  FrameWriter(int width, int height, int fps, const std::filesystem::path& video);
+  // `rgba`: the frames come as RGBA (width×height×4, the alpha ignored), else as RGB.
+  FrameWriter(int width, int height, int fps, const std::filesystem::path& video,
+              bool rgba = false);
   ~FrameWriter();  // finishes the queue; a video still open is discarded (as abandon())
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
-  // Queues top-down RGB pixels for `png` (empty path: video only). Also feeds the video, in order.
+  // Queues top-down RGB (or RGBA) pixels for `png` (empty path: video only). Also feeds the video,
+  // in order.
   // @throws std::runtime_error with the worker's first failure (a write that failed).
   void add(std::vector<unsigned char> rgb, const std::filesystem::path& png);
 
@@ -39,6 +42,10 @@ class FrameWriter {
   // PNG files written so far (each complete: written atomically).
   int pngs_written();
 
+  // A frame buffer the worker has finished with (its contents stale), or an empty one: reading
+  // the next frame into it spares the allocator a fresh few megabytes (page faults, zeroing).
+  std::vector<unsigned char> spare_buffer();
+
  private:
   struct Job {
     std::vector<unsigned char> rgb;
@@ -50,6 +57,7 @@ class FrameWriter {
   void stop_ffmpeg();
 
   int width_, height_;
+  bool rgba_;
   std::filesystem::path video_, video_temp_;
   bool video_streamed_ = false;  // the video goes to a device or a FIFO, copied when done
   std::FILE* ffmpeg_ = nullptr;  // its standard input
@@ -58,6 +66,8 @@ class FrameWriter {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> queue_;
+  static constexpr std::size_t kMaxSpare = 2;
+  std::vector<std::vector<unsigned char>> spare_;  // finished jobs' buffers
   bool closing_ = false;
   std::exception_ptr failure_;
   std::thread worker_;

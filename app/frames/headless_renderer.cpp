@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <optional>
+#include <stdexcept>
 
 #include "app/platform/osmesa_context.hpp"
 #include "ui/imgui_frame.hpp"
@@ -20,7 +21,8 @@ struct HeadlessRenderer::Parts {
   ImguiFrame ui;
   std::optional<ImguiFrame> figure_ui;  // figures read best with a larger font
   PanelState panels;
-  LayerCache layers;  // after ui: it renders through ImGui's backend
+  LayerCache layers;     // after ui: it renders through ImGui's backend
+  bool pending = false;  // a pipelined frame drawn and not read back
 };
 
 HeadlessRenderer::HeadlessRenderer(int width, int height)
@@ -34,25 +36,77 @@ int HeadlessRenderer::height() const {
   return parts_->context.height();
 }
 
-std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, float dt) {
+// the 3D view's part of the frame: the region the panels leave free
+struct HeadlessRenderer::Region {
+  ViewRegion view;
+};
+
+HeadlessRenderer::Region HeadlessRenderer::lay_out(const Snapshot& snapshot, float dt) {
   const int w = width(), h = height();
-  // the 3D view framed in the region the panels leave free, then the panels and labels over it
-  // in one ImGui frame
+  // the panels and the view's labels in one ImGui frame; the view is framed in the region the
+  // panels leave free
   parts_->ui.begin_frame(w, h, dt);
   const PanelRect free = panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w,
                                       h, ImGui::GetFontSize())
                              .scene;
-  const ViewRegion region{free.x, free.y, free.w, free.h};
-  // headless, the panels are opaque: the view is drawn where they leave it free
-  parts_->scene.draw(snapshot, w, h, region, SceneRenderer::ScenePixels::region);
-  SceneRenderer::draw_labels(ImGui::GetBackgroundDrawList(), snapshot, w, h, region);
+  const Region region{{free.x, free.y, free.w, free.h}};
+  // the labels kept inside the view, as the panels' clears would keep them when the frame is not
+  // cleared to the panels' colour first
+  ImDrawList* labels = ImGui::GetBackgroundDrawList();
+  labels->PushClipRect({free.x, free.y}, {free.x + free.w, free.y + free.h}, true);
+  SceneRenderer::draw_labels(labels, snapshot, w, h, region.view);
+  labels->PopClipRect();
   draw_panels(snapshot, parts_->panels, w, h, &parts_->layers);
-  parts_->ui.end_frame();
+  parts_->ui.end_layout();
+  return region;
+}
+
+void HeadlessRenderer::draw(const Snapshot& snapshot, const Region& region) {
+  // headless, the panels are opaque: the view is drawn where they leave it free, then the
+  // labels and the panels over it. The panels and the view tile the frame, and each part not
+  // cleared with the whole frame costs a draw: the larger part is cleared with the frame.
+  PanelState::BackgroundFill& fill = parts_->panels.background_fill;
+  double panels_area = 0.0;
+  for (const PanelRect& r : fill.rectangles) panels_area += static_cast<double>(r.w) * r.h;
+  const double view_area = static_cast<double>(region.view.w) * region.view.h;
+  fill.done = !region.view.empty() && panels_area > view_area;
+  parts_->scene.draw(snapshot, width(), height(), region.view, SceneRenderer::ScenePixels::region,
+                     fill.done ? std::optional(fill.colour) : std::nullopt);
+  // llvmpipe rasterises the view while this thread hands it the panels
+  parts_->context.start_drawing();
+  parts_->ui.draw();
+}
+
+std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, float dt) {
+  if (parts_->pending) {
+    throw std::logic_error("HeadlessRenderer::render with a pipelined frame due");
+  }
+  draw(snapshot, lay_out(snapshot, dt));
   return parts_->context.read_rgb();
+}
+
+bool HeadlessRenderer::render_pipelined(const Snapshot& snapshot, float dt,
+                                        std::vector<unsigned char>& previous) {
+  const Region region = lay_out(snapshot, dt);
+  const bool read = finish_pipeline(previous);
+  draw(snapshot, region);
+  parts_->context.start_drawing();
+  parts_->pending = true;
+  return read;
+}
+
+bool HeadlessRenderer::finish_pipeline(std::vector<unsigned char>& last) {
+  if (!parts_->pending) return false;
+  parts_->pending = false;
+  parts_->context.read_rgba(last);
+  return true;
 }
 
 std::vector<unsigned char> HeadlessRenderer::render_figure(FigureKind kind,
                                                            const Snapshot& snapshot) {
+  if (parts_->pending) {
+    throw std::logic_error("HeadlessRenderer::render_figure with a pipelined frame due");
+  }
   const int w = width(), h = height();
   if (!parts_->figure_ui) parts_->figure_ui.emplace(kDejaVuSansPath, figure_font_size(w, h));
   parts_->figure_ui->begin_frame(w, h, 1.0f / 30.0f);

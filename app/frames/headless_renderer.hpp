@@ -21,7 +21,18 @@ class HeadlessRenderer {
   HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
 
   // The 3D view with the panels on top; `dt` advances ImGui's clock (1/fps: deterministic).
+  // @throws std::logic_error while a pipelined frame is pending (call finish_pipeline first).
   std::vector<unsigned char> render(const Snapshot& snapshot, float dt);
+
+  // The same frames, pipelined: lays `snapshot`'s frame out (the panels' ImGui frame: no GL),
+  // then reads the frame begun by the previous call into `previous` (true; false on the first
+  // call), then draws this one and starts llvmpipe on it without waiting. The caller's next
+  // physics and this call's next layout run while llvmpipe's threads rasterise. Byte for byte
+  // render()'s frames as RGBA (alpha 255, the layout read back fastest), one call late;
+  // finish_pipeline() reads the last one. `previous` may be a recycled buffer (its storage is
+  // reused).
+  bool render_pipelined(const Snapshot& snapshot, float dt, std::vector<unsigned char>& previous);
+  bool finish_pipeline(std::vector<unsigned char>& last);
   // A publication figure alone.
   std::vector<unsigned char> render_figure(FigureKind kind, const Snapshot& snapshot);
 
@@ -29,6 +40,9 @@ class HeadlessRenderer {
   int height() const;
 
  private:
+  struct Region;
+  Region lay_out(const Snapshot& snapshot, float dt);
+  void draw(const Snapshot& snapshot, const Region& region);
   struct Parts;
   std::unique_ptr<Parts> parts_;
 };

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -82,6 +83,16 @@ OsmesaContext::OsmesaContext(int width, int height)
       throw std::runtime_error("OSMesa's " + gl_string(GL_RENDERER) +
                                " lacks GL_MESA_pack_invert (read_rgb needs it)");
     }
+    GLuint names[2] = {0, 0};
+    glGenFramebuffers(1, names);
+    frame_ = names[0];
+    glGenRenderbuffers(2, names);
+    frame_colour_ = names[0];
+    frame_depth_ = names[1];
+    if (!allocate_frame()) {
+      throw std::runtime_error("OpenGL could not allocate a " + std::to_string(width) + "x" +
+                               std::to_string(height) + " frame (RGBA8, depth and stencil)");
+    }
   } catch (...) {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(context_);
@@ -95,15 +106,27 @@ OsmesaContext::~OsmesaContext() {
 }
 
 void OsmesaContext::bind() {
-  buffer_.resize(static_cast<std::size_t>(buffer_width_) *
-                 static_cast<std::size_t>(buffer_height_) * 4);
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, buffer_width_,
-                         buffer_height_)) {
-    throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(buffer_width_) +
-                             "x" + std::to_string(buffer_height_) + " RGBA buffer");
+  buffer_.assign(4, 0);
+  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    throw std::runtime_error("OSMesaMakeCurrent failed for a 1x1 RGBA buffer");
   }
-  // rows top-down in buffer_ (the image convention) instead of OpenGL's bottom-up
-  OSMesaPixelStore(OSMESA_Y_UP, 0);
+  if (frame_ != 0) glBindFramebuffer(GL_FRAMEBUFFER, frame_);
+}
+
+bool OsmesaContext::allocate_frame() {
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, frame_colour_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, buffer_width_, buffer_height_);
+  glBindRenderbuffer(GL_RENDERBUFFER, frame_depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, buffer_width_, buffer_height_);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, frame_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frame_colour_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            frame_depth_);
+  return glGetError() == GL_NO_ERROR &&
+         glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
 void OsmesaContext::make_current() {
@@ -118,32 +141,46 @@ void OsmesaContext::resize(int width, int height) {
     height_ = height;
     return;
   }
-  // past it: grow the buffer to cover both sizes
+  // past it: grow the framebuffer to cover both sizes
   const int old_width = buffer_width_;
   const int old_height = buffer_height_;
   buffer_width_ = std::max(buffer_width_, width);
   buffer_height_ = std::max(buffer_height_, height);
-  try {
-    bind();
-  } catch (...) {
+  if (!allocate_frame()) {
+    const std::string wanted = std::to_string(buffer_width_) + "x" + std::to_string(buffer_height_);
     buffer_width_ = old_width;
     buffer_height_ = old_height;
-    bind();
-    throw;
+    allocate_frame();
+    throw std::runtime_error("OpenGL could not allocate a " + wanted + " frame");
   }
   width_ = width;
   height_ = height;
 }
 
-void OsmesaContext::read_rgb(std::vector<unsigned char>& rgb) const {
-  // glReadPixels waits for llvmpipe and converts to RGB itself; glFinish and a copy out of
-  // buffer_ would cost OSMesa's copy of the whole frame into buffer_ first (2 ms of CPU a frame)
-  rgb.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+void OsmesaContext::read_rgba(std::vector<unsigned char>& rgba) const {
+  // the framebuffer's own layout: llvmpipe copies the rows (asked for RGB, it converts every
+  // pixel, 20 times the instructions)
+  rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, frame_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(kPackInvertMesa, 1);  // rows top-down
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glPixelStorei(kPackInvertMesa, 0);
+}
+
+void OsmesaContext::read_rgb(std::vector<unsigned char>& rgb) const {
+  // read as RGBA, then packed to RGB in place: four bytes copied per pixel, three kept (the
+  // fourth is overwritten by the next pixel; no pixel's bytes are overwritten before read)
+  read_rgba(rgb);
+  const std::size_t pixels = rgb.size() / 4;
+  unsigned char* p = rgb.data();
+  for (std::size_t k = 0; k + 1 < pixels; ++k) std::memmove(p + 3 * k, p + 4 * k, 4);
+  if (pixels > 0) std::memmove(p + 3 * (pixels - 1), p + 4 * (pixels - 1), 3);
+  rgb.resize(pixels * 3);
+}
+
+void OsmesaContext::start_drawing() const {
+  glFlush();
 }
 
 std::vector<unsigned char> OsmesaContext::read_rgb() const {

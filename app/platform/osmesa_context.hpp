@@ -10,14 +10,17 @@ struct osmesa_context;  // OSMesaContext, kept out of this header with the GL he
 
 namespace omnicaster {
 
-// A current GL 4.5 core context (3.3 requested) on llvmpipe with a W×H RGBA8 default framebuffer,
-// 24-bit depth and 8-bit stencil. Rows are stored top-down. glad's function pointers are global:
-// one live context per process is the supported use.
+// A current GL 4.5 core context (3.3 requested) on llvmpipe drawing into a W×H frame: a
+// framebuffer object (RGBA8, 24-bit depth, 8-bit stencil) bound for drawing, not OSMesa's own
+// buffer, because on every glFlush OSMesa waits for llvmpipe and copies its buffer out (2 ms a
+// frame at 1280×720), which would serialise the pipelined frames (start_drawing). OSMesa's buffer
+// is 1×1 and stays so (OSMesa keeps every size it was made current with until exit). glad's
+// function pointers are global: one live context per process is the supported use.
 //
-// The default framebuffer only grows: OSMesa (Mesa 22.3) keeps every framebuffer size it was
-// made current with until exit (≈ 11 MB per 1920×1080 size change), so a smaller size reuses
-// the larger buffer and the frame is its bottom-left width×height corner, which is where
-// glViewport(0, 0, width(), height()) draws (ImGui's backend sets exactly that viewport).
+// The frame's framebuffer only grows: a smaller size reuses the larger one and the frame is its
+// bottom-left width×height corner, which is where glViewport(0, 0, width(), height()) draws
+// (ImGui's backend sets exactly that viewport). Code that binds framebuffers of its own binds
+// back the one it found (GL_DRAW_FRAMEBUFFER_BINDING), not 0.
 class OsmesaContext {
  public:
   // Creates the context, makes it current and loads GL through glad.
@@ -33,32 +36,43 @@ class OsmesaContext {
 
   // Changes the frame size; the contents are undefined until the next draw. Set the viewport to
   // (0, 0, width, height). Reallocates only to grow past the largest size so far.
-  // @throws std::runtime_error for a side outside 1..16384 (OSMesa's limit) or if OSMesa refuses
-  //   the larger buffer (the old size stays in use).
+  // @throws std::runtime_error for a side outside 1..16384 (llvmpipe's limit) or if the larger
+  //   framebuffer cannot be allocated (the old size stays in use).
   void resize(int width, int height);
 
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Finishes rendering and reads the frame (the default framebuffer's bottom-left width×height)
-  // out as width×height×3 bytes, RGB, rows top-down. Binds framebuffer 0 for reading. The
-  // overload reuses `rgb`'s storage.
+  // Finishes rendering and reads the frame (its framebuffer's bottom-left width×height) out as
+  // width×height×3 bytes, RGB, rows top-down. Binds that framebuffer for reading. The overload
+  // reuses `rgb`'s storage.
   std::vector<unsigned char> read_rgb() const;
   void read_rgb(std::vector<unsigned char>& rgb) const;
+  // The same as RGBA (width×height×4, alpha 255): a copy of the rows, no conversion.
+  void read_rgba(std::vector<unsigned char>& rgba) const;
+
+  // Hands the commands so far to llvmpipe's rasteriser threads (glFlush) and returns at once:
+  // the caller can prepare the next frame while they draw this one; read_rgb waits for them.
+  void start_drawing() const;
 
   // GL_VERSION and GL_RENDERER, e.g. "4.5 (Core Profile) Mesa 22.3.6" and "llvmpipe (...)".
   std::string gl_version() const;
   std::string gl_renderer() const;
 
  private:
-  void bind();  // MakeCurrent on buffer_ + top-down rows
+  void bind();  // MakeCurrent on buffer_, then the frame's framebuffer bound
+  // (re)allocates the frame's framebuffer at buffer_width_×buffer_height_; false if GL refuses
+  bool allocate_frame();
 
   osmesa_context* context_ = nullptr;
   int width_ = 0;  // the frame
   int height_ = 0;
-  int buffer_width_ = 0;  // the default framebuffer, ≥ the frame
+  int buffer_width_ = 0;  // the frame's framebuffer, ≥ the frame
   int buffer_height_ = 0;
-  std::vector<unsigned char> buffer_;  // buffer_width_×buffer_height_×4, RGBA, rows top-down
+  unsigned frame_ = 0;  // the framebuffer object and its two renderbuffers (GL names)
+  unsigned frame_colour_ = 0;
+  unsigned frame_depth_ = 0;
+  std::vector<unsigned char> buffer_;                  // OSMesa's own 1×1 RGBA buffer
   static constexpr unsigned kPackInvertMesa = 0x8758;  // GL_MESA_pack_invert: rows top-down
 };
 

@@ -54,6 +54,7 @@ widgets::LegendAt legend_side(const plot::Box& box) {
 // A draw-list callback: clears each of the fill's rectangles of the framebuffer to its colour.
 void clear_backgrounds(const ImDrawList*, const ImDrawCmd* cmd) {
   const auto& fill = *static_cast<const PanelState::BackgroundFill*>(cmd->UserCallbackData);
+  if (fill.done) return;
   glEnable(GL_SCISSOR_TEST);
   glClearColor(fill.colour[0], fill.colour[1], fill.colour[2], 1.0f);
   for (const PanelRect& r : fill.rectangles) {
@@ -606,6 +607,7 @@ PanelCommands draw_panels(const Snapshot& s, PanelState& state, int width, int h
   // which samples its font texture at every pixel (3 ms a frame with every panel on llvmpipe)
   state.background_fill.rectangles.clear();
   state.background_fill.frame_height = height;
+  state.background_fill.done = false;
   const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
   // opaque: the window's colour over the floor's, as the translucent window looked
   const float over = 0.83f * (1.0f - bg.w);

@@ -79,10 +79,13 @@ struct PanelState {
 
   // Filled by draw_panels with a fixed layout, read when ImGui renders that frame: the windows'
   // rectangles, cleared to an opaque background colour between the labels and the windows.
+  // `done`: the caller has already filled them (cleared the whole frame to `colour` before the
+  // view), so the clear is skipped; draw_panels resets it each frame.
   struct BackgroundFill {
     std::vector<PanelRect> rectangles;
     std::array<float, 3> colour{};
     int frame_height = 0;
+    bool done = false;
   };
   BackgroundFill background_fill;
 };

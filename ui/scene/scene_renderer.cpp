@@ -3,7 +3,7 @@
 // trails and rims, fog) and the world's obstacles lit with depth; then the robot — steer arrows and
 // grip rings, then the lit solids with depth — anti-aliased:
 // its screen rectangle supersampled 2×2 and averaged over the floor, or the whole frame
-// multisampled and resolved into framebuffer 0.
+// multisampled and resolved into the output framebuffer.
 #include "ui/scene/scene_renderer.hpp"
 
 #include <glad/gl.h>
@@ -65,6 +65,7 @@ Eigen::Vector3d light_direction(const CameraMatrices& camera) {
 struct Rect {
   int x = 0, y = 0, width = 0, height = 0;
   bool empty() const { return width <= 0 || height <= 0; }
+  bool operator==(const Rect&) const = default;
 };
 
 // the screen rectangle the robot and its arrows cover (2 px of margin), clipped to the frame;
@@ -208,7 +209,7 @@ struct SceneRenderer::Gl {
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_target.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolved.get(), 0);
     check_complete("resolve");
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, output);
     target_width = w;
     target_height = h;
   }
@@ -237,7 +238,7 @@ struct SceneRenderer::Gl {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               super_depth.get());
     check_complete("supersampled");
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, output);
     super_width = w;
     super_height = h;
   }
@@ -248,11 +249,15 @@ struct SceneRenderer::Gl {
     reserve_supersampled(2 * r.width, 2 * r.height);
     glBindFramebuffer(GL_FRAMEBUFFER, super_target.get());
     glViewport(-2 * r.x, -2 * r.y, 2 * width, 2 * height);
-    glScissor(0, 0, 2 * r.width, 2 * r.height);
+    // the whole target cleared: on llvmpipe a fill per tile, where a clear of part of it would
+    // shade every pixel like a draw (the target may be larger than this rectangle needs)
+    glDisable(GL_SCISSOR_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 2 * r.width, 2 * r.height);
     draw_robot(camera);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, output);
     glViewport(0, 0, width, height);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -261,9 +266,9 @@ struct SceneRenderer::Gl {
   }
 
   // `program` (a full-screen pass reading `texture` as u_frame, shifted by u_offset) over
-  // framebuffer 0's rectangle `at`
+  // the output framebuffer's rectangle `at`
   void draw_texture_at(const GlProgram& program, GLuint texture, const Rect& at) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, output);
     glScissor(at.x, at.y, at.width, at.height);
     glUseProgram(program.get());
     glUniform2i(program.uniform("u_offset"), at.x, at.y);
@@ -361,7 +366,7 @@ struct SceneRenderer::Gl {
     glDisable(GL_CULL_FACE);
   }
 
-  // the multisampled target's (0, 0, w, h) resolved, then drawn into framebuffer 0 at `at`
+  // the multisampled target's (0, 0, w, h) resolved, then drawn into the output framebuffer at `at`
   void resolve_into_default(const Rect& at) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target.get());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_target.get());
@@ -388,6 +393,7 @@ struct SceneRenderer::Gl {
   GlName resolve_target{GlName::Kind::framebuffer};
   GlName resolved{GlName::Kind::texture};
   GlName super_target{GlName::Kind::framebuffer};  // the robot supersampled 2×2
+  GLuint output = 0;  // the frame's framebuffer: the one bound for drawing when draw() began
   GlName super_colour{GlName::Kind::texture};
   GlName super_depth{GlName::Kind::renderbuffer};
   int super_width = 0;  // allocated so far
@@ -408,11 +414,14 @@ SceneRenderer::SceneRenderer(const SceneRendererOptions& options)
 SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::draw(const Snapshot& snapshot, int width, int height, const ViewRegion& region,
-                         ScenePixels pixels) {
+                         ScenePixels pixels, const std::optional<std::array<float, 3>>& surround) {
   // the camera first: it checks the size, pose and view
   const CameraMatrices camera =
       camera_matrices(snapshot.camera, snapshot.pose, width, height, region);
   Gl& g = *gl_;
+  GLint bound = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+  g.output = static_cast<GLuint>(bound);
   build_scene_geometry(snapshot, g.geometry);
   build_backdrop(camera, snapshot.camera, snapshot.pose, width, height, g.backdrop);
   stats_.triangles = g.geometry.triangle_count() + g.backdrop.sky.size() / 3 +
@@ -427,18 +436,27 @@ void SceneRenderer::draw(const Snapshot& snapshot, int width, int height, const 
                          : frame;
   if (whole_frame) g.reserve_target(width, height);
 
-  // the floor, into the multisampled target (frame) or straight into framebuffer 0
-  glBindFramebuffer(GL_FRAMEBUFFER, whole_frame ? g.target.get() : 0);
+  // the floor, into the multisampled target (frame) or straight into the output framebuffer
+  glBindFramebuffer(GL_FRAMEBUFFER, whole_frame ? g.target.get() : g.output);
   glViewport(0, 0, width, height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(0, 0, width, height);
   glDisable(GL_CULL_FACE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
-  glClearColor(palette::kFloor.r, palette::kFloor.g, palette::kFloor.b, 1.0f);
+  const bool surrounded = surround && !(drawn == frame);
+  if (surrounded) {
+    glClearColor((*surround)[0], (*surround)[1], (*surround)[2], 1.0f);
+  } else {
+    glClearColor(palette::kFloor.r, palette::kFloor.g, palette::kFloor.b, 1.0f);
+  }
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glScissor(drawn.x, drawn.y, drawn.width, drawn.height);
+  if (surrounded) {
+    glClearColor(palette::kFloor.r, palette::kFloor.g, palette::kFloor.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
   g.draw_floor(camera, width, height);
 
   // the robot
@@ -453,7 +471,7 @@ void SceneRenderer::draw(const Snapshot& snapshot, int width, int height, const 
   }
 
   // leave the state documented in the header
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.output);
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
