@@ -87,10 +87,15 @@ std::vector<unsigned char> HeadlessRenderer::render(const Snapshot& snapshot, fl
 
 bool HeadlessRenderer::render_pipelined(const Snapshot& snapshot, float dt,
                                         std::vector<unsigned char>& previous) {
+  // two frames in turn: this one is drawn into the other framebuffer while llvmpipe may still
+  // be drawing the last, which is read (waiting for its own commands only) once this one is
+  // queued behind it, so llvmpipe's threads need not wait for this thread between frames
   const Region region = lay_out(snapshot, dt);
-  const bool read = finish_pipeline(previous);
+  parts_->context.switch_frame();
   draw(snapshot, region);
-  parts_->context.start_drawing();
+  parts_->context.end_frame();
+  const bool read = parts_->pending;
+  if (read) parts_->context.read_rgba(previous, /*previous=*/true);
   parts_->pending = true;
   return read;
 }

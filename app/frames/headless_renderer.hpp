@@ -25,9 +25,10 @@ class HeadlessRenderer {
   std::vector<unsigned char> render(const Snapshot& snapshot, float dt);
 
   // The same frames, pipelined: lays `snapshot`'s frame out (the panels' ImGui frame: no GL),
-  // then reads the frame begun by the previous call into `previous` (true; false on the first
-  // call), then draws this one and starts llvmpipe on it without waiting. The caller's next
-  // physics and this call's next layout run while llvmpipe's threads rasterise. Byte for byte
+  // draws it into the other of two framebuffers and starts llvmpipe on it without waiting, then
+  // reads the frame begun by the previous call into `previous` (true; false on the first call).
+  // The caller's next physics and this call's next layout and drawing run while llvmpipe's
+  // threads rasterise. Byte for byte
   // render()'s frames as RGBA (alpha 255, the layout read back fastest), one call late;
   // finish_pipeline() reads the last one. `previous` may be a recycled buffer (its storage is
   // reused).

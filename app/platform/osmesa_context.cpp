@@ -83,12 +83,14 @@ OsmesaContext::OsmesaContext(int width, int height)
       throw std::runtime_error("OSMesa's " + gl_string(GL_RENDERER) +
                                " lacks GL_MESA_pack_invert (read_rgb needs it)");
     }
-    GLuint names[2] = {0, 0};
-    glGenFramebuffers(1, names);
-    frame_ = names[0];
-    glGenRenderbuffers(2, names);
-    frame_colour_ = names[0];
-    frame_depth_ = names[1];
+    for (FrameTarget& f : frames_) {
+      GLuint names[2] = {0, 0};
+      glGenFramebuffers(1, names);
+      f.framebuffer = names[0];
+      glGenRenderbuffers(2, names);
+      f.colour = names[0];
+      f.depth = names[1];
+    }
     if (!allocate_frame()) {
       throw std::runtime_error("OpenGL could not allocate a " + std::to_string(width) + "x" +
                                std::to_string(height) + " frame (RGBA8, depth and stencil)");
@@ -101,7 +103,10 @@ OsmesaContext::OsmesaContext(int width, int height)
 }
 
 OsmesaContext::~OsmesaContext() {
-  if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  if (OSMesaGetCurrentContext() == context_) {
+    for (FrameTarget& f : frames_) wait_for(f);
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  }
   OSMesaDestroyContext(context_);
 }
 
@@ -110,23 +115,54 @@ void OsmesaContext::bind() {
   if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
     throw std::runtime_error("OSMesaMakeCurrent failed for a 1x1 RGBA buffer");
   }
-  if (frame_ != 0) glBindFramebuffer(GL_FRAMEBUFFER, frame_);
+  if (frames_[current_].framebuffer != 0) {
+    glBindFramebuffer(GL_FRAMEBUFFER, frames_[current_].framebuffer);
+  }
 }
 
 bool OsmesaContext::allocate_frame() {
   while (glGetError() != GL_NO_ERROR) {
   }
-  glBindRenderbuffer(GL_RENDERBUFFER, frame_colour_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, buffer_width_, buffer_height_);
-  glBindRenderbuffer(GL_RENDERBUFFER, frame_depth_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, buffer_width_, buffer_height_);
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, frame_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frame_colour_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            frame_depth_);
-  return glGetError() == GL_NO_ERROR &&
-         glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  bool complete = true;
+  for (FrameTarget& f : frames_) {
+    wait_for(f);
+    glBindRenderbuffer(GL_RENDERBUFFER, f.colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, buffer_width_, buffer_height_);
+    glBindRenderbuffer(GL_RENDERBUFFER, f.depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, buffer_width_, buffer_height_);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, f.framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.colour);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              f.depth);
+    complete = complete && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, frames_[current_].framebuffer);
+  return glGetError() == GL_NO_ERROR && complete;
+}
+
+void OsmesaContext::wait_for(FrameTarget& frame) {
+  if (frame.drawn == nullptr) return;
+  const auto sync = static_cast<GLsync>(frame.drawn);
+  frame.drawn = nullptr;
+  // llvmpipe signals when its threads have drawn every command before the fence
+  GLenum state = GL_TIMEOUT_EXPIRED;
+  while (state == GL_TIMEOUT_EXPIRED) {
+    state = glClientWaitSync(sync, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000);
+  }
+  glDeleteSync(sync);
+}
+
+void OsmesaContext::switch_frame() {
+  current_ ^= 1;
+  glBindFramebuffer(GL_FRAMEBUFFER, frames_[current_].framebuffer);
+}
+
+void OsmesaContext::end_frame() {
+  FrameTarget& f = frames_[current_];
+  if (f.drawn != nullptr) glDeleteSync(static_cast<GLsync>(f.drawn));
+  f.drawn = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();
 }
 
 void OsmesaContext::make_current() {
@@ -157,11 +193,14 @@ void OsmesaContext::resize(int width, int height) {
   height_ = height;
 }
 
-void OsmesaContext::read_rgba(std::vector<unsigned char>& rgba) const {
+void OsmesaContext::read_rgba(std::vector<unsigned char>& rgba, bool previous) const {
+  // that frame's own fence first: asked directly, llvmpipe would wait for every frame queued
+  FrameTarget& f = frames_[previous ? current_ ^ 1 : current_];
+  wait_for(f);
   // the framebuffer's own layout: llvmpipe copies the rows (asked for RGB, it converts every
   // pixel, 20 times the instructions)
   rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, frame_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, f.framebuffer);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(kPackInvertMesa, 1);  // rows top-down
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());

@@ -3,6 +3,7 @@
 // is the headless one.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -48,12 +49,17 @@ class OsmesaContext {
   // reuses `rgb`'s storage.
   std::vector<unsigned char> read_rgb() const;
   void read_rgb(std::vector<unsigned char>& rgb) const;
-  // The same as RGBA (width×height×4, alpha 255): a copy of the rows, no conversion.
-  void read_rgba(std::vector<unsigned char>& rgba) const;
+  // The same as RGBA (width×height×4, alpha 255): a copy of the rows, no conversion. `previous`:
+  // the frame before the last switch_frame() instead of the current one.
+  void read_rgba(std::vector<unsigned char>& rgba, bool previous = false) const;
 
-  // Hands the commands so far to llvmpipe's rasteriser threads (glFlush) and returns at once:
-  // the caller can prepare the next frame while they draw this one; read_rgb waits for them.
+  // Two frames for pipelining: switch_frame() makes the other one current (bound for drawing),
+  // the last one keeping its pixels for read_rgba(…, true). start_drawing() hands the commands so
+  // far to llvmpipe's rasteriser threads (glFlush) and returns at once; end_frame() does the
+  // same with a fence, so that reading the frame waits for its own commands only.
+  void switch_frame();
   void start_drawing() const;
+  void end_frame();
 
   // GL_VERSION and GL_RENDERER, e.g. "4.5 (Core Profile) Mesa 22.3.6" and "llvmpipe (...)".
   std::string gl_version() const;
@@ -61,17 +67,21 @@ class OsmesaContext {
 
  private:
   void bind();  // MakeCurrent on buffer_, then the frame's framebuffer bound
-  // (re)allocates the frame's framebuffer at buffer_width_×buffer_height_; false if GL refuses
+  struct FrameTarget {
+    unsigned framebuffer = 0, colour = 0, depth = 0;  // GL names
+    void* drawn = nullptr;                            // the GLsync after its commands, if any
+  };
+  // (re)allocates both frames' framebuffers at buffer_width_×buffer_height_; false if GL refuses
   bool allocate_frame();
+  static void wait_for(FrameTarget& frame);
 
   osmesa_context* context_ = nullptr;
   int width_ = 0;  // the frame
   int height_ = 0;
   int buffer_width_ = 0;  // the frame's framebuffer, ≥ the frame
   int buffer_height_ = 0;
-  unsigned frame_ = 0;  // the framebuffer object and its two renderbuffers (GL names)
-  unsigned frame_colour_ = 0;
-  unsigned frame_depth_ = 0;
+  mutable std::array<FrameTarget, 2> frames_;  // mutable: a read consumes the frame's fence
+  int current_ = 0;
   std::vector<unsigned char> buffer_;                  // OSMesa's own 1×1 RGBA buffer
   static constexpr unsigned kPackInvertMesa = 0x8758;  // GL_MESA_pack_invert: rows top-down
 };
