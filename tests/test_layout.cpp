@@ -29,7 +29,7 @@ PanelVisibility five_panels() {
 std::vector<PanelRect> panel_rects(const PanelLayout& l) {
   std::vector<PanelRect> out;
   for (const PanelRect& r : {l.wheels, l.ellipses, l.ellipsoids, l.polar, l.design, l.controller,
-                             l.timeseries, l.status}) {
+                             l.timeseries, l.motors, l.capacity, l.plan, l.status}) {
     if (r.w > 0 && r.h > 0) out.push_back(r);
   }
   return out;
@@ -102,6 +102,38 @@ TEST(Layout, PanelsTileTheEdgesWithoutOverlap) {
     // the window's tools start inside the view, at its top
     EXPECT_GE(l.tools.x, l.scene.x);
     EXPECT_LE(l.tools.x + l.tools.w, l.scene.x + l.scene.w + 0.5f);
+  }
+}
+
+// The headless renderer clears the larger of the view and the panels with the whole frame and
+// the other part alone (app/frames/headless_renderer.cpp): the same pixels only if the two parts
+// tile the frame exactly, at whole pixels, for every choice of panels.
+TEST(Layout, PanelsAndTheViewTileTheWholeFrameForEveryChoiceOfPanels) {
+  constexpr std::array flags = {
+      &PanelVisibility::wheels,     &PanelVisibility::ellipses, &PanelVisibility::ellipsoids,
+      &PanelVisibility::polar,      &PanelVisibility::design,   &PanelVisibility::controller,
+      &PanelVisibility::timeseries, &PanelVisibility::status,   &PanelVisibility::motors,
+      &PanelVisibility::capacity,   &PanelVisibility::plan};
+  for (const auto& [w, h] : {std::array{1280, 720}, std::array{1920, 1080}, std::array{640, 360}}) {
+    for (unsigned mask = 0; mask < (1u << flags.size()); ++mask) {
+      PanelVisibility v = PanelVisibility::none();
+      for (std::size_t k = 0; k < flags.size(); ++k) v.*flags[k] = ((mask >> k) & 1u) != 0;
+      const PanelLayout l = panel_layout(v, 4, w, h, kEm);
+      std::vector<PanelRect> rects = panel_rects(l);
+      if (l.scene.w > 0 && l.scene.h > 0) rects.push_back(l.scene);
+      double covered = 0.0;
+      for (const PanelRect& r : rects) {
+        for (const float c : {r.x, r.y, r.w, r.h}) ASSERT_EQ(c, std::round(c)) << mask;
+        covered += static_cast<double>(r.w) * r.h;
+      }
+      for (std::size_t a = 0; a < rects.size(); ++a) {
+        for (std::size_t b = a + 1; b < rects.size(); ++b) {
+          ASSERT_FALSE(overlap(rects[a], rects[b])) << "panels " << mask << ": " << a << ", " << b;
+        }
+      }
+      ASSERT_EQ(covered, static_cast<double>(w) * h)
+          << "panels " << mask << " at " << w << "x" << h;
+    }
   }
 }
 

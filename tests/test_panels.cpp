@@ -13,9 +13,11 @@
 #include <fstream>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/frames/headless_renderer.hpp"
 #include "app/platform/osmesa_context.hpp"
 #include "core/analyses/design_search.hpp"
 #include "core/analyses/ellipses.hpp"
@@ -414,6 +416,60 @@ TEST(Panels, SameSnapshotSameBytes) {
       EXPECT_TRUE(figures[k] == figures[0]) << kFigureKinds.name(kind) << " frame " << k;
     }
   }
+}
+
+// The pipelined headless renderer (what `render` uses) gives render()'s frames one call late, as
+// RGBA with opaque alpha: with every panel (the frame cleared to the panels' colour, the view's
+// region to the floor's) and with the default ones (the other way round), the same bytes.
+TEST(Panels, PipelinedFramesAreTheFramesDrawnOneByOne) {
+  std::vector<Snapshot> shots;
+  for (int k = 0; k < 4; ++k) {
+    Snapshot s = paper_snapshot();
+    s.time += 0.1 * k;
+    s.pose = s.pose + Pose2(0.05 * k, 0.02 * k, deg(3 * k));
+    if (k < 2) s.panels = all_panels();
+    shots.push_back(s);
+  }
+  constexpr int w = 640, h = 360;
+  std::vector<std::vector<unsigned char>> one_by_one;
+  {
+    HeadlessRenderer renderer(w, h);
+    for (const Snapshot& s : shots) one_by_one.push_back(renderer.render(s, kDt));
+  }
+  std::vector<std::vector<unsigned char>> pipelined;
+  {
+    HeadlessRenderer renderer(w, h);
+    std::vector<unsigned char> rgba;
+    EXPECT_FALSE(renderer.finish_pipeline(rgba));
+    EXPECT_FALSE(renderer.render_pipelined(shots[0], kDt, rgba));
+    EXPECT_THROW(renderer.render(shots[0], kDt), std::logic_error);  // a frame is due
+    for (std::size_t k = 1; k < shots.size(); ++k) {
+      ASSERT_TRUE(renderer.render_pipelined(shots[k], kDt, rgba));
+      pipelined.push_back(rgba);
+    }
+    ASSERT_TRUE(renderer.finish_pipeline(rgba));
+    pipelined.push_back(rgba);
+    EXPECT_FALSE(renderer.finish_pipeline(rgba));
+  }
+  ASSERT_EQ(pipelined.size(), one_by_one.size());
+  for (std::size_t k = 0; k < shots.size(); ++k) {
+    const std::vector<unsigned char>& rgba = pipelined[k];
+    ASSERT_EQ(rgba.size(), std::size_t{w} * h * 4);
+    std::vector<unsigned char> rgb;
+    bool opaque = true;
+    for (std::size_t p = 0; p < rgba.size(); p += 4) {
+      rgb.insert(rgb.end(), rgba.begin() + static_cast<std::ptrdiff_t>(p),
+                 rgba.begin() + static_cast<std::ptrdiff_t>(p + 3));
+      opaque = opaque && rgba[p + 3] == 255;
+    }
+    EXPECT_TRUE(opaque) << "frame " << k;
+    EXPECT_TRUE(rgb == one_by_one[k]) << "frame " << k;
+    std::vector<unsigned char> from_rgba;
+    encode_png_from_rgba(rgba.data(), w, h, from_rgba);
+    EXPECT_TRUE(from_rgba == encode_png(one_by_one[k].data(), w, h)) << "frame " << k;
+  }
+  EXPECT_FALSE(one_by_one[0] == one_by_one[1]);  // the frames differ
+  EXPECT_FALSE(one_by_one[1] == one_by_one[2]);
 }
 
 // The duty figure: its envelope's corners where the datasheet puts them, the run's points drawn

@@ -320,6 +320,25 @@ TEST_F(SceneTest, TheRegionAloneIsDrawnWherePanelsCoverTheRest) {
     EXPECT_EQ(inside_differ, 0);
     EXPECT_EQ(outside_drawn, 0);
     EXPECT_GT(inside_not_floor, 1000);  // the view is there
+
+    // with a surround colour (the panels' own): the same region, that colour everywhere else
+    const std::array<float, 3> surround{0.2f, 0.4f, 0.6f};  // whole numbers of 1/255
+    scene.draw(s, kWidth, kHeight, region, SceneRenderer::ScenePixels::region, surround);
+    const std::vector<unsigned char> surrounded = gl.read_rgb();
+    int inside_changed = 0, outside_not_surround = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        const Rgb8 a = pixel(clipped, kWidth, x, y), b = pixel(surrounded, kWidth, x, y);
+        if (x < region.w && y < region.h) {
+          inside_changed += a.r != b.r || a.g != b.g || a.b != b.b;
+        } else {
+          outside_not_surround += b.r != channel(surround[0]) || b.g != channel(surround[1]) ||
+                                  b.b != channel(surround[2]);
+        }
+      }
+    }
+    EXPECT_EQ(inside_changed, 0);
+    EXPECT_EQ(outside_not_surround, 0);
   }
 }
 

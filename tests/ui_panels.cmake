@@ -1,7 +1,7 @@
 # tests of ui/panels: plot geometry against the analyses, panel windows by name, determinism,
 # figures written as PNGs for a look
 omnicaster_test(test_panels SOURCES test_panels.cpp
-  LIBS omnicaster_ui_panels omnicaster_platform)
+  LIBS omnicaster_ui_panels omnicaster_platform omnicaster_frames)
 
 # the plots' geometry against the analyses, without GL
 omnicaster_test(test_plot_geometry SOURCES test_plot_geometry.cpp LIBS omnicaster_ui_panels)

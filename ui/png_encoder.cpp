@@ -3,6 +3,7 @@
 #include <isa-l/igzip_lib.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -45,8 +46,8 @@ void on_flush(png_structp) {}
 
 // The image data: each row unfiltered (a leading filter byte 0, then its bytes; PNG spec §9.2),
 // the whole compressed as one zlib stream by Intel's ISA-L (igzip) at level 1. On the figure-8's
-// frames with every panel this takes 2.1 ms where libdeflate's level 1 took 8.9 ms (which costs
-// the same per byte even on a frame of zeros), for a file 6% larger. Unfiltered rows, because
+// frames with every panel this takes 2.1–2.8 ms where libdeflate's level 1 took 8.9–10.7 ms (which
+// costs the same per byte even on a frame of zeros), for a file 6% larger. Unfiltered rows, because
 // runs of one colour are runs of bytes for the match finder, while SUB turns them into runs of
 // zeros broken at every edge (10% smaller at the same speed).
 // Buffers kept per thread from frame to frame: fresh megabytes each frame cost as much kernel time
@@ -70,7 +71,11 @@ bool compress_rows(const unsigned char* pixels, int channels, int width, int hei
   const std::size_t in_stride =
       static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
   std::vector<unsigned char>& rows = scratch.rows;
-  rows.resize((stride + 1) * static_cast<std::size_t>(height) + 1);  // + 1: see below
+  // igzip reads a little past its input (its hashes and match compares look ahead, then are cut
+  // at the end): zeros there, so that the bytes it writes depend on the pixels alone
+  constexpr std::size_t kPadding = 64;
+  const std::size_t size = (stride + 1) * static_cast<std::size_t>(height);
+  rows.resize(size + kPadding);
   for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y) {
     const unsigned char* in = pixels + y * in_stride;
     unsigned char* out = rows.data() + y * (stride + 1);
@@ -79,29 +84,30 @@ bool compress_rows(const unsigned char* pixels, int channels, int width, int hei
       std::memcpy(out + 1, in, stride);
     } else {
       // four bytes copied per pixel, three kept: the fourth is overwritten by the next pixel
-      // (after the last one, by the next row's filter byte or the spare byte at the end)
+      // (after the last one, by the next row's filter byte or the padding at the end)
       for (std::size_t x = 0; x < static_cast<std::size_t>(width); ++x) {
         std::memcpy(out + 1 + 3 * x, in + 4 * x, 4);
       }
     }
   }
-  rows.pop_back();
+  std::fill(rows.begin() + static_cast<std::ptrdiff_t>(size), rows.end(), 0);
   // stateless compression needs room for all of it: at worst stored blocks (5 bytes of header
   // each 64 KiB) within the zlib header and trailer
-  const std::size_t bound = rows.size() + 5 * (rows.size() / 65535 + 1) + 64;
+  const std::size_t bound = size + 5 * (size / 65535 + 1) + 64;
   if (bound > std::numeric_limits<std::uint32_t>::max()) return false;  // igzip counts in 32 bits
   if (scratch.idat.size() < bound) scratch.idat.resize(bound);
-  // cleared each time: igzip's stateless level 1 reads hash entries it has not written this call
-  // (valid output either way, but the bytes would depend on the frame before)
+  // igzip's hash tables cleared each time (20 µs), so that no frame's bytes can depend on the
+  // frame before; the stream zeroed before its init, which leaves fields such as hist_bits alone
+  // (valgrind: uninitialised reads, and files compressed with another window)
   scratch.level_buffer.assign(ISAL_DEF_LVL1_DEFAULT, 0);
-  isal_zstream stream;
+  isal_zstream stream{};
   isal_deflate_stateless_init(&stream);
   stream.level = 1;
   stream.level_buf = scratch.level_buffer.data();
   stream.level_buf_size = static_cast<std::uint32_t>(scratch.level_buffer.size());
   stream.gzip_flag = IGZIP_ZLIB;
   stream.next_in = rows.data();
-  stream.avail_in = static_cast<std::uint32_t>(rows.size());
+  stream.avail_in = static_cast<std::uint32_t>(size);
   stream.next_out = scratch.idat.data();
   stream.avail_out = static_cast<std::uint32_t>(scratch.idat.size());
   if (isal_deflate_stateless(&stream) != COMP_OK) return false;

@@ -63,8 +63,9 @@ HeadlessRenderer::Region HeadlessRenderer::lay_out(const Snapshot& snapshot, flo
 
 void HeadlessRenderer::draw(const Snapshot& snapshot, const Region& region) {
   // headless, the panels are opaque: the view is drawn where they leave it free, then the
-  // labels and the panels over it. The panels and the view tile the frame, and each part not
-  // cleared with the whole frame costs a draw: the larger part is cleared with the frame.
+  // labels and the panels over it. The panels and the view tile the frame (a test in
+  // tests/test_layout.cpp holds it for every choice of panels), and the part not cleared with
+  // the whole frame costs a draw: the larger part is cleared with the frame.
   PanelState::BackgroundFill& fill = parts_->panels.background_fill;
   double panels_area = 0.0;
   for (const PanelRect& r : fill.rectangles) panels_area += static_cast<double>(r.w) * r.h;

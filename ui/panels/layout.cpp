@@ -61,8 +61,10 @@ PanelLayout panel_layout(const PanelVisibility& visible, int module_count, int w
   const float avail_h = h - status_h;
 
   // the Wheels table along the bottom, one line per module, under the view and any inner column
+  // (whole pixels, like every edge here: the panels and the view tile the frame exactly)
   const float wheels_h =
-      visible.wheels ? std::min(wheels_panel_height(module_count, em), 0.45f * avail_h) : 0.0f;
+      visible.wheels ? std::round(std::min(wheels_panel_height(module_count, em), 0.45f * avail_h))
+                     : 0.0f;
 
   // the side panels, stacked in columns of at most three from the right edge inwards: the first
   // column the full height, the inner ones above the Wheels table
