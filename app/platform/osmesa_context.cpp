@@ -171,7 +171,7 @@ void OsmesaContext::make_current() {
 
 void OsmesaContext::resize(int width, int height) {
   check_size(width, height);
-  // within the buffer: only the frame changes (a new OSMesa size would leak the old one)
+  // within the framebuffers: only the frame changes
   if (width <= buffer_width_ && height <= buffer_height_) {
     width_ = width;
     height_ = height;
