@@ -36,12 +36,7 @@ int HeadlessRenderer::height() const {
   return parts_->context.height();
 }
 
-// the 3D view's part of the frame: the region the panels leave free
-struct HeadlessRenderer::Region {
-  ViewRegion view;
-};
-
-HeadlessRenderer::Region HeadlessRenderer::lay_out(const Snapshot& snapshot, float dt) {
+ViewRegion HeadlessRenderer::lay_out(const Snapshot& snapshot, float dt) {
   const int w = width(), h = height();
   // the panels and the view's labels in one ImGui frame; the view is framed in the region the
   // panels leave free
@@ -49,19 +44,19 @@ HeadlessRenderer::Region HeadlessRenderer::lay_out(const Snapshot& snapshot, flo
   const PanelRect free = panel_layout(snapshot.panels, static_cast<int>(snapshot.wheels.size()), w,
                                       h, ImGui::GetFontSize())
                              .scene;
-  const Region region{{free.x, free.y, free.w, free.h}};
+  const ViewRegion region{free.x, free.y, free.w, free.h};
   // the labels kept inside the view, as the panels' clears would keep them when the frame is not
   // cleared to the panels' colour first
   ImDrawList* labels = ImGui::GetBackgroundDrawList();
   labels->PushClipRect({free.x, free.y}, {free.x + free.w, free.y + free.h}, true);
-  SceneRenderer::draw_labels(labels, snapshot, w, h, region.view);
+  SceneRenderer::draw_labels(labels, snapshot, w, h, region);
   labels->PopClipRect();
   draw_panels(snapshot, parts_->panels, w, h, &parts_->layers);
   parts_->ui.end_layout();
   return region;
 }
 
-void HeadlessRenderer::draw(const Snapshot& snapshot, const Region& region) {
+void HeadlessRenderer::draw(const Snapshot& snapshot, const ViewRegion& region) {
   // headless, the panels are opaque: the view is drawn where they leave it free, then the
   // labels and the panels over it. The panels and the view tile the frame (a test in
   // tests/test_layout.cpp holds it for every choice of panels), and the part not cleared with
@@ -69,9 +64,9 @@ void HeadlessRenderer::draw(const Snapshot& snapshot, const Region& region) {
   PanelState::BackgroundFill& fill = parts_->panels.background_fill;
   double panels_area = 0.0;
   for (const PanelRect& r : fill.rectangles) panels_area += static_cast<double>(r.w) * r.h;
-  const double view_area = static_cast<double>(region.view.w) * region.view.h;
-  fill.done = !region.view.empty() && panels_area > view_area;
-  parts_->scene.draw(snapshot, width(), height(), region.view, SceneRenderer::ScenePixels::region,
+  const double view_area = region.w * region.h;
+  fill.done = !region.empty() && panels_area > view_area;
+  parts_->scene.draw(snapshot, width(), height(), region, SceneRenderer::ScenePixels::region,
                      fill.done ? std::optional(fill.colour) : std::nullopt);
   // llvmpipe rasterises the view while this thread hands it the panels
   parts_->context.start_drawing();
@@ -91,7 +86,7 @@ bool HeadlessRenderer::render_pipelined(const Snapshot& snapshot, float dt,
   // two frames in turn: this one is drawn into the other framebuffer while llvmpipe may still
   // be drawing the last, which is read (waiting for its own commands only) once this one is
   // queued behind it, so llvmpipe's threads need not wait for this thread between frames
-  const Region region = lay_out(snapshot, dt);
+  const ViewRegion region = lay_out(snapshot, dt);
   parts_->context.switch_frame();
   draw(snapshot, region);
   parts_->context.end_frame();

@@ -11,6 +11,7 @@
 namespace omnicaster {
 
 enum class FigureKind;  // ui/panels
+struct ViewRegion;      // ui/scene/camera.hpp
 
 class HeadlessRenderer {
  public:
@@ -28,10 +29,9 @@ class HeadlessRenderer {
   // draws it into the other of two framebuffers and starts llvmpipe on it without waiting, then
   // reads the frame begun by the previous call into `previous` (true; false on the first call).
   // The caller's next physics and this call's next layout and drawing run while llvmpipe's
-  // threads rasterise. Byte for byte
-  // render()'s frames as RGBA (alpha 255, the layout read back fastest), one call late;
-  // finish_pipeline() reads the last one. `previous` may be a recycled buffer (its storage is
-  // reused).
+  // threads rasterise. The frames are render()'s byte for byte, as RGBA (alpha 255, the layout
+  // read back fastest), one call late; finish_pipeline() reads the last one. `previous` may be a
+  // recycled buffer (its storage is reused).
   bool render_pipelined(const Snapshot& snapshot, float dt, std::vector<unsigned char>& previous);
   bool finish_pipeline(std::vector<unsigned char>& last);
   // A publication figure alone.
@@ -41,9 +41,9 @@ class HeadlessRenderer {
   int height() const;
 
  private:
-  struct Region;
-  Region lay_out(const Snapshot& snapshot, float dt);
-  void draw(const Snapshot& snapshot, const Region& region);
+  // the panels' ImGui frame and the view's labels, laid out (no GL); returns the view's region
+  ViewRegion lay_out(const Snapshot& snapshot, float dt);
+  void draw(const Snapshot& snapshot, const ViewRegion& region);
   struct Parts;
   std::unique_ptr<Parts> parts_;
 };

@@ -111,7 +111,6 @@ OsmesaContext::~OsmesaContext() {
 }
 
 void OsmesaContext::bind() {
-  buffer_.assign(4, 0);
   if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
     throw std::runtime_error("OSMesaMakeCurrent failed for a 1x1 RGBA buffer");
   }

@@ -82,7 +82,7 @@ class OsmesaContext {
   int buffer_height_ = 0;
   mutable std::array<FrameTarget, 2> frames_;  // mutable: a read consumes the frame's fence
   int current_ = 0;
-  std::vector<unsigned char> buffer_;                  // OSMesa's own 1×1 RGBA buffer
+  std::array<unsigned char, 4> buffer_{};              // OSMesa's own 1×1 RGBA buffer
   static constexpr unsigned kPackInvertMesa = 0x8758;  // GL_MESA_pack_invert: rows top-down
 };
 
